@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.22)
+project(foonkb VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Warnings are errors on the project's own code only (third-party headers come in as SYSTEM).
+add_library(foonkb_warnings INTERFACE)
+# Aggregates are initialised partly on purpose (defaults in the struct), so that warning is off.
+target_compile_options(foonkb_warnings INTERFACE -Wall -Wextra -Werror -Wno-missing-field-initializers)
+
+find_package(SQLite3 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS graph filesystem system)
+
+# Every header is included from the project root: "src/model/foon.h", "importers/foon_text.h", ...
+include_directories(${PROJECT_SOURCE_DIR})
+include(cmake/FoonkbLayer.cmake)
+
+add_subdirectory(src)          # core: model, store, graph (knows no layer above it)
+add_subdirectory(importers)
+add_subdirectory(exporters)
+add_subdirectory(planner)
+add_subdirectory(src/cli)      # the foonkb executable: the only place all layers meet
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(Catch2 2.13 REQUIRED)
+  include(Catch)
+  add_subdirectory(tests)
+endif()
+add_subdirectory(bench)

@@ -1,0 +1,7 @@
+# Benchmarks: bench/<name>.cpp -> <name>, each printing one line per figure.
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(source IN LISTS bench_sources)
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE foonkb_layers foonkb_warnings)
+endforeach()

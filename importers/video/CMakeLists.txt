@@ -1,0 +1,7 @@
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TESSERACT REQUIRED IMPORTED_TARGET tesseract)
+foonkb_layer(foonkb_video LINK foonkb_core ${OpenCV_LIBS} PkgConfig::TESSERACT)
+if(TARGET foonkb_video)
+  target_include_directories(foonkb_video SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+endif()

@@ -1,0 +1,1 @@
+foonkb_layer(foonkb_perception LINK foonkb_core)

@@ -1,0 +1,1 @@
+foonkb_layer(foonkb_task LINK foonkb_core)

@@ -1,0 +1,105 @@
+-- foonkb knowledge base schema. The whole schema is this file; PRAGMA user_version is its version.
+-- Identity: the `key` columns hold the canonical keys computed in src/model/identity.cpp, and the
+-- unique indexes on them make de-duplication exact. Kept close to standard SQL so that the same
+-- tables and named queries can move to PostgreSQL (INSERT ... ON CONFLICT works in both).
+
+-- Vocabularies. Object labels also name ingredients and related objects.
+-- foon_id: the dataset's numeric O/S/M id, first one seen (an attribute, never identity).
+CREATE TABLE object_label (
+  id      INTEGER PRIMARY KEY,
+  label   TEXT NOT NULL UNIQUE,
+  foon_id INTEGER
+);
+CREATE TABLE state_label (
+  id      INTEGER PRIMARY KEY,
+  label   TEXT NOT NULL UNIQUE,
+  foon_id INTEGER
+);
+CREATE TABLE motion_label (
+  id      INTEGER PRIMARY KEY,
+  label   TEXT NOT NULL UNIQUE,
+  foon_id INTEGER
+);
+
+-- A full state: label, optional ingredient set, optional related object.
+CREATE TABLE state (
+  id             INTEGER PRIMARY KEY,
+  state_label_id INTEGER NOT NULL REFERENCES state_label(id),
+  related_id     INTEGER REFERENCES object_label(id),
+  key            TEXT NOT NULL UNIQUE
+);
+CREATE TABLE state_ingredient (
+  state_id        INTEGER NOT NULL REFERENCES state(id),
+  object_label_id INTEGER NOT NULL REFERENCES object_label(id),
+  PRIMARY KEY (state_id, object_label_id)
+);
+
+-- Object node = object label + set of states. level2_key: label + state labels (reference level 2).
+CREATE TABLE object_node (
+  id              INTEGER PRIMARY KEY,
+  object_label_id INTEGER NOT NULL REFERENCES object_label(id),
+  key             TEXT NOT NULL UNIQUE,
+  level2_key      TEXT NOT NULL
+);
+CREATE INDEX object_node_by_label ON object_node(object_label_id);
+CREATE INDEX object_node_by_level2 ON object_node(level2_key);
+CREATE TABLE object_node_state (
+  object_node_id INTEGER NOT NULL REFERENCES object_node(id),
+  state_id       INTEGER NOT NULL REFERENCES state(id),
+  PRIMARY KEY (object_node_id, state_id)
+);
+
+-- Functional unit = inputs -> motion -> outputs; key covers motion, both sides and in-motion flags.
+CREATE TABLE functional_unit (
+  id              INTEGER PRIMARY KEY,
+  motion_label_id INTEGER NOT NULL REFERENCES motion_label(id),
+  key             TEXT NOT NULL UNIQUE
+);
+CREATE TABLE unit_object (
+  unit_id        INTEGER NOT NULL REFERENCES functional_unit(id),
+  role           TEXT NOT NULL CHECK (role IN ('input', 'output')),
+  position       INTEGER NOT NULL,
+  object_node_id INTEGER NOT NULL REFERENCES object_node(id),
+  in_motion      INTEGER NOT NULL CHECK (in_motion IN (0, 1)),
+  PRIMARY KEY (unit_id, role, position)
+);
+-- "Which units make (or use) this object node": the edge list the graph layer walks backwards.
+CREATE INDEX unit_object_by_node ON unit_object(object_node_id, role);
+
+-- Provenance. A source is a FOON file, a video or a plan; the same kind and content hash is the
+-- same source, so importing it again adds nothing. details: kind-specific JSON (duration, planner...).
+CREATE TABLE source (
+  id           INTEGER PRIMARY KEY,
+  kind         TEXT NOT NULL,
+  name         TEXT NOT NULL,
+  path         TEXT NOT NULL,
+  content_hash TEXT NOT NULL,
+  details      TEXT NOT NULL DEFAULT '{}',
+  imported_at  TEXT NOT NULL,
+  UNIQUE (kind, content_hash)
+);
+CREATE INDEX source_by_name ON source(name);
+
+-- The recipe's goal: the object node carrying the dish-category tag on its O line.
+CREATE TABLE source_goal (
+  source_id      INTEGER NOT NULL REFERENCES source(id),
+  object_node_id INTEGER NOT NULL REFERENCES object_node(id),
+  category_tag   TEXT NOT NULL,
+  PRIMARY KEY (source_id, object_node_id)
+);
+
+-- Each occurrence of a unit in a source: position, line, time span as written and in seconds.
+CREATE TABLE occurrence (
+  source_id     INTEGER NOT NULL REFERENCES source(id),
+  position      INTEGER NOT NULL,
+  unit_id       INTEGER NOT NULL REFERENCES functional_unit(id),
+  line          INTEGER NOT NULL,
+  start_raw     TEXT NOT NULL,
+  end_raw       TEXT NOT NULL,
+  start_seconds REAL,
+  end_seconds   REAL,
+  PRIMARY KEY (source_id, position)
+);
+CREATE INDEX occurrence_by_unit ON occurrence(unit_id);
+
+PRAGMA user_version = 1;

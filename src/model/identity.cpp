@@ -1,0 +1,139 @@
+#include "src/model/identity.h"
+
+#include <algorithm>
+
+namespace foonkb {
+namespace {
+
+// Characters that separate parts of a key; inside labels they are escaped with '\'.
+constexpr std::string_view kSeparators = "\\|;{}[],&#:";
+
+void append_escaped(std::string& out, std::string_view label) {
+  for (char c : label) {
+    if (kSeparators.find(c) != std::string_view::npos) out += '\\';
+    out += c;
+  }
+}
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
+
+void sort_unique(std::vector<std::string>& values) {
+  std::sort(values.begin(), values.end());
+  values.erase(std::unique(values.begin(), values.end()), values.end());
+}
+
+std::string unit_object_key(const UnitObject& object) {
+  return (object.in_motion ? "1:" : "0:") + object_key(object.node);
+}
+
+void append_side(std::string& key, const std::vector<UnitObject>& side) {
+  std::vector<std::string> keys;
+  keys.reserve(side.size());
+  for (const UnitObject& object : side) keys.push_back(unit_object_key(object));
+  sort_unique(keys);
+  for (size_t i = 0; i < keys.size(); ++i) {
+    if (i) key += '&';
+    key += keys[i];
+  }
+}
+
+}  // namespace
+
+std::string normalize_label(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  bool pending_space = false;
+  for (char c : text) {
+    if (is_space(c)) {
+      pending_space = !out.empty();
+      continue;
+    }
+    if (pending_space) out += ' ';
+    pending_space = false;
+    out += (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
+  }
+  return out;
+}
+
+void canonicalize(State& state) {
+  state.label = normalize_label(state.label);
+  state.related = normalize_label(state.related);
+  for (std::string& ingredient : state.ingredients) ingredient = normalize_label(ingredient);
+  std::erase(state.ingredients, std::string());
+  sort_unique(state.ingredients);
+}
+
+void canonicalize(ObjectNode& node) {
+  node.label = normalize_label(node.label);
+  for (State& state : node.states) canonicalize(state);
+  std::sort(node.states.begin(), node.states.end(),
+            [](const State& a, const State& b) { return state_key(a) < state_key(b); });
+  node.states.erase(std::unique(node.states.begin(), node.states.end(),
+                                [](const State& a, const State& b) { return state_key(a) == state_key(b); }),
+                    node.states.end());
+}
+
+void canonicalize(FunctionalUnit& unit) {
+  unit.motion = normalize_label(unit.motion);
+  for (UnitObject& object : unit.inputs) canonicalize(object.node);
+  for (UnitObject& object : unit.outputs) canonicalize(object.node);
+}
+
+std::string state_key(const State& state, ReferenceLevel level) {
+  std::string key;
+  append_escaped(key, state.label);
+  if (level != ReferenceLevel::Full) return key;
+  if (!state.ingredients.empty()) {
+    key += '{';
+    for (size_t i = 0; i < state.ingredients.size(); ++i) {
+      if (i) key += ',';
+      append_escaped(key, state.ingredients[i]);
+    }
+    key += '}';
+  }
+  if (!state.related.empty()) {
+    key += '[';
+    append_escaped(key, state.related);
+    key += ']';
+  }
+  return key;
+}
+
+std::string object_key(const ObjectNode& node, ReferenceLevel level) {
+  std::string key;
+  append_escaped(key, node.label);
+  if (level == ReferenceLevel::Label) return key;
+  std::vector<std::string> states;
+  states.reserve(node.states.size());
+  for (const State& state : node.states) states.push_back(state_key(state, level));
+  if (level == ReferenceLevel::States) sort_unique(states);  // at level 3 already sorted and unique
+  for (const std::string& state : states) {
+    key += '|';
+    key += state;
+  }
+  return key;
+}
+
+std::string unit_key(const FunctionalUnit& unit) {
+  std::string key;
+  append_escaped(key, unit.motion);
+  key += '#';
+  append_side(key, unit.inputs);
+  key += '#';
+  append_side(key, unit.outputs);
+  return key;
+}
+
+bool satisfies(const ObjectNode& node, const ObjectNode& goal, ReferenceLevel level) {
+  if (node.label != goal.label) return false;
+  if (level == ReferenceLevel::Label) return true;
+  for (const State& wanted : goal.states) {
+    const std::string wanted_key = state_key(wanted, level);
+    bool found = std::any_of(node.states.begin(), node.states.end(),
+                             [&](const State& state) { return state_key(state, level) == wanted_key; });
+    if (!found) return false;
+  }
+  return true;
+}
+
+}  // namespace foonkb

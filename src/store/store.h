@@ -1,0 +1,88 @@
+// Store: the persistent FOON universe in one SQLite file (schema.sql, queries/*.sql).
+// Every write runs inside transaction(): a command that fails leaves the file as it was.
+// A database whose PRAGMA user_version differs from schema.sql's is refused (ErrorKind::BadInput).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "src/model/foon.h"
+#include "src/model/universe.h"
+
+namespace foonkb {
+
+struct MergeReport {
+  bool source_was_known = false;  // same kind and content hash: nothing was added
+  int64_t source_id = 0;
+  size_t units_seen = 0;    // occurrences in the recipe
+  size_t units_new = 0;     // units the universe did not have
+  size_t objects_new = 0;   // object nodes the universe did not have
+};
+
+struct LabelCount {
+  std::string label;
+  size_t count = 0;
+};
+
+struct StoreStats {
+  size_t recipes = 0, units = 0, occurrences = 0, object_nodes = 0, objects = 0, states = 0, motions = 0;
+  std::vector<LabelCount> top_objects;  // object labels by number of units using them
+  std::vector<LabelCount> top_motions;  // motion labels by number of units
+};
+
+struct RecipeSummary {
+  int64_t id = 0;
+  std::string kind, name, path;
+  size_t units = 0;
+  std::vector<std::string> goals;  // goal object keys
+};
+
+struct StoredUnit {
+  int64_t id = 0;
+  FunctionalUnit unit;                      // canonical
+  std::vector<int64_t> input_ids, output_ids;  // object node ids, parallel to unit.inputs/outputs
+  std::vector<std::pair<std::string, UnitSpan>> occurrences;  // source name and span
+};
+
+struct SearchHit {
+  std::string kind;  // "object", "motion", "state", "recipe"
+  int64_t id = 0;
+  std::string text;
+  size_t units = 0;  // units that use it
+};
+
+class Store {
+ public:
+  // Opens (creating when missing) the database at `path`.
+  static Store open(const std::filesystem::path& path);
+  Store(Store&&) noexcept;
+  Store& operator=(Store&&) noexcept;
+  ~Store();
+
+  // Runs `work` in one write transaction; rolls back and rethrows when it throws.
+  void transaction(const std::function<void()>& work);
+
+  // Adds what the universe lacks of `recipe` and records the source and its occurrences.
+  // The recipe's values need not be canonical. Call inside transaction().
+  MergeReport merge(const Recipe& recipe);
+
+  StoreStats stats(size_t top = 10);
+  std::vector<RecipeSummary> recipes();
+  std::optional<Recipe> recipe(std::string_view name);  // units in source order, canonical
+  std::optional<StoredUnit> unit(int64_t id);
+  std::vector<SearchHit> search(std::string_view text);
+  Universe universe();
+
+ private:
+  struct Impl;
+  explicit Store(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace foonkb
