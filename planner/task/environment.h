@@ -1,0 +1,76 @@
+// Environment: the robot's kitchen as object nodes, read from data/environments/*.json (schema
+// data/schemas/environment.schema.json). Regions (Left storage, Right storage, Workspace), hands
+// (one per arm) and objects, each object with its type (ingredient, container, tool, machine),
+// place (a region, a container, a machine or a hand), status and other attributes the motion
+// library declares. Containers' contents and hands' holdings are derived from the places; a file
+// may list them too, and then they must agree. Geometry is optional and only for motion planning:
+// world frame in metres, table top at z = 0, the two UR3e arms at the table's long side.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace foonkb::task {
+
+class MotionLibrary;
+using Vector3 = std::array<double, 3>;
+
+// A region of the table: an axis-aligned box, center and full extents.
+struct Region {
+  std::string name;
+  std::optional<Vector3> center, size;
+};
+
+struct Hand {
+  std::string name;  // "Left hand"
+  std::string arm;   // "left" or "right": which robot arm it ends
+};
+
+// {"shape":"box","size":[x,y,z]} or {"shape":"cylinder","radius":r,"height":h}.
+struct Geometry {
+  enum class Shape { None, Box, Cylinder };
+  Shape shape = Shape::None;
+  Vector3 size{0, 0, 0};  // box extents
+  double radius = 0, height = 0;
+};
+
+struct EnvironmentObject {
+  std::string name;
+  std::string type;   // ingredient | container | tool | machine
+  std::string use;    // what a tool is for ("cut", "mix", "stir"); may be empty
+  std::string place;  // a region, container, machine or hand name
+  // Library-declared state attributes ("status", "power" ...), in file order; omitted = default.
+  std::vector<std::pair<std::string, std::string>> attributes;
+  Geometry geometry;
+  std::optional<Vector3> position;  // world frame; none = a default slot of its region
+};
+
+struct Environment {
+  std::string name, description;
+  std::vector<Region> regions;
+  std::vector<Hand> hands;
+  std::vector<EnvironmentObject> objects;
+  std::string file;  // where it was read from, for messages
+
+  // Reads and checks a file: schema, unique names, places that exist, contents and holdings that
+  // agree with the places, attribute values the library declares. Error(BadInput) with JSON path.
+  static Environment load(const std::filesystem::path& file, const MotionLibrary& library);
+  static Environment parse(const nlohmann::json& document, const std::string& file,
+                           const MotionLibrary& library);
+  nlohmann::json to_json() const;  // contents and holdings written out
+
+  // Case-insensitive look-ups; nullptr when absent.
+  const EnvironmentObject* find_object(std::string_view name) const;
+  const Region* find_region(std::string_view name) const;
+  const Hand* find_hand(std::string_view name) const;
+  // The value of a declared attribute of an object, or "" when the object does not set it.
+  static std::string attribute(const EnvironmentObject& object, std::string_view name);
+};
+
+}  // namespace foonkb::task
