@@ -1,0 +1,74 @@
+// UniverseGraph: the FOON universe as a Boost.Graph bipartite graph. Vertices are object nodes and
+// functional units (a kind tells which); edges run object -> unit for a unit's inputs (with the
+// in-motion flag) and unit -> object for its outputs. Built once per Universe, with the indexes
+// retrieval needs ("units that make this node" are the in-edges of an object vertex), so that a
+// query touches only the part of the graph around its goal.
+#pragma once
+
+#include <boost/graph/adjacency_list.hpp>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "src/model/identity.h"
+#include "src/model/universe.h"
+
+namespace foonkb {
+
+enum class VertexKind : uint8_t { Object, Unit };
+
+struct GraphVertex {
+  VertexKind kind = VertexKind::Object;
+  uint32_t index = 0;  // into Universe::objects or Universe::units, by kind
+};
+
+struct GraphEdge {
+  bool in_motion = false;
+};
+
+// Edges are kept in a vector (not the default list): a universe of millions of edges stays compact.
+using FoonGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::bidirectionalS, GraphVertex, GraphEdge,
+                                        boost::no_property, boost::vecS>;
+using GraphVertexId = FoonGraph::vertex_descriptor;
+
+class UniverseGraph {
+ public:
+  // Keeps a reference: `universe` must outlive the graph.
+  explicit UniverseGraph(const Universe& universe);
+
+  const Universe& universe() const { return universe_; }
+  const FoonGraph& graph() const { return graph_; }
+  size_t object_count() const { return universe_.objects.size(); }
+  size_t unit_count() const { return universe_.units.size(); }
+
+  // Object vertices come first, then unit vertices.
+  GraphVertexId object_vertex(size_t object) const { return object; }
+  GraphVertexId unit_vertex(size_t unit) const { return object_count() + unit; }
+
+  // Units that have `object` among their outputs (the in-edges of its vertex), in ascending index.
+  template <class Visit>
+  void for_each_producer(size_t object, Visit visit) const {
+    for (auto [edge, end] = boost::in_edges(object_vertex(object), graph_); edge != end; ++edge)
+      visit(size_t{graph_[boost::source(*edge, graph_)].index});
+  }
+  // Units that have `object` among their inputs (the out-edges of its vertex), in ascending index.
+  template <class Visit>
+  void for_each_consumer(size_t object, Visit visit) const {
+    for (auto [edge, end] = boost::out_edges(object_vertex(object), graph_); edge != end; ++edge)
+      visit(size_t{graph_[boost::target(*edge, graph_)].index});
+  }
+
+  // Object nodes whose label is `label` (canonical), in ascending index.
+  std::span<const uint32_t> objects_labelled(const std::string& label) const;
+  // Object nodes that satisfy `goal` (canonical) at `level`, in ascending index.
+  std::vector<size_t> matching(const ObjectNode& goal, ReferenceLevel level) const;
+
+ private:
+  const Universe& universe_;
+  FoonGraph graph_;
+  std::unordered_map<std::string, std::vector<uint32_t>> by_label_;
+};
+
+}  // namespace foonkb
