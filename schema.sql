@@ -1,6 +1,7 @@
 -- foonkb knowledge base schema. The whole schema is this file; PRAGMA user_version is its version.
--- Identity: the `key` columns hold the canonical keys computed in src/model/identity.cpp, and the
--- unique indexes on them make de-duplication exact. Kept close to standard SQL so that the same
+-- Identity: the `key` columns of state and object_node hold the canonical keys computed in
+-- src/model/identity.cpp; functional_unit.key spells the same unit identity in row ids (see there).
+-- The unique indexes on them make de-duplication exact. Kept close to standard SQL so that the same
 -- tables and named queries can move to PostgreSQL (INSERT ... ON CONFLICT works in both).
 
 -- Vocabularies. Object labels also name ingredients and related objects.
@@ -32,7 +33,7 @@ CREATE TABLE state_ingredient (
   state_id        INTEGER NOT NULL REFERENCES state(id),
   object_label_id INTEGER NOT NULL REFERENCES object_label(id),
   PRIMARY KEY (state_id, object_label_id)
-);
+) WITHOUT ROWID;
 
 -- Object node = object label + set of states. level2_key: label + state labels (reference level 2).
 CREATE TABLE object_node (
@@ -47,9 +48,12 @@ CREATE TABLE object_node_state (
   object_node_id INTEGER NOT NULL REFERENCES object_node(id),
   state_id       INTEGER NOT NULL REFERENCES state(id),
   PRIMARY KEY (object_node_id, state_id)
-);
+) WITHOUT ROWID;
 
--- Functional unit = inputs -> motion -> outputs; key covers motion, both sides and in-motion flags.
+-- Functional unit = inputs -> motion -> outputs. key: the motion_label id, then each side as the
+-- sorted set of "<in-motion 0|1>:<object_node id>", i.e. unit_key() of identity.h with every object
+-- key replaced by its row id (object keys are unique, so the two are equivalent, and this one is short).
+-- unit_object keeps each side in the order first seen, without repeats.
 CREATE TABLE functional_unit (
   id              INTEGER PRIMARY KEY,
   motion_label_id INTEGER NOT NULL REFERENCES motion_label(id),
@@ -62,7 +66,7 @@ CREATE TABLE unit_object (
   object_node_id INTEGER NOT NULL REFERENCES object_node(id),
   in_motion      INTEGER NOT NULL CHECK (in_motion IN (0, 1)),
   PRIMARY KEY (unit_id, role, position)
-);
+) WITHOUT ROWID;
 -- "Which units make (or use) this object node": the edge list the graph layer walks backwards.
 CREATE INDEX unit_object_by_node ON unit_object(object_node_id, role);
 
@@ -86,7 +90,7 @@ CREATE TABLE source_goal (
   object_node_id INTEGER NOT NULL REFERENCES object_node(id),
   category_tag   TEXT NOT NULL,
   PRIMARY KEY (source_id, object_node_id)
-);
+) WITHOUT ROWID;
 
 -- Each occurrence of a unit in a source: position, line, time span as written and in seconds.
 CREATE TABLE occurrence (
@@ -99,7 +103,7 @@ CREATE TABLE occurrence (
   start_seconds REAL,
   end_seconds   REAL,
   PRIMARY KEY (source_id, position)
-);
+) WITHOUT ROWID;
 CREATE INDEX occurrence_by_unit ON occurrence(unit_id);
 
 PRAGMA user_version = 1;

@@ -7,7 +7,8 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${embedded_sql} -DNAMESPACE=foonkb::sql
           "-DINPUTS=${sql_files}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
   DEPENDS ${sql_files} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
-  COMMENT "Embedding schema.sql and queries/*.sql")
+  COMMENT "Embedding schema.sql and queries/*.sql"
+  VERBATIM)
 
 file(GLOB core_sources CONFIGURE_DEPENDS model/*.cpp store/*.cpp graph/*.cpp)
 add_library(foonkb_core STATIC ${core_sources} ${embedded_sql})

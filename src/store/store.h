@@ -50,6 +50,12 @@ struct StoredUnit {
   std::vector<std::pair<std::string, UnitSpan>> occurrences;  // source name and span
 };
 
+struct StoredObject {
+  int64_t id = 0;
+  ObjectNode node;                        // canonical
+  std::vector<int64_t> made_by, used_by;  // ids of the units that output / input it
+};
+
 struct SearchHit {
   std::string kind;  // "object", "motion", "state", "recipe"
   int64_t id = 0;
@@ -65,22 +71,25 @@ class Store {
   Store& operator=(Store&&) noexcept;
   ~Store();
 
-  // Runs `work` in one write transaction; rolls back and rethrows when it throws.
+  // Runs `work` in one write transaction; rolls back and rethrows when it throws. A call inside
+  // another one is a savepoint: its failure undoes only its own work (import --keep-going).
   void transaction(const std::function<void()>& work);
 
   // Adds what the universe lacks of `recipe` and records the source and its occurrences.
-  // The recipe's values need not be canonical. Call inside transaction().
+  // The recipe's values need not be canonical. Call inside transaction() (else it opens one).
   MergeReport merge(const Recipe& recipe);
 
   StoreStats stats(size_t top = 10);
   std::vector<RecipeSummary> recipes();
   std::optional<Recipe> recipe(std::string_view name);  // units in source order, canonical
   std::optional<StoredUnit> unit(int64_t id);
+  std::optional<StoredObject> object(int64_t id);
   std::vector<SearchHit> search(std::string_view text);
   Universe universe();
 
+  struct Impl;  // opaque; named here so that src/store's own helpers can use it
+
  private:
-  struct Impl;
   explicit Store(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };

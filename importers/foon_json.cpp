@@ -1,0 +1,151 @@
+#include "importers/foon_json.h"
+
+#include <nlohmann/json.hpp>
+
+#include "src/model/content_hash.h"
+#include "src/model/error.h"
+#include "src/model/identity.h"
+
+namespace foonkb {
+namespace {
+
+using nlohmann::json;
+
+// A malformed field at a JSON path.
+struct BadField {
+  std::string path, message;
+};
+
+const json& member(const json& object, const char* key) {
+  static const json null;
+  auto found = object.find(key);
+  return found == object.end() ? null : *found;
+}
+
+std::string text_of(const json& value, const std::string& path, bool required) {
+  if (value.is_string()) return value.get<std::string>();
+  if (value.is_null() && !required) return {};
+  throw BadField{path, required ? "expected a string" : "expected a string or null"};
+}
+
+std::vector<std::string> texts_of(const json& value, const std::string& path) {
+  std::vector<std::string> texts;
+  if (value.is_null()) return texts;
+  if (!value.is_array()) throw BadField{path, "expected a list of strings"};
+  for (size_t i = 0; i < value.size(); ++i) texts.push_back(text_of(value[i], path + "/" + std::to_string(i), true));
+  return texts;
+}
+
+State& state_named(ObjectNode& node, const std::string& label) {
+  for (State& state : node.states)
+    if (normalize_label(state.label) == label) return state;
+  return node.states.emplace_back(State{label});
+}
+
+UnitObject node_of(const json& value, const std::string& path) {
+  if (!value.is_object()) throw BadField{path, "expected an object node {\"label\", \"states\", ...}"};
+  UnitObject object;
+  object.node.label = text_of(member(value, "label"), path + "/label", true);
+  if (normalize_label(object.node.label).empty()) throw BadField{path + "/label", "expected a non-empty label"};
+  const json& states = member(value, "states");
+  if (!states.is_null() && !states.is_array()) throw BadField{path + "/states", "expected a list of states"};
+  bool lossless = false;
+  for (size_t i = 0; states.is_array() && i < states.size(); ++i) {
+    const std::string at = path + "/states/" + std::to_string(i);
+    const json& state = states[i];
+    if (state.is_string()) {
+      object.node.states.push_back(State{state.get<std::string>()});
+    } else if (state.is_object()) {
+      lossless = true;
+      object.node.states.push_back(State{text_of(member(state, "state"), at + "/state", true),
+                                         texts_of(member(state, "ingredients"), at + "/ingredients"),
+                                         text_of(member(state, "related"), at + "/related", false)});
+    } else {
+      throw BadField{at, "expected a state: a string or {\"state\", \"ingredients\", \"related\"}"};
+    }
+  }
+  if (!lossless) {
+    std::vector<std::string> ingredients = texts_of(member(value, "ingredients"), path + "/ingredients");
+    if (!ingredients.empty()) {
+      auto& list = state_named(object.node, "contains").ingredients;
+      list.insert(list.end(), ingredients.begin(), ingredients.end());
+    }
+    std::string container = text_of(member(value, "container"), path + "/container", false);
+    if (!normalize_label(container).empty()) state_named(object.node, "in").related = container;
+  }
+  const json& in_motion = member(value, "in_motion");
+  if (!in_motion.is_null() && !in_motion.is_boolean()) throw BadField{path + "/in_motion", "expected true or false"};
+  object.in_motion = in_motion.is_boolean() && in_motion.get<bool>();
+  const json& tag = member(value, "category_tag");
+  if (tag.is_string() || tag.is_number_integer()) object.category_tag = tag.is_string() ? tag.get<std::string>() : tag.dump();
+  else if (!tag.is_null()) throw BadField{path + "/category_tag", "expected a string or an integer"};
+  return object;
+}
+
+std::vector<UnitObject> nodes_of(const json& unit, const char* key, const std::string& path) {
+  const json& nodes = member(unit, key);
+  const std::string at = path + "/" + key;
+  if (!nodes.is_array()) throw BadField{at, "expected a list of object nodes"};
+  std::vector<UnitObject> objects;
+  for (size_t i = 0; i < nodes.size(); ++i) objects.push_back(node_of(nodes[i], at + "/" + std::to_string(i)));
+  return objects;
+}
+
+FunctionalUnit unit_of(const json& value, const std::string& path) {
+  if (!value.is_object()) throw BadField{path, "expected a unit {\"input_nodes\", \"motion_node\", \"output_nodes\"}"};
+  FunctionalUnit unit;
+  unit.inputs = nodes_of(value, "input_nodes", path);
+  unit.motion = text_of(member(value, "motion_node"), path + "/motion_node", true);
+  if (normalize_label(unit.motion).empty()) throw BadField{path + "/motion_node", "expected a non-empty motion label"};
+  unit.outputs = nodes_of(value, "output_nodes", path);
+  return unit;
+}
+
+}  // namespace
+
+ReadResult parse_foon_json(std::string_view bytes, const std::string& file, const ReadOptions& options) {
+  json document;
+  try {
+    document = json::parse(bytes);
+  } catch (const json::parse_error& error) {
+    throw Error(ErrorKind::BadInput, std::string("not valid JSON: ") + error.what(), {file});
+  }
+  std::string root;
+  if (document.is_object() && document.contains("units")) {
+    document = document["units"];
+    root = "/units";
+  }
+  if (!document.is_array())
+    throw Error(ErrorKind::BadInput, "expected a list of functional units", {file, 0, root.empty() ? "/" : root});
+  ReadResult result;
+  for (size_t i = 0; i < document.size(); ++i) {
+    const std::string path = root + "/" + std::to_string(i);
+    try {
+      FunctionalUnit unit = unit_of(document[i], path);
+      if (unit.outputs.empty()) {
+        result.skipped_units.push_back(file + ": " + path + ": unit has no output objects");
+        continue;
+      }
+      UnitSpan span;
+      span.position = static_cast<int>(result.recipe.units.size());
+      result.recipe.units.push_back(UnitOccurrence{std::move(unit), span});
+    } catch (const BadField& bad) {
+      if (!options.skip_bad_units) throw Error(ErrorKind::BadInput, bad.message, {file, 0, bad.path});
+      result.skipped_units.push_back(file + ": " + bad.path + ": " + bad.message);
+    }
+  }
+  return result;
+}
+
+ReadResult read_foon_json(const std::filesystem::path& path, const ReadOptions& options) {
+  const std::string bytes = read_file_bytes(path);
+  ReadResult result = parse_foon_json(bytes, path.string(), options);
+  Source& source = result.recipe.source;
+  source.kind = "foon-json";
+  source.name = path.stem().string();
+  source.path = path.string();
+  source.content_hash = content_hash(bytes);
+  return result;
+}
+
+}  // namespace foonkb

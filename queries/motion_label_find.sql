@@ -1,0 +1,1 @@
+SELECT id FROM motion_label WHERE label = ?1;

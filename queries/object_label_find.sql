@@ -1,0 +1,1 @@
+SELECT id FROM object_label WHERE label = ?1;

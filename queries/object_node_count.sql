@@ -1,0 +1,1 @@
+SELECT COUNT(*) FROM object_node;

@@ -1,0 +1,1 @@
+SELECT id FROM object_node WHERE key = ?1;

@@ -1,0 +1,3 @@
+-- ROLLBACK TO keeps the savepoint open; RELEASE closes it.
+ROLLBACK TO nested;
+RELEASE nested;

@@ -1,0 +1,1 @@
+SELECT id FROM source WHERE kind = ?1 AND content_hash = ?2;

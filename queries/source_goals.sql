@@ -1,0 +1,1 @@
+SELECT object_node_id, category_tag FROM source_goal WHERE source_id = ?1;

@@ -1,0 +1,1 @@
+SELECT id FROM state WHERE key = ?1;

@@ -1,0 +1,1 @@
+SELECT id FROM state_label WHERE label = ?1;

@@ -1,0 +1,1 @@
+SELECT id FROM functional_unit WHERE key = ?1;

@@ -1,0 +1,1 @@
+SELECT source_id, unit_id FROM occurrence ORDER BY source_id, position;

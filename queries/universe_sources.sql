@@ -1,0 +1,1 @@
+SELECT id, kind, name FROM source ORDER BY id;

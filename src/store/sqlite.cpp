@@ -1,0 +1,103 @@
+#include "src/store/sqlite.h"
+
+#include "src/model/error.h"
+
+namespace foonkb::sqlite {
+
+Database Database::open(const std::filesystem::path& path) {
+  sqlite3* raw = nullptr;
+  int code = sqlite3_open_v2(path.string().c_str(), &raw,
+                             SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX, nullptr);
+  Database database;
+  database.handle_.reset(raw);  // owned even when opening failed: sqlite3_close_v2 frees it
+  database.path_ = path;
+  if (code != SQLITE_OK) database.fail(code, "open");
+  sqlite3_extended_result_codes(raw, 1);
+  return database;
+}
+
+void Database::fail(int code, std::string_view what) const {
+  const char* detail = handle() ? sqlite3_errmsg(handle()) : sqlite3_errstr(code);
+  int primary = code & 0xff;
+  if (primary == SQLITE_NOTADB || primary == SQLITE_CORRUPT)
+    throw Error(ErrorKind::BadInput, std::string("not a usable foonkb database: ") + detail, {path_.string()});
+  throw Error(ErrorKind::Failed,
+              "SQLite failed in " + std::string(what) + ": " + detail + " (code " + std::to_string(code) + ")",
+              {path_.string()});
+}
+
+void Database::execute(std::string_view sql, std::string_view what) {
+  const std::string text(sql);
+  int code = sqlite3_exec(handle(), text.c_str(), nullptr, nullptr, nullptr);
+  if (code != SQLITE_OK) fail(code, what);
+}
+
+Statement::Statement(Database& database, std::string_view sql, std::string name)
+    : database_(&database), name_(std::move(name)) {
+  sqlite3_stmt* raw = nullptr;
+  int code = sqlite3_prepare_v3(database.handle(), sql.data(), static_cast<int>(sql.size()),
+                                SQLITE_PREPARE_PERSISTENT, &raw, nullptr);
+  handle_.reset(raw);
+  if (code != SQLITE_OK) database.fail(code, name_);
+}
+
+Statement& Statement::start() {
+  sqlite3_reset(handle_.get());
+  sqlite3_clear_bindings(handle_.get());
+  return *this;
+}
+
+void Statement::check_bind(int code) {
+  if (code != SQLITE_OK) database_->fail(code, name_);
+}
+
+Statement& Statement::bind(int index, int64_t value) {
+  check_bind(sqlite3_bind_int64(handle_.get(), index, value));
+  return *this;
+}
+
+Statement& Statement::bind(int index, std::string_view value) {
+  check_bind(sqlite3_bind_text(handle_.get(), index, value.data(), static_cast<int>(value.size()),
+                               SQLITE_TRANSIENT));
+  return *this;
+}
+
+Statement& Statement::bind(int index, const std::optional<double>& value) {
+  if (!value) return bind_null(index);
+  check_bind(sqlite3_bind_double(handle_.get(), index, *value));
+  return *this;
+}
+
+Statement& Statement::bind_null(int index) {
+  check_bind(sqlite3_bind_null(handle_.get(), index));
+  return *this;
+}
+
+bool Statement::step() {
+  int code = sqlite3_step(handle_.get());
+  if (code == SQLITE_ROW) return true;
+  if (code == SQLITE_DONE) return false;
+  sqlite3_reset(handle_.get());
+  database_->fail(code, name_);
+}
+
+void Statement::run() {
+  Resetter reset{this};
+  while (step()) {
+  }
+}
+
+std::optional<int64_t> Statement::find_integer() {
+  Resetter reset{this};
+  if (!step()) return std::nullopt;
+  return integer(0);
+}
+
+std::string Statement::text(int column) const {
+  const unsigned char* value = sqlite3_column_text(handle_.get(), column);
+  if (!value) return {};
+  return std::string(reinterpret_cast<const char*>(value),
+                     static_cast<size_t>(sqlite3_column_bytes(handle_.get(), column)));
+}
+
+}  // namespace foonkb::sqlite

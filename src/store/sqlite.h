@@ -1,0 +1,81 @@
+// RAII handles for SQLite: a Database owns one connection, a Statement one prepared statement.
+// Failures throw foonkb::Error (Failed; BadInput when the file is not a database). A Statement
+// is reset after every use (run, find_*, rows), so no read stays open behind the caller's back.
+#pragma once
+
+#include <sqlite3.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace foonkb::sqlite {
+
+class Database {
+ public:
+  static Database open(const std::filesystem::path& path);
+
+  sqlite3* handle() const { return handle_.get(); }
+  const std::filesystem::path& path() const { return path_; }
+  // Runs one or more statements without results (schema, pragmas, transaction control).
+  void execute(std::string_view sql, std::string_view what);
+  int64_t last_insert_id() const { return sqlite3_last_insert_rowid(handle()); }
+  bool in_transaction() const { return sqlite3_get_autocommit(handle()) == 0; }
+  // Throws the error of the last failed call, `what` naming the statement.
+  [[noreturn]] void fail(int code, std::string_view what) const;
+
+ private:
+  struct Closer {
+    void operator()(sqlite3* handle) const { sqlite3_close_v2(handle); }
+  };
+  std::unique_ptr<sqlite3, Closer> handle_;
+  std::filesystem::path path_;
+};
+
+class Statement {
+ public:
+  Statement(Database& database, std::string_view sql, std::string name);
+
+  // Resets the statement and clears its bindings, ready for new parameters.
+  Statement& start();
+  Statement& bind(int index, int64_t value);
+  Statement& bind(int index, std::string_view value);
+  Statement& bind(int index, const std::optional<double>& value);
+  Statement& bind_null(int index);
+
+  // Steps to the end (INSERT, UPDATE) and resets.
+  void run();
+  // The first column of the first row, then resets; nullopt when there is no row.
+  std::optional<int64_t> find_integer();
+  // Calls `row(*this)` for every result row, then resets (also when `row` throws).
+  template <class Row>
+  void rows(Row&& row) {
+    Resetter reset{this};
+    while (step()) row(*this);
+  }
+
+  int64_t integer(int column) const { return sqlite3_column_int64(handle_.get(), column); }
+  double real(int column) const { return sqlite3_column_double(handle_.get(), column); }
+  bool is_null(int column) const { return sqlite3_column_type(handle_.get(), column) == SQLITE_NULL; }
+  std::string text(int column) const;
+
+ private:
+  struct Finalizer {
+    void operator()(sqlite3_stmt* statement) const { sqlite3_finalize(statement); }
+  };
+  struct Resetter {
+    Statement* statement;
+    ~Resetter() { sqlite3_reset(statement->handle_.get()); }
+  };
+  bool step();
+  void check_bind(int code);
+
+  Database* database_;
+  std::unique_ptr<sqlite3_stmt, Finalizer> handle_;
+  std::string name_;
+};
+
+}  // namespace foonkb::sqlite

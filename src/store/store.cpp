@@ -1,0 +1,297 @@
+// Opening, transactions and merge. Merging is the hot path of import: every lookup goes through
+// a key->id cache first, and a database that was empty when the transaction began needs no
+// lookups at all (caches_complete), which is what makes bulk imports fast.
+#include "src/store/store.h"
+
+#include <algorithm>
+#include <charconv>
+
+#include "src/model/error.h"
+#include "src/model/identity.h"
+#include "src/store/store_impl.h"
+
+namespace foonkb {
+namespace {
+
+// The schema version is written once, in schema.sql's "PRAGMA user_version = N;".
+int64_t expected_schema_version() {
+  const std::string_view schema = sql::query("schema");
+  constexpr std::string_view marker = "PRAGMA user_version = ";
+  const size_t at = schema.rfind(marker);
+  int64_t version = 0;
+  if (at != std::string_view::npos) {
+    const char* begin = schema.data() + at + marker.size();
+    std::from_chars(begin, schema.data() + schema.size(), version);
+  }
+  if (version <= 0) throw Error(ErrorKind::Failed, "schema.sql does not set PRAGMA user_version");
+  return version;
+}
+
+void check_or_create_schema(Store::Impl& impl) {
+  const int64_t expected = expected_schema_version();
+  const std::string file = impl.database.path().string();
+  int64_t version = impl.statement("schema_version").find_integer().value_or(0);
+  if (version == 0) {
+    impl.execute("transaction_begin");
+    try {
+      // Checked again under the write lock: another process may have created it meanwhile.
+      version = impl.statement("schema_version").find_integer().value_or(0);
+      const int64_t tables = impl.statement("table_count").find_integer().value_or(0);
+      if (version == 0 && tables > 0)
+        throw Error(ErrorKind::BadInput,
+                    "not a foonkb database: it has " + std::to_string(tables) + " tables but no schema version",
+                    {file});
+      if (version == 0) {
+        impl.execute("schema");
+        version = expected;
+      }
+      impl.execute("transaction_commit");
+    } catch (...) {
+      impl.execute("transaction_rollback");
+      throw;
+    }
+  }
+  if (version != expected)
+    throw Error(ErrorKind::BadInput,
+                "database schema version " + std::to_string(version) + ", but this foonkb reads version " +
+                    std::to_string(expected) + " only; use a database made by this version",
+                {file});
+}
+
+}  // namespace
+
+Store::Store(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Store::Store(Store&&) noexcept = default;
+Store& Store::operator=(Store&&) noexcept = default;
+Store::~Store() = default;
+
+Store Store::open(const std::filesystem::path& path) {
+  auto impl = std::make_unique<Impl>(sqlite::Database::open(path));
+  sqlite3_busy_timeout(impl->database.handle(), 10000);
+  impl->execute("connection_setup");
+  check_or_create_schema(*impl);
+  return Store(std::move(impl));
+}
+
+void Store::transaction(const std::function<void()>& work) {
+  Impl& impl = *impl_;
+  const bool outermost = impl.depth == 0;
+  if (outermost) {
+    impl.execute("transaction_begin");
+    // Another connection's commit makes cached ids stale (its rows are unknown to the caches).
+    const int64_t version = impl.statement("data_version").find_integer().value_or(0);
+    if (version != impl.data_version) impl.drop_caches();
+    impl.data_version = version;
+    if (impl.objects.empty()) impl.caches_complete = impl.statement("object_node_count").find_integer() == 0;
+  } else {
+    impl.execute("savepoint_begin");
+  }
+  ++impl.depth;
+  try {
+    work();
+  } catch (...) {
+    --impl.depth;
+    impl.drop_caches();  // they may hold ids of rows that are now gone
+    try {
+      impl.execute(outermost ? "transaction_rollback" : "savepoint_rollback");
+    } catch (...) {  // SQLite may have rolled back already; the first error is the one to report
+    }
+    throw;
+  }
+  --impl.depth;
+  if (!outermost) {
+    impl.execute("savepoint_release");
+    return;
+  }
+  try {
+    impl.execute("transaction_commit");
+  } catch (...) {
+    impl.drop_caches();
+    try {
+      impl.execute("transaction_rollback");
+    } catch (...) {
+    }
+    throw;
+  }
+}
+
+namespace {
+
+// Insert-or-get by canonical key: the cache, then (unless the caches are complete) the database,
+// then `insert`, which returns the new row id.
+template <class Insert>
+int64_t find_or_insert(Store::Impl& impl, Store::Impl::Cache& cache, const std::string& key,
+                       std::string_view find_query, Insert&& insert) {
+  if (auto found = cache.find(key); found != cache.end()) return found->second;
+  std::optional<int64_t> id;
+  if (!impl.caches_complete) id = impl.statement(find_query).start().bind(1, key).find_integer();
+  if (!id) id = insert();
+  cache.emplace(key, *id);
+  return *id;
+}
+
+struct Vocabulary {
+  Store::Impl::Cache Store::Impl::*cache;
+  std::string_view find, insert;
+};
+constexpr Vocabulary kObjectLabels{&Store::Impl::object_labels, "object_label_find", "object_label_insert"};
+constexpr Vocabulary kStateLabels{&Store::Impl::state_labels, "state_label_find", "state_label_insert"};
+constexpr Vocabulary kMotionLabels{&Store::Impl::motion_labels, "motion_label_find", "motion_label_insert"};
+
+class Merger {
+ public:
+  Merger(Store::Impl& impl, MergeReport& report) : impl_(impl), report_(report) {}
+
+  int64_t label_id(const Vocabulary& vocabulary, const std::string& label, int foon_id) {
+    return find_or_insert(impl_, impl_.*vocabulary.cache, label, vocabulary.find, [&] {
+      auto& insert = impl_.statement(vocabulary.insert).start().bind(1, label);
+      if (foon_id >= 0) insert.bind(2, int64_t{foon_id});
+      insert.run();
+      return impl_.database.last_insert_id();
+    });
+  }
+
+  int64_t state_id(const State& state) {
+    return find_or_insert(impl_, impl_.states, state_key(state), "state_find", [&] {
+      const int64_t label = label_id(kStateLabels, state.label, state.foon_id);
+      auto& insert = impl_.statement("state_insert").start().bind(1, label);
+      if (!state.related.empty()) insert.bind(2, label_id(kObjectLabels, state.related, -1));
+      insert.bind(3, state_key(state)).run();
+      const int64_t id = impl_.database.last_insert_id();
+      for (const std::string& ingredient : state.ingredients)  // a set: canonicalize made it unique
+        impl_.statement("state_ingredient_insert").start().bind(1, id).bind(2, label_id(kObjectLabels, ingredient, -1)).run();
+      return id;
+    });
+  }
+
+  int64_t object_id(const ObjectNode& node) {
+    return find_or_insert(impl_, impl_.objects, object_key(node), "object_node_find", [&] {
+      const int64_t label = label_id(kObjectLabels, node.label, node.foon_id);
+      std::vector<int64_t> states;
+      states.reserve(node.states.size());
+      for (const State& state : node.states) states.push_back(state_id(state));
+      impl_.statement("object_node_insert")
+          .start()
+          .bind(1, label)
+          .bind(2, object_key(node))
+          .bind(3, object_key(node, ReferenceLevel::States))
+          .run();
+      const int64_t id = impl_.database.last_insert_id();
+      for (int64_t state : states) impl_.statement("object_node_state_insert").start().bind(1, id).bind(2, state).run();
+      ++report_.objects_new;
+      return id;
+    });
+  }
+
+  // One side of a unit as (object id, in-motion) in first-seen order, without repeats.
+  using Side = std::vector<std::pair<int64_t, bool>>;
+  Side side(const std::vector<UnitObject>& objects) {
+    Side result;
+    result.reserve(objects.size());
+    for (const UnitObject& object : objects) {
+      std::pair<int64_t, bool> entry{object_id(object.node), object.in_motion};
+      if (std::find(result.begin(), result.end(), entry) == result.end()) result.push_back(entry);
+    }
+    return result;
+  }
+
+  static void append_key(std::string& key, Side side) {
+    std::sort(side.begin(), side.end());
+    for (size_t i = 0; i < side.size(); ++i) {
+      if (i) key += ',';
+      key += side[i].second ? "1:" : "0:";
+      key += std::to_string(side[i].first);
+    }
+  }
+
+  int64_t unit_id(const FunctionalUnit& unit) {
+    const int64_t motion = label_id(kMotionLabels, unit.motion, unit.motion_foon_id);
+    const Side inputs = side(unit.inputs), outputs = side(unit.outputs);
+    std::string key = std::to_string(motion);
+    key += '#';
+    append_key(key, inputs);
+    key += '#';
+    append_key(key, outputs);
+    return find_or_insert(impl_, impl_.units, key, "unit_find", [&] {
+      impl_.statement("unit_insert").start().bind(1, motion).bind(2, key).run();
+      const int64_t id = impl_.database.last_insert_id();
+      auto add = [&](const Side& objects, std::string_view role) {
+        for (size_t i = 0; i < objects.size(); ++i)
+          impl_.statement("unit_object_insert")
+              .start()
+              .bind(1, id)
+              .bind(2, role)
+              .bind(3, static_cast<int64_t>(i))
+              .bind(4, objects[i].first)
+              .bind(5, int64_t{objects[i].second})
+              .run();
+      };
+      add(inputs, "input");
+      add(outputs, "output");
+      ++report_.units_new;
+      return id;
+    });
+  }
+
+  void goals(int64_t source, const std::vector<UnitObject>& objects) {
+    for (const UnitObject& object : objects)
+      if (object.category_tag)
+        impl_.statement("source_goal_insert").start().bind(1, source).bind(2, object_id(object.node)).bind(3, *object.category_tag).run();
+  }
+
+ private:
+  Store::Impl& impl_;
+  MergeReport& report_;
+};
+
+}  // namespace
+
+MergeReport Store::merge(const Recipe& recipe) {
+  Impl& impl = *impl_;
+  MergeReport report;
+  if (impl.depth == 0) {
+    transaction([&] { report = merge(recipe); });
+    return report;
+  }
+  report.units_seen = recipe.units.size();
+  const Source& source = recipe.source;
+  if (auto known = impl.statement("source_find").start().bind(1, source.kind).bind(2, source.content_hash).find_integer()) {
+    report.source_was_known = true;
+    report.source_id = *known;
+    return report;
+  }
+  impl.statement("source_insert")
+      .start()
+      .bind(1, source.kind)
+      .bind(2, source.name)
+      .bind(3, source.path)
+      .bind(4, source.content_hash)
+      .bind(5, source.details_json.empty() ? std::string_view("{}") : std::string_view(source.details_json))
+      .run();
+  report.source_id = impl.database.last_insert_id();
+
+  Merger merger(impl, report);
+  for (size_t position = 0; position < recipe.units.size(); ++position) {
+    const UnitOccurrence& occurrence = recipe.units[position];
+    FunctionalUnit unit = occurrence.unit;
+    canonicalize(unit);
+    const int64_t unit_id = merger.unit_id(unit);
+    merger.goals(report.source_id, unit.inputs);
+    merger.goals(report.source_id, unit.outputs);
+    const UnitSpan& span = occurrence.span;
+    impl.statement("occurrence_insert")
+        .start()
+        .bind(1, report.source_id)
+        .bind(2, static_cast<int64_t>(position))
+        .bind(3, unit_id)
+        .bind(4, int64_t{span.line})
+        .bind(5, span.start_raw)
+        .bind(6, span.end_raw)
+        .bind(7, span.start_seconds)
+        .bind(8, span.end_seconds)
+        .run();
+  }
+  return report;
+}
+
+}  // namespace foonkb

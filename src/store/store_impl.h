@@ -1,0 +1,60 @@
+// Store::Impl: the connection, its cached prepared statements and the key->id caches that make
+// merging fast. Private to src/store (store.cpp writes, store_read.cpp reads).
+#pragma once
+
+#include <map>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+
+#include "src/store/queries.h"
+#include "src/store/sqlite.h"
+#include "src/store/store.h"
+
+namespace foonkb {
+
+struct Store::Impl {
+  explicit Impl(sqlite::Database opened) : database(std::move(opened)) {}
+
+  // The prepared statement of queries/<name>.sql, prepared once per Store.
+  sqlite::Statement& statement(std::string_view name) {
+    auto found = statements.find(name);
+    if (found == statements.end())
+      found = statements.emplace(std::string(name), sqlite::Statement(database, sql::query(name), std::string(name))).first;
+    return found->second;
+  }
+  void execute(std::string_view name) { database.execute(sql::query(name), name); }
+
+  // Runs `read` on one consistent snapshot (a read transaction unless a write one is open).
+  template <class Read>
+  auto read_snapshot(Read&& read) {
+    if (depth > 0) return read();
+    execute("read_begin");
+    struct End {
+      Impl* impl;
+      ~End() {
+        try {
+          impl->execute("transaction_commit");
+        } catch (...) {  // a read-only transaction has nothing to lose
+        }
+      }
+    } end{this};
+    return read();
+  }
+
+  void drop_caches() {
+    for (auto* cache : {&object_labels, &state_labels, &motion_labels, &states, &objects, &units}) cache->clear();
+    caches_complete = false;
+  }
+
+  using Cache = std::unordered_map<std::string, int64_t>;
+
+  sqlite::Database database;  // declared first: destroyed after the statements
+  std::map<std::string, sqlite::Statement, std::less<>> statements;
+  Cache object_labels, state_labels, motion_labels, states, objects, units;
+  bool caches_complete = false;  // the caches hold every row: a miss means "not in the database"
+  int64_t data_version = -1;     // PRAGMA data_version when the caches were last known valid
+  int depth = 0;                 // transaction nesting: 0 none, 1 transaction, >1 savepoints
+};
+
+}  // namespace foonkb

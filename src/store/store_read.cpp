@@ -1,0 +1,282 @@
+// Reading the universe back: the dense load for the graph layer (a few full-table scans, no
+// per-row queries), and the small per-id reads behind recipe, unit, object, stats and search.
+#include <unordered_map>
+
+#include "src/model/error.h"
+#include "src/model/identity.h"
+#include "src/store/store.h"
+#include "src/store/store_impl.h"
+
+namespace foonkb {
+namespace {
+
+// Row id -> index into a dense vector. Row ids are dense (nothing is deleted), so a vector is
+// the fast map; an id never seen maps to kMissing.
+class DenseIndex {
+ public:
+  static constexpr size_t kMissing = static_cast<size_t>(-1);
+  void add(int64_t id, size_t index) {
+    if (static_cast<size_t>(id) >= slots_.size()) slots_.resize(static_cast<size_t>(id) + 1, kMissing);
+    slots_[static_cast<size_t>(id)] = index;
+  }
+  size_t operator[](int64_t id) const {
+    return id >= 0 && static_cast<size_t>(id) < slots_.size() ? slots_[static_cast<size_t>(id)] : kMissing;
+  }
+
+ private:
+  std::vector<size_t> slots_;
+};
+
+int foon_id_of(const sqlite::Statement& row, int column) {
+  return row.is_null(column) ? -1 : static_cast<int>(row.integer(column));
+}
+
+State state_from_row(const sqlite::Statement& row) {  // columns: id, label, foon_id, related
+  State state;
+  state.label = row.text(1);
+  state.foon_id = foon_id_of(row, 2);
+  state.related = row.text(3);
+  return state;
+}
+
+// Reads one object node, unit or recipe at a time, remembering the objects it has read.
+class Reader {
+ public:
+  explicit Reader(Store::Impl& impl) : impl_(impl) {}
+
+  std::optional<ObjectNode> object(int64_t id) {
+    if (auto found = objects_.find(id); found != objects_.end()) return found->second;
+    std::optional<ObjectNode> node;
+    impl_.statement("object_get").start().bind(1, id).rows([&](const sqlite::Statement& row) {
+      node = ObjectNode{row.text(0), {}, foon_id_of(row, 1)};
+    });
+    if (!node) return std::nullopt;
+    std::vector<int64_t> state_ids;
+    impl_.statement("object_states_get").start().bind(1, id).rows([&](const sqlite::Statement& row) {
+      state_ids.push_back(row.integer(0));
+      node->states.push_back(state_from_row(row));
+    });
+    for (size_t i = 0; i < state_ids.size(); ++i)
+      impl_.statement("state_ingredients_get").start().bind(1, state_ids[i]).rows([&](const sqlite::Statement& row) {
+        node->states[i].ingredients.push_back(row.text(0));
+      });
+    canonicalize(*node);
+    objects_.emplace(id, *node);
+    return node;
+  }
+
+  std::optional<StoredUnit> unit(int64_t id) {
+    std::optional<StoredUnit> stored;
+    impl_.statement("unit_get").start().bind(1, id).rows([&](const sqlite::Statement& row) {
+      stored = StoredUnit{id};
+      stored->unit.motion = row.text(0);
+      stored->unit.motion_foon_id = foon_id_of(row, 1);
+    });
+    if (!stored) return std::nullopt;
+    std::vector<std::tuple<bool, int64_t, bool>> edges;  // output?, object id, in motion
+    impl_.statement("unit_objects_get").start().bind(1, id).rows([&](const sqlite::Statement& row) {
+      edges.emplace_back(row.text(0) == "output", row.integer(1), row.integer(2) != 0);
+    });
+    for (const auto& [output, object_id, in_motion] : edges) {
+      UnitObject taking_part{*object(object_id), in_motion};
+      (output ? stored->unit.outputs : stored->unit.inputs).push_back(std::move(taking_part));
+      (output ? stored->output_ids : stored->input_ids).push_back(object_id);
+    }
+    return stored;
+  }
+
+ private:
+  Store::Impl& impl_;
+  std::unordered_map<int64_t, ObjectNode> objects_;
+};
+
+UnitSpan span_from_row(const sqlite::Statement& row, int first) {  // position, line, raw x2, seconds x2
+  UnitSpan span;
+  span.position = static_cast<int>(row.integer(first));
+  span.line = static_cast<int>(row.integer(first + 1));
+  span.start_raw = row.text(first + 2);
+  span.end_raw = row.text(first + 3);
+  if (!row.is_null(first + 4)) span.start_seconds = row.real(first + 4);
+  if (!row.is_null(first + 5)) span.end_seconds = row.real(first + 5);
+  return span;
+}
+
+// LIKE pattern for a case-insensitive substring search, '\' escaping the wildcards.
+std::string like_pattern(std::string_view text) {
+  std::string pattern = "%";
+  for (char c : normalize_label(text)) {
+    if (c == '%' || c == '_' || c == '\\') pattern += '\\';
+    pattern += c;
+  }
+  return pattern + "%";
+}
+
+}  // namespace
+
+Universe Store::universe() {
+  Impl& impl = *impl_;
+  return impl.read_snapshot([&] {
+    Universe universe;
+    // States first (with their ingredients), then the object nodes that carry them.
+    std::vector<State> states;
+    DenseIndex state_index;
+    impl.statement("universe_states").rows([&](const sqlite::Statement& row) {
+      state_index.add(row.integer(0), states.size());
+      states.push_back(state_from_row(row));
+    });
+    impl.statement("universe_state_ingredients").rows([&](const sqlite::Statement& row) {
+      states[state_index[row.integer(0)]].ingredients.push_back(row.text(1));
+    });
+    DenseIndex object_index;
+    impl.statement("universe_objects").rows([&](const sqlite::Statement& row) {
+      object_index.add(row.integer(0), universe.objects.size());
+      universe.object_ids.push_back(row.integer(0));
+      universe.objects.push_back(ObjectNode{row.text(1), {}, foon_id_of(row, 2)});
+    });
+    impl.statement("universe_object_states").rows([&](const sqlite::Statement& row) {
+      universe.objects[object_index[row.integer(0)]].states.push_back(states[state_index[row.integer(1)]]);
+    });
+    for (ObjectNode& node : universe.objects) canonicalize(node);  // states in canonical order
+
+    DenseIndex unit_index;
+    impl.statement("universe_units").rows([&](const sqlite::Statement& row) {
+      unit_index.add(row.integer(0), universe.units.size());
+      universe.units.push_back(UniverseUnit{row.integer(0), row.text(1)});
+    });
+    impl.statement("universe_unit_objects").rows([&](const sqlite::Statement& row) {
+      UniverseUnit& unit = universe.units[unit_index[row.integer(0)]];
+      UnitEdge edge{object_index[row.integer(2)], row.integer(3) != 0};
+      (row.text(1) == "output" ? unit.outputs : unit.inputs).push_back(edge);
+    });
+
+    DenseIndex recipe_index;
+    impl.statement("universe_sources").rows([&](const sqlite::Statement& row) {
+      recipe_index.add(row.integer(0), universe.recipes.size());
+      universe.recipes.push_back(UniverseRecipe{row.integer(0), row.text(1), row.text(2)});
+    });
+    impl.statement("universe_occurrences").rows([&](const sqlite::Statement& row) {
+      universe.recipes[recipe_index[row.integer(0)]].units.push_back(unit_index[row.integer(1)]);
+    });
+    impl.statement("universe_goals").rows([&](const sqlite::Statement& row) {
+      universe.recipes[recipe_index[row.integer(0)]].goals.push_back(RecipeGoal{object_index[row.integer(1)], row.text(2)});
+    });
+    return universe;
+  });
+}
+
+std::optional<Recipe> Store::recipe(std::string_view name) {
+  Impl& impl = *impl_;
+  return impl.read_snapshot([&]() -> std::optional<Recipe> {
+    std::optional<Recipe> recipe;
+    int64_t source_id = 0;
+    impl.statement("source_by_name").start().bind(1, name).rows([&](const sqlite::Statement& row) {
+      source_id = row.integer(0);
+      recipe = Recipe{Source{row.text(1), row.text(2), row.text(3), row.text(4), row.text(5)}};
+    });
+    if (!recipe) return std::nullopt;
+    std::vector<std::pair<int64_t, std::string>> goals;  // object id, category tag
+    impl.statement("source_goals").start().bind(1, source_id).rows([&](const sqlite::Statement& row) {
+      goals.emplace_back(row.integer(0), row.text(1));
+    });
+    std::vector<std::pair<int64_t, UnitSpan>> occurrences;
+    impl.statement("source_occurrences").start().bind(1, source_id).rows([&](const sqlite::Statement& row) {
+      occurrences.emplace_back(row.integer(0), span_from_row(row, 1));
+    });
+    Reader reader(impl);
+    std::vector<StoredUnit> units;
+    for (auto& [unit_id, span] : occurrences) {
+      units.push_back(*reader.unit(unit_id));
+      recipe->units.push_back(UnitOccurrence{units.back().unit, std::move(span)});
+    }
+    // The tag goes back where a FOON file writes it: on the goal as an output (as an input only
+    // when the recipe never makes it).
+    for (const auto& [object_id, tag] : goals) {
+      bool tagged = false;
+      for (size_t u = 0; u < units.size(); ++u)
+        for (size_t i = 0; i < units[u].output_ids.size(); ++i)
+          if (units[u].output_ids[i] == object_id) recipe->units[u].unit.outputs[i].category_tag = tag, tagged = true;
+      for (size_t u = 0; u < units.size() && !tagged; ++u)
+        for (size_t i = 0; i < units[u].input_ids.size(); ++i)
+          if (units[u].input_ids[i] == object_id) recipe->units[u].unit.inputs[i].category_tag = tag;
+    }
+    return recipe;
+  });
+}
+
+std::optional<StoredUnit> Store::unit(int64_t id) {
+  Impl& impl = *impl_;
+  return impl.read_snapshot([&] {
+    std::optional<StoredUnit> stored = Reader(impl).unit(id);
+    if (stored)
+      impl.statement("unit_occurrences_get").start().bind(1, id).rows([&](const sqlite::Statement& row) {
+        stored->occurrences.emplace_back(row.text(0), span_from_row(row, 1));
+      });
+    return stored;
+  });
+}
+
+std::optional<StoredObject> Store::object(int64_t id) {
+  Impl& impl = *impl_;
+  return impl.read_snapshot([&]() -> std::optional<StoredObject> {
+    std::optional<ObjectNode> node = Reader(impl).object(id);
+    if (!node) return std::nullopt;
+    StoredObject stored{id, std::move(*node)};
+    impl.statement("object_units_get").start().bind(1, id).rows([&](const sqlite::Statement& row) {
+      (row.text(1) == "output" ? stored.made_by : stored.used_by).push_back(row.integer(0));
+    });
+    return stored;
+  });
+}
+
+StoreStats Store::stats(size_t top) {
+  Impl& impl = *impl_;
+  return impl.read_snapshot([&] {
+    StoreStats stats;
+    impl.statement("stats_counts").rows([&](const sqlite::Statement& row) {
+      size_t* fields[] = {&stats.recipes, &stats.units, &stats.occurrences, &stats.object_nodes,
+                          &stats.objects, &stats.states, &stats.motions};
+      for (int i = 0; i < 7; ++i) *fields[i] = static_cast<size_t>(row.integer(i));
+    });
+    auto top_list = [&](std::string_view query, std::vector<LabelCount>& out) {
+      impl.statement(query).start().bind(1, static_cast<int64_t>(top)).rows([&](const sqlite::Statement& row) {
+        out.push_back(LabelCount{row.text(0), static_cast<size_t>(row.integer(1))});
+      });
+    };
+    top_list("stats_top_objects", stats.top_objects);
+    top_list("stats_top_motions", stats.top_motions);
+    return stats;
+  });
+}
+
+std::vector<RecipeSummary> Store::recipes() {
+  Impl& impl = *impl_;
+  return impl.read_snapshot([&] {
+    std::vector<RecipeSummary> recipes;
+    DenseIndex index;
+    impl.statement("recipes_list").rows([&](const sqlite::Statement& row) {
+      index.add(row.integer(0), recipes.size());
+      recipes.push_back(RecipeSummary{row.integer(0), row.text(1), row.text(2), row.text(3),
+                                      static_cast<size_t>(row.integer(4))});
+    });
+    impl.statement("recipes_goals").rows([&](const sqlite::Statement& row) {
+      recipes[index[row.integer(0)]].goals.push_back(row.text(1));
+    });
+    return recipes;
+  });
+}
+
+std::vector<SearchHit> Store::search(std::string_view text) {
+  Impl& impl = *impl_;
+  return impl.read_snapshot([&] {
+    std::vector<SearchHit> hits;
+    const std::string pattern = like_pattern(text);
+    for (auto [kind, query] : {std::pair{"recipe", "search_recipes"}, {"object", "search_objects"},
+                               {"state", "search_states"}, {"motion", "search_motions"}})
+      impl.statement(query).start().bind(1, pattern).rows([&](const sqlite::Statement& row) {
+        hits.push_back(SearchHit{kind, row.integer(0), row.text(1), static_cast<size_t>(row.integer(2))});
+      });
+    return hits;
+  });
+}
+
+}  // namespace foonkb

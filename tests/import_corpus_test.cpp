@@ -1,0 +1,78 @@
+// The FOON-111 corpus ($FOON_CORPUS_DIR): every file imports, 1,954 unit occurrences, one unit
+// (without outputs, in 0018-barbecue-style_country_ribs) skipped.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <iostream>
+
+#include "importers/foon_text.h"
+#include "src/model/identity.h"
+#include "src/store/store.h"
+#include "tests/store_scratch.h"
+
+using namespace foonkb;
+
+namespace {
+
+std::vector<std::filesystem::path> corpus_files(const std::filesystem::path& folder) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(folder))
+    if (entry.path().extension() == ".txt") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+}  // namespace
+
+TEST_CASE("every corpus file imports with 1,954 occurrences and one unit skipped") {
+  const auto folder = testing::corpus_folder();
+  if (folder.empty()) {
+    WARN("FOON_CORPUS_DIR is not set to the FOON-111 folder: corpus test skipped");
+    return;
+  }
+  const auto files = corpus_files(folder);
+  REQUIRE(files.size() == 100);
+  size_t occurrences = 0, tagged = 0;
+  std::vector<std::string> skipped, warnings;
+  std::vector<Recipe> recipes;
+  for (const auto& file : files) {
+    ReadResult result = read_foon_text(file);
+    occurrences += result.recipe.units.size();
+    skipped.insert(skipped.end(), result.skipped_units.begin(), result.skipped_units.end());
+    warnings.insert(warnings.end(), result.recipe.warnings.begin(), result.recipe.warnings.end());
+    for (const auto& occurrence : result.recipe.units)
+      for (const auto& output : occurrence.unit.outputs) tagged += output.category_tag.has_value();
+    recipes.push_back(std::move(result.recipe));
+  }
+  CHECK(occurrences == 1954);
+  REQUIRE(skipped.size() == 1);
+  CHECK(skipped[0].find("0018-barbecue-style_country_ribs.txt:") != std::string::npos);
+  CHECK(skipped[0].find("no output objects") != std::string::npos);
+  CHECK(tagged == 100);  // one category tag per file, on the final product
+  // The malformed times are kept and warned about.
+  auto warned = [&](const std::string& text) {
+    return std::any_of(warnings.begin(), warnings.end(), [&](const std::string& w) { return w.find(text) != std::string::npos; });
+  };
+  CHECK(warned("'3:0s7'"));
+  CHECK(warned("'1:116'"));
+  CHECK(warned("before start"));
+
+  auto store = Store::open(testing::scratch_folder("corpus") / "kb.db");
+  size_t units_new = 0;
+  store.transaction([&] {
+    for (const Recipe& recipe : recipes) units_new += store.merge(recipe).units_new;
+  });
+  StoreStats stats = store.stats();
+  CHECK(stats.recipes == 100);
+  CHECK(stats.occurrences == 1954);
+  CHECK(stats.units == units_new);
+  CHECK(stats.units < 1954);  // recipes share units
+  Universe universe = store.universe();
+  CHECK(universe.units.size() == stats.units);
+  CHECK(universe.objects.size() == stats.object_nodes);
+  size_t goals = 0;
+  for (const auto& recipe : universe.recipes) goals += recipe.goals.size();
+  CHECK(goals == 100);
+  std::cout << "corpus: " << stats.units << " units, " << stats.object_nodes << " object nodes, "
+            << warnings.size() << " warnings\n";
+}
