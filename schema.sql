@@ -35,7 +35,8 @@ CREATE TABLE state_ingredient (
   PRIMARY KEY (state_id, object_label_id)
 ) WITHOUT ROWID;
 
--- Object node = object label + set of states. level2_key: label + state labels (reference level 2).
+-- Object node = object label + set of states. level2_key: label + state labels (reference level 2;
+-- not indexed: goal matching runs on the loaded universe, and every index slows bulk merges).
 CREATE TABLE object_node (
   id              INTEGER PRIMARY KEY,
   object_label_id INTEGER NOT NULL REFERENCES object_label(id),
@@ -43,7 +44,6 @@ CREATE TABLE object_node (
   level2_key      TEXT NOT NULL
 );
 CREATE INDEX object_node_by_label ON object_node(object_label_id);
-CREATE INDEX object_node_by_level2 ON object_node(level2_key);
 CREATE TABLE object_node_state (
   object_node_id INTEGER NOT NULL REFERENCES object_node(id),
   state_id       INTEGER NOT NULL REFERENCES state(id),

@@ -1,0 +1,103 @@
+// Import+merge speed: the FOON corpus ($FOON_CORPUS_DIR, else ./data/foon) read and merged into a
+// fresh database, then synthetic universes x10, x100, x1000 the corpus (bench/synthetic_corpus.h)
+// merged in one transaction each. Usage: import_bench [largest multiple, default 1000].
+// One line per figure; peak memory from getrusage.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "bench/synthetic_corpus.h"
+#include "importers/recipe_reader.h"
+#include "src/store/store.h"
+
+using namespace foonkb;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::filesystem::path fresh_database(const std::filesystem::path& folder, const std::string& name) {
+  std::filesystem::path path = folder / (name + ".db");
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path.string() + suffix);
+  return path;
+}
+
+// User + system time of this process: the figure that does not depend on other load.
+double cpu_seconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  auto seconds = [](const timeval& t) { return t.tv_sec + t.tv_usec / 1e6; };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
+size_t occurrences(const std::vector<Recipe>& recipes) {
+  size_t count = 0;
+  for (const Recipe& recipe : recipes) count += recipe.units.size();
+  return count;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::filesystem::path corpus = "data/foon";  // from the project root, when no corpus is named
+  if (const char* folder = std::getenv("FOON_CORPUS_DIR"); folder && *folder) corpus = folder;
+  if (!std::filesystem::is_directory(corpus)) {
+    std::fprintf(stderr, "import_bench: set FOON_CORPUS_DIR to the FOON-111 folder (or run from the project root)\n");
+    return 1;
+  }
+  const size_t largest = argc > 1 ? std::stoul(argv[1]) : 1000;
+  const std::filesystem::path work = std::filesystem::temp_directory_path() / "foonkb_import_bench";
+  std::filesystem::create_directories(work);
+
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(corpus))
+    if (entry.path().extension() == ".txt") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+
+  // The corpus as the import command does it: read every file and merge, one transaction.
+  std::vector<Recipe> recipes;
+  {
+    auto store = Store::open(fresh_database(work, "corpus"));
+    const auto start = Clock::now();
+    const double cpu_start = cpu_seconds();
+    store.transaction([&] {
+      for (const auto& file : files) {
+        recipes.push_back(read_recipe_file(file).recipe);
+        store.merge(recipes.back());
+      }
+    });
+    const double elapsed = seconds_since(start), cpu = cpu_seconds() - cpu_start;
+    std::printf("corpus import+merge: %zu files, %zu units in %.3f s wall, %.3f s cpu (%.0f units/s wall)\n", files.size(),
+                occurrences(recipes), elapsed, cpu, occurrences(recipes) / elapsed);
+  }
+  const std::set<std::string> shared = bench::shared_labels(recipes, 10);
+  for (size_t copies : {size_t{10}, size_t{100}, size_t{1000}}) {
+    if (copies > largest) break;
+    auto store = Store::open(fresh_database(work, std::to_string(copies) + "x"));
+    const auto start = Clock::now();
+    const double cpu_start = cpu_seconds();
+    size_t units = 0;
+    store.transaction([&] {
+      for (size_t k = 0; k < copies; ++k)  // copy by copy, so that memory holds one copy only
+        for (const Recipe& recipe : bench::synthetic_copy(recipes, shared, k)) units += store.merge(recipe).units_seen;
+    });
+    const double elapsed = seconds_since(start), cpu = cpu_seconds() - cpu_start;
+    const StoreStats stats = store.stats(0);
+    std::printf("x%zu merge: %zu units (%zu distinct, %zu object nodes) in %.3f s wall, %.3f s cpu (%.0f units/s wall, %.0f units/s cpu)\n",
+                copies, units, stats.units, stats.object_nodes, elapsed, cpu, units / elapsed, units / cpu);
+  }
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  std::printf("peak memory: %.1f MiB\n", usage.ru_maxrss / 1024.0);
+  return 0;
+}
