@@ -2,6 +2,8 @@
 // under FOONKB_TEST_SCRATCH, the project's own FOON recipes, and the optional FOON corpus.
 #pragma once
 
+#include <sqlite3.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -32,6 +34,32 @@ inline std::filesystem::path corpus_folder() {
   const char* folder = std::getenv("FOON_CORPUS_DIR");
   if (!folder || !*folder || !std::filesystem::is_directory(folder)) return {};
   return folder;
+}
+
+// Every row of every table, as text: two equal dumps mean an unchanged database.
+inline std::string database_dump(const std::filesystem::path& path) {
+  sqlite3* db = nullptr;
+  std::string dump;
+  if (sqlite3_open_v2(path.string().c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    sqlite3_close(db);
+    return "cannot open";
+  }
+  auto append = [](void* out, int columns, char** values, char**) {
+    auto& text = *static_cast<std::string*>(out);
+    for (int i = 0; i < columns; ++i) (text += values[i] ? values[i] : "NULL") += '|';
+    text += '\n';
+    return 0;
+  };
+  std::string tables;
+  sqlite3_exec(db, "SELECT name FROM sqlite_schema WHERE type = 'table' ORDER BY name", append, &tables, nullptr);
+  size_t begin = 0;
+  for (size_t end; (end = tables.find('\n', begin)) != std::string::npos; begin = end + 1) {
+    const std::string table = tables.substr(begin, end - begin - 1);  // without the trailing '|'
+    dump += "== " + table + "\n";
+    sqlite3_exec(db, ("SELECT * FROM " + table + " ORDER BY 1, 2").c_str(), append, &dump, nullptr);
+  }
+  sqlite3_close(db);
+  return dump;
 }
 
 }  // namespace foonkb::testing

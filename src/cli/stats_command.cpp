@@ -1,12 +1,36 @@
-// Placeholder until the stats command lands; it says so instead of pretending.
+// foonkb stats: what the universe holds, and its most used objects and motions.
+#include <iomanip>
+#include <iostream>
+
 #include "src/cli/command.h"
-#include "src/model/error.h"
+#include "src/store/store.h"
 
 namespace foonkb::cli {
+namespace {
 
-void add_stats_command(CLI::App& app, const GlobalOptions&) {
-  app.add_subcommand("stats", "(not implemented yet)")->callback([] {
-    throw Error(ErrorKind::Failed, "the stats command is not implemented yet");
+void print_top(const std::string& title, const std::vector<LabelCount>& top) {
+  std::cout << title << ":\n";
+  for (const LabelCount& entry : top) std::cout << "  " << std::right << std::setw(6) << entry.count << "  " << entry.label << "\n";
+}
+
+}  // namespace
+
+void add_stats_command(CLI::App& app, const GlobalOptions& global) {
+  auto top = std::make_shared<size_t>(10);
+  CLI::App* command = app.add_subcommand("stats", "Count recipes, units, object nodes, motions; the most used ones");
+  command->add_option("--top", *top, "How many of the most used objects and motions to list")->capture_default_str();
+  command->callback([&global, top] {
+    const StoreStats stats = Store::open(global.database_path()).stats(*top);
+    auto line = [](const char* name, size_t value) { std::cout << std::left << std::setw(16) << name << value << "\n"; };
+    line("recipes", stats.recipes);
+    line("units", stats.units);
+    line("occurrences", stats.occurrences);
+    line("object nodes", stats.object_nodes);
+    line("object labels", stats.objects);
+    line("states", stats.states);
+    line("motions", stats.motions);
+    print_top("most used objects (units)", stats.top_objects);
+    print_top("most used motions (units)", stats.top_motions);
   });
 }
 

@@ -269,10 +269,13 @@ std::vector<SearchHit> Store::search(std::string_view text) {
   Impl& impl = *impl_;
   return impl.read_snapshot([&] {
     std::vector<SearchHit> hits;
-    const std::string pattern = like_pattern(text);
+    std::string name_text(text);  // recipe names are read with '_' and '-' as spaces
+    for (char& c : name_text)
+      if (c == '_' || c == '-') c = ' ';
+    const std::string pattern = like_pattern(text), name_pattern = like_pattern(name_text);
     for (auto [kind, query] : {std::pair{"recipe", "search_recipes"}, {"object", "search_objects"},
                                {"state", "search_states"}, {"motion", "search_motions"}})
-      impl.statement(query).start().bind(1, pattern).rows([&](const sqlite::Statement& row) {
+      impl.statement(query).start().bind(1, kind == std::string_view("recipe") ? name_pattern : pattern).rows([&](const sqlite::Statement& row) {
         hits.push_back(SearchHit{kind, row.integer(0), row.text(1), static_cast<size_t>(row.integer(2))});
       });
     return hits;
