@@ -17,6 +17,7 @@ namespace {
 
 constexpr double kUnreached = std::numeric_limits<double>::infinity();
 constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
+constexpr int kSharingRounds = 4;
 
 // The backward cone with dense local ids (objects and units numbered in breadth-first order).
 struct Cone {
@@ -67,90 +68,168 @@ Cone backward_cone(const RetrievalProblem& problem) {
   return cone;
 }
 
-// Knuth's algorithm; returns the universe indices of the chosen units in executable order.
-std::optional<std::pair<size_t, std::vector<size_t>>> least_cost_tree(const RetrievalProblem& problem) {
+// What a retrieval found: the goal node reached and its units in executable order (universe indices).
+using Found = std::optional<std::pair<size_t, std::vector<size_t>>>;
+
+// Knuth's valuation: a unit offers its cost plus the sum of its inputs' costs (the tree cost).
+struct TreeCost {
+  struct Value {
+    double cost = 0;
+    uint32_t via = kNone;  // the unit that makes the object; kNone for a kitchen item
+  };
+  Value combine(uint32_t unit, double unit_cost, const std::vector<const Value*>& inputs) const {
+    Value value{unit_cost, unit};
+    for (const Value* input : inputs) value.cost += input->cost;
+    return value;
+  }
+};
+
+// The set-additive valuation (Keyder & Geffner 2008): a unit offers the set of units below it and
+// itself, each counted once, so that sharing is paid for once as when the tree is executed.
+struct SharedCost {
+  struct Value {
+    double cost = 0;
+    std::vector<uint64_t> units;  // bit set over the cone's units
+  };
+  const Cone& cone;
+  const RetrievalProblem& problem;
+  const std::vector<char>& committed;  // per cone unit: already in the tree being improved, so free
+  Value combine(uint32_t unit, double, const std::vector<const Value*>& inputs) const {
+    Value value{0, std::vector<uint64_t>((cone.units.size() + 63) / 64, 0)};
+    value.units[unit / 64] |= uint64_t{1} << (unit % 64);
+    for (const Value* input : inputs)
+      for (size_t word = 0; word < input->units.size(); ++word) value.units[word] |= input->units[word];
+    for (size_t word = 0; word < value.units.size(); ++word)
+      for (uint64_t bits = value.units[word]; bits; bits &= bits - 1) {
+        const size_t member = word * 64 + static_cast<size_t>(__builtin_ctzll(bits));
+        if (!committed[member]) value.cost += problem.costs.of(problem.graph.universe().units[cone.units[member]].motion);
+      }
+    return value;
+  }
+};
+
+// Best-first over the cone: objects settle in order of least cost; a unit fires once its last input
+// settles and offers Valuation::combine to each of its outputs. Returns the settled values, the
+// firing order of the units and the goal that settled first.
+template <class Valuation>
+struct Search {
+  std::vector<std::optional<typename Valuation::Value>> value;  // per cone object, once settled
+  std::vector<uint32_t> fired_at;                             // per cone unit, kNone when it never fired
+  std::optional<uint32_t> reached;
+};
+
+template <class Valuation>
+Search<Valuation> best_first(const RetrievalProblem& problem, const Cone& cone, const Valuation& valuation) {
+  using Value = typename Valuation::Value;
   const Universe& universe = problem.graph.universe();
-  Cone cone = backward_cone(problem);
   const size_t object_count = cone.objects.size(), unit_count = cone.units.size();
-  std::vector<double> cost(object_count, kUnreached), input_sum(unit_count, 0);
-  std::vector<uint32_t> via(object_count, kNone), waiting(unit_count), fired_at(unit_count, kNone);
-  std::vector<char> settled(object_count, 0);
+  Search<Valuation> search{std::vector<std::optional<Value>>(object_count), std::vector<uint32_t>(unit_count, kNone)};
+  std::vector<std::optional<Value>> offered(object_count);
+  std::vector<uint32_t> waiting(unit_count);
   using Entry = std::pair<double, uint32_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> frontier;
   uint32_t fired = 0;
 
+  auto offer = [&](uint32_t object, Value value) {
+    if (search.value[object] || (offered[object] && value.cost >= offered[object]->cost)) return;
+    frontier.emplace(value.cost, object);
+    offered[object] = std::move(value);
+  };
   auto fire = [&](uint32_t unit) {
-    fired_at[unit] = fired++;
-    const double total = problem.costs.of(universe.units[cone.units[unit]].motion) + input_sum[unit];
-    for (uint32_t output : cone.outputs[unit]) {
-      if (settled[output] || total >= cost[output]) continue;
-      cost[output] = total;
-      via[output] = unit;
-      frontier.emplace(total, output);
-    }
+    search.fired_at[unit] = fired++;
+    std::vector<const Value*> inputs;
+    for (uint32_t input : cone.inputs[unit]) inputs.push_back(&*search.value[input]);
+    const Value value = valuation.combine(unit, problem.costs.of(universe.units[cone.units[unit]].motion), inputs);
+    for (uint32_t output : cone.outputs[unit]) offer(output, value);
   };
   for (uint32_t object = 0; object < object_count; ++object)
-    if (problem.kitchen.has(cone.objects[object])) {
-      cost[object] = 0;
-      frontier.emplace(0.0, object);
-    }
+    if (problem.kitchen.has(cone.objects[object])) offer(object, Value{});
   for (uint32_t unit = 0; unit < unit_count; ++unit) {
     waiting[unit] = static_cast<uint32_t>(cone.inputs[unit].size());
     if (waiting[unit] == 0) fire(unit);
   }
-
-  const size_t goal_count = problem.goals.size();  // goals are local ids 0 .. goal_count-1
-  std::optional<uint32_t> reached;
+  const size_t goal_count = problem.goals.size();  // the goals are cone objects 0 .. goal_count-1
   while (!frontier.empty()) {
-    auto [object_cost, object] = frontier.top();
+    const auto [cost, object] = frontier.top();
     frontier.pop();
-    if (settled[object] || object_cost > cost[object]) continue;
-    settled[object] = 1;
+    if (search.value[object] || cost > offered[object]->cost) continue;
+    search.value[object] = std::move(offered[object]);
     if (object < goal_count) {
-      reached = object;
+      search.reached = object;
       break;
     }
-    for (uint32_t unit : cone.consumers[object]) {
-      input_sum[unit] += object_cost;
+    for (uint32_t unit : cone.consumers[object])
       if (--waiting[unit] == 0) fire(unit);
-    }
   }
-  if (!reached) return std::nullopt;
+  return search;
+}
 
-  // The chosen producers from the goal back to the kitchen; each unit fired after all its inputs'
-  // producers, so firing order is an executable order.
-  std::vector<char> chosen(unit_count, 0);
-  std::vector<uint32_t> pending{*reached}, units;
+// Units in firing order: each fired after all its inputs settled, which is an executable order.
+Found in_firing_order(const Cone& cone, uint32_t goal, std::vector<uint32_t> units, const std::vector<uint32_t>& fired_at) {
+  std::sort(units.begin(), units.end(), [&](uint32_t a, uint32_t b) { return fired_at[a] < fired_at[b]; });
+  std::vector<size_t> result;
+  for (uint32_t unit : units) result.push_back(cone.units[unit]);
+  return std::pair{cone.objects[goal], std::move(result)};
+}
+
+// Knuth's least tree cost; the tree follows the chosen producers from the goal back to the kitchen.
+Found least_tree_cost(const RetrievalProblem& problem, const Cone& cone) {
+  const Search<TreeCost> search = best_first(problem, cone, TreeCost{});
+  if (!search.reached) return std::nullopt;
+  std::vector<char> chosen(cone.units.size(), 0);
+  std::vector<uint32_t> pending{*search.reached}, units;
   while (!pending.empty()) {
-    const uint32_t object = pending.back();
+    const uint32_t unit = search.value[pending.back()]->via;
     pending.pop_back();
-    const uint32_t unit = via[object];
-    if (problem.kitchen.has(cone.objects[object]) || chosen[unit]) continue;
+    if (unit == kNone || chosen[unit]) continue;
     chosen[unit] = 1;
     units.push_back(unit);
     pending.insert(pending.end(), cone.inputs[unit].begin(), cone.inputs[unit].end());
   }
-  std::sort(units.begin(), units.end(), [&](uint32_t a, uint32_t b) { return fired_at[a] < fired_at[b]; });
-  std::vector<size_t> result;
-  for (uint32_t unit : units) result.push_back(cone.units[unit]);
-  return std::pair{cone.objects[*reached], std::move(result)};
+  return in_firing_order(cone, *search.reached, std::move(units), search.fired_at);
+}
+
+Found least_shared_cost(const RetrievalProblem& problem, const Cone& cone, const std::vector<char>& committed) {
+  const Search<SharedCost> search = best_first(problem, cone, SharedCost{cone, problem, committed});
+  if (!search.reached) return std::nullopt;
+  const std::vector<uint64_t>& bits = search.value[*search.reached]->units;
+  std::vector<uint32_t> units;
+  for (uint32_t unit = 0; unit < cone.units.size(); ++unit)
+    if (!bits.empty() && (bits[unit / 64] >> (unit % 64) & 1)) units.push_back(unit);
+  return in_firing_order(cone, *search.reached, std::move(units), search.fired_at);
 }
 
 }  // namespace
 
 std::optional<TaskTree> OptimalRetrieval::solve(const RetrievalProblem& problem) const {
-  auto least = least_cost_tree(problem);
+  const Cone cone = backward_cone(problem);
+  Found least = least_tree_cost(problem, cone);
   if (!least) return std::nullopt;
-  TaskTree best = make_task_tree(problem.graph, problem.kitchen, problem.costs, name(), least->first,
-                                 std::move(least->second));
-  // Sharing can make a tree of higher tree cost cheaper to execute (see the header); the greedy tree,
-  // pruned to what its goal needs, is a known executable tree, so it bounds the result.
-  if (auto greedy = GreedyRetrieval().solve(problem)) {
-    TaskTree pruned = make_task_tree(
-        problem.graph, problem.kitchen, problem.costs, name(), greedy->goal,
-        needed_units(problem.graph.universe(), problem.kitchen, greedy->goal, greedy->units));
-    if (pruned.cost < best.cost) return pruned;
+  auto tree = [&](Found& found) {
+    return make_task_tree(problem.graph, problem.kitchen, problem.costs, name(), found->first, std::move(found->second));
+  };
+  TaskTree best = tree(least);
+  // Sharing can make a tree of higher tree cost cheaper to execute (see the header).
+  auto keep_cheaper = [&](TaskTree candidate) {
+    if (candidate.cost < best.cost) best = std::move(candidate);
+  };
+  // Set-additive costs, then again with the units of the best tree so far free, which steers every
+  // object towards the units the tree already runs; a few rounds settle it.
+  std::unordered_map<size_t, uint32_t> unit_local;
+  for (uint32_t local = 0; local < cone.units.size(); ++local) unit_local.emplace(cone.units[local], local);
+  std::vector<char> committed(cone.units.size(), 0);
+  for (int round = 0; round < kSharingRounds; ++round) {
+    Found shared = least_shared_cost(problem, cone, committed);
+    if (!shared) break;
+    const double before = best.cost;
+    keep_cheaper(tree(shared));
+    if (round > 0 && best.cost >= before) break;
+    std::fill(committed.begin(), committed.end(), 0);
+    for (size_t unit : best.units) committed[unit_local.at(unit)] = 1;
   }
+  if (auto greedy = GreedyRetrieval().solve(problem))
+    keep_cheaper(make_task_tree(problem.graph, problem.kitchen, problem.costs, name(), greedy->goal,
+                                needed_units(problem.graph.universe(), problem.kitchen, greedy->goal, greedy->units)));
   return best;
 }
 

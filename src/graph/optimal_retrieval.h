@@ -4,12 +4,15 @@
 // backward cone its least cost from the kitchen: 0 for a kitchen item, else the least over its
 // producers of (unit cost + the sum of the unit's input costs).
 //
-// "Total cost" is that tree cost: an intermediate used twice is counted twice. The robot executes
-// each distinct unit once, so the cost of the returned tree (TaskTree::cost, its distinct units) is
-// at most the tree cost. Minimising the distinct-unit cost exactly is NP-hard in general
-// (delete-free planning); the planner therefore also considers the greedy tree, pruned to the units
-// the goal needs, and returns whichever has the smaller distinct cost, so that optimal is never
-// larger than greedy.
+// "Total cost" is that tree cost: an intermediate used twice is counted twice, and so is a unit
+// whose several outputs one later unit uses (common in FOON). The robot executes each distinct unit
+// once, so what a tree costs to execute (TaskTree::cost, over its distinct units) is at most its
+// tree cost. Minimising that execution cost exactly is NP-hard (delete-free planning), so the
+// planner keeps, of three executable trees, the one cheapest to execute: Knuth's least-tree-cost
+// tree; the tree of the same search under set-additive costs (Keyder & Geffner 2008: a unit's cost
+// counts every unit below it once), repeated a few rounds with the best tree's units made free so
+// that objects prefer units it already runs; and the greedy tree pruned to what its goal needs.
+// Hence optimal is never more expensive than greedy, and exact whenever sharing does not matter.
 #pragma once
 
 #include "src/graph/retrieval.h"

@@ -1,0 +1,97 @@
+// Retrieval over the FOON-111 corpus ($FOON_CORPUS_DIR; skipped with a message when unset).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <iostream>
+
+#include "importers/foon_text.h"
+#include "src/graph/retrieval.h"
+#include "src/store/store.h"
+#include "tests/graph_fixture.h"
+#include "tests/store_scratch.h"
+
+using namespace foonkb;
+using namespace foonkb::testing;
+
+namespace {
+
+Universe import_universe(const std::string& scratch, const std::vector<std::filesystem::path>& files) {
+  Store store = Store::open(scratch_folder(scratch) / "kb.db");
+  store.transaction([&] {
+    for (const auto& file : files) store.merge(read_foon_text(file).recipe);
+  });
+  return store.universe();
+}
+
+std::vector<std::filesystem::path> corpus_files(const std::filesystem::path& folder) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(folder))
+    if (entry.path().extension() == ".txt") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+}  // namespace
+
+TEST_CASE("the peanut butter and jelly recipe alone: its four units, in its order") {
+  const auto folder = corpus_folder();
+  if (folder.empty()) {
+    WARN("FOON_CORPUS_DIR is not set to the FOON-111 folder: corpus test skipped");
+    return;
+  }
+  const Universe universe = import_universe("pbj", {folder / "0024-peanut_butter_and_jelly.txt"});
+  REQUIRE(universe.recipes.size() == 1);
+  REQUIRE(universe.recipes[0].units.size() == 4);
+  const UniverseGraph graph(universe);
+  const Kitchen kitchen = Kitchen::recipe_starts(graph);
+  std::vector<std::string> starts;
+  for (size_t object : kitchen.objects()) starts.push_back(object_text(universe.objects[object]));
+  std::sort(starts.begin(), starts.end());
+  CHECK(starts == std::vector<std::string>{"bread sliced", "jar contains{jelly}", "jar contains{peanut butter}",
+                                           "jelly in[jar]", "knife clean", "peanut butter in[jar]", "plate empty"});
+  const Goal goal{object("sandwich | contains{peanut butter,jelly} | on[plate]")};
+  for (const char* strategy : {"greedy", "optimal"}) {
+    INFO(strategy);
+    const TaskTree tree = retrieve_task_tree(graph, kitchen, UnitCosts(), goal, *make_retrieval_strategy(strategy));
+    CHECK(tree.units == universe.recipes[0].units);
+    CHECK(object_text(universe.objects[tree.goal]) == "sandwich contains{jelly, peanut butter} on[plate]");
+    CHECK(universe.units[tree.units[1]].motion == "spread");
+    CHECK(tree.from_kitchen == kitchen.objects());
+  }
+}
+
+TEST_CASE("every tagged final product of the corpus: both strategies give an executable tree, optimal no larger") {
+  const auto folder = corpus_folder();
+  if (folder.empty()) {
+    WARN("FOON_CORPUS_DIR is not set to the FOON-111 folder: corpus test skipped");
+    return;
+  }
+  const Universe universe = import_universe("corpus-retrieval", corpus_files(folder));
+  const UniverseGraph graph(universe);
+  const Kitchen kitchen = Kitchen::recipe_starts(graph);
+  const auto greedy = make_retrieval_strategy("greedy"), optimal = make_retrieval_strategy("optimal");
+  size_t goals = 0, smaller = 0, recipe_shorter = 0, greedy_units = 0, optimal_units = 0;
+  for (const UniverseRecipe& recipe : universe.recipes) {
+    for (const RecipeGoal& goal : recipe.goals) {
+      INFO(recipe.name << ": " << object_text(universe.objects[goal.object]));
+      const TaskTree by_greedy = retrieve_task_tree(graph, kitchen, UnitCosts(), {goal.object}, *greedy);
+      const TaskTree by_optimal = retrieve_task_tree(graph, kitchen, UnitCosts(), {goal.object}, *optimal);
+      CHECK(executable(universe, kitchen.objects(), by_greedy));
+      CHECK(executable(universe, kitchen.objects(), by_optimal));
+      CHECK(distinct(by_greedy.units).size() == by_greedy.units.size());
+      CHECK(distinct(by_optimal.units).size() == by_optimal.units.size());
+      CHECK(by_optimal.units.size() <= by_greedy.units.size());
+      // The recipe's own units make its goal too; the least tree cost does not always find as few
+      // (see optimal_retrieval.h), and the figure is reported rather than asserted.
+      recipe_shorter += distinct(recipe.units).size() < by_optimal.units.size();
+      ++goals;
+      smaller += by_optimal.units.size() < by_greedy.units.size();
+      greedy_units += by_greedy.units.size();
+      optimal_units += by_optimal.units.size();
+    }
+  }
+  CHECK(goals == 100);
+  std::cout << "corpus retrieval: " << goals << " goals, greedy " << greedy_units << " units, optimal "
+            << optimal_units << " units, optimal smaller for " << smaller << ", the recipe's own units fewer than optimal for "
+            << recipe_shorter << "\n";
+}
