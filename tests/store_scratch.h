@@ -7,7 +7,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <sys/wait.h>
 
 namespace foonkb::testing {
 
@@ -34,6 +36,25 @@ inline std::filesystem::path corpus_folder() {
   const char* folder = std::getenv("FOON_CORPUS_DIR");
   if (!folder || !*folder || !std::filesystem::is_directory(folder)) return {};
   return folder;
+}
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+// Runs the foonkb binary with `arguments` (shell words) in `folder`, FOONKB_DB set to `database`.
+inline CommandResult run_foonkb(const std::filesystem::path& folder, const std::string& arguments,
+                                const std::string& database = "") {
+  const std::filesystem::path output = folder / "command_output.txt";
+  const std::string command = "cd '" + folder.string() + "' && FOONKB_DB='" + database + "' '" FOONKB_BINARY "' " +
+                              arguments + " > '" +
+                              output.string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream in(output);
+  std::stringstream text;
+  text << in.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
 }
 
 // Every row of every table, as text: two equal dumps mean an unchanged database.

@@ -1,0 +1,254 @@
+// The SQLite store: schema version, transactions, merge identity and provenance, reads back.
+#include <catch2/catch.hpp>
+
+#include <sqlite3.h>
+
+#include "importers/foon_text.h"
+#include "src/model/error.h"
+#include "src/model/identity.h"
+#include "src/store/store.h"
+#include "tests/store_scratch.h"
+
+using namespace foonkb;
+
+namespace {
+
+Recipe project_recipe(const std::string& name) { return read_foon_text(testing::project_recipe(name)).recipe; }
+
+Recipe recipe_from_text(const std::string& name, const std::string& text) {
+  Recipe recipe = parse_foon_text(text, name + ".txt").recipe;
+  recipe.source = Source{"foon-text", name, name + ".txt", "hash-of-" + name};
+  return recipe;
+}
+
+const std::string kCut = "O1\tonion\t0\nS2\twhole\nO3\tknife\t1\nM4\tcut\tAssumed\tAssumed\nO1\tonion\t0\nS5\tsliced\n//\n";
+const std::string kFry =
+    "O1\tonion\t0\nS5\tsliced\nO6\tpan\t0\nM7\tfry\t0:10\t0:20\nO1\tonion\t0\nS8\tfried\nS9\tin\t[pan]\n//\n";
+const std::string kServe = "O1\tonion\t0\nS8\tfried\nS9\tin\t[pan]\nM10\tserve\t1:00\t1:05\nO11\tdish\t0\t7\nS12\tcontains\t{onion}\n//\n";
+
+std::vector<std::string> unit_keys(const Recipe& recipe) {
+  std::vector<std::string> keys;
+  for (const UnitOccurrence& occurrence : recipe.units) {
+    FunctionalUnit unit = occurrence.unit;
+    canonicalize(unit);
+    keys.push_back(unit_key(unit));
+  }
+  return keys;
+}
+
+void set_user_version(const std::filesystem::path& path, int version) {
+  sqlite3* db = nullptr;
+  sqlite3_open(path.string().c_str(), &db);
+  sqlite3_exec(db, ("PRAGMA user_version = " + std::to_string(version)).c_str(), nullptr, nullptr, nullptr);
+  sqlite3_close(db);
+}
+
+}  // namespace
+
+TEST_CASE("a new file gets the schema; another schema version is refused naming file and versions") {
+  const auto folder = testing::scratch_folder("store_version");
+  const auto path = folder / "kb.db";
+  { Store::open(path); }
+  CHECK(std::filesystem::exists(path));
+  { CHECK(Store::open(path).stats().recipes == 0); }  // reopens
+  set_user_version(path, 99);
+  try {
+    Store::open(path);
+    FAIL("a database of version 99 was opened");
+  } catch (const Error& error) {
+    CHECK(error.kind() == ErrorKind::BadInput);
+    CHECK(error.where().file == path.string());
+    const std::string text = error.what();
+    CHECK(text.find(path.string()) == 0);
+    CHECK(text.find("version 99") != std::string::npos);
+    CHECK(text.find("version 1") != std::string::npos);
+  }
+  // Not a database at all, and a database of something else.
+  const auto junk = testing::write_file(folder / "junk.db", std::string(4096, 'x'));
+  CHECK_THROWS_AS(Store::open(junk), Error);
+  try {
+    Store::open(junk);
+  } catch (const Error& error) {
+    CHECK(error.kind() == ErrorKind::BadInput);
+  }
+  sqlite3* other = nullptr;
+  sqlite3_open((folder / "other.db").string().c_str(), &other);
+  sqlite3_exec(other, "CREATE TABLE t (x)", nullptr, nullptr, nullptr);
+  sqlite3_close(other);
+  try {
+    Store::open(folder / "other.db");
+    FAIL("a foreign database was opened");
+  } catch (const Error& error) {
+    CHECK(error.kind() == ErrorKind::BadInput);
+    CHECK(std::string(error.what()).find("not a foonkb database") != std::string::npos);
+  }
+}
+
+TEST_CASE("merge is idempotent: re-importing adds nothing, its provenance is already there") {
+  const auto path = testing::scratch_folder("store_idempotent") / "kb.db";
+  auto store = Store::open(path);
+  const Recipe gyudon = project_recipe("gyudon");
+  MergeReport first = store.merge(gyudon);
+  CHECK_FALSE(first.source_was_known);
+  CHECK(first.units_seen == gyudon.units.size());
+  CHECK(first.units_new == gyudon.units.size());
+  CHECK(first.objects_new > 0);
+  const std::string before = testing::database_dump(path);
+  MergeReport again = store.merge(project_recipe("gyudon"));
+  CHECK(again.source_was_known);
+  CHECK(again.source_id == first.source_id);
+  CHECK(again.units_new == 0);
+  CHECK(again.objects_new == 0);
+  CHECK(testing::database_dump(path) == before);
+}
+
+TEST_CASE("recipes sharing units add only the new ones and record their own occurrences") {
+  auto store = Store::open(testing::scratch_folder("store_shared") / "kb.db");
+  MergeReport a = store.merge(recipe_from_text("a", kCut + kFry));
+  MergeReport b = store.merge(recipe_from_text("b", kCut + kFry + kServe));
+  CHECK(a.units_new == 2);
+  CHECK(b.units_new == 1);
+  CHECK(b.objects_new == 1);  // only the dish is new; the fried onion in the pan is shared
+  StoreStats stats = store.stats();
+  CHECK(stats.units == 3);
+  CHECK(stats.occurrences == 5);
+  CHECK(stats.recipes == 2);
+  Universe universe = store.universe();
+  REQUIRE(universe.recipes.size() == 2);
+  CHECK(universe.recipes[0].units == std::vector<size_t>{0, 1});
+  CHECK(universe.recipes[1].units == std::vector<size_t>{0, 1, 2});
+  REQUIRE(universe.recipes[1].goals.size() == 1);
+  CHECK(universe.recipes[1].goals[0].category_tag == "7");
+  CHECK(universe.objects[universe.recipes[1].goals[0].object].label == "dish");
+  CHECK(universe.recipes[0].goals.empty());
+  // The cut unit occurs in both recipes.
+  auto cut = store.unit(universe.units[0].id);
+  REQUIRE(cut);
+  CHECK(cut->unit.motion == "cut");
+  CHECK(cut->occurrences.size() == 2);
+}
+
+TEST_CASE("identity: ingredient sets, order of objects and states, label case do not make new nodes") {
+  auto store = Store::open(testing::scratch_folder("store_identity") / "kb.db");
+  store.merge(recipe_from_text("a", "O1\tBowl\t0\nS2\tcontains\t{salt, pepper}\nO3\tspoon\t1\nM4\tmix\nO1\tbowl\t0\nS5\tmixed\nS2\tcontains\t{pepper,salt}\n//\n"));
+  MergeReport b = store.merge(recipe_from_text(
+      "b", "O3\tspoon\t1\nO1\tbowl\t0\nS2\tcontains\t{ Pepper ,salt,salt,}\nM4\tMix\nO1\tbowl\t0\nS2\tcontains\t[salt,pepper]\nS5\tmixed\n//\n"));
+  CHECK(b.units_new == 0);
+  CHECK(b.objects_new == 0);
+  MergeReport c = store.merge(recipe_from_text("c", "O3\tspoon\t0\nO1\tbowl\t0\nS2\tcontains\t{pepper,salt}\nM4\tmix\nO1\tbowl\t0\nS5\tmixed\nS2\tcontains\t{pepper,salt}\n//\n"));
+  CHECK(c.units_new == 1);  // the spoon is not in motion: another unit, same nodes
+  CHECK(c.objects_new == 0);
+}
+
+TEST_CASE("a failing transaction leaves the database exactly as before") {
+  const auto path = testing::scratch_folder("store_rollback") / "kb.db";
+  auto store = Store::open(path);
+  store.merge(recipe_from_text("a", kCut));
+  const std::string before = testing::database_dump(path);
+  CHECK_THROWS_WITH(store.transaction([&] {
+    store.merge(recipe_from_text("b", kFry + kServe));
+    throw Error(ErrorKind::BadInput, "the next file is bad");
+  }), "the next file is bad");
+  CHECK(testing::database_dump(path) == before);
+  // The caches were dropped with the rollback: merging again works and finds the old nodes.
+  MergeReport again = store.merge(recipe_from_text("b", kFry + kServe));
+  CHECK(again.units_new == 2);
+  CHECK(store.stats().units == 3);
+  // A nested transaction is a savepoint: its failure undoes only its own work.
+  store.transaction([&] {
+    store.merge(recipe_from_text("c", kServe + kCut));
+    CHECK_THROWS(store.transaction([&] {
+      store.merge(recipe_from_text("d", "O20\tegg\t0\nM21\tcrack\nO20\tegg\t0\nS22\tcracked\n//\n"));
+      throw Error(ErrorKind::BadInput, "bad");
+    }));
+  });
+  CHECK(store.stats().recipes == 3);
+  CHECK(store.stats().units == 3);
+}
+
+TEST_CASE("another connection's commit does not confuse the caches") {
+  const auto path = testing::scratch_folder("store_two_connections") / "kb.db";
+  auto first = Store::open(path);
+  auto second = Store::open(path);
+  first.merge(recipe_from_text("a", kCut));
+  second.merge(recipe_from_text("b", kFry));  // second's caches were empty: it looks rows up
+  MergeReport c = first.merge(recipe_from_text("c", kFry + kServe));  // first must see b's rows
+  CHECK(c.units_new == 1);
+  CHECK(first.stats().units == 3);
+}
+
+TEST_CASE("recipe() gives the units back in source order, canonical, with spans, tags and foon ids") {
+  const auto folder = testing::scratch_folder("store_recipe");
+  auto store = Store::open(folder / "kb.db");
+  const Recipe original = project_recipe("gyudon");
+  store.merge(original);
+  auto stored = store.recipe("gyudon");
+  REQUIRE(stored);
+  CHECK(stored->source.kind == "foon-text");
+  CHECK(stored->source.content_hash == original.source.content_hash);
+  CHECK(unit_keys(*stored) == unit_keys(original));
+  REQUIRE(stored->units.size() == original.units.size());
+  for (size_t i = 0; i < original.units.size(); ++i) {
+    CHECK(stored->units[i].span.position == static_cast<int>(i));
+    CHECK(stored->units[i].span.line == original.units[i].span.line);
+    CHECK(stored->units[i].span.start_raw == original.units[i].span.start_raw);
+    CHECK(stored->units[i].span.start_seconds == original.units[i].span.start_seconds);
+  }
+  const UnitObject& goal = stored->units.back().unit.outputs.back();
+  CHECK(goal.node.label == "rice bowl");
+  REQUIRE(goal.category_tag);
+  CHECK(*goal.category_tag == "5");
+  CHECK(goal.node.foon_id == 903);
+  CHECK(stored->units[0].unit.motion_foon_id == 20);
+  CHECK(stored->units[0].unit.inputs[0].node.states[0].foon_id == 23);
+  // Merged into a fresh store, the stored recipe gives the same universe.
+  Recipe copy = *stored;
+  copy.source.content_hash = "another";
+  auto fresh = Store::open(folder / "fresh.db");
+  fresh.merge(copy);
+  CHECK(fresh.stats().units == store.stats().units);
+  CHECK(fresh.stats().object_nodes == store.stats().object_nodes);
+  CHECK(unit_keys(*fresh.recipe("gyudon")) == unit_keys(original));
+  CHECK(!store.recipe("no such recipe"));
+  CHECK(!store.unit(12345));
+  CHECK(!store.object(12345));
+}
+
+TEST_CASE("stats, recipes, search and object read what was merged") {
+  auto store = Store::open(testing::scratch_folder("store_reads") / "kb.db");
+  for (const char* name : {"gyudon", "peanut_butter_sandwich", "miso_soup", "scrambled_eggs"}) store.merge(project_recipe(name));
+  StoreStats stats = store.stats(3);
+  CHECK(stats.recipes == 4);
+  CHECK(stats.occurrences == 20);
+  REQUIRE(stats.top_objects.size() == 3);
+  CHECK(stats.top_objects[0].label == "frying pan");
+  CHECK(stats.top_motions[0].label == "pour");
+  auto recipes = store.recipes();
+  REQUIRE(recipes.size() == 4);
+  CHECK(recipes[0].name == "gyudon");
+  CHECK(recipes[0].units == 9);
+  CHECK(recipes[0].goals == std::vector<std::string>{"rice bowl|contains{beef,onion,rice,seasoning}"});
+
+  auto hits = store.search("PEANUT Butter");
+  auto has = [&](const std::string& kind, const std::string& text) {
+    return std::any_of(hits.begin(), hits.end(), [&](const SearchHit& hit) { return hit.kind == kind && hit.text == text; });
+  };
+  CHECK(has("recipe", "peanut_butter_sandwich"));
+  CHECK(has("object", "peanut butter|in[jar]"));
+  hits = store.search("slic");
+  CHECK(has("state", "sliced"));
+  CHECK(has("motion", "slice"));
+  for (const SearchHit& hit : hits)
+    if (hit.kind == "motion" && hit.text == "slice") CHECK(hit.units == 1);
+  CHECK(store.search("50%_off").empty());  // wildcards are taken literally
+
+  Universe universe = store.universe();
+  size_t onion = 0;
+  for (size_t i = 0; i < universe.objects.size(); ++i)
+    if (object_key(universe.objects[i]) == "onion|on[cutting board]|sliced") onion = i;
+  auto object = store.object(universe.object_ids[onion]);
+  REQUIRE(object);
+  CHECK(object->node.label == "onion");
+  CHECK(object->made_by.size() == 1);
+  CHECK(object->used_by.size() == 1);
+}
