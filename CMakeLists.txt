@@ -12,7 +12,9 @@ endif()
 # Warnings are errors on the project's own code only (third-party headers come in as SYSTEM).
 add_library(foonkb_warnings INTERFACE)
 # Aggregates are initialised partly on purpose (defaults in the struct), so that warning is off.
-target_compile_options(foonkb_warnings INTERFACE -Wall -Wextra -Werror -Wno-missing-field-initializers)
+# GCC 12 reports -Wrestrict on plain std::string concatenation at -O2 (GCC bug 105329), a false positive.
+target_compile_options(foonkb_warnings INTERFACE -Wall -Wextra -Werror -Wno-missing-field-initializers
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 find_package(SQLite3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

@@ -2,20 +2,26 @@
 # Tests find the binary, the source tree and a scratch folder through these definitions;
 # the FOON corpus comes at run time from $FOON_CORPUS_DIR (tests that need it skip without it).
 set(areas core store import graph export cli task llm perception motion video)
+
+# Shared test support (loopback OpenAI server, video fixtures), compiled once for all areas.
+file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(foonkb_test_support STATIC ${support_sources})
+target_link_libraries(foonkb_test_support PUBLIC foonkb_layers Catch2::Catch2 PRIVATE foonkb_warnings)
+target_compile_definitions(foonkb_test_support PUBLIC
+  FOONKB_BINARY="$<TARGET_FILE:foonkb>"
+  FOONKB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FOONKB_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+
 foreach(area IN LISTS areas)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}_*_test.cpp)
   if(NOT sources)
     continue()
   endif()
-  file(GLOB helpers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
-  add_executable(foonkb_${area}_tests ${sources} ${helpers})
-  target_link_libraries(foonkb_${area}_tests PRIVATE foonkb_layers Catch2::Catch2WithMain foonkb_warnings)
-  target_compile_definitions(foonkb_${area}_tests PRIVATE
-    FOONKB_BINARY="$<TARGET_FILE:foonkb>"
-    FOONKB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    FOONKB_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+  add_executable(foonkb_${area}_tests ${sources})
+  target_link_libraries(foonkb_${area}_tests PRIVATE foonkb_test_support Catch2::Catch2WithMain foonkb_warnings)
   add_dependencies(foonkb_${area}_tests foonkb)
   catch_discover_tests(foonkb_${area}_tests
     TEST_PREFIX "${area}: "
+    EXTRA_ARGS --warn NoTests  # a test whose name no longer matches fails instead of passing empty
     PROPERTIES ENVIRONMENT "OMP_THREAD_LIMIT=1")
 endforeach()

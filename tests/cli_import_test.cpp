@@ -27,7 +27,7 @@ std::string project_recipes() {
 
 }  // namespace
 
-TEST_CASE("import prints per-file and total counts; a second import adds nothing") {
+import prints per-file and total counts, a second import adds nothing) {
   const auto folder = testing::scratch_folder("cli_import");
   auto first = run_foonkb(folder, "import " + project_recipes());
   INFO(first.output);
@@ -74,7 +74,7 @@ TEST_CASE("a bad file fails the whole import and leaves the database unchanged")
   }
 }
 
-TEST_CASE("--keep-going commits the good files and reports each bad one; --skip-bad-units imports the rest") {
+import --keep-going commits the good files and reports each bad one, --skip-bad-units imports the rest) {
   const auto folder = testing::scratch_folder("cli_import_keep_going");
   testing::write_file(folder / "good.txt", kGood);
   testing::write_file(folder / "bad.txt", kBad);
@@ -96,7 +96,7 @@ TEST_CASE("--keep-going commits the good files and reports each bad one; --skip-
   CHECK(contains(skipping.output, "  skipped unit bad.txt:2: unbalanced brackets"));
 }
 
-TEST_CASE("--warnings prints each warning") {
+TEST_CASE("import --warnings prints each warning") {
   const auto folder = testing::scratch_folder("cli_import_warnings");
   testing::write_file(folder / "times.txt", "O1\ta\t0\nM2\tcut\t3:0s7\t3:17\nO1\ta\t0\nS3\tcut\n//\n");
   auto result = run_foonkb(folder, "--db kb.db import --warnings times.txt");
@@ -105,7 +105,7 @@ TEST_CASE("--warnings prints each warning") {
   CHECK(contains(result.output, "  warning: times.txt:2: malformed time '3:0s7' kept as text, without seconds"));
 }
 
-TEST_CASE("stats, recipes, show and search; not found is exit 3") {
+stats, recipes, show and search, not found is exit 3) {
   const auto folder = testing::scratch_folder("cli_kb_reads");
   REQUIRE(run_foonkb(folder, "--db kb.db import " + project_recipes()).exit_code == 0);
   auto stats = run_foonkb(folder, "--db kb.db stats --top 2");

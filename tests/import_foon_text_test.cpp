@@ -47,7 +47,7 @@ TEST_CASE("CRLF, # Source headers and a leading // are read like the plain form"
   CHECK(windows.recipe.units[0].span.end_seconds == Approx(22.0));
 }
 
-TEST_CASE("contains [..] holds ingredients; lists with spaces, duplicates and trailing commas are sets") {
+contains [..] holds ingredients, lists with spaces, duplicates and trailing commas are sets) {
   const std::string text =
       "O46\tbowl\t0\nS23\tcontains\t[parchment paper]\nO1\tx\t0\nS23\tcontains\t{ Flour ,sugar,flour,,}\n"
       "S19\tcoated\t[olive oil,salt,black pepper]\nM46\tmix*\tAssumed\tassumed\n"
@@ -134,7 +134,7 @@ TEST_CASE("structural errors name file:line and what was expected") {
   CHECK(error_of("O1\tbread\t0\nM2\tcut\nS3\tsliced\n").find("bad.txt:3: state line after the motion line") == 0);
 }
 
-TEST_CASE("--skip-bad-units imports the rest of the file and lists each unit it skipped") {
+TEST_CASE("skipping bad units reads the rest of the file and lists each unit it skipped") {
   const std::string text = kSliceUnit + "O1\tbowl\t0\nS2\tcontains\t{salt\nM3\tmix\nO1\tbowl\t0\n//\n" + kSliceUnit +
                            "O1\tbread\t0\nM2\tcut\nM3\tcut\nO1\tbread\t0\n//\n" + "O1\tbread\t0\n//\n";
   ReadResult result = parse_foon_text(text, "mixed.txt", ReadOptions{true});
