@@ -27,7 +27,7 @@ std::string project_recipes() {
 
 }  // namespace
 
-import prints per-file and total counts, a second import adds nothing) {
+TEST_CASE("import prints per-file and total counts, a second import adds nothing") {
   const auto folder = testing::scratch_folder("cli_import");
   auto first = run_foonkb(folder, "import " + project_recipes());
   INFO(first.output);
@@ -74,7 +74,7 @@ TEST_CASE("a bad file fails the whole import and leaves the database unchanged")
   }
 }
 
-import --keep-going commits the good files and reports each bad one, --skip-bad-units imports the rest) {
+TEST_CASE("import --keep-going commits the good files and reports each bad one, --skip-bad-units imports the rest") {
   const auto folder = testing::scratch_folder("cli_import_keep_going");
   testing::write_file(folder / "good.txt", kGood);
   testing::write_file(folder / "bad.txt", kBad);
@@ -105,7 +105,7 @@ TEST_CASE("import --warnings prints each warning") {
   CHECK(contains(result.output, "  warning: times.txt:2: malformed time '3:0s7' kept as text, without seconds"));
 }
 
-stats, recipes, show and search, not found is exit 3) {
+TEST_CASE("stats, recipes, show and search, not found is exit 3") {
   const auto folder = testing::scratch_folder("cli_kb_reads");
   REQUIRE(run_foonkb(folder, "--db kb.db import " + project_recipes()).exit_code == 0);
   auto stats = run_foonkb(folder, "--db kb.db stats --top 2");

@@ -71,7 +71,7 @@ TEST_CASE("JSON errors name the file and the JSON path") {
   CHECK(error_of(R"([{"motion_node": "cut", "output_nodes": []}])") == "bad.json: /0/input_nodes: expected a list of object nodes");
 }
 
-a JSON unit without outputs is skipped, bad units can be skipped too) {
+TEST_CASE("a JSON unit without outputs is skipped, bad units can be skipped too") {
   const std::string text = R"([{"input_nodes": [{"label": "a"}], "motion_node": "cut", "output_nodes": []},
     {"input_nodes": [{"label": "a"}], "motion_node": 5, "output_nodes": [{"label": "b"}]},
     {"input_nodes": [{"label": "a"}], "motion_node": "cut", "output_nodes": [{"label": "b"}]}])";

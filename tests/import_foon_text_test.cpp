@@ -47,7 +47,7 @@ TEST_CASE("CRLF, # Source headers and a leading // are read like the plain form"
   CHECK(windows.recipe.units[0].span.end_seconds == Approx(22.0));
 }
 
-contains [..] holds ingredients, lists with spaces, duplicates and trailing commas are sets) {
+TEST_CASE("contains [..] holds ingredients, lists with spaces, duplicates and trailing commas are sets") {
   const std::string text =
       "O46\tbowl\t0\nS23\tcontains\t[parchment paper]\nO1\tx\t0\nS23\tcontains\t{ Flour ,sugar,flour,,}\n"
       "S19\tcoated\t[olive oil,salt,black pepper]\nM46\tmix*\tAssumed\tassumed\n"

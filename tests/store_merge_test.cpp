@@ -45,7 +45,7 @@ void set_user_version(const std::filesystem::path& path, int version) {
 
 }  // namespace
 
-a new file gets the schema, another schema version is refused naming file and versions) {
+TEST_CASE("a new file gets the schema, another schema version is refused naming file and versions") {
   const auto folder = testing::scratch_folder("store_version");
   const auto path = folder / "kb.db";
   { Store::open(path); }
