@@ -1,0 +1,197 @@
+#include "planner/motion/kitchen.h"
+
+#include <cmath>
+
+#include "src/model/error.h"
+
+namespace foonkb::motion {
+
+namespace {
+
+// Contents rest this far above a container's bottom face, inside it.
+constexpr double kContainerFloor = 0.005;
+// Default slots: candidate centres on this grid, objects kept this far apart.
+constexpr double kSlotGrid = 0.01;
+constexpr double kSlotMargin = 0.01;
+
+Eigen::Vector3d vector(const task::Vector3& value) { return {value[0], value[1], value[2]}; }
+
+// Half extents of an object's footprint on the table: the axis-aligned box around it as it is turned.
+Eigen::Vector2d half_footprint(const KitchenObject& object) {
+  if (object.shape.kind != Shape::Kind::Box) return {object.shape.radius, object.shape.radius};
+  Eigen::Matrix2d turn = object.pose.linear().topLeftCorner<2, 2>().cwiseAbs();
+  return turn * (object.shape.size.head<2>() / 2);
+}
+
+bool overlaps(const Eigen::Vector2d& a, const Eigen::Vector2d& half_a, const Eigen::Vector2d& b,
+              const Eigen::Vector2d& half_b) {
+  return std::abs(a.x() - b.x()) < half_a.x() + half_b.x() + kSlotMargin &&
+         std::abs(a.y() - b.y()) < half_a.y() + half_b.y() + kSlotMargin;
+}
+
+}  // namespace
+
+Eigen::Vector3d KitchenObject::bottom() const {
+  return pose.translation() - pose.linear().col(2) * shape.height() / 2;
+}
+
+double KitchenObject::top() const { return pose.translation().z() + shape.height() / 2; }
+
+KitchenObject* Kitchen::find(const std::string& name) {
+  for (auto& object : objects)
+    if (object.name == name) return &object;
+  return nullptr;
+}
+
+const KitchenObject* Kitchen::find(const std::string& name) const { return const_cast<Kitchen*>(this)->find(name); }
+
+const KitchenRegion* Kitchen::find_region(const std::string& name) const {
+  for (const auto& region : regions)
+    if (region.name == name) return &region;
+  return nullptr;
+}
+
+const KitchenObject& Kitchen::solid(const std::string& name) const {
+  const KitchenObject* object = find(name);
+  if (!object) throw Error(ErrorKind::BadInput, "the environment has no object \"" + name + "\"", Location{file});
+  if (!object->has_geometry)
+    throw Error(ErrorKind::BadInput, "object \"" + name + "\" has no pose: give it \"geometry\" (and a \"position\" or a region with geometry)",
+                Location{file, 0, "/objects/" + name});
+  return *object;
+}
+
+double Kitchen::support_height(const std::string& place) const {
+  if (const KitchenRegion* region = find_region(place)) return region->center.z() + region->size.z() / 2;
+  const KitchenObject& object = solid(place);
+  if (object.type == "container") return object.bottom().z() + kContainerFloor;
+  return object.top();
+}
+
+bool Kitchen::is_fixed_body(const KitchenObject& object) const {
+  if (!object.has_geometry) return false;
+  if (find_region(object.place)) return true;
+  const KitchenObject* support = find(object.place);
+  return support && support->type == "machine";
+}
+
+void Kitchen::move(const std::string& name, const Eigen::Isometry3d& new_pose) {
+  KitchenObject* object = find(name);
+  Eigen::Isometry3d change = new_pose * object->pose.inverse(Eigen::Isometry);
+  object->pose = new_pose;
+  for (auto& inside : objects)
+    if (inside.place == name) move(inside.name, change * inside.pose);
+}
+
+void Kitchen::put_inside(const std::string& name, const std::string& container) {
+  KitchenObject* object = find(name);
+  const KitchenObject& holder = solid(container);
+  object->place = container;
+  Eigen::Isometry3d pose = holder.pose;
+  pose.translation() = holder.bottom() + holder.pose.linear().col(2) * (kContainerFloor + object->shape.height() / 2);
+  move(name, pose);
+}
+
+Kitchen Kitchen::from_environment(const task::Environment& environment, const RobotModel& robot) {
+  Kitchen kitchen;
+  kitchen.file = environment.file;
+  for (const task::Region& region : environment.regions) {
+    KitchenRegion entry{region.name, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), false};
+    if (region.center && region.size) {
+      entry.center = vector(*region.center);
+      entry.size = vector(*region.size);
+      entry.has_geometry = true;
+    }
+    kitchen.regions.push_back(entry);
+  }
+  for (const task::EnvironmentObject& source : environment.objects) {
+    KitchenObject object;
+    object.name = source.name;
+    object.type = source.type;
+    object.place = source.place;
+    if (source.geometry.shape == task::Geometry::Shape::Box) {
+      object.shape = Shape::box(vector(source.geometry.size));
+      object.has_geometry = true;
+    } else if (source.geometry.shape == task::Geometry::Shape::Cylinder) {
+      object.shape = Shape::cylinder(source.geometry.radius, source.geometry.height);
+      object.has_geometry = true;
+    }
+    if (source.position) object.pose.translation() = vector(*source.position) + Eigen::Vector3d(0, 0, object.shape.height() / 2);
+    kitchen.objects.push_back(object);
+  }
+
+  // Default slots for solids on a region without a position, in file order.
+  for (std::size_t i = 0; i < kitchen.objects.size(); ++i) {
+    KitchenObject& object = kitchen.objects[i];
+    const KitchenRegion* region = kitchen.find_region(object.place);
+    if (!object.has_geometry || environment.objects[i].position || !region) continue;
+    if (!region->has_geometry) {
+      object.has_geometry = false;  // no pose: reported if a step needs it
+      continue;
+    }
+    Eigen::Vector2d half = half_footprint(object);
+    Eigen::Vector2d low = region->center.head<2>() - region->size.head<2>() / 2 + half;
+    Eigen::Vector2d high = region->center.head<2>() + region->size.head<2>() / 2 - half;
+    bool placed = false;
+    for (double y = low.y(); y <= high.y() + 1e-9 && !placed; y += kSlotGrid) {
+      for (double x = low.x(); x <= high.x() + 1e-9 && !placed; x += kSlotGrid) {
+        Eigen::Vector2d centre(x, y);
+        bool free = true;
+        for (std::size_t j = 0; j < kitchen.objects.size() && free; ++j) {
+          const KitchenObject& other = kitchen.objects[j];
+          bool has_pose = environment.objects[j].position.has_value() || j < i;
+          if (j == i || !other.has_geometry || !has_pose || !kitchen.is_fixed_body(other)) continue;
+          free = !overlaps(centre, half, other.pose.translation().head<2>(), half_footprint(other));
+        }
+        if (free) {
+          object.pose.translation() << x, y, region->center.z() + region->size.z() / 2 + object.shape.height() / 2;
+          placed = true;
+        }
+      }
+    }
+    if (!placed)
+      throw Error(ErrorKind::BadInput, "no free slot for \"" + object.name + "\" in region \"" + region->name + "\"",
+                  Location{kitchen.file, 0, "/objects/" + std::to_string(i)});
+  }
+  // Objects on machines without a position stand centred on them; contents rest on their floor.
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t i = 0; i < kitchen.objects.size(); ++i) {
+      KitchenObject& object = kitchen.objects[i];
+      const KitchenObject* support = kitchen.find(object.place);
+      if (!object.has_geometry || environment.objects[i].position || !support || !support->has_geometry) continue;
+      if (support->type == "container") {
+        kitchen.put_inside(object.name, support->name);
+      } else {
+        object.pose = support->pose;
+        object.pose.translation().z() = support->top() + object.shape.height() / 2;
+      }
+    }
+  }
+  // Objects in a hand hang centred below its TCP.
+  for (auto& object : kitchen.objects) {
+    for (const ArmModel& arm : robot.arms)
+      if (object.place == arm.hand && object.has_geometry) object.tool_to_object.translation() = Eigen::Vector3d(0, 0, object.shape.height() / 2);
+  }
+  return kitchen;
+}
+
+bool Kitchen::footprint_free(const KitchenObject& object, const Eigen::Vector2d& centre) const {
+  for (const KitchenObject& other : objects) {
+    if (other.name == object.name || !is_fixed_body(other)) continue;
+    if (overlaps(centre, half_footprint(object), other.pose.translation().head<2>(), half_footprint(other))) return false;
+  }
+  return true;
+}
+
+void Kitchen::fill_scene(Scene& scene, const RobotModel& robot) const {
+  Eigen::Isometry3d table = Eigen::Isometry3d::Identity();
+  table.translation() = table_center;
+  scene.add_fixed("table", Shape::box(table_size), table);
+  for (const auto& object : objects)
+    if (is_fixed_body(object)) scene.add_fixed(object.name, object.shape, object.pose);
+  for (std::size_t a = 0; a < robot.arms.size(); ++a)
+    for (const auto& object : objects)
+      if (object.place == robot.arms[a].hand && object.has_geometry)
+        scene.attach(static_cast<int>(a), object.name, object.shape, object.tool_to_object);
+}
+
+}  // namespace foonkb::motion
