@@ -1,0 +1,63 @@
+#include "planner/motion/motion_planner.h"
+
+#include <variant>
+
+#include "planner/task/validator.h"
+#include "planner/task/world.h"
+#include "src/model/error.h"
+
+namespace foonkb::motion {
+
+MotionPlanner::MotionPlanner(const RobotModel& robot, const task::MotionLibrary& library,
+                             const task::Environment& environment, StepPlannerSettings settings)
+    : robot_(robot),
+      library_(library),
+      environment_(environment),
+      settings_(settings),
+      initial_(Kitchen::from_environment(environment, robot)) {
+  // Every hand of the kitchen needs an arm.
+  for (const task::Hand& hand : environment.hands) robot.arm_for_hand(hand.name);
+}
+
+PlanMotions MotionPlanner::plan(const task::Plan& plan, const Kitchen& start) const {
+  task::World logic(library_, environment_);
+  task::Validator validator(logic);
+  task::State state = logic.initial_state();
+
+  PlanMotions result;
+  result.plan_steps = plan.steps.size();
+  std::vector<JointVector> joints;
+  for (const ArmModel& arm : robot_.arms) joints.push_back(arm.home);
+  result.initial_joints = joints;
+  Kitchen kitchen = start;
+  StepPlanner planner(robot_, settings_);
+
+  for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+    auto resolved = validator.resolve(plan.steps[i], i);
+    if (auto* failure = std::get_if<task::StepFailure>(&resolved))
+      throw Error(ErrorKind::BadInput, "the plan does not hold in this kitchen: " + task::feedback_text(*failure),
+                  Location{environment_.file, plan.steps[i].line, "", static_cast<int>(i)});
+    const task::Action action = std::get<task::Action>(resolved);
+    if (auto failure = validator.step(state, action, i))
+      throw Error(ErrorKind::BadInput, "the plan does not hold in this kitchen: " + task::feedback_text(*failure),
+                  Location{environment_.file, plan.steps[i].line, "", static_cast<int>(i)});
+    // The validator's spelling of every name, so the solid kitchen finds them.
+    task::PlanStep step = validator.to_step(action);
+    step.line = plan.steps[i].line;
+    StepMotion motion = planner.plan(step, static_cast<int>(i), kitchen, joints, start);
+    result.steps.push_back(motion);
+    if (!motion.solved) break;
+    // The logical state is the authority on where things are; the solid kitchen must agree.
+    for (KitchenObject& object : kitchen.objects) {
+      auto id = logic.find(object.name);
+      if (!id) continue;
+      const std::string& place = logic.name(logic.place(state, *id));
+      if (place != object.place)
+        throw Error(ErrorKind::Failed, "internal: after step " + std::to_string(i + 1) + " the motion planner has " +
+                                           object.name + " at " + object.place + ", the validator at " + place);
+    }
+  }
+  return result;
+}
+
+}  // namespace foonkb::motion

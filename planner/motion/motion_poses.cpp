@@ -1,0 +1,136 @@
+#include "planner/motion/motion_poses.h"
+
+#include <cmath>
+
+namespace foonkb::motion {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Eigen::Isometry3d pose(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& position) {
+  Eigen::Isometry3d result = Eigen::Isometry3d::Identity();
+  result.linear() = rotation;
+  result.translation() = position;
+  return result;
+}
+
+Eigen::Isometry3d raised(Eigen::Isometry3d pose, double height) {
+  pose.translation().z() += height;
+  return pose;
+}
+
+double yaw_of(const Eigen::Matrix3d& rotation) { return std::atan2(rotation(1, 0), rotation(0, 0)); }
+
+// The held object's pose rotated about the world z axis through its centre by `yaw`, and moved so
+// its bottom centre is at `bottom`; returns the TCP pose that achieves it.
+Eigen::Isometry3d tool_for_object(const KitchenObject& held, double yaw, const Eigen::Vector3d& bottom) {
+  Eigen::Isometry3d object = held.pose;
+  object.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * held.pose.linear();
+  object.translation() = bottom + Eigen::Vector3d(0, 0, held.shape.height() / 2);
+  return object * held.tool_to_object.inverse(Eigen::Isometry);
+}
+
+}  // namespace
+
+Eigen::Matrix3d top_down(double yaw) {
+  return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX())).toRotationMatrix();
+}
+
+std::vector<LineTarget> grasp_targets(const KitchenObject& object, const Eigen::Vector3d& arm_base,
+                                      const MotionPoseSettings& settings) {
+  const Eigen::Vector3d centre = object.pose.translation();
+  const double object_yaw = yaw_of(object.pose.linear());
+  const double height = object.top() - std::min(settings.grasp_depth, object.shape.height() / 2);
+  std::vector<std::pair<Eigen::Vector3d, double>> grasps;  // TCP position, yaw of the closing axis (TCP x)
+  Eigen::Vector2d towards_arm = (arm_base - centre).head<2>();
+  towards_arm = towards_arm.norm() > 1e-9 ? towards_arm.normalized() : Eigen::Vector2d(0, -1);
+  if (object.shape.kind == Shape::Kind::Cylinder) {
+    if (2 * object.shape.radius <= settings.gripper_stroke) {
+      for (int k = 0; k < 8; ++k) grasps.push_back({{centre.x(), centre.y(), height}, k * kPi / 4});
+    } else {
+      // Rim grasp: fingers close across the wall, the closing axis radial.
+      Eigen::Vector2d rim = centre.head<2>() + towards_arm * (object.shape.radius - 0.01);
+      double radial = std::atan2(towards_arm.y(), towards_arm.x());
+      for (double yaw : {radial, radial + kPi}) grasps.push_back({{rim.x(), rim.y(), height}, yaw});
+    }
+  } else {
+    // Box: close across the shorter side at the centre when it fits, else on the edge nearest the arm.
+    Eigen::Vector2d half = object.shape.size.head<2>() / 2;
+    Eigen::Matrix2d axes = object.pose.linear().topLeftCorner<2, 2>();
+    int narrow = half.x() <= half.y() ? 0 : 1;
+    double across = object_yaw + (narrow == 0 ? 0 : kPi / 2);
+    if (2 * half[narrow] <= settings.gripper_stroke) {
+      for (double yaw : {across, across + kPi}) grasps.push_back({{centre.x(), centre.y(), height}, yaw});
+    } else {
+      // Grip an edge: of the four edge midpoints, the ones nearest the arm first.
+      std::vector<std::pair<double, std::pair<Eigen::Vector2d, double>>> edges;
+      for (int axis = 0; axis < 2; ++axis)
+        for (double sign : {1.0, -1.0}) {
+          Eigen::Vector2d outward = sign * axes.col(axis);
+          Eigen::Vector2d point = centre.head<2>() + outward * (half[axis] - 0.01);
+          edges.push_back({-outward.dot(towards_arm), {point, std::atan2(outward.y(), outward.x())}});
+        }
+      std::stable_sort(edges.begin(), edges.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      for (int e = 0; e < 2; ++e)
+        for (double flip : {0.0, kPi})
+          grasps.push_back({{edges[e].second.first.x(), edges[e].second.first.y(), height}, edges[e].second.second + flip});
+    }
+  }
+  std::vector<LineTarget> targets;
+  for (const auto& [position, yaw] : grasps) {
+    Eigen::Isometry3d grasp = pose(top_down(yaw), position);
+    targets.push_back({raised(grasp, settings.approach_distance), grasp});
+  }
+  return targets;
+}
+
+std::vector<LineTarget> place_targets(const KitchenObject& held, const std::vector<Eigen::Vector3d>& bottoms,
+                                      const MotionPoseSettings& settings) {
+  std::vector<LineTarget> targets;
+  for (const Eigen::Vector3d& bottom : bottoms)
+    for (int k = 0; k < 4; ++k) {
+      Eigen::Isometry3d release = tool_for_object(held, k * kPi / 2, bottom + Eigen::Vector3d(0, 0, settings.place_clearance));
+      targets.push_back({raised(release, settings.approach_distance), release});
+    }
+  return targets;
+}
+
+std::vector<LineTarget> pour_targets(const KitchenObject& held, const KitchenObject& receiver,
+                                     const Eigen::Vector3d& arm_base, const MotionPoseSettings& settings) {
+  Eigen::Vector3d over = receiver.pose.translation();
+  Eigen::Vector2d towards_arm = (arm_base - over).head<2>();
+  towards_arm = towards_arm.norm() > 1e-9 ? towards_arm.normalized() : Eigen::Vector2d(0, -1);
+  double radius = held.shape.kind == Shape::Kind::Cylinder ? held.shape.radius : held.shape.size.head<2>().maxCoeff() / 2;
+  std::vector<LineTarget> targets;
+  for (double side : {0.0, 0.6, -0.6}) {
+    Eigen::Vector2d direction = Eigen::Rotation2Dd(side) * towards_arm;
+    Eigen::Vector3d bottom(over.x() + direction.x() * radius, over.y() + direction.y() * radius,
+                           receiver.top() + settings.pour_height);
+    // Tilt about a horizontal axis through the TCP (so the gripper stays high), across the offset or
+    // along it, either way round.
+    const Eigen::Vector3d across(-direction.y(), direction.x(), 0), along(direction.x(), direction.y(), 0);
+    for (int k = 0; k < 4; ++k) {
+      Eigen::Isometry3d upright = tool_for_object(held, k * kPi / 2, bottom);
+      for (const Eigen::Vector3d& axis : {across, along})
+        for (double sign : {1.0, -1.0}) {
+          Eigen::Isometry3d tilted = upright;
+          tilted.linear() = Eigen::AngleAxisd(sign * settings.pour_angle, axis).toRotationMatrix() * upright.linear();
+          targets.push_back({upright, tilted});
+        }
+    }
+  }
+  return targets;
+}
+
+std::vector<LineTarget> stroke_targets(const KitchenObject& tool, const Eigen::Vector3d& point, double top_height,
+                                       double bottom_height) {
+  std::vector<LineTarget> targets;
+  for (int k = 0; k < 4; ++k) {
+    targets.push_back({tool_for_object(tool, k * kPi / 2, {point.x(), point.y(), top_height}),
+                       tool_for_object(tool, k * kPi / 2, {point.x(), point.y(), bottom_height})});
+  }
+  return targets;
+}
+
+}  // namespace foonkb::motion

@@ -1,0 +1,340 @@
+#include "planner/motion/step_planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "src/model/error.h"
+
+namespace foonkb::motion {
+
+double StepMotion::path_length() const {
+  double length = 0;
+  for (const MotionPhase& phase : phases)
+    for (std::size_t i = 1; i < phase.path.size(); ++i) length += (phase.path[i] - phase.path[i - 1]).norm();
+  return length;
+}
+
+namespace {
+
+// A manipulation: candidate line targets and what happens between the line in and the line out.
+struct Manipulation {
+  std::vector<LineTarget> targets;
+  std::string target_description;  // "the grasp pose of knife", for "no IK solution for ..."
+  std::string in_name, out_name;
+  AllowedContacts allowed;
+  std::string attach;            // object grasped after the line in
+  bool release = false;          // the held object is let go after the line in
+  bool release_into_container = false;  // ... and becomes a container's content, no body of its own
+};
+
+struct Candidate {
+  int target = 0;
+  StraightLineResult in, out;
+};
+
+std::string required(const task::PlanStep& step, const char* name, int index) {
+  const std::string* value = step.argument(name);
+  if (!value || value->empty())
+    throw Error(ErrorKind::BadInput, step.motion + " step has no \"" + name + "\"", Location{"", step.line, name, index});
+  return *value;
+}
+
+void set_allowed(Scene& scene, const AllowedContacts& allowed) {
+  scene.clear_allowed_contacts();
+  for (const auto& [a, b] : allowed) scene.allow_contact(a, b);
+}
+
+// Bottom centres on a region for a placed object: its spot before the plan when that is in the
+// region, then free spots on a 3 cm grid, nearest the arm's base first.
+std::vector<Eigen::Vector3d> region_spots(const Kitchen& kitchen, const Kitchen& initial, const KitchenRegion& region,
+                                          const KitchenObject& held, const Eigen::Vector3d& base) {
+  const double z = region.center.z() + region.size.z() / 2;
+  Eigen::Vector2d half = held.shape.kind == Shape::Kind::Box ? Eigen::Vector2d(held.shape.size.head<2>() / 2)
+                                                               : Eigen::Vector2d(held.shape.radius, held.shape.radius);
+  auto free = [&](const Eigen::Vector2d& centre) { return kitchen.footprint_free(held, centre); };
+  std::vector<Eigen::Vector3d> spots;
+  const KitchenObject* before = initial.find(held.name);
+  if (before && before->place == region.name && free(before->bottom().head<2>()))
+    spots.push_back(before->bottom());
+  std::vector<std::pair<double, Eigen::Vector3d>> grid;
+  Eigen::Vector2d low = region.center.head<2>() - region.size.head<2>() / 2 + half;
+  Eigen::Vector2d high = region.center.head<2>() + region.size.head<2>() / 2 - half;
+  for (double y = low.y(); y <= high.y() + 1e-9; y += 0.03)
+    for (double x = low.x(); x <= high.x() + 1e-9; x += 0.03) {
+      Eigen::Vector2d centre(x, y);
+      double distance = (centre - base.head<2>()).norm();
+      if (distance < 0.2 || distance > 0.45 || !free(centre)) continue;
+      grid.push_back({distance, Eigen::Vector3d(x, y, z)});
+    }
+  std::stable_sort(grid.begin(), grid.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (std::size_t i = 0; i < grid.size() && spots.size() < 6; ++i) spots.push_back(grid[i].second);
+  return spots;
+}
+
+class StepAttempt {
+ public:
+  StepAttempt(const RobotModel& robot, const StepPlannerSettings& settings, Kitchen& kitchen,
+              std::vector<JointVector>& joints, int arm)
+      : robot_(robot), settings_(settings), kitchen_(kitchen), joints_(joints), arm_(arm), scene_(robot) {
+    kitchen.fill_scene(scene_, robot);
+    for (int a = 0; a < scene_.arm_count(); ++a) scene_.set_joints(a, joints[a]);
+  }
+
+  Scene& scene() { return scene_; }
+  const Eigen::Vector3d base() const { return robot_.arms[arm_].base.translation(); }
+
+  // Plans the manipulation into `motion`; returns false with motion.failure set.
+  bool run(const Manipulation& manipulation, StepMotion& motion) {
+    const Arm& arm = scene_.arm(arm_);
+    const JointVector start = joints_[arm_];
+    std::vector<Candidate> viable;
+    std::vector<JointVector> goals;
+    bool any_inverse = false;
+    std::optional<Contact> goal_contact;
+    std::optional<StraightLineResult> best_line;
+    for (std::size_t t = 0; t < manipulation.targets.size() && static_cast<int>(viable.size()) < settings_.max_goal_configurations; ++t) {
+      const LineTarget& target = manipulation.targets[t];
+      for (const JointVector& goal : arm.inverse(target.start, start)) {
+        any_inverse = true;
+        if (auto contact = scene_.collision(arm_, goal)) {
+          if (!goal_contact) goal_contact = contact;
+          continue;
+        }
+        Candidate candidate{static_cast<int>(t), {}, {}};
+        set_allowed(scene_, manipulation.allowed);
+        StraightLinePlanner line(scene_, arm_, settings_.line);
+        candidate.in = line.plan(goal, target.end);
+        if (candidate.in.complete()) {
+          apply_event(manipulation, candidate.in.path.back());
+          candidate.out = line.plan(candidate.in.path.back(), target.start);
+          undo_event(manipulation);
+        }
+        scene_.clear_allowed_contacts();
+        const StraightLineResult& failed = candidate.in.complete() ? candidate.out : candidate.in;
+        if (!failed.complete()) {
+          if (!best_line || failed.fraction > best_line->fraction) best_line = failed;
+          continue;
+        }
+        viable.push_back(candidate);
+        goals.push_back(goal);
+        if (static_cast<int>(viable.size()) >= settings_.max_goal_configurations) break;
+      }
+    }
+    scene_.set_joints(arm_, start);
+    if (viable.empty()) {
+      if (!any_inverse) {
+        motion.failure = "no IK solution for " + manipulation.target_description + " (" + arm.model().hand + ")";
+      } else if (best_line) {
+        motion.failure = best_line->failure;
+        motion.contact = best_line->contact;
+      } else {
+        motion.failure = "goal in collision: " + goal_contact->describe() + " touch at every IK solution of " +
+                         manipulation.target_description;
+        motion.contact = goal_contact;
+      }
+      return false;
+    }
+
+    TransferPlanner transfer(scene_, arm_, settings_.transfer);
+    TransferResult reached = transfer.plan(start, goals);
+    if (reached.status != TransferStatus::Solved) {
+      motion.failure = reached.failure;
+      motion.contact = reached.contact;
+      return false;
+    }
+    const Candidate& chosen = viable[reached.goal];
+    motion.phases.push_back({"transfer", false, reached.path, {}, "", false});
+    MotionPhase in{manipulation.in_name, true, chosen.in.path, manipulation.allowed, manipulation.attach, manipulation.release};
+    motion.phases.push_back(in);
+    apply_event(manipulation, chosen.in.path.back());
+    commit_event(manipulation, chosen.in.path.back());
+    motion.phases.push_back({manipulation.out_name, true, chosen.out.path, manipulation.allowed, "", false});
+    joints_[arm_] = chosen.out.path.back();
+    scene_.set_joints(arm_, joints_[arm_]);
+
+    if (settings_.return_home) {
+      TransferResult home = transfer.plan(joints_[arm_], {robot_.arms[arm_].home});
+      if (home.status != TransferStatus::Solved) {
+        motion.failure = "return to home: " + home.failure;
+        motion.contact = home.contact;
+        return false;
+      }
+      motion.phases.push_back({"return", false, home.path, {}, "", false});
+      joints_[arm_] = robot_.arms[arm_].home;
+    }
+    return true;
+  }
+
+ private:
+  // The scene side of a grasp or release, at the arm's joints `at`.
+  void apply_event(const Manipulation& manipulation, const JointVector& at) {
+    scene_.set_joints(arm_, at);
+    if (!manipulation.attach.empty()) {
+      const KitchenObject& object = kitchen_.solid(manipulation.attach);
+      Eigen::Isometry3d tool = scene_.arm(arm_).tool_pose(at);
+      scene_.attach(arm_, object.name, object.shape, tool.inverse(Eigen::Isometry) * object.pose);
+    }
+    if (manipulation.release) {
+      std::optional<std::string> name = scene_.detach_to_fixed(arm_);
+      if (name && manipulation.release_into_container) scene_.remove_fixed(*name);
+    }
+  }
+
+  void undo_event(const Manipulation& manipulation) {
+    if (!manipulation.attach.empty()) {
+      scene_.detach_to_fixed(arm_);
+      scene_.remove_fixed(manipulation.attach);
+      const KitchenObject& object = kitchen_.solid(manipulation.attach);
+      scene_.add_fixed(object.name, object.shape, object.pose);
+    }
+    if (manipulation.release) {
+      const KitchenObject* held = held_object();
+      scene_.remove_fixed(held->name);
+      scene_.attach(arm_, held->name, held->shape, held->tool_to_object);
+    }
+  }
+
+  // The kitchen side: the object now hangs from the TCP, or stands where it was let go.
+  void commit_event(const Manipulation& manipulation, const JointVector& at) {
+    Eigen::Isometry3d tool = scene_.arm(arm_).tool_pose(at);
+    if (!manipulation.attach.empty()) {
+      KitchenObject* object = kitchen_.find(manipulation.attach);
+      object->tool_to_object = tool.inverse(Eigen::Isometry) * object->pose;
+      object->place = robot_.arms[arm_].hand;
+    }
+    if (manipulation.release) {
+      KitchenObject* held = const_cast<KitchenObject*>(held_object());
+      kitchen_.move(held->name, tool * held->tool_to_object);
+      held->place = released_to_;
+    }
+  }
+
+ public:
+  const KitchenObject* held_object() const {
+    for (const KitchenObject& object : kitchen_.objects)
+      if (object.place == robot_.arms[arm_].hand) return &object;
+    return nullptr;
+  }
+  std::string released_to_;
+
+ private:
+  const RobotModel& robot_;
+  const StepPlannerSettings& settings_;
+  Kitchen& kitchen_;
+  std::vector<JointVector>& joints_;
+  int arm_;
+  Scene scene_;
+};
+
+}  // namespace
+
+StepPlanner::StepPlanner(const RobotModel& robot, StepPlannerSettings settings) : robot_(robot), settings_(settings) {}
+
+StepMotion StepPlanner::plan(const task::PlanStep& step, int index, Kitchen& kitchen, std::vector<JointVector>& joints,
+                             const Kitchen& initial) {
+  auto began = std::chrono::steady_clock::now();
+  StepMotion motion;
+  motion.step = index;
+  motion.motion = step.motion;
+  motion.hand = required(step, "hand", index);
+  motion.object = required(step, "object", index);
+  motion.arm = robot_.arm_for_hand(motion.hand);
+  motion.name = step.motion + " " + motion.object + " (" + motion.hand + ")";
+
+  Kitchen before = kitchen;
+  StepAttempt attempt(robot_, settings_, kitchen, joints, motion.arm);
+  const std::string gripper = robot_.arms[motion.arm].joint_prefix + "gripper";
+  const MotionPoseSettings& poses = settings_.poses;
+  Manipulation manipulation;
+  std::string motion_name = step.motion;
+  std::transform(motion_name.begin(), motion_name.end(), motion_name.begin(), ::tolower);
+
+  auto held = [&]() -> const KitchenObject& {
+    const KitchenObject* object = attempt.held_object();
+    if (!object) throw Error(ErrorKind::BadInput, motion.hand + " holds nothing to " + step.motion + " with", Location{"", step.line, "hand", index});
+    return *object;
+  };
+
+  if (motion_name == "pick") {
+    const KitchenObject& object = kitchen.solid(motion.object);
+    manipulation.targets = grasp_targets(object, attempt.base(), poses);
+    manipulation.target_description = "the grasp pose of " + object.name;
+    manipulation.in_name = "approach";
+    manipulation.out_name = "retreat";
+    manipulation.allowed = {{gripper, object.name}};
+    manipulation.attach = object.name;
+  } else if (motion_name == "place") {
+    const KitchenObject& object = held();
+    std::string location = required(step, "location", index);
+    std::vector<Eigen::Vector3d> bottoms;
+    if (const KitchenRegion* region = kitchen.find_region(location)) {
+      if (!region->has_geometry)
+        throw Error(ErrorKind::BadInput, "region \"" + location + "\" has no geometry (center, size)", Location{kitchen.file, 0, "/regions"});
+      bottoms = region_spots(kitchen, initial, *region, object, attempt.base());
+    } else {
+      const KitchenObject& support = kitchen.solid(location);
+      Eigen::Vector3d spot = support.pose.translation();
+      spot.z() = kitchen.support_height(location);
+      bottoms.push_back(spot);
+      manipulation.release_into_container = support.type == "container";
+      if (manipulation.release_into_container) manipulation.allowed.push_back({object.name, support.name});
+    }
+    manipulation.targets = place_targets(object, bottoms, poses);
+    manipulation.target_description = "the place pose of " + object.name + " on " + location;
+    manipulation.in_name = "approach";
+    manipulation.out_name = "retreat";
+    manipulation.allowed.push_back({gripper, object.name});
+    manipulation.release = true;
+    attempt.released_to_ = location;
+  } else if (motion_name == "pour") {
+    const KitchenObject& object = held();
+    const KitchenObject& receiver = kitchen.solid(required(step, "to", index));
+    manipulation.targets = pour_targets(object, receiver, attempt.base(), poses);
+    manipulation.target_description = "the pour pose of " + object.name + " over " + receiver.name;
+    manipulation.in_name = "tilt";
+    manipulation.out_name = "untilt";
+  } else if (motion_name == "cut" || motion_name == "mix" || motion_name == "cook") {
+    const KitchenObject& tool = held();
+    const KitchenObject& target = kitchen.solid(motion.object);
+    double top = target.top() + poses.cut_start_height, bottom;
+    if (motion_name == "cut") {
+      std::string location = required(step, "location", index);
+      const KitchenObject& board = kitchen.solid(location);
+      bottom = board.top() + poses.stroke_floor;
+      manipulation.allowed = {{tool.name, board.name}};
+    } else {
+      bottom = target.top() - poses.mix_floor;
+      manipulation.allowed = {{tool.name, target.name}};
+    }
+    manipulation.targets = stroke_targets(tool, target.pose.translation(), top, bottom);
+    manipulation.target_description = "the " + motion_name + " pose of " + tool.name + " over " + target.name;
+    manipulation.in_name = "stroke down";
+    manipulation.out_name = "stroke up";
+  } else {
+    throw Error(ErrorKind::BadInput, "the motion planner has no poses for motion \"" + step.motion + "\"",
+                Location{"", step.line, "motion", index});
+  }
+
+  std::vector<JointVector> joints_before = joints;
+  std::string poured_from = motion_name == "pour" ? held().name : "";
+  motion.solved = attempt.run(manipulation, motion);
+  if (!motion.solved) {
+    kitchen = before;
+    joints = joints_before;
+  } else if (motion_name == "pour") {
+    // The poured contents now lie in the receiving container.
+    std::string to = required(step, "to", index);
+    std::vector<std::string> contents;
+    for (const KitchenObject& object : kitchen.objects)
+      if (object.place == poured_from) contents.push_back(object.name);
+    for (const std::string& name : contents) kitchen.put_inside(name, to);
+  } else if (manipulation.release_into_container) {
+    kitchen.put_inside(motion.object, attempt.released_to_);
+    motion.released_into_container = true;
+  }
+  motion.planning_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  return motion;
+}
+
+}  // namespace foonkb::motion
