@@ -1,13 +1,117 @@
-// Placeholder until the motion command lands; it says so instead of pretending.
+// foonkb motion: plans the robot motions of a task plan in a kitchen (dual UR3e), prints one line a
+// step (motion, arm, planning time, path length, or the failure in robot terms), and writes the
+// trajectory (JSON in the ROS JointTrajectory layout, optionally CSV) only when every step has a
+// motion. --find-placement first searches initial object placements that make every step feasible.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <ompl/util/RandomNumbers.h>
+
+#include "planner/motion/motion_planner.h"
+#include "planner/motion/placement_search.h"
+#include "planner/motion/trajectory.h"
+#include "planner/task/plan.h"
 #include "src/cli/command.h"
 #include "src/model/error.h"
 
 namespace foonkb::cli {
 
+namespace {
+
+struct MotionOptions {
+  std::string environment, plan, out, csv, robot, library;
+  unsigned seed = 1;
+  double time_limit = 2.0;
+  bool find_placement = false;
+};
+
+// Writes beside the target and renames, so a failed run leaves no half-written file.
+void write_file(const std::string& path, const std::string& text) {
+  std::string temporary = path + ".partial";
+  {
+    std::ofstream output(temporary, std::ios::binary);
+    output << text;
+    if (!output) throw Error(ErrorKind::Failed, "cannot write file", Location{temporary});
+  }
+  std::filesystem::rename(temporary, path);
+}
+
+void print_steps(const motion::PlanMotions& motions, const task::Plan& plan) {
+  for (const motion::StepMotion& step : motions.steps) {
+    const std::string& arm = motions.steps.empty() ? "" : step.hand;
+    std::printf("step %2d  %-34s %-11s %8.1f ms  ", step.step + 1, (step.motion + " " + step.object).c_str(), arm.c_str(),
+                step.planning_seconds * 1000);
+    if (step.solved)
+      std::printf("path %6.2f rad\n", step.path_length());
+    else
+      std::printf("FAILED: %s\n", step.failure.c_str());
+  }
+  for (std::size_t i = motions.steps.size(); i < plan.steps.size(); ++i)
+    std::printf("step %2zu  %-34s not planned (an earlier step has no motion)\n", i + 1, plan.steps[i].motion.c_str());
+}
+
+void run(const MotionOptions& options) {
+  ompl::RNG::setSeed(options.seed == 0 ? 1 : options.seed);
+  auto library = task::MotionLibrary::load(options.library.empty() ? task::default_motion_library_path() : std::filesystem::path(options.library));
+  auto environment = task::Environment::load(options.environment, library);
+  motion::RobotModel robot = motion::load_robot_model(options.robot);
+  task::Plan plan = task::read_plan(options.plan, library);
+
+  motion::StepPlannerSettings settings;
+  settings.transfer.seed = options.seed;
+  settings.transfer.time_limit_seconds = options.time_limit;
+  motion::MotionPlanner planner(robot, library, environment, settings);
+
+  motion::Kitchen kitchen = planner.initial_kitchen();
+  if (options.find_placement) {
+    motion::PlacementSearch search(planner, motion::PlacementSettings{});
+    motion::PlacementResult placement = search.find(plan);
+    std::printf("%s", placement.report.c_str());
+    if (!placement.found) throw Error(ErrorKind::Failed, "no placement makes every step feasible: " + placement.failure);
+    kitchen = placement.kitchen;
+  }
+
+  motion::PlanMotions motions = planner.plan(plan, kitchen);
+  print_steps(motions, plan);
+  if (!motions.solved()) {
+    std::size_t solved = motions.steps.size() - (motions.steps.empty() || motions.steps.back().solved ? 0 : 1);
+    throw Error(ErrorKind::Failed, std::to_string(plan.steps.size() - solved) + " of " + std::to_string(plan.steps.size()) +
+                                       " steps have no motion; nothing written");
+  }
+  motion::JointTrajectory trajectory = motion::build_trajectory(robot, motions.initial_joints, motions.steps, {});
+  double total = 0;
+  for (const auto& step : motions.steps) total += step.planning_seconds;
+  std::printf("%zu steps planned in %.1f ms; trajectory %.1f s, %zu points\n", motions.steps.size(), total * 1000,
+              trajectory.points.empty() ? 0.0 : trajectory.points.back().time, trajectory.points.size());
+  if (!options.out.empty()) {
+    write_file(options.out, motion::trajectory_to_json(trajectory).dump(1) + "\n");
+    std::printf("wrote %s\n", options.out.c_str());
+  }
+  if (!options.csv.empty()) {
+    write_file(options.csv, motion::trajectory_to_csv(trajectory));
+    std::printf("wrote %s\n", options.csv.c_str());
+  }
+}
+
+}  // namespace
+
 void add_motion_command(CLI::App& app, const GlobalOptions&) {
-  app.add_subcommand("motion", "(not implemented yet)")->callback([] {
-    throw Error(ErrorKind::Failed, "the motion command is not implemented yet");
-  });
+  auto options = std::make_shared<MotionOptions>();
+  options->robot = motion::default_robot_model_path().string();
+  CLI::App* command = app.add_subcommand(
+      "motion", "plan the arm motions of a task plan (FCL collision model, RRT-Connect, straight lines) and write trajectories");
+  command->add_option("--env", options->environment, "environment (kitchen) JSON file")->required();
+  command->add_option("--plan", options->plan, "task plan, JSON or text form")->required();
+  command->add_option("--out", options->out, "trajectory JSON (ROS JointTrajectory layout) to write");
+  command->add_option("--csv", options->csv, "trajectory CSV to write");
+  command->add_option("--seed", options->seed, "random seed of the sampling planner (same seed, same output)")->capture_default_str();
+  command->add_option("--time-limit", options->time_limit, "seconds per RRT-Connect query")->capture_default_str()->check(CLI::PositiveNumber);
+  command->add_option("--robot", options->robot, "robot model JSON")->capture_default_str();
+  command->add_option("--library", options->library, "motion library JSON (default data/motion_library.json)");
+  command->add_flag("--find-placement", options->find_placement,
+                    "search initial object placements for which every step has a collision-free motion");
+  command->callback([options] { run(*options); });
 }
 
 }  // namespace foonkb::cli
