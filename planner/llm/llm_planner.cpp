@@ -1,0 +1,252 @@
+#include "planner/llm/llm_planner.h"
+
+#include <variant>
+
+#include "planner/llm/plan_prompt.h"
+#include "planner/llm/reply_schemas.h"
+#include "planner/task/validator.h"
+
+namespace foonkb::llm {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kReplySchema = "llm_plan_reply";
+constexpr size_t kViolationsShown = 5;
+
+// The reply's steps as plan steps (arguments named by the motion's variable order), or what is
+// wrong with the reply.
+std::variant<std::vector<task::PlanStep>, std::string> parse_reply(const std::string& content,
+                                                                     const task::MotionLibrary& library) {
+  json reply;
+  try {
+    reply = json::parse(content);
+  } catch (const json::parse_error& error) {
+    std::string message = error.what();
+    if (auto colon = message.find("] "); colon != std::string::npos) message = message.substr(colon + 2);
+    return "the reply is not JSON (" + message + ")";
+  }
+  auto violations = reply_schema(kReplySchema).validate(reply);
+  if (!violations.empty()) {
+    std::string text = "the reply does not follow the reply schema: ";
+    for (size_t i = 0; i < violations.size() && i < kViolationsShown; ++i)
+      text += (i ? "; " : "") + (violations[i].path.empty() ? "(document)" : violations[i].path) + ": " +
+              violations[i].message;
+    if (violations.size() > kViolationsShown)
+      text += "; and " + std::to_string(violations.size() - kViolationsShown) + " more";
+    return text;
+  }
+  std::vector<task::PlanStep> steps;
+  for (const json& item : reply["steps"]) {
+    task::PlanStep step;
+    step.motion = item["motion"].get<std::string>();
+    step.scene = item["scene"].get<int>();
+    const task::Motion* motion = library.find_motion(step.motion);
+    const json& arguments = item["arguments"];
+    for (size_t i = 0; i < arguments.size(); ++i) {
+      std::string name = motion && i < motion->variables.size() ? motion->variables[i].name.substr(1) : "";
+      step.arguments.emplace_back(std::move(name), arguments[i].get<std::string>());
+    }
+    steps.push_back(std::move(step));
+  }
+  return steps;
+}
+
+// A step whose argument count does not fit its motion, as a validator failure so the feedback
+// reads like every other step failure.
+std::optional<task::StepFailure> argument_count_failure(const task::PlanStep& step, size_t index,
+                                                        const task::MotionLibrary& library) {
+  const task::Motion* motion = library.find_motion(step.motion);
+  if (!motion || step.arguments.size() == motion->variables.size()) return std::nullopt;
+  std::string names;
+  for (const task::Variable& variable : motion->variables) names += (names.empty() ? "" : ", ") + variable.name;
+  return task::StepFailure{index,
+                           task::FailureKind::BadArguments,
+                           motion->name,
+                           step.arguments,
+                           {},
+                           motion->name + " takes " + std::to_string(motion->variables.size()) + " arguments (" +
+                               names + "), got " + std::to_string(step.arguments.size())};
+}
+
+std::string join_lines(const std::vector<std::string>& lines, const char* separator) {
+  std::string text;
+  for (const std::string& line : lines) text += (text.empty() ? "" : separator) + line;
+  return text;
+}
+
+json messages_json(const std::vector<ChatMessage>& messages, size_t from) {
+  json result = json::array();
+  for (size_t m = from; m < messages.size(); ++m) {
+    json parts = json::array();
+    for (const ContentPart& part : messages[m].parts)
+      parts.push_back(part.kind == ContentPart::Kind::Text ? json{{"text", part.value}} : json{{"image_url", part.value}});
+    result.push_back({{"role", messages[m].role}, {"content", std::move(parts)}});
+  }
+  return result;
+}
+
+}  // namespace
+
+LlmPlanner::LlmPlanner(ChatClient& client, const task::World& world, const task::Targets& targets,
+                       LlmPlannerSettings settings)
+    : client_(&client),
+      world_(&world),
+      targets_(&targets),
+      settings_(settings),
+      offline_(world, targets, settings.offline) {}
+
+LlmPlanResult LlmPlanner::plan() {
+  const task::Validator validator(*world_);
+  const task::MotionLibrary& library = world_->library();
+  const size_t scene_count = targets_->scenes.size();
+  auto advance = [&](const task::State& state, size_t scene) {
+    while (scene < scene_count && offline_.satisfied(state, scene)) ++scene;
+    return scene;
+  };
+
+  const json schema_for_model = response_format_schema(kReplySchema);
+  const PlanPrompt prompt = plan_prompt(*world_, *targets_, schema_for_model);
+  ChatRequest request;
+  request.messages = {ChatMessage::system(prompt.system), ChatMessage::user(prompt.user)};
+  request.reply_format = ReplyFormat{"plan_reply", schema_for_model, true};
+
+  LlmPlanResult result;
+  result.plan.recipe = targets_->recipe;
+  LlmPlanReport& report = result.report;
+  json rounds = json::array();
+  task::State state = world_->initial_state();
+  size_t next_scene = advance(state, 0);  // 0-based: the first scene whose targets are not reached yet
+  size_t first_new_message = 0;
+
+  for (int round = 1; round <= settings_.max_rounds && next_scene < scene_count; ++round) {
+    ChatReply reply = client_->complete(request);
+    RoundReport round_report;
+    round_report.round = round;
+    std::string feedback;
+    auto parsed = parse_reply(reply.content, library);
+    if (auto* problem = std::get_if<std::string>(&parsed)) {
+      round_report.verdict = "malformed reply";
+      round_report.failures = {*problem};
+      feedback = "Your reply could not be used: " + *problem +
+                 ". Answer with one JSON object that follows the reply schema and nothing else. ";
+      feedback += result.plan.steps.empty()
+                      ? "Give the plan from step 1."
+                      : "Steps 1 to " + std::to_string(result.plan.steps.size()) +
+                            " of the plan hold; give the steps from step " +
+                            std::to_string(result.plan.steps.size() + 1) + " on.";
+    } else {
+      auto& steps = std::get<std::vector<task::PlanStep>>(parsed);
+      round_report.steps_proposed = steps.size();
+      std::optional<task::StepFailure> failure;
+      for (task::PlanStep& step : steps) {
+        // Steps after the last scene is reached could only undo targets; they are dropped.
+        if (next_scene >= scene_count) {
+          ++round_report.steps_ignored;
+          continue;
+        }
+        const size_t index = result.plan.steps.size();
+        failure = argument_count_failure(step, index, library);
+        if (failure) break;
+        auto resolved = validator.resolve(step, index);
+        if (auto* step_failure = std::get_if<task::StepFailure>(&resolved)) {
+          failure = std::move(*step_failure);
+          break;
+        }
+        failure = validator.step(state, std::get<task::Action>(resolved), index);
+        if (failure) break;
+        task::PlanStep accepted = validator.to_step(std::get<task::Action>(resolved));
+        accepted.scene = static_cast<int>(next_scene + 1);
+        result.plan.steps.push_back(std::move(accepted));
+        ++round_report.steps_accepted;
+        next_scene = advance(state, next_scene);
+      }
+      const std::string kitchen = "\n\nThe kitchen after the steps that hold:\n" + describe_kitchen(*world_, state);
+      if (failure) {
+        round_report.verdict = "step failed";
+        if (failure->mismatches.empty()) round_report.failures = {failure->message};
+        for (const task::Mismatch& mismatch : failure->mismatches) round_report.failures.push_back(mismatch.text);
+        feedback = task::feedback_text(*failure) + kitchen;
+      } else if (next_scene < scene_count) {
+        round_report.verdict = "targets unmet";
+        const task::Scene& scene = targets_->scenes[next_scene];
+        round_report.failures = offline_.unmet(state, next_scene);
+        feedback = "All " + std::to_string(result.plan.steps.size()) + " steps so far hold, but scene " +
+                   std::to_string(next_scene + 1) + (scene.description.empty() ? "" : " (" + scene.description + ")") +
+                   " is not reached: " + join_lines(round_report.failures, "; ") +
+                   ". Give the further steps, from step " + std::to_string(result.plan.steps.size() + 1) +
+                   " on, that reach it and the scenes after it." + kitchen;
+      } else {
+        round_report.verdict = "accepted";
+      }
+    }
+
+    rounds.push_back({{"round", round},
+                      {"messages", messages_json(request.messages, first_new_message)},
+                      {"reply", reply.content},
+                      {"finish_reason", reply.finish_reason},
+                      {"http_attempts", reply.attempts},
+                      {"verdict", round_report.verdict},
+                      {"failures", round_report.failures},
+                      {"steps_proposed", round_report.steps_proposed},
+                      {"steps_accepted", round_report.steps_accepted},
+                      {"steps_ignored", round_report.steps_ignored},
+                      {"plan_steps_after", result.plan.steps.size()},
+                      {"feedback", feedback.empty() ? json(nullptr) : json(feedback)}});
+    report.per_round.push_back(std::move(round_report));
+    report.rounds = round;
+    first_new_message = request.messages.size() + 1;  // the next round records the feedback, not this reply again
+    request.messages.push_back(ChatMessage::assistant(reply.content));
+    request.messages.push_back(ChatMessage::user(feedback));
+  }
+  report.llm_steps = result.plan.steps.size();
+  report.solved = next_scene >= scene_count;
+
+  json repair = nullptr;
+  if (!report.solved && settings_.repair) {
+    task::PlanResult repaired = offline_.plan(state, next_scene);
+    repair = {{"from_step", result.plan.steps.size() + 1},
+              {"from_scene", next_scene + 1},
+              {"solved", repaired.solved},
+              {"steps", repaired.plan.steps.size()},
+              {"reason", repaired.reason}};
+    if (repaired.solved) {
+      for (task::PlanStep& step : repaired.plan.steps) result.plan.steps.push_back(std::move(step));
+      report.repaired = true;
+      report.repaired_steps = repaired.plan.steps.size();
+      report.solved = true;
+    } else {
+      report.failure = "the LLM gave no valid plan in " + std::to_string(report.rounds) +
+                       " rounds and the offline repair failed: " + repaired.reason;
+    }
+  } else if (!report.solved) {
+    std::string last = report.per_round.empty() || report.per_round.back().failures.empty()
+                           ? "no rounds were allowed"
+                           : report.per_round.back().failures.front();
+    report.failure = "no valid plan after " + std::to_string(report.rounds) + " rounds (repair off); last: " + last;
+  }
+
+  result.transcript = {{"format", "foonkb-llm-transcript/1"},
+                       {"recipe", targets_->recipe},
+                       {"targets", targets_->file},
+                       {"environment", world_->environment().file},
+                       {"motion_library", library.file()},
+                       {"client", client_->settings().describe()},
+                       {"endpoint", client_->endpoint()},
+                       {"planner", {{"max_rounds", settings_.max_rounds}, {"repair", settings_.repair}}},
+                       {"response_format", client_->request_body(ChatRequest{{}, request.reply_format})["response_format"]},
+                       {"rounds", std::move(rounds)},
+                       {"repair", std::move(repair)},
+                       {"result",
+                        {{"solved", report.solved},
+                         {"rounds", report.rounds},
+                         {"steps", result.plan.steps.size()},
+                         {"llm_steps", report.llm_steps},
+                         {"repaired", report.repaired},
+                         {"repaired_steps", report.repaired_steps},
+                         {"failure", report.failure}}}};
+  return result;
+}
+
+}  // namespace foonkb::llm

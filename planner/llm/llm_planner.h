@@ -1,0 +1,71 @@
+// LlmPlanner: the paper's loop. The LLM proposes the actions for a recipe's scenes; every reply is
+// parsed and checked against the reply schema, then each step is checked by the FOON validator
+// from the state the accepted steps reached. A malformed reply, a failed step or targets left
+// unmet is a failed round: the reason goes back to the LLM as feedback and it re-plans from the
+// failed step (the steps before it are kept). After max_rounds failed rounds the offline planner
+// repairs the rest of the plan from where the accepted steps left the kitchen, unless repair is
+// off. The result carries the plan, a report and the whole transcript (prompts, replies,
+// verdicts; never the API key). Network failures are not rounds: they throw Error(Failed).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "planner/llm/chat_client.h"
+#include "planner/task/offline_planner.h"
+#include "planner/task/plan.h"
+#include "planner/task/targets.h"
+#include "planner/task/world.h"
+
+namespace foonkb::llm {
+
+struct LlmPlannerSettings {
+  int max_rounds = 5;  // LLM replies at most, the first included
+  bool repair = true;  // after max_rounds failed rounds, the offline planner finishes the plan
+  task::PlannerSettings offline;
+};
+
+struct RoundReport {
+  int round = 0;                   // 1-based
+  std::string verdict;             // "accepted", "malformed reply", "step failed", "targets unmet"
+  size_t steps_proposed = 0;       // in this reply
+  size_t steps_accepted = 0;       // of them, those that held
+  size_t steps_ignored = 0;        // of them, those after the last scene was reached (dropped)
+  std::vector<std::string> failures;  // what was wrong, one line each (empty when accepted)
+};
+
+struct LlmPlanReport {
+  bool solved = false;  // the plan holds and reaches every scene's targets
+  int rounds = 0;
+  std::vector<RoundReport> per_round;
+  size_t llm_steps = 0;       // steps of the plan that came from the LLM
+  bool repaired = false;      // the offline planner finished the plan
+  size_t repaired_steps = 0;
+  std::string failure;        // why not solved
+};
+
+struct LlmPlanResult {
+  task::Plan plan;            // the accepted steps (plus the repair), with their scenes
+  LlmPlanReport report;
+  nlohmann::json transcript;  // format "foonkb-llm-transcript/1"
+};
+
+class LlmPlanner {
+ public:
+  // The world and targets must outlive the planner. Compiling the targets may throw
+  // Error(BadInput) (a target naming a thing the kitchen lacks).
+  LlmPlanner(ChatClient& client, const task::World& world, const task::Targets& targets,
+             LlmPlannerSettings settings = {});
+
+  LlmPlanResult plan();
+
+ private:
+  ChatClient* client_;
+  const task::World* world_;
+  const task::Targets* targets_;
+  LlmPlannerSettings settings_;
+  task::OfflinePlanner offline_;
+};
+
+}  // namespace foonkb::llm
