@@ -1,0 +1,410 @@
+// The LLM re-planning loop against the loopback OpenAI-compatible server (real HTTP on 127.0.0.1)
+// with scripted replies. Gyudon replays a hand-written correct plan (tests/support/gyudon_plan.txt),
+// so no test waits on offline planning of the long recipe; the offline repair runs on beef stir-fry.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <sstream>
+
+#include "planner/llm/llm_planner.h"
+#include "planner/llm/reply_schemas.h"
+#include "planner/task/environment.h"
+#include "planner/task/motion_library.h"
+#include "planner/task/offline_planner.h"
+#include "planner/task/validator.h"
+#include "src/model/error.h"
+#include "tests/support/openai_test_server.h"
+
+using namespace foonkb;
+using foonkb::test::OpenAiTestServer;
+using nlohmann::json;
+
+namespace {
+
+const std::string kData = std::string(FOONKB_SOURCE_DIR) + "/data";
+
+// The paper's kitchen and one recipe, loaded from the project's data files.
+struct Kitchen {
+  explicit Kitchen(const std::string& recipe)
+      : targets(task::Targets::load(kData + "/recipes/" + recipe + "/targets.json", library)) {}
+  task::MotionLibrary library = task::MotionLibrary::load(kData + "/motion_library.json");
+  task::Environment environment = task::Environment::load(kData + "/environments/dual_ur3e.json", library);
+  task::Targets targets;
+  task::World world{library, environment};
+};
+
+// A plan in the text form, its steps numbered with the scene each works towards: the first scene
+// whose targets do not hold yet when the step runs (steps after the last scene keep the last).
+task::Plan plan_from_text(const Kitchen& kitchen, const std::string& text, const std::string& file) {
+  task::Plan plan = task::parse_plan_text(text, file, kitchen.library);
+  const task::Validator validator(kitchen.world);
+  const task::OfflinePlanner goals(kitchen.world, kitchen.targets);
+  const size_t scenes = kitchen.targets.scenes.size();
+  task::State state = kitchen.world.initial_state();
+  size_t scene = 0;
+  for (size_t i = 0; i < plan.steps.size(); ++i) {
+    while (scene < scenes && goals.satisfied(state, scene)) ++scene;
+    plan.steps[i].scene = static_cast<int>(std::min(scene, scenes - 1) + 1);
+    plan.steps[i].line = 0;
+    auto resolved = validator.resolve(plan.steps[i], i);
+    if (auto* action = std::get_if<task::Action>(&resolved)) validator.step(state, *action, i);
+  }
+  return plan;
+}
+
+struct Gyudon : Kitchen {
+  Gyudon() : Kitchen("gyudon") {
+    std::ifstream file(std::string(FOONKB_SOURCE_DIR) + "/tests/support/gyudon_plan.txt");
+    std::stringstream text;
+    text << file.rdbuf();
+    correct = plan_from_text(*this, text.str(), "tests/support/gyudon_plan.txt");
+  }
+  task::Plan correct;  // what a perfect LLM would answer
+};
+
+const Gyudon& kitchen() {
+  static const Gyudon instance;
+  return instance;
+}
+
+// A short recipe for the tests that run the offline repair.
+const Kitchen& stir_fry() {
+  static const Kitchen instance("beef_stir_fry");
+  return instance;
+}
+
+json step_json(const task::PlanStep& step) {
+  json arguments = json::array();
+  for (const auto& argument : step.arguments) arguments.push_back(argument.second);
+  return {{"scene", step.scene}, {"motion", step.motion}, {"arguments", arguments}};
+}
+
+// A reply in the reply schema with the steps [from, to) of `plan`.
+std::string reply_with(const std::vector<task::PlanStep>& steps, size_t from = 0, size_t to = SIZE_MAX) {
+  json reply = {{"thoughts", "Scene by scene, freeing a hand before each pick."}, {"steps", json::array()}};
+  for (size_t i = from; i < std::min(to, steps.size()); ++i) reply["steps"].push_back(step_json(steps[i]));
+  return reply.dump();
+}
+
+llm::ChatSettings settings_for(const OpenAiTestServer& server) {
+  llm::ChatSettings settings;
+  settings.base_url = server.base_url();
+  settings.model = "test-model";
+  settings.initial_backoff = std::chrono::milliseconds(10);
+  settings.total_timeout = std::chrono::milliseconds(5000);
+  return settings;
+}
+
+llm::LlmPlanResult run(OpenAiTestServer& server, llm::LlmPlannerSettings planner_settings = {},
+                       llm::ChatSettings chat_settings = {}, const Kitchen& in = kitchen()) {
+  if (chat_settings.base_url.empty()) chat_settings = settings_for(server);
+  llm::ChatClient client(chat_settings);
+  llm::LlmPlanner planner(client, in.world, in.targets, planner_settings);
+  return planner.plan();
+}
+
+// The whole plan holds from the kitchen's start and every scene's targets hold in turn.
+void check_valid(const task::Plan& plan, const Kitchen& in = kitchen()) {
+  task::Validator validator(in.world);
+  task::ValidationResult validation = validator.validate(plan);
+  REQUIRE(validation.ok());
+  task::OfflinePlanner goals(in.world, in.targets);
+  size_t scene = 0;
+  task::State state = in.world.initial_state();
+  auto advance = [&] {
+    while (scene < in.targets.scenes.size() && goals.satisfied(state, scene)) ++scene;
+  };
+  advance();
+  for (const task::PlanStep& step : plan.steps) {
+    auto resolved = validator.resolve(step, 0);
+    REQUIRE(std::holds_alternative<task::Action>(resolved));
+    REQUIRE_FALSE(validator.step(state, std::get<task::Action>(resolved), 0));
+    advance();
+  }
+  CHECK(scene == in.targets.scenes.size());
+}
+
+std::string last_user_message(const json& body) {
+  const json& messages = body["messages"];
+  for (auto message = messages.rbegin(); message != messages.rend(); ++message)
+    if ((*message)["role"] == "user") return (*message)["content"].get<std::string>();
+  return "";
+}
+
+// The step index and the plan with that step's hand swapped, at the first step where the swap
+// breaks that very step (the validator must then name the hand).
+std::pair<size_t, std::vector<task::PlanStep>> wrong_hand(const task::Plan& plan) {
+  task::Validator validator(kitchen().world);
+  for (size_t i = 0; i < plan.steps.size(); ++i) {
+    std::vector<task::PlanStep> steps = plan.steps;
+    for (auto& [name, value] : steps[i].arguments)
+      if (name == "hand") value = value == "Left hand" ? "Right hand" : "Left hand";
+    const task::ValidationResult validation = validator.validate(task::Plan{plan.recipe, steps});
+    if (validation.failure && validation.failure->step == i) return {i, steps};
+  }
+  FAIL("no step where a swapped hand breaks the plan");
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("the gyudon fixture is a plan that holds and reaches every scene") {
+  REQUIRE(kitchen().correct.steps.size() == 32);
+  check_valid(kitchen().correct);
+}
+
+TEST_CASE("a correct reply is accepted in one round, and the request carries the schema") {
+  OpenAiTestServer server;
+  server.enqueue(OpenAiTestServer::assistant(reply_with(kitchen().correct.steps)));
+  llm::LlmPlanResult result = run(server);
+  CHECK(result.report.solved);
+  CHECK(result.report.rounds == 1);
+  CHECK_FALSE(result.report.repaired);
+  CHECK(result.report.llm_steps == kitchen().correct.steps.size());
+  REQUIRE(result.plan.steps.size() == kitchen().correct.steps.size());
+  for (size_t i = 0; i < result.plan.steps.size(); ++i) {
+    CHECK(result.plan.steps[i].motion == kitchen().correct.steps[i].motion);
+    CHECK(result.plan.steps[i].arguments == kitchen().correct.steps[i].arguments);
+    CHECK(result.plan.steps[i].scene == kitchen().correct.steps[i].scene);
+  }
+  check_valid(result.plan);
+
+  auto requests = server.requests();
+  REQUIRE(requests.size() == 1);
+  json body = requests[0].json();
+  CHECK(body["model"] == "test-model");
+  REQUIRE(body["messages"].size() == 2);
+  CHECK(body["messages"][0]["role"] == "system");
+  std::string system = body["messages"][0]["content"];
+  CHECK(system.find("FOON") != std::string::npos);
+  CHECK(system.find("Think step by step") != std::string::npos);
+  CHECK(system.find("Constraints") != std::string::npos);
+  std::string user = body["messages"][1]["content"];
+  CHECK(user.find("- Pick(?object: ingredient or container or tool, ?hand: hand") != std::string::npos);
+  CHECK(user.find("- onion (ingredient): place Left storage, status whole") != std::string::npos);
+  CHECK(user.find("Scene 4") != std::string::npos);
+  CHECK(user.find("onion: place frying pan, status cut") != std::string::npos);
+  CHECK(user.find("Example") != std::string::npos);
+  json schema = llm::response_format_schema("llm_plan_reply");
+  CHECK(user.find(schema.dump(2)) != std::string::npos);  // the schema pasted into the prompt
+  CHECK(body["response_format"]["type"] == "json_schema");
+  CHECK(body["response_format"]["json_schema"]["name"] == "plan_reply");
+  CHECK(body["response_format"]["json_schema"]["strict"] == true);
+  CHECK(body["response_format"]["json_schema"]["schema"] == schema);
+}
+
+TEST_CASE("a wrong hand is fed back, naming the hand, and the LLM re-plans from that step") {
+  const auto& correct = kitchen().correct.steps;
+  auto [bad_step, with_wrong_hand] = wrong_hand(kitchen().correct);
+  std::string wrong = *with_wrong_hand[bad_step].argument("hand");
+  OpenAiTestServer server;
+  server.enqueue(OpenAiTestServer::assistant(reply_with(with_wrong_hand)));
+  server.enqueue(OpenAiTestServer::assistant(reply_with(correct, bad_step)));
+  llm::LlmPlanResult result = run(server);
+  CHECK(result.report.solved);
+  CHECK(result.report.rounds == 2);
+  REQUIRE(result.report.per_round.size() == 2);
+  CHECK(result.report.per_round[0].verdict == "step failed");
+  CHECK(result.report.per_round[0].steps_accepted == bad_step);
+  CHECK(result.report.per_round[1].verdict == "accepted");
+  CHECK(result.plan.steps.size() == correct.size());
+  check_valid(result.plan);
+
+  auto requests = server.requests();
+  REQUIRE(requests.size() == 2);
+  json second = requests[1].json();
+  REQUIRE(second["messages"].size() == 4);
+  CHECK(second["messages"][2]["role"] == "assistant");
+  std::string feedback = last_user_message(second);
+  INFO(feedback);
+  CHECK(feedback.find("Step " + std::to_string(bad_step + 1) + " (") == 0);
+  CHECK(feedback.find(wrong + " must") != std::string::npos);
+  CHECK(feedback.find("from step " + std::to_string(bad_step + 1)) != std::string::npos);
+  CHECK(feedback.find("The kitchen after the steps that hold") != std::string::npos);
+  // The transcript keeps the verdict and the feedback of the failed round.
+  CHECK(result.transcript["rounds"][0]["verdict"] == "step failed");
+  CHECK(result.transcript["rounds"][0]["feedback"] == feedback);
+}
+
+TEST_CASE("a reply that is not JSON, or not in the schema, is a failed round with its own feedback") {
+  const auto& correct = kitchen().correct.steps;
+  OpenAiTestServer server;
+  server.enqueue(OpenAiTestServer::assistant("Sure! First pick up the knife with the right hand."));
+  server.enqueue(OpenAiTestServer::assistant(R"({"thoughts": "", "steps": "Pick | knife"})"));
+  server.enqueue(OpenAiTestServer::assistant(reply_with(correct)));
+  llm::LlmPlanResult result = run(server);
+  CHECK(result.report.solved);
+  CHECK(result.report.rounds == 3);
+  CHECK(result.report.per_round[0].verdict == "malformed reply");
+  CHECK(result.report.per_round[1].verdict == "malformed reply");
+  auto requests = server.requests();
+  REQUIRE(requests.size() == 3);
+  std::string not_json = last_user_message(requests[1].json());
+  CHECK(not_json.find("the reply is not JSON") != std::string::npos);
+  CHECK(not_json.find("Give the plan from step 1.") != std::string::npos);
+  std::string off_schema = last_user_message(requests[2].json());
+  CHECK(off_schema.find("does not follow the reply schema: /steps: expected array, got string") != std::string::npos);
+}
+
+TEST_CASE("a plan that stops short gets the unmet targets back and is continued") {
+  const auto& correct = kitchen().correct.steps;
+  const size_t half = correct.size() / 2;
+  OpenAiTestServer server;
+  server.enqueue(OpenAiTestServer::assistant(reply_with(correct, 0, half)));
+  server.enqueue(OpenAiTestServer::assistant(reply_with(correct, half)));
+  llm::LlmPlanResult result = run(server);
+  CHECK(result.report.solved);
+  CHECK(result.report.per_round.at(0).verdict == "targets unmet");
+  CHECK_FALSE(result.report.per_round.at(0).failures.empty());
+  std::string feedback = last_user_message(server.requests().at(1).json());
+  CHECK(feedback.find("All " + std::to_string(half) + " steps so far hold, but scene") == 0);
+  CHECK(feedback.find("from step " + std::to_string(half + 1) + " on") != std::string::npos);
+  check_valid(result.plan);
+}
+
+TEST_CASE("a reply that never recovers ends at the round limit, then the offline planner repairs") {
+  // Three good steps, then a motion the library does not have, every round.
+  std::vector<task::PlanStep> steps =
+      plan_from_text(stir_fry(),
+                     "Pick | frying pan | Left hand | Right storage\n"
+                     "Place | frying pan | Left hand | stove\n"
+                     "Pick | meat tray | Left hand | Left storage\n",
+                     "three_steps.txt")
+          .steps;
+  steps.push_back(task::PlanStep{"Teleport", {{"", "beef"}, {"", "frying pan"}}, 2, 0});
+  SECTION("with repair") {
+    OpenAiTestServer server;
+    server.enqueue(OpenAiTestServer::assistant(reply_with(steps)));
+    for (int i = 0; i < 3; ++i) server.enqueue(OpenAiTestServer::assistant(reply_with({steps.back()})));
+    llm::LlmPlannerSettings settings;
+    settings.max_rounds = 4;
+    llm::LlmPlanResult result = run(server, settings, {}, stir_fry());
+    CHECK(server.requests().size() == 4);
+    CHECK(result.report.rounds == 4);
+    for (const auto& round : result.report.per_round) CHECK(round.verdict == "step failed");
+    CHECK(result.report.per_round[0].failures.at(0).find("unknown motion 'Teleport'") != std::string::npos);
+    CHECK(result.report.llm_steps == 3);
+    CHECK(result.report.repaired);
+    CHECK(result.report.solved);
+    CHECK(result.report.repaired_steps == result.plan.steps.size() - 3);
+    CHECK(result.report.repaired_steps > 0);
+    for (size_t i = 0; i < 3; ++i) CHECK(result.plan.steps[i].arguments == steps[i].arguments);
+    CHECK(result.transcript["repair"]["from_step"] == 4);
+    CHECK(result.transcript["repair"]["solved"] == true);
+    check_valid(result.plan, stir_fry());
+  }
+  SECTION("without repair the failure is reported") {
+    OpenAiTestServer server;
+    for (int i = 0; i < 5; ++i) server.enqueue(OpenAiTestServer::assistant(reply_with(steps, 3)));
+    llm::LlmPlannerSettings settings;
+    settings.repair = false;
+    llm::LlmPlanResult result = run(server, settings);
+    CHECK(server.requests().size() == 5);  // the default round limit
+    CHECK(result.report.rounds == 5);
+    CHECK_FALSE(result.report.solved);
+    CHECK_FALSE(result.report.repaired);
+    CHECK(result.plan.steps.empty());
+    CHECK(result.report.failure.find("no valid plan after 5 rounds (repair off)") == 0);
+    CHECK(result.report.failure.find("Teleport") != std::string::npos);
+    CHECK(result.transcript["repair"].is_null());
+    CHECK(result.transcript["result"]["solved"] == false);
+  }
+}
+
+TEST_CASE("steps after the last scene is reached are dropped, so they cannot undo a target") {
+  std::vector<task::PlanStep> steps = kitchen().correct.steps;
+  // Pouring the rice bowl onto the plate would undo the last scene.
+  const task::Plan extra = plan_from_text(kitchen(),
+                                          "Place | frying pan | Right hand | Workspace\n"
+                                          "Pick | rice bowl | Right hand | Left storage\n"
+                                          "Pour | rice bowl | Right hand | plate\n",
+                                          "extra.txt");
+  steps.insert(steps.end(), extra.steps.begin(), extra.steps.end());
+  OpenAiTestServer server;
+  server.enqueue(OpenAiTestServer::assistant(reply_with(steps)));
+  llm::LlmPlanResult result = run(server);
+  CHECK(result.report.solved);
+  CHECK(result.report.rounds == 1);
+  REQUIRE(result.report.per_round.size() == 1);
+  CHECK(result.report.per_round[0].steps_proposed == steps.size());
+  CHECK(result.report.per_round[0].steps_accepted == kitchen().correct.steps.size());
+  CHECK(result.report.per_round[0].steps_ignored == 3);
+  CHECK(result.transcript["rounds"][0]["steps_ignored"] == 3);
+  CHECK(result.plan.steps.size() == kitchen().correct.steps.size());
+  check_valid(result.plan);
+}
+
+TEST_CASE("a 429 is retried after the server's Retry-After, inside the round") {
+  OpenAiTestServer server;
+  OpenAiTestServer::Reply busy = OpenAiTestServer::error(429, "rate limit reached");
+  busy.headers.emplace_back("Retry-After", "0");
+  server.enqueue(busy);
+  server.enqueue(busy);
+  server.enqueue(OpenAiTestServer::assistant(reply_with(kitchen().correct.steps)));
+  llm::LlmPlanResult result = run(server);
+  CHECK(result.report.solved);
+  CHECK(result.report.rounds == 1);
+  CHECK(server.requests().size() == 3);
+  CHECK(result.transcript["rounds"][0]["http_attempts"] == 3);
+
+  // With the retries spent, the 429 is an error that names the status, not a failed round.
+  server.enqueue(busy);
+  server.enqueue(busy);
+  llm::ChatSettings settings = settings_for(server);
+  settings.max_retries = 1;
+  try {
+    run(server, {}, settings);
+    FAIL("a rate-limited server did not fail the run");
+  } catch (const Error& error) {
+    CHECK(error.kind() == ErrorKind::Failed);
+    CHECK(std::string(error.what()).find("429") != std::string::npos);
+  }
+  CHECK(server.pending() == 0);
+}
+
+TEST_CASE("an HTTP 500 is retried inside the round, and a stalled server is a clear error") {
+  OpenAiTestServer server;
+  server.enqueue(OpenAiTestServer::error(500, "overloaded"));
+  server.enqueue(OpenAiTestServer::assistant(reply_with(kitchen().correct.steps)));
+  llm::LlmPlanResult result = run(server);
+  CHECK(result.report.solved);
+  CHECK(result.report.rounds == 1);
+  CHECK(result.transcript["rounds"][0]["http_attempts"] == 2);
+
+  auto stalled = OpenAiTestServer::assistant(reply_with(kitchen().correct.steps));
+  stalled.delay = std::chrono::milliseconds(10'000);
+  server.enqueue(stalled);
+  llm::ChatSettings settings = settings_for(server);
+  settings.total_timeout = std::chrono::milliseconds(300);
+  try {
+    run(server, {}, settings);
+    FAIL("a stalled server did not fail the run");
+  } catch (const Error& error) {
+    CHECK(error.kind() == ErrorKind::Failed);
+    CHECK(std::string(error.what()).find("no answer within the timeout") != std::string::npos);
+  }
+}
+
+TEST_CASE("the transcript has prompts, replies and verdicts, and never the API key") {
+  auto [bad_step, with_wrong_hand] = wrong_hand(kitchen().correct);
+  OpenAiTestServer server;
+  server.enqueue(OpenAiTestServer::assistant(reply_with(with_wrong_hand)));
+  server.enqueue(OpenAiTestServer::assistant(reply_with(kitchen().correct.steps, bad_step)));
+  llm::ChatSettings settings = settings_for(server);
+  settings.api_key = "sk-transcript-secret-42";
+  llm::LlmPlanResult result = run(server, {}, settings);
+  CHECK(server.requests().at(0).headers.at("authorization") == "Bearer sk-transcript-secret-42");
+  const json& transcript = result.transcript;
+  CHECK(transcript.dump().find("sk-transcript-secret-42") == std::string::npos);
+  CHECK(transcript["format"] == "foonkb-llm-transcript/1");
+  CHECK(transcript["client"]["model"] == "test-model");
+  REQUIRE(transcript["rounds"].size() == 2);
+  CHECK(transcript["rounds"][0]["messages"].size() == 2);  // system and user prompt
+  CHECK(transcript["rounds"][0]["messages"][0]["role"] == "system");
+  CHECK(transcript["rounds"][1]["messages"].size() == 1);  // the feedback only
+  CHECK(transcript["rounds"][1]["messages"][0]["content"][0]["text"] == transcript["rounds"][0]["feedback"]);
+  CHECK(transcript["rounds"][0]["reply"] == reply_with(with_wrong_hand));
+  CHECK(transcript["rounds"][1]["verdict"] == "accepted");
+  CHECK(transcript["result"]["solved"] == true);
+  CHECK(transcript["response_format"]["json_schema"]["name"] == "plan_reply");
+}
