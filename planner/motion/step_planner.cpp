@@ -263,6 +263,9 @@ StepMotion StepPlanner::plan(const task::PlanStep& step, int index, Kitchen& kit
     manipulation.in_name = "approach";
     manipulation.out_name = "retreat";
     manipulation.allowed = {{gripper, object.name}};
+    // Lifted out of a container it rests in, it slides along the container's walls and floor.
+    const KitchenObject* container = kitchen.find(object.place);
+    if (container && container->type == "container") manipulation.allowed.push_back({object.name, container->name});
     manipulation.attach = object.name;
   } else if (motion_name == "place") {
     const KitchenObject& object = held();
