@@ -1,0 +1,226 @@
+// Task planning speed and the paper's table. For every recipe in data/recipes/*/targets.json in the
+// dual UR3e kitchen: offline plan time (targets compiled and plan searched, as `foonkb plan` does)
+// p50/p99 and plans per second; validator steps checked per second over the offline plans, on
+// resolved actions (the planners' hot path) and on named steps (`foonkb validate`); then the table
+// (recipes planned, success rate, re-planning rounds) for the offline planner and, when an
+// endpoint is given, for the LLM with validation feedback (`llm`: at most --max-rounds replies, no
+// offline repair, so a success is the LLM's own) and without (`llm --no-validate`: its first reply,
+// judged by the validator afterwards). Run from the project root. One line per figure.
+// Usage: plan_bench [--runs N] [--seconds S] [--max-expansions N] [--recipe NAME]...
+//                   [--llm-url URL] [--model M] [--max-rounds N] [--timeout S]
+// The endpoint also comes from FOONKB_LLM_URL / FOONKB_LLM_MODEL, the key from FOONKB_LLM_API_KEY.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/llm/chat_client.h"
+#include "planner/llm/llm_planner.h"
+#include "planner/task/environment.h"
+#include "planner/task/motion_library.h"
+#include "planner/task/offline_planner.h"
+#include "planner/task/validator.h"
+#include "src/model/error.h"
+
+using namespace foonkb;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+struct BenchOptions {
+  size_t runs = 50;             // offline plans per recipe at most
+  double seconds = 2.0;         // offline time per recipe at most (at least 3 runs when a plan is fast)
+  size_t max_expansions = task::PlannerSettings{}.max_expansions;
+  std::vector<std::string> recipes;  // empty: every folder in data/recipes
+  llm::ChatSettings chat;
+  int max_rounds = llm::LlmPlannerSettings{}.max_rounds;
+};
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+double percentile(std::vector<double> values, double fraction) {
+  std::sort(values.begin(), values.end());
+  const size_t index = static_cast<size_t>(fraction * static_cast<double>(values.size() - 1) + 0.5);
+  return values[std::min(index, values.size() - 1)];
+}
+
+BenchOptions parse_options(int argc, char** argv) {
+  BenchOptions options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw Error(ErrorKind::Usage, flag + " needs a value");
+      return argv[++i];
+    };
+    if (flag == "--runs") options.runs = std::max<size_t>(1, std::stoul(value()));
+    else if (flag == "--seconds") options.seconds = std::stod(value());
+    else if (flag == "--max-expansions") options.max_expansions = std::stoul(value());
+    else if (flag == "--recipe") options.recipes.push_back(value());
+    else if (flag == "--llm-url") options.chat.base_url = value();
+    else if (flag == "--model") options.chat.model = value();
+    else if (flag == "--max-rounds") options.max_rounds = std::stoi(value());
+    else if (flag == "--timeout") options.chat.total_timeout = std::chrono::milliseconds(std::stol(value()) * 1000);
+    else throw Error(ErrorKind::Usage, "unknown argument " + flag);
+  }
+  options.chat.fill_from_environment();
+  return options;
+}
+
+struct Recipe {
+  std::string name;
+  task::Targets targets;
+  std::optional<task::PlanResult> offline;  // the first offline plan
+};
+
+// One row of the paper's table.
+struct TableRow {
+  std::string planner;
+  size_t recipes = 0, planned = 0;
+  double rounds = 0;  // re-planning rounds, summed over the recipes
+  double seconds = 0;
+};
+
+void print_row(const TableRow& row) {
+  std::printf("table %-18s recipes planned %zu/%zu, success rate %.0f%%, re-planning rounds %.2f per recipe, %.3f s per recipe\n",
+              row.planner.c_str(), row.planned, row.recipes,
+              row.recipes ? 100.0 * static_cast<double>(row.planned) / static_cast<double>(row.recipes) : 0.0,
+              row.recipes ? row.rounds / static_cast<double>(row.recipes) : 0.0,
+              row.recipes ? row.seconds / static_cast<double>(row.recipes) : 0.0);
+}
+
+TableRow bench_offline(const task::World& world, std::vector<Recipe>& recipes, const BenchOptions& options) {
+  task::PlannerSettings settings;
+  settings.max_expansions = options.max_expansions;
+  TableRow row{"offline", recipes.size(), 0, 0, 0};
+  for (Recipe& recipe : recipes) {
+    std::vector<double> times;
+    const auto budget_start = Clock::now();
+    while (times.size() < options.runs && (times.size() < 3 || seconds_since(budget_start) < options.seconds)) {
+      const auto start = Clock::now();
+      task::PlanResult result = task::OfflinePlanner(world, recipe.targets, settings).plan();
+      times.push_back(seconds_since(start));
+      if (!recipe.offline) recipe.offline = std::move(result);
+      if (times.back() > options.seconds) break;  // a slow plan is timed once
+    }
+    const task::PlanResult& first = *recipe.offline;
+    double total = 0;
+    for (double t : times) total += t;
+    std::printf("offline %-14s %s, %zu steps, %zu states expanded; %zu runs: p50 %.3f ms, p99 %.3f ms, %.1f plans/s\n",
+                recipe.name.c_str(), first.solved ? "solved" : ("NOT solved (" + first.reason + ")").c_str(),
+                first.plan.steps.size(), first.expansions, times.size(), percentile(times, 0.5) * 1e3,
+                percentile(times, 0.99) * 1e3, static_cast<double>(times.size()) / total);
+    if (first.solved) ++row.planned;
+    row.seconds += percentile(times, 0.5);
+  }
+  return row;
+}
+
+void bench_validator(const task::World& world, const std::vector<Recipe>& recipes) {
+  const task::Validator validator(world);
+  std::vector<const task::PlanResult*> plans;
+  for (const Recipe& recipe : recipes)
+    if (recipe.offline && recipe.offline->solved && !recipe.offline->actions.empty()) plans.push_back(&*recipe.offline);
+  if (plans.empty()) {
+    std::printf("validator: no offline plan to check\n");
+    return;
+  }
+  // Resolved actions, as the planners check them.
+  size_t steps = 0, failures = 0;
+  const auto start = Clock::now();
+  while (seconds_since(start) < 1.0) {
+    for (int repeat = 0; repeat < 100; ++repeat)
+      for (const task::PlanResult* plan : plans) {
+        task::State state = world.initial_state();
+        for (size_t i = 0; i < plan->actions.size(); ++i)
+          if (validator.step(state, plan->actions[i], i)) ++failures;
+        steps += plan->actions.size();
+      }
+  }
+  const double elapsed = seconds_since(start);
+  std::printf("validator resolved actions: %zu steps in %.3f s, %.2f M steps/s (%zu failures, must be 0)\n", steps,
+              elapsed, static_cast<double>(steps) / elapsed / 1e6, failures);
+  // Named steps, as `foonkb validate` checks a plan file.
+  size_t named = 0;
+  const auto named_start = Clock::now();
+  while (seconds_since(named_start) < 1.0)
+    for (const task::PlanResult* plan : plans) {
+      if (!validator.validate(plan->plan).ok()) ++failures;
+      named += plan->plan.steps.size();
+    }
+  const double named_elapsed = seconds_since(named_start);
+  std::printf("validator named steps: %zu steps in %.3f s, %.2f M steps/s (%zu failures, must be 0)\n", named,
+              named_elapsed, static_cast<double>(named) / named_elapsed / 1e6, failures);
+}
+
+// `validate`: feedback and re-planning for up to max_rounds replies; otherwise the first reply only.
+TableRow bench_llm(const task::World& world, const std::vector<Recipe>& recipes, const BenchOptions& options,
+                   bool validate) {
+  TableRow row{validate ? "llm" : "llm --no-validate", recipes.size(), 0, 0, 0};
+  llm::ChatClient client(options.chat);
+  llm::LlmPlannerSettings settings;
+  settings.max_rounds = validate ? options.max_rounds : 1;
+  settings.repair = false;
+  settings.offline.max_expansions = options.max_expansions;
+  for (const Recipe& recipe : recipes) {
+    const auto start = Clock::now();
+    try {
+      llm::LlmPlanResult result = llm::LlmPlanner(client, world, recipe.targets, settings).plan();
+      const double elapsed = seconds_since(start);
+      const int replanning = std::max(0, result.report.rounds - 1);
+      std::printf("%-17s %-14s %s, %d rounds, %zu steps, %.1f s%s%s\n", row.planner.c_str(), recipe.name.c_str(),
+                  result.report.solved ? "solved" : "NOT solved", result.report.rounds, result.plan.steps.size(), elapsed,
+                  result.report.solved ? "" : ": ", result.report.failure.c_str());
+      if (result.report.solved) ++row.planned;
+      row.rounds += replanning;
+      row.seconds += elapsed;
+    } catch (const Error& error) {
+      row.seconds += seconds_since(start);
+      std::printf("%-17s %-14s failed: %s\n", row.planner.c_str(), recipe.name.c_str(), error.what());
+    }
+  }
+  return row;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const BenchOptions options = parse_options(argc, argv);
+    const std::filesystem::path data = "data";
+    if (!std::filesystem::is_directory(data / "recipes")) {
+      std::fprintf(stderr, "plan_bench: run from the project root (data/recipes not found)\n");
+      return 1;
+    }
+    const task::MotionLibrary library = task::MotionLibrary::load(data / "motion_library.json");
+    const task::Environment environment = task::Environment::load(data / "environments" / "dual_ur3e.json", library);
+    const task::World world(library, environment);
+
+    std::vector<std::string> names = options.recipes;
+    if (names.empty())
+      for (const auto& entry : std::filesystem::directory_iterator(data / "recipes"))
+        if (std::filesystem::exists(entry.path() / "targets.json")) names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    std::vector<Recipe> recipes;
+    for (const std::string& name : names)
+      recipes.push_back(Recipe{name, task::Targets::load(data / "recipes" / name / "targets.json", library), {}});
+
+    std::vector<TableRow> table = {bench_offline(world, recipes, options)};
+    bench_validator(world, recipes);
+    if (!options.chat.base_url.empty() && !options.chat.model.empty()) {
+      table.push_back(bench_llm(world, recipes, options, true));
+      table.push_back(bench_llm(world, recipes, options, false));
+    } else {
+      std::printf("llm: no endpoint (--llm-url and --model, or FOONKB_LLM_URL and FOONKB_LLM_MODEL); rows skipped\n");
+    }
+    for (const TableRow& row : table) print_row(row);
+  } catch (const Error& error) {
+    std::fprintf(stderr, "plan_bench: %s\n", error.what());
+    return static_cast<int>(error.kind());
+  }
+  return 0;
+}
