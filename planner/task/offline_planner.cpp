@@ -1,0 +1,832 @@
+#include "planner/task/offline_planner.h"
+
+#include <algorithm>
+#include <deque>
+#include <limits>
+#include <queue>
+
+#include "src/model/error.h"
+#include "planner/task/validator.h"
+#include "src/model/identity.h"
+
+namespace foonkb::task {
+namespace {
+
+constexpr unsigned kUnreachable = std::numeric_limits<unsigned>::max();
+constexpr uint8_t kFar = 255;
+
+std::string join(const std::vector<std::string>& items, std::string_view separator) {
+  std::string text;
+  for (const std::string& item : items) text += (text.empty() ? "" : std::string(separator)) + item;
+  return text;
+}
+
+// The open-addressing table of search nodes: the node index + 1 per slot, 0 = empty.
+uint64_t hash_values(const uint16_t* values, size_t count, uint32_t scene) {
+  uint64_t hash = 1469598103934665603ull ^ scene;
+  for (size_t i = 0; i < count; ++i) {
+    hash ^= values[i];
+    hash *= 1099511628211ull;
+  }
+  return hash ^ (hash >> 29);
+}
+
+}  // namespace
+
+OfflinePlanner::OfflinePlanner(const World& world, const Targets& targets, PlannerSettings settings)
+    : world_(&world), targets_(&targets), settings_(settings) {
+  const auto& attributes = world.library().attributes();
+  value_multipliers_.assign(attributes.size(), 1);
+  for (size_t a = attributes.size(); a-- > 0;) {
+    value_multipliers_[a] = value_combinations_;
+    value_combinations_ *= attributes[a].values.size();
+  }
+  if (world.entities().size() * value_combinations_ > 0xfffe)
+    throw Error(ErrorKind::BadInput, "too many attribute values for the planner's projections", {world.library().file()});
+  edges_into_.resize(world.object_count());
+  plan_bindings();
+  for (EntityId id = 0; id < world.entities().size(); ++id)
+    if (world.entities()[id].kind == EntityKind::Hand) hands_.push_back(id);
+  // Per declared value: the use of the held tool every motion that sets it needs (0: none or mixed).
+  tool_use_for_value_.resize(attributes.size());
+  for (size_t a = 0; a < attributes.size(); ++a) {
+    tool_use_for_value_[a].assign(attributes[a].values.size(), 0);
+    for (size_t v = 0; v < attributes[a].values.size(); ++v) {
+      std::optional<uint16_t> agreed;
+      for (const CompiledMotion& motion : world.motions()) {
+        const bool sets = std::any_of(motion.effects.begin(), motion.effects.end(), [&](const CompiledEffect& effect) {
+          return effect.attribute == AttributeCode::Declared && effect.declared == a && effect.value.variable < 0 &&
+                 effect.value.literal == v;
+        });
+        if (!sets) continue;
+        uint16_t use = 0;
+        for (const CompiledCondition& held : motion.conditions) {
+          if (held.attribute != AttributeCode::Holding || held.op != ConditionOp::Equals || held.operands[0].variable < 0) continue;
+          for (const CompiledCondition& tool : motion.conditions)
+            if (tool.variable == held.operands[0].variable && tool.attribute == AttributeCode::Use &&
+                tool.op == ConditionOp::Equals && tool.operands[0].variable < 0)
+              use = tool.operands[0].literal;
+        }
+        agreed = (!agreed || *agreed == use) ? use : 0;
+      }
+      tool_use_for_value_[a][v] = agreed.value_or(0);
+    }
+  }
+
+  auto fail = [&](const std::string& path, const std::string& message) {
+    throw Error(ErrorKind::BadInput, message, Location{targets.file, 0, path});
+  };
+  const std::string& kitchen = world.environment().file;
+  for (size_t s = 0; s < targets.scenes.size(); ++s) {
+    const Scene& scene = targets.scenes[s];
+    if (!scene.relevant || scene.targets.empty()) continue;
+    CompiledScene compiled{s, {}, {}};
+    for (size_t t = 0; t < scene.targets.size(); ++t) {
+      const TargetState& target = scene.targets[t];
+      const std::string base = "/scenes/" + std::to_string(s) + "/targets/" + std::to_string(t);
+      auto entity = world.find(target.object);
+      if (!entity) fail(base + "/object", "'" + target.object + "' is not in the kitchen " + kitchen);
+      const Entity& thing = world.entities()[*entity];
+      const bool is_hand = thing.kind == EntityKind::Hand;
+      if (thing.kind == EntityKind::Region) fail(base + "/object", target.object + " is a region; it has no state");
+      for (const auto& [attribute, value] : target.attributes) {
+        const std::string path = base + "/" + (attribute == "place" || attribute == "holding" || attribute == "status"
+                                                   ? attribute
+                                                   : "attributes/" + attribute);
+        Check check{*entity, AttributeCode::Declared, 0, 0, {}, thing.name + " " + attribute + " " + value};
+        if (attribute == "holding" || attribute == "place") {
+          if ((attribute == "holding") != is_hand)
+            fail(path, is_hand ? "a hand has no place; use holding" : target.object + " is not a hand; use place");
+          check.attribute = attribute == "holding" ? AttributeCode::Holding : AttributeCode::Place;
+          if (attribute == "holding" && value == "empty") {
+            check.value = kNoEntity;
+          } else {
+            auto id = world.find(value);
+            if (!id) fail(path, "'" + value + "' is not in the kitchen " + kitchen);
+            check.value = *id;
+          }
+        } else {
+          if (is_hand) fail(path, "a hand has no " + attribute);
+          for (size_t a = 0; a < world.library().attributes().size(); ++a) {
+            const AttributeSpec& spec = world.library().attributes()[a];
+            if (spec.name != attribute) continue;
+            check.declared = static_cast<uint8_t>(a);
+            check.value = static_cast<EntityId>(std::find(spec.values.begin(), spec.values.end(), value) - spec.values.begin());
+          }
+        }
+        compiled.checks.push_back(std::move(check));
+      }
+      if (target.contents) {
+        if (thing.kind != EntityKind::Container && thing.kind != EntityKind::Machine)
+          fail(base + "/contents", target.object + " is " + std::string(kind_name(thing.kind)) + "; it has no contents");
+        Check check{*entity, AttributeCode::Contents, 0, 0, {}, ""};
+        std::vector<std::string> names;
+        for (size_t m = 0; m < target.contents->size(); ++m) {
+          auto id = world.find((*target.contents)[m]);
+          if (!id || !world.is_object(*id))
+            fail(base + "/contents/" + std::to_string(m), "'" + (*target.contents)[m] + "' is not an object of the kitchen " + kitchen);
+          check.members.push_back(*id);
+          names.push_back(world.name(*id));
+        }
+        std::sort(check.members.begin(), check.members.end());
+        check.text = thing.name + " contents {" + join(names, ", ") + "}";
+        compiled.checks.push_back(std::move(check));
+      }
+    }
+    // Per-object goals for the heuristic: its own place and attribute checks, and being inside
+    // a container whose contents are targeted.
+    std::vector<std::pair<size_t, std::vector<const Check*>>> by_object;
+    auto add_goal = [&](EntityId entity, const Check* check) {
+      const size_t object = entity - world.first_object();
+      auto found = std::find_if(by_object.begin(), by_object.end(), [&](const auto& item) { return item.first == object; });
+      if (found == by_object.end()) found = by_object.insert(by_object.end(), {object, {}});
+      found->second.push_back(check);
+    };
+    for (const Check& check : compiled.checks) {
+      if (check.attribute == AttributeCode::Place || check.attribute == AttributeCode::Declared) add_goal(check.entity, &check);
+      if (check.attribute == AttributeCode::Contents)
+        for (EntityId member : check.members) add_goal(member, &check);
+    }
+    for (auto& [object, checks] : by_object) {
+      build_projection(object);
+      std::vector<bool> goal = goal_nodes(object, checks);
+      const std::vector<uint8_t> zero(goal.size(), 0);
+      compiled.goals.push_back(ObjectGoal{object, distances_to(object, goal, zero), goal});
+    }
+    scenes_.push_back(std::move(compiled));
+  }
+  // Chains, from the last scene backwards: an object's distance through its targets of scene s and
+  // then of every later scene, in order (each later target must hold at its own scene's end).
+  for (size_t s = scenes_.size(); s-- > 0;) {
+    std::vector<ObjectGoal> chain = s + 1 < scenes_.size() ? scenes_[s + 1].chain : std::vector<ObjectGoal>{};
+    for (const ObjectGoal& goal : scenes_[s].goals) {
+      auto later = std::find_if(chain.begin(), chain.end(), [&](const ObjectGoal& item) { return item.object == goal.object; });
+      const std::vector<uint8_t> initial = later != chain.end() ? later->distance : std::vector<uint8_t>(goal.goal.size(), 0);
+      ObjectGoal linked{goal.object, distances_to(goal.object, goal.goal, initial), goal.goal};
+      if (later != chain.end()) *later = std::move(linked);
+      else chain.push_back(std::move(linked));
+    }
+    scenes_[s].chain = std::move(chain);
+  }
+}
+
+void OfflinePlanner::plan_bindings() {
+  const World& world = *world_;
+  for (const CompiledMotion& motion : world.motions()) {
+    std::vector<BindStep> steps;
+    std::vector<bool> bound(motion.variable_count, false), checked(motion.conditions.size(), false);
+    // Derivations: (target variable, source variable, how).
+    std::vector<BindStep> derivations;
+    for (const CompiledCondition& condition : motion.conditions) {
+      if (condition.op != ConditionOp::Equals || condition.operands[0].variable < 0) continue;
+      const uint8_t other = static_cast<uint8_t>(condition.operands[0].variable);
+      if (condition.attribute == AttributeCode::Place) derivations.push_back({other, condition.variable, BindStep::PlaceOf, {}});
+      if (condition.attribute == AttributeCode::Holding) derivations.push_back({other, condition.variable, BindStep::HeldBy, {}});
+    }
+    for (size_t count = 0; count < motion.variable_count; ++count) {
+      BindStep next;
+      bool found = false;
+      for (const BindStep& derivation : derivations)
+        if (!found && !bound[derivation.variable] && bound[derivation.source]) {
+          next = derivation;
+          found = true;
+        }
+      if (!found) {
+        // Enumerate the smallest domain, preferring variables others are derived from.
+        size_t best_size = std::numeric_limits<size_t>::max();
+        for (uint8_t v = 0; v < motion.variable_count; ++v) {
+          if (bound[v]) continue;
+          bool source = std::any_of(derivations.begin(), derivations.end(), [&](const BindStep& d) {
+            return d.source == v && !bound[d.variable];
+          });
+          size_t size = motion.domains[v].size() * (source ? 1 : 4);
+          if (size < best_size) {
+            best_size = size;
+            next = BindStep{v, 0, BindStep::Enumerate, {}};
+          }
+        }
+      }
+      bound[next.variable] = true;
+      next.destination = std::any_of(motion.effects.begin(), motion.effects.end(), [&](const CompiledEffect& effect) {
+        return effect.attribute == AttributeCode::Place && effect.value.variable == next.variable;
+      });
+      // Things are put down on the table before they go into other things: regions first.
+      next.domain = motion.domains[next.variable];
+      if (next.destination)
+        std::stable_partition(next.domain.begin(), next.domain.end(),
+                              [&](EntityId id) { return world.entities()[id].kind == EntityKind::Region; });
+      for (size_t c = 0; c < motion.conditions.size(); ++c) {
+        const CompiledCondition& condition = motion.conditions[c];
+        bool ready = bound[condition.variable];
+        for (uint8_t i = 0; i < condition.operand_count; ++i)
+          if (condition.operands[i].variable >= 0) ready = ready && bound[condition.operands[i].variable];
+        if (ready && !checked[c]) {
+          checked[c] = true;
+          next.checks.push_back(static_cast<uint16_t>(c));
+        }
+      }
+      steps.push_back(std::move(next));
+    }
+    binding_plans_.push_back(std::move(steps));
+  }
+}
+
+template <typename Visit>
+void OfflinePlanner::successors(const State& state, const Relevance& relevance, Visit&& visit) const {
+  const World& world = *world_;
+  for (size_t m = 0; m < world.motions().size(); ++m) {
+    const CompiledMotion& motion = world.motions()[m];
+    const std::vector<BindStep>& steps = binding_plans_[m];
+    Action action;
+    action.motion = static_cast<uint16_t>(m);
+    auto bind = [&](auto&& self, size_t depth) -> void {
+      if (depth == steps.size()) {
+        visit(action);
+        return;
+      }
+      const BindStep& step = steps[depth];
+      auto try_value = [&](EntityId value) {
+        if (value == kNoEntity || (motion.kinds[step.variable] & kind_bit(world.entities()[value].kind)) == 0) return;
+        for (size_t earlier = 0; earlier < depth; ++earlier)
+          if (action.binding[steps[earlier].variable] == value) return;
+        action.binding[step.variable] = value;
+        for (uint16_t c : step.checks)
+          if (!world.condition_holds(state, action, motion.conditions[c])) return;
+        self(self, depth + 1);
+      };
+      switch (step.how) {
+        case BindStep::Enumerate:
+          for (EntityId value : step.domain)
+            if ((step.destination ? relevance.destination : relevance.any)[value]) try_value(value);
+          break;
+        case BindStep::PlaceOf: {
+          const EntityId source = action.binding[step.source];
+          if (world.is_object(source)) try_value(world.place(state, source));
+          break;
+        }
+        case BindStep::HeldBy: try_value(world.holding(state, action.binding[step.source])); break;
+      }
+    };
+    bind(bind, 0);
+  }
+}
+
+OfflinePlanner::Relevance OfflinePlanner::relevant_things(const State& state, size_t first) const {
+  const World& world = *world_;
+  const size_t count = world.entities().size();
+  Relevance relevance{std::vector<bool>(count, false), std::vector<bool>(count, false)};
+  std::vector<bool>& any = relevance.any;
+  std::vector<bool> wanted_values(world.library().attributes().size() * 256, false);
+  for (size_t s = first; s < scenes_.size(); ++s)
+    for (const Check& check : scenes_[s].checks) {
+      any[check.entity] = true;
+      if ((check.attribute == AttributeCode::Place || check.attribute == AttributeCode::Holding) && check.value != kNoEntity)
+        any[check.value] = true;
+      if (check.attribute == AttributeCode::Declared) wanted_values[check.declared * 256 + check.value] = true;
+      for (EntityId member : check.members) any[member] = true;
+    }
+  // A motion is needed when it moves things or sets a value some target wants; the things its
+  // use conditions ask for, and the machines it works on, take part.
+  for (const CompiledMotion& motion : world.motions()) {
+    const bool needed = std::any_of(motion.effects.begin(), motion.effects.end(), [&](const CompiledEffect& effect) {
+      return effect.attribute == AttributeCode::Place ||
+             (effect.value.variable < 0 && wanted_values[effect.declared * 256 + effect.value.literal]);
+    });
+    if (!needed) continue;
+    const bool sets_values = std::any_of(motion.effects.begin(), motion.effects.end(),
+                                         [](const CompiledEffect& effect) { return effect.attribute == AttributeCode::Declared; });
+    for (const CompiledCondition& condition : motion.conditions)
+      if (condition.attribute == AttributeCode::Use && condition.op == ConditionOp::Equals && condition.operands[0].variable < 0)
+        for (EntityId id = world.first_object(); id < count; ++id)
+          if (world.entities()[id].use == condition.operands[0].literal) any[id] = true;
+    if (sets_values)
+      for (uint8_t v = 0; v < motion.variable_count; ++v)
+        if (motion.kinds[v] & kind_bit(EntityKind::Machine))
+          for (EntityId id : motion.domains[v])
+            if (world.entities()[id].kind == EntityKind::Machine) any[id] = true;
+  }
+  for (EntityId id = 0; id < count; ++id) {
+    if (world.entities()[id].kind != EntityKind::Hand) continue;
+    any[id] = true;
+    if (const EntityId held = world.holding(state, id); held != kNoEntity) any[held] = true;
+  }
+  // What holds a relevant object is relevant (a cut onion moves only with its board).
+  for (EntityId id = world.first_object(); id < count; ++id)
+    for (EntityId at = id; any[at] && world.is_object(at);) {
+      at = world.place(state, at);
+      if (any[at]) break;
+      any[at] = true;
+    }
+  relevance.destination = any;
+  // Regions no target names are interchangeable as destinations: only the first by name stays.
+  bool free_region_kept = false;
+  for (const CompiledMotion& motion : world.motions())
+    for (uint8_t v = 0; v < motion.variable_count; ++v)
+      for (EntityId id : motion.domains[v]) {
+        if (world.entities()[id].kind != EntityKind::Region || any[id]) continue;
+        relevance.destination[id] = !free_region_kept;
+        free_region_kept = true;
+        any[id] = true;  // may be enumerated where it is not a destination (Pick from it)
+      }
+  return relevance;
+}
+
+size_t OfflinePlanner::abstract_node(const State& state, size_t object) const {
+  const size_t base = object * world_->stride();
+  size_t node = state.values[base] * value_combinations_;
+  for (size_t a = 0; a < value_multipliers_.size(); ++a) node += state.values[base + 1 + a] * value_multipliers_[a];
+  return node;
+}
+
+// The object's own transitions under every motion, every condition on other things dropped
+// (a relaxation, so distances are lower bounds on the actions that change the object).
+// The type and use conditions on the things a projection edge pins down (the board must be for
+// cutting on, the bowl for mixing in): fixed by the environment, so keeping them stays a relaxation.
+bool OfflinePlanner::fixed_conditions_hold(const CompiledMotion& motion, const std::array<EntityId, kMaxVariables>& forced) const {
+  for (const CompiledCondition& condition : motion.conditions) {
+    const EntityId node = forced[condition.variable];
+    if (node == kNoEntity || (condition.attribute != AttributeCode::Type && condition.attribute != AttributeCode::Use)) continue;
+    const Entity& entity = world_->entities()[node];
+    const uint16_t actual = condition.attribute == AttributeCode::Type ? static_cast<uint16_t>(entity.kind) : entity.use;
+    bool any = false, literal_only = true;
+    for (uint8_t i = 0; i < condition.operand_count; ++i) {
+      literal_only = literal_only && condition.operands[i].variable < 0;
+      any = any || condition.operands[i].literal == actual;
+    }
+    if (!literal_only) continue;
+    if (condition.op == ConditionOp::NotEquals ? any : !any) return false;
+  }
+  return true;
+}
+
+void OfflinePlanner::build_projection(size_t object) {
+  auto& into = edges_into_[object];
+  if (!into.empty()) return;
+  const World& world = *world_;
+  const size_t entity_count = world.entities().size();
+  const EntityId self = static_cast<EntityId>(world.first_object() + object);
+  const Entity& me = world.entities()[self];
+  into.resize(entity_count * value_combinations_);
+  const auto& attributes = world.library().attributes();
+  std::vector<uint16_t> values(attributes.size());
+  for (size_t from = 0; from < into.size(); ++from) {
+    const EntityId place = static_cast<EntityId>(from / value_combinations_);
+    if (place == self) continue;
+    for (size_t a = 0; a < attributes.size(); ++a)
+      values[a] = static_cast<uint16_t>(from / value_multipliers_[a] % attributes[a].values.size());
+    for (const CompiledMotion& motion : world.motions()) {
+      for (uint8_t v = 0; v < motion.variable_count; ++v) {
+        const bool bound_here = (motion.kinds[v] & kind_bit(me.kind)) != 0;
+        const bool inside_here = (motion.kinds[v] & kind_bit(world.entities()[place].kind)) != 0;
+        bool node_effects = false, content_effects = false;
+        for (const CompiledEffect& effect : motion.effects) {
+          if (effect.variable != v) continue;
+          (effect.on_contents ? content_effects : node_effects) = true;
+        }
+        if (!(bound_here && node_effects) && !(inside_here && content_effects)) continue;
+        for (int as_content = 0; as_content < 2; ++as_content) {
+          if (as_content ? !(inside_here && content_effects) : !(bound_here && node_effects)) continue;
+          // forced[w]: the entity variable w must be, given the object's own state.
+          std::array<EntityId, kMaxVariables> forced;
+          forced.fill(kNoEntity);
+          bool possible = true;
+          if (as_content) {
+            forced[v] = place;
+          } else {
+            forced[v] = self;
+            for (const CompiledCondition& condition : motion.conditions) {
+              const CompiledOperand& first = condition.operands[0];
+              if (condition.variable == v) {
+                uint16_t actual = 0;
+                if (condition.attribute == AttributeCode::Place) actual = place;
+                else if (condition.attribute == AttributeCode::Declared) actual = values[condition.declared];
+                else if (condition.attribute == AttributeCode::Type) actual = static_cast<uint16_t>(me.kind);
+                else if (condition.attribute == AttributeCode::Use) actual = me.use;
+                else continue;
+                if (condition.op == ConditionOp::Equals && first.variable >= 0) {
+                  if (condition.attribute != AttributeCode::Place ||
+                      (motion.kinds[first.variable] & kind_bit(world.entities()[place].kind)) == 0)
+                    possible = false;
+                  else
+                    forced[first.variable] = place;
+                  continue;
+                }
+                bool any = false, variable_operand = false;
+                for (uint8_t i = 0; i < condition.operand_count; ++i) {
+                  variable_operand = variable_operand || condition.operands[i].variable >= 0;
+                  any = any || (condition.operands[i].variable < 0 && condition.operands[i].literal == actual);
+                }
+                if (variable_operand) continue;
+                if (condition.op == ConditionOp::NotEquals) any = !any;
+                possible = possible && any;
+              } else if (first.variable == v && condition.op != ConditionOp::NotEquals &&
+                         (condition.attribute == AttributeCode::Holding || condition.attribute == AttributeCode::Contents)) {
+                // "?hand holding ?object" or "?c contents includes ?object": the object is in that thing.
+                if ((motion.kinds[condition.variable] & kind_bit(world.entities()[place].kind)) == 0) possible = false;
+                else forced[condition.variable] = place;
+              }
+            }
+          }
+          if (!possible || !fixed_conditions_hold(motion, forced)) continue;
+          // Apply the effects: a free variable as a new place means every entity of its domain.
+          std::vector<EntityId> places{place};
+          std::vector<uint16_t> next_values = values;
+          for (const CompiledEffect& effect : motion.effects) {
+            if (effect.variable != v || effect.on_contents != bool(as_content)) continue;
+            if (effect.attribute == AttributeCode::Declared) {
+              next_values[effect.declared] = effect.value.literal;
+              continue;
+            }
+            places.clear();
+            if (effect.value.variable < 0) places.push_back(effect.value.literal);
+            else if (forced[effect.value.variable] != kNoEntity) places.push_back(forced[effect.value.variable]);
+            else
+              for (EntityId candidate : motion.domains[effect.value.variable])
+                if (candidate != self && candidate != forced[v]) places.push_back(candidate);
+          }
+          size_t value_part = 0;
+          for (size_t a = 0; a < attributes.size(); ++a) value_part += next_values[a] * value_multipliers_[a];
+          for (EntityId next_place : places) {
+            const size_t to = next_place * value_combinations_ + value_part;
+            if (to != from && next_place != self) into[to].push_back(static_cast<uint16_t>(from));
+          }
+        }
+      }
+    }
+  }
+}
+
+std::vector<bool> OfflinePlanner::goal_nodes(size_t object, const std::vector<const Check*>& checks) const {
+  const EntityId self = static_cast<EntityId>(world_->first_object() + object);
+  std::vector<bool> goal(edges_into_[object].size(), false);
+  for (size_t node = 0; node < goal.size(); ++node) {
+    const EntityId place = static_cast<EntityId>(node / value_combinations_);
+    bool holds = place != self;
+    for (const Check* check : checks) {
+      if (check->attribute == AttributeCode::Contents) holds = holds && place == check->entity;
+      else if (check->attribute == AttributeCode::Place) holds = holds && place == check->value;
+      else holds = holds && node / value_multipliers_[check->declared] %
+                                  world_->library().attributes()[check->declared].values.size() == check->value;
+    }
+    goal[node] = holds;
+  }
+  return goal;
+}
+
+std::vector<uint8_t> OfflinePlanner::distances_to(size_t object, const std::vector<bool>& goal,
+                                                  const std::vector<uint8_t>& initial) const {
+  const auto& into = edges_into_[object];
+  std::vector<uint8_t> distance(into.size(), kFar);
+  using Entry = std::pair<unsigned, size_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+  for (size_t node = 0; node < into.size(); ++node)
+    if (goal[node] && initial[node] != kFar) {
+      distance[node] = initial[node];
+      queue.emplace(initial[node], node);
+    }
+  // Dijkstra backwards over the unit edges, from goal nodes that start at different costs.
+  while (!queue.empty()) {
+    const auto [at, node] = queue.top();
+    queue.pop();
+    if (at != distance[node]) continue;
+    for (const uint16_t from : into[node]) {
+      const unsigned candidate = std::min<unsigned>(at + 1, kFar - 1);
+      if (candidate >= distance[from]) continue;
+      distance[from] = static_cast<uint8_t>(candidate);
+      queue.emplace(candidate, from);
+    }
+  }
+  return distance;
+}
+
+bool OfflinePlanner::holds(const State& state, const Check& check) const {
+  const World& world = *world_;
+  switch (check.attribute) {
+    case AttributeCode::Place: return world.place(state, check.entity) == check.value;
+    case AttributeCode::Holding: return world.holding(state, check.entity) == check.value;
+    case AttributeCode::Declared: return world.value(state, check.entity, check.declared) == check.value;
+    case AttributeCode::Contents: {
+      size_t member = 0;
+      for (size_t o = 0, n = world.object_count(); o < n; ++o) {
+        if (state.values[o * world.stride()] != check.entity) continue;
+        const EntityId id = static_cast<EntityId>(world.first_object() + o);
+        if (member >= check.members.size() || check.members[member] != id) return false;
+        ++member;
+      }
+      return member == check.members.size();
+    }
+    default: return false;
+  }
+}
+
+bool OfflinePlanner::satisfied(const State& state, size_t scene) const {
+  for (const CompiledScene& compiled : scenes_)
+    if (compiled.index == scene)
+      return std::all_of(compiled.checks.begin(), compiled.checks.end(), [&](const Check& check) { return holds(state, check); });
+  return true;
+}
+
+std::vector<std::string> OfflinePlanner::unmet(const State& state, size_t scene) const {
+  const World& world = *world_;
+  std::vector<std::string> result;
+  for (const CompiledScene& compiled : scenes_) {
+    if (compiled.index != scene) continue;
+    for (const Check& check : compiled.checks) {
+      if (holds(state, check)) continue;
+      std::string actual;
+      switch (check.attribute) {
+        case AttributeCode::Place: actual = "is in " + world.name(world.place(state, check.entity)); break;
+        case AttributeCode::Holding: {
+          EntityId held = world.holding(state, check.entity);
+          actual = held == kNoEntity ? "is empty" : "holds " + world.name(held);
+          break;
+        }
+        case AttributeCode::Declared:
+          actual = "is " + world.value_name(check.declared, world.value(state, check.entity, check.declared));
+          break;
+        default: {
+          std::vector<std::string> inside;
+          for (EntityId id : world.contents(state, check.entity)) inside.push_back(world.name(id));
+          actual = "holds {" + join(inside, ", ") + "}";
+        }
+      }
+      result.push_back(check.text + " wanted; it " + actual);
+    }
+  }
+  return result;
+}
+
+std::string OfflinePlanner::scene_name(size_t compiled) const {
+  const Scene& scene = targets_->scenes[scenes_[compiled].index];
+  return "scene " + std::to_string(scenes_[compiled].index + 1) + " (" +
+         (scene.description.empty() ? scene.subtitle : scene.description) + ")";
+}
+
+unsigned OfflinePlanner::heuristic(const State& state, size_t first, size_t last) const {
+  if (first >= last) return 0;
+  const World& world = *world_;
+  // The whole rest of the recipe (chain), or one scene alone.
+  const std::vector<ObjectGoal>& goals = last == scenes_.size() ? scenes_[first].chain : scenes_[first].goals;
+  // Tools still to be picked up: a value only a held tool of some use can set (cut: a knife) is
+  // wanted and no hand holds such a tool. A thing comes into a hand only by a motion that moves
+  // nothing else, so these picks are actions no object's own distance counts.
+  std::array<uint16_t, 8> missing_uses{};
+  size_t missing = 0;
+  for (size_t s = first; s < last; ++s)
+    for (const Check& check : scenes_[s].checks) {
+      if (check.attribute != AttributeCode::Declared) continue;
+      const uint16_t use = tool_use_for_value_[check.declared][check.value];
+      if (use == 0 || world.value(state, check.entity, check.declared) == check.value) continue;
+      if (std::find(missing_uses.begin(), missing_uses.begin() + missing, use) != missing_uses.begin() + missing) continue;
+      const bool held = std::any_of(hands_.begin(), hands_.end(), [&](EntityId hand) {
+        const EntityId object = world.holding(state, hand);
+        return object != kNoEntity && world.entities()[object].use == use;
+      });
+      if (!held && missing < missing_uses.size()) missing_uses[missing++] = use;
+    }
+  unsigned largest = 0;
+  for (const ObjectGoal& goal : goals) {
+    const uint8_t distance = goal.distance[abstract_node(state, goal.object)];
+    if (distance == kFar) return kUnreachable;
+    const EntityId self = static_cast<EntityId>(world.first_object() + goal.object);
+    unsigned extra = static_cast<unsigned>(missing);
+    // A pick needs an empty hand: with every hand holding something other than this object, one
+    // of them must first put its thing down.
+    if (extra > 0 && std::none_of(hands_.begin(), hands_.end(), [&](EntityId hand) {
+          const EntityId object = world.holding(state, hand);
+          return object == kNoEntity || object == self;
+        }))
+      ++extra;
+    largest = std::max<unsigned>(largest, distance + extra);
+  }
+  return largest;
+}
+
+unsigned OfflinePlanner::future_cost(const State& state, size_t scene) const {
+  if (scene >= scenes_.size()) return 0;
+  unsigned sum = 0;
+  for (const ObjectGoal& goal : scenes_[scene].chain) sum += goal.distance[abstract_node(state, goal.object)];
+  return sum;
+}
+
+PlanResult OfflinePlanner::plan(const State& start, size_t first_scene) const {
+  size_t first = 0;
+  while (first < scenes_.size() && scenes_[first].index < first_scene) ++first;
+  PlanResult unreachable;
+  unreachable.plan.recipe = targets_->recipe;
+  if (explain_unreachable(start, first, unreachable)) return unreachable;
+  if (settings_.mode == PlannerSettings::Mode::Joint) return search(start, first, scenes_.size(), true, {});
+  return scene_by_scene(start, first, settings_.mode == PlannerSettings::Mode::Lookahead);
+}
+
+PlanResult OfflinePlanner::scene_by_scene(const State& start, size_t scene, bool lookahead) const {
+  PlanResult total;
+  total.plan.recipe = targets_->recipe;
+  if (scene == scenes_.size()) {
+    total.solved = true;
+    return total;
+  }
+  if (explain_unreachable(start, scene, total)) return total;
+  std::vector<State> excluded;
+  PlanResult failure;
+  for (size_t attempt = 0; attempt <= (lookahead ? settings_.max_backtracks : 0); ++attempt) {
+    PlanResult part = search(start, scene, scene + 1, lookahead, excluded);
+    total.expansions += part.expansions;
+    total.generated += part.generated;
+    if (!part.solved) {
+      failure = std::move(part);
+      break;
+    }
+    State end = start;
+    for (const Action& action : part.actions) {
+      State next = end;
+      world_->apply(end, action, next);
+      end = std::move(next);
+    }
+    PlanResult rest = scene_by_scene(end, scene + 1, lookahead);
+    total.expansions += rest.expansions;
+    total.generated += rest.generated;
+    if (rest.solved || !lookahead) {
+      rest.plan.steps.insert(rest.plan.steps.begin(), part.plan.steps.begin(), part.plan.steps.end());
+      rest.actions.insert(rest.actions.begin(), part.actions.begin(), part.actions.end());
+      rest.expansions = total.expansions;
+      rest.generated = total.generated;
+      rest.plan.recipe = targets_->recipe;
+      return rest;
+    }
+    if (failure.failed_scene == 0 || rest.failed_scene > failure.failed_scene) failure = std::move(rest);
+    excluded.push_back(std::move(end));
+  }
+  failure.expansions = total.expansions;
+  failure.generated = total.generated;
+  failure.solved = false;
+  return failure;
+}
+
+// A target no sequence of motions can reach, even with everything else ignored, is reported as such.
+bool OfflinePlanner::explain_unreachable(const State& start, size_t first, PlanResult& result) const {
+  const World& world = *world_;
+  const size_t last = scenes_.size();
+  for (size_t s = first; s < last; ++s)
+    for (const ObjectGoal& goal : scenes_[s].goals)
+      if (goal.distance[abstract_node(start, goal.object)] == kFar) {
+        const EntityId entity = static_cast<EntityId>(world.first_object() + goal.object);
+        std::vector<std::string> wanted, now;
+        for (const Check& check : scenes_[s].checks) {
+          if (check.entity == entity) wanted.push_back(check.text);
+          if (check.attribute == AttributeCode::Contents &&
+              std::find(check.members.begin(), check.members.end(), entity) != check.members.end())
+            wanted.push_back(world.name(entity) + " in " + world.name(check.entity));
+        }
+        now.push_back("in " + world.name(world.place(start, entity)));
+        for (size_t a = 0; a < world.library().attributes().size(); ++a)
+          now.push_back(world.library().attributes()[a].name + " " + world.value_name(a, world.value(start, entity, a)));
+        result.failed_scene = static_cast<int>(scenes_[s].index + 1);
+        result.reason = scene_name(s) + ": target " + join(wanted, ", ") + " is unreachable: no sequence of the " +
+                        "library's motions leads " + world.name(entity) + " there from where it is now (" +
+                        join(now, ", ") + ")";
+        return true;
+      }
+
+  return false;
+}
+
+PlanResult OfflinePlanner::search(const State& start, size_t first, size_t last, bool prune_dead_ends,
+                                  const std::vector<State>& excluded) const {
+  const World& world = *world_;
+  PlanResult result;
+  result.plan.recipe = targets_->recipe;
+  auto advance = [&](const State& state, size_t scene) {
+    while (scene < last && std::all_of(scenes_[scene].checks.begin(), scenes_[scene].checks.end(),
+                                       [&](const Check& check) { return holds(state, check); }))
+      ++scene;
+    return scene;
+  };
+
+  struct Node {
+    uint32_t parent;
+    uint16_t g;
+    uint16_t scene;
+    bool closed;
+    Action action;
+  };
+  struct Open {
+    unsigned f, h, future;
+    uint32_t order, node;
+    bool operator<(const Open& other) const {  // priority_queue pops the largest: invert
+      if (f != other.f) return f > other.f;
+      if (h != other.h) return h > other.h;
+      if (future != other.future) return future > other.future;
+      return order > other.order;
+    }
+  };
+  const size_t width = start.values.size();
+  std::vector<uint16_t> arena;
+  std::vector<Node> nodes;
+  std::vector<uint32_t> table(1 << 12, 0);
+  std::priority_queue<Open> open;
+  uint32_t order = 0;
+
+  auto state_of = [&](uint32_t node) { return arena.data() + size_t(node) * width; };
+  auto lookup = [&](const uint16_t* values, uint32_t scene) -> uint32_t& {
+    size_t mask = table.size() - 1;
+    for (size_t slot = hash_values(values, width, scene) & mask;; slot = (slot + 1) & mask) {
+      uint32_t& entry = table[slot];
+      if (entry == 0) return entry;
+      const Node& node = nodes[entry - 1];
+      if (node.scene == scene && std::equal(values, values + width, state_of(entry - 1))) return entry;
+    }
+  };
+  auto grow = [&] {
+    std::vector<uint32_t> old(table.size() * 2, 0);
+    table.swap(old);
+    for (uint32_t entry : old)
+      if (entry) lookup(state_of(entry - 1), nodes[entry - 1].scene) = entry;
+  };
+  auto add = [&](const State& state, uint32_t scene, uint32_t parent, uint16_t g, const Action& action) {
+    const unsigned h = heuristic(state, scene, last);
+    const unsigned future = prune_dead_ends ? future_cost(state, scene) : 0;
+    if (h == kUnreachable || g + h > settings_.max_depth) return;
+    if (prune_dead_ends && scene < scenes_.size() && last != scenes_.size() &&
+        heuristic(state, scene, scenes_.size()) == kUnreachable)
+      return;
+    uint32_t& entry = lookup(state.values.data(), scene);
+    if (entry) {
+      Node& known = nodes[entry - 1];
+      if (known.closed || known.g <= g) return;
+      known.g = g;
+      known.parent = parent;
+      known.action = action;
+      open.push(Open{g + h, h, future, order++, entry - 1});
+      return;
+    }
+    arena.insert(arena.end(), state.values.begin(), state.values.end());
+    nodes.push_back(Node{parent, g, static_cast<uint16_t>(scene), false, action});
+    entry = static_cast<uint32_t>(nodes.size());
+    open.push(Open{g + h, h, future, order++, entry - 1});
+    ++result.generated;
+    if (nodes.size() * 2 > table.size()) grow();
+  };
+
+  const Relevance relevance = relevant_things(start, first);
+  add(start, static_cast<uint32_t>(advance(start, first)), std::numeric_limits<uint32_t>::max(), 0, Action{});
+  uint32_t best = 0;  // the node that got furthest (scenes, then closest by heuristic)
+  unsigned best_h = kUnreachable;
+  State current, next;
+  current.values.resize(width);
+  while (!open.empty()) {
+    const Open top = open.top();
+    open.pop();
+    Node& node = nodes[top.node];
+    if (node.closed || top.f != node.g + top.h) continue;
+    node.closed = true;
+    if (node.scene > nodes[best].scene || (node.scene == nodes[best].scene && top.h < best_h)) {
+      best = top.node;
+      best_h = top.h;
+    }
+    if (node.scene == last &&
+        std::none_of(excluded.begin(), excluded.end(), [&](const State& state) {
+          return std::equal(state.values.begin(), state.values.end(), state_of(top.node));
+        })) {
+      std::vector<uint32_t> path;
+      for (uint32_t at = top.node; nodes[at].parent != std::numeric_limits<uint32_t>::max(); at = nodes[at].parent)
+        path.push_back(at);
+      std::reverse(path.begin(), path.end());
+      Validator validator(world);
+      for (uint32_t at : path) {
+        PlanStep step = validator.to_step(nodes[at].action);
+        step.scene = static_cast<int>(scenes_[nodes[nodes[at].parent].scene].index + 1);
+        result.plan.steps.push_back(std::move(step));
+        result.actions.push_back(nodes[at].action);
+      }
+      result.solved = true;
+      return result;
+    }
+    if (result.expansions++ >= settings_.max_expansions) {
+      result.limit_reached = true;
+      break;
+    }
+    std::copy(state_of(top.node), state_of(top.node) + width, current.values.begin());
+    const uint32_t parent = top.node;
+    const uint16_t g = static_cast<uint16_t>(node.g + 1);
+    const uint32_t scene = node.scene;
+    successors(current, relevance, [&](const Action& action) {
+      next.values = current.values;
+      world.apply(current, action, next);
+      add(next, static_cast<uint32_t>(advance(next, scene)), parent, g, action);
+    });
+  }
+  const size_t stuck = nodes.empty() ? first : nodes[best].scene;
+  result.failed_scene = static_cast<int>(scenes_[std::min(stuck, last - 1)].index + 1);
+  State closest;
+  if (!nodes.empty()) closest.values.assign(state_of(best), state_of(best) + width);
+  std::string misses = nodes.empty() ? "" : join(unmet(closest, scenes_[std::min(stuck, last - 1)].index), "; ");
+  result.reason = scene_name(std::min(stuck, last - 1)) + ": targets unreachable " +
+                  (result.limit_reached ? "within the search limit of " + std::to_string(settings_.max_expansions) + " states"
+                                        : "from every state that satisfies the scenes before it (" +
+                                              std::to_string(result.expansions) + " states searched)") +
+                  (misses.empty() ? "" : "; the closest state misses: " + misses);
+  return result;
+}
+
+}  // namespace foonkb::task

@@ -1,0 +1,145 @@
+// OfflinePlanner: the default task planner; deterministic, no network. It searches over the motion
+// library from the start state through the targets of every relevant scene in order (a scene counts
+// as reached as soon as its targets hold) and fills the steps a video omits (cutting the onion) on
+// the way. The search is A* with an admissible, consistent heuristic: the largest, over the targeted
+// objects, of the object's own distance to its targets in a relaxation of the library (every
+// condition on other things dropped). The same relaxation through the targets of ALL remaining
+// scenes is the dead-end test: a state in which some object can no longer reach a later target
+// (onion mixed with the sauce although the last scene wants it cut) is cut, so an early choice that
+// makes a later scene impossible is never kept. What is proven:
+//   Lookahead (default): each scene's steps are the fewest from the previous scene's end state among
+//     the end states that pass the dead-end test (backtracking to the scene's next end state when a
+//     later scene still fails). The recipe as a whole is not proven shortest.
+//   Joint: one A* over (state, scenes reached): the fewest actions for the whole recipe; its cost
+//     grows quickly with plan length, so it suits short recipes.
+//   Greedy: the baseline the paper's failure is shown with, scene by scene with no lookahead.
+// Both proofs hold among plans that bind only relevant things: the targets' objects and places,
+// what holds them, what is in a hand, the tools and containers whose use a needed motion demands
+// and machines; free regions are interchangeable, so only the first of them is a destination.
+// Ties go to the earlier motion in the library, then to things by name. When no plan exists it
+// says which scene's targets are unreachable and why.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "planner/task/plan.h"
+#include "planner/task/targets.h"
+#include "planner/task/world.h"
+
+namespace foonkb::task {
+
+struct PlannerSettings {
+  size_t max_expansions = 2'000'000;  // states taken from the open list before giving up
+  size_t max_depth = 250;             // actions in a plan
+  enum class Mode { Lookahead, Joint, Greedy } mode = Mode::Lookahead;
+  size_t max_backtracks = 16;  // Lookahead: other end states tried per scene
+};
+
+struct PlanResult {
+  bool solved = false;
+  Plan plan;                    // steps carry their 1-based targets scene
+  std::vector<Action> actions;  // the same steps, resolved
+  size_t expansions = 0, generated = 0;
+  bool limit_reached = false;   // gave up at a setting, so "no plan" is not proven
+  int failed_scene = 0;         // 1-based targets scene that could not be reached, 0 when solved
+  std::string reason;           // why not, in words
+};
+
+class OfflinePlanner {
+ public:
+  // Compiles the targets against the world; a target naming a thing the kitchen lacks, or an
+  // attribute a thing cannot have, throws Error(BadInput) with the targets file and JSON path.
+  OfflinePlanner(const World& world, const Targets& targets, PlannerSettings settings = {});
+
+  // From the world's initial state, or from `start` with the scenes before `first_scene`
+  // (0-based index into Targets::scenes) taken as done: re-planning after a failed step.
+  PlanResult plan() const { return plan(world_->initial_state(), 0); }
+  PlanResult plan(const State& start, size_t first_scene) const;
+
+  // Do the targets of scene `scene` (0-based) hold in `state`? Irrelevant scenes always hold.
+  bool satisfied(const State& state, size_t scene) const;
+  // The targets of `scene` that `state` misses, in words ("onion: status must be cut, is whole").
+  std::vector<std::string> unmet(const State& state, size_t scene) const;
+
+  const PlannerSettings& settings() const { return settings_; }
+
+ private:
+  struct Check {
+    EntityId entity = 0;
+    AttributeCode attribute = AttributeCode::Place;  // Place, Holding, Declared or Contents
+    uint8_t declared = 0;
+    EntityId value = 0;                 // entity id or value index
+    std::vector<EntityId> members;      // Contents: exactly these objects
+    std::string text;                   // "onion status cut"
+  };
+  struct ObjectGoal {
+    size_t object = 0;              // object index
+    std::vector<uint8_t> distance;  // per abstract node: actions changing the object, 255 = unreachable
+    std::vector<bool> goal;         // abstract nodes where this scene's targets on it hold
+  };
+  struct CompiledScene {
+    size_t index = 0;  // into Targets::scenes
+    std::vector<Check> checks;
+    std::vector<ObjectGoal> goals;  // distances to this scene's targets alone
+    std::vector<ObjectGoal> chain;  // distances through this scene's and every later scene's targets, in order
+  };
+  // How a motion's variables are bound when successors are generated: a variable is either taken
+  // from its domain or read off one bound before it (the place of an object, what a hand holds);
+  // each condition is checked as soon as its variables are bound.
+  struct BindStep {
+    uint8_t variable = 0;
+    uint8_t source = 0;
+    enum How : uint8_t { Enumerate, PlaceOf, HeldBy } how = Enumerate;
+    bool destination = false;      // an effect sets a place to this variable
+    std::vector<EntityId> domain;  // Enumerate: the values in tie-break order
+    std::vector<uint16_t> checks;
+  };
+
+  bool holds(const State& state, const Check& check) const;
+  size_t abstract_node(const State& state, size_t object) const;
+  void build_projection(size_t object);
+  bool fixed_conditions_hold(const CompiledMotion& motion, const std::array<EntityId, kMaxVariables>& forced) const;
+  std::vector<bool> goal_nodes(size_t object, const std::vector<const Check*>& checks) const;
+  // Shortest distances to the goal nodes, each goal node starting at its `initial` cost.
+  std::vector<uint8_t> distances_to(size_t object, const std::vector<bool>& goal,
+                                    const std::vector<uint8_t>& initial) const;
+  void plan_bindings();
+  // Per entity: may a motion variable that is enumerated take it (relevance for scenes from
+  // `first` on, in `state`)? Destination variables also skip all but the first free region.
+  struct Relevance {
+    std::vector<bool> any, destination;
+  };
+  Relevance relevant_things(const State& state, size_t first) const;
+  template <typename Visit>
+  void successors(const State& state, const Relevance& relevance, Visit&& visit) const;
+  // Lower bound on the actions still needed for scenes [first, last) (last = first + 1 or all);
+  // kUnreachable for a dead end.
+  unsigned heuristic(const State& state, size_t first, size_t last) const;
+  // Sum over objects of their distances through every scene from `scene` on: the tie-break that
+  // prefers, among equally short ways, end states closer to the later targets.
+  unsigned future_cost(const State& state, size_t scene) const;
+  // A* from `start` (at scene `first`) until scene `last` is reached in a state not in `excluded`.
+  // prune_dead_ends: cut states from which some later scene is unreachable.
+  PlanResult search(const State& start, size_t first, size_t last, bool prune_dead_ends,
+                    const std::vector<State>& excluded) const;
+  bool explain_unreachable(const State& start, size_t first, PlanResult& result) const;
+  std::string scene_name(size_t compiled) const;
+  PlanResult scene_by_scene(const State& start, size_t scene, bool lookahead) const;
+
+  const World* world_;
+  const Targets* targets_;
+  PlannerSettings settings_;
+  std::vector<CompiledScene> scenes_;  // relevant scenes with targets, in order
+  size_t value_combinations_ = 1;      // abstract node = place * value_combinations_ + values
+  std::vector<size_t> value_multipliers_;
+  std::vector<std::vector<BindStep>> binding_plans_;  // per motion
+  std::vector<EntityId> hands_;
+  std::vector<std::vector<uint16_t>> tool_use_for_value_;  // per declared attribute, per value
+  // Per object, per abstract node: the nodes with an edge into it; empty for untargeted objects.
+  std::vector<std::vector<std::vector<uint16_t>>> edges_into_;
+};
+
+}  // namespace foonkb::task

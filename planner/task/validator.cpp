@@ -1,0 +1,251 @@
+#include "planner/task/validator.h"
+
+namespace foonkb::task {
+namespace {
+
+std::string join(const std::vector<std::string>& items, std::string_view separator = ", ") {
+  std::string text;
+  for (const std::string& item : items) text += (text.empty() ? "" : std::string(separator)) + item;
+  return text;
+}
+
+std::string kinds_text(KindMask kinds) {
+  std::vector<std::string> names;
+  for (int kind = 0; kind < kEntityKinds; ++kind)
+    if (kinds & (1u << kind)) names.emplace_back(kind_name(static_cast<EntityKind>(kind)));
+  return join(names, " or ");
+}
+
+std::string article(std::string_view word) {
+  return (std::string_view("aeiou").find(word.empty() ? 'x' : word[0]) != std::string_view::npos ? "an " : "a ") +
+         std::string(word);
+}
+
+}  // namespace
+
+std::string_view failure_kind_name(FailureKind kind) {
+  switch (kind) {
+    case FailureKind::UnknownMotion: return "unknown motion";
+    case FailureKind::BadArguments: return "bad arguments";
+    case FailureKind::UnknownName: return "unknown name";
+    case FailureKind::WrongType: return "wrong type";
+    case FailureKind::SameThing: return "same thing twice";
+    case FailureKind::Precondition: return "precondition";
+  }
+  return "";
+}
+
+std::string feedback_text(const StepFailure& failure) {
+  std::string step_text = failure.motion;
+  for (const auto& argument : failure.binding) step_text += " | " + argument.second;
+  std::string text = "Step " + std::to_string(failure.step + 1) + " (" + step_text + ") cannot be done: ";
+  if (failure.mismatches.empty()) {
+    text += failure.message;
+  } else {
+    std::vector<std::string> parts;
+    for (const Mismatch& mismatch : failure.mismatches) parts.push_back(mismatch.text);
+    text += join(parts, "; and ");
+  }
+  text += ". The steps before it hold; give a corrected plan from step " + std::to_string(failure.step + 1) + " on.";
+  return text;
+}
+
+std::variant<Action, StepFailure> Validator::resolve(const PlanStep& step, size_t index) const {
+  const World& world = *world_;
+  StepFailure failure{index, FailureKind::UnknownMotion, step.motion, step.arguments, {}, ""};
+  const int motion_index = world.library().motion_index(step.motion);
+  if (motion_index < 0) {
+    std::vector<std::string> names;
+    for (const Motion& motion : world.library().motions()) names.push_back(motion.name);
+    failure.message = "unknown motion '" + step.motion + "'; the motions are " + join(names);
+    return failure;
+  }
+  const Motion& motion = world.library().motions()[motion_index];
+  const CompiledMotion& compiled = world.motions()[motion_index];
+  failure.motion = motion.name;
+  Action action;
+  action.motion = static_cast<uint16_t>(motion_index);
+  failure.kind = FailureKind::BadArguments;
+  for (const auto& [key, value] : step.arguments)
+    if (motion.variable_index(key) < 0) {
+      failure.message = motion.name + " has no variable " + (key.empty() ? "(unnamed)" : "?" + key);
+      return failure;
+    }
+  std::vector<std::string> missing;
+  for (size_t v = 0; v < motion.variables.size(); ++v) {
+    const std::string* value = step.argument(std::string_view(motion.variables[v].name).substr(1));
+    if (!value) {
+      missing.push_back(motion.variables[v].name.substr(1));
+      continue;
+    }
+    auto id = world.find(*value);
+    if (!id) {
+      failure.kind = FailureKind::UnknownName;
+      failure.message = "nothing in the kitchen is named '" + *value + "' (" + motion.variables[v].name + ")";
+      return failure;
+    }
+    action.binding[v] = *id;
+  }
+  if (!missing.empty()) {
+    failure.message = motion.name + " needs " + join(missing) + " too";
+    return failure;
+  }
+  // Types, then distinct things: each reported for every variable it concerns.
+  failure.kind = FailureKind::WrongType;
+  for (size_t v = 0; v < motion.variables.size(); ++v) {
+    const Entity& entity = world.entities()[action.binding[v]];
+    if ((compiled.kinds[v] & kind_bit(entity.kind)) == 0)
+      failure.mismatches.push_back(Mismatch{entity.name, motion.variables[v].name, "type", kinds_text(compiled.kinds[v]),
+                                            std::string(kind_name(entity.kind)),
+                                            motion.variables[v].name + " must be " + article(kinds_text(compiled.kinds[v])) +
+                                                "; " + entity.name + " is " + article(kind_name(entity.kind)),
+                                            ""});
+  }
+  if (failure.mismatches.empty()) {
+    failure.kind = FailureKind::SameThing;
+    for (size_t a = 0; a < motion.variables.size(); ++a)
+      for (size_t b = a + 1; b < motion.variables.size(); ++b)
+        if (action.binding[a] == action.binding[b])
+          failure.mismatches.push_back(Mismatch{world.name(action.binding[a]), motion.variables[b].name, "name",
+                                                "not " + world.name(action.binding[a]), world.name(action.binding[a]),
+                                                motion.variables[a].name + " and " + motion.variables[b].name +
+                                                    " are both " + world.name(action.binding[a]) +
+                                                    "; each variable needs a different thing",
+                                                ""});
+  }
+  if (!failure.mismatches.empty()) {
+    failure.message = failure.mismatches.front().text;
+    return failure;
+  }
+  return action;
+}
+
+std::vector<Mismatch> Validator::mismatches(const State& state, const Action& action) const {
+  const World& world = *world_;
+  const Motion& motion = world.library().motions()[action.motion];
+  const CompiledMotion& compiled = world.motions()[action.motion];
+  std::vector<Mismatch> result;
+  for (size_t c = 0; c < compiled.conditions.size(); ++c) {
+    const CompiledCondition& condition = compiled.conditions[c];
+    if (world.condition_holds(state, action, condition)) continue;
+    const Condition& source = motion.conditions[c];
+    const EntityId node = action.binding[condition.variable];
+    const std::string& node_name = world.name(node);
+    auto operand_text = [&](const CompiledOperand& operand) -> std::string {
+      if (operand.variable >= 0) return world.name(action.binding[operand.variable]);
+      switch (condition.attribute) {
+        case AttributeCode::Place:
+        case AttributeCode::Holding:
+        case AttributeCode::Contents: return operand.literal == kNoEntity ? "empty" : world.name(operand.literal);
+        case AttributeCode::Type: return std::string(kind_name(static_cast<EntityKind>(operand.literal)));
+        case AttributeCode::Use: return world.use_name(operand.literal);
+        case AttributeCode::Declared: return world.value_name(condition.declared, operand.literal);
+      }
+      return "";
+    };
+    std::vector<std::string> options;
+    for (uint8_t i = 0; i < condition.operand_count; ++i) options.push_back(operand_text(condition.operands[i]));
+    std::string expected = condition.op == ConditionOp::OneOf ? "one of " + join(options, ", ") : options.front();
+    if (condition.op == ConditionOp::NotEquals) expected = "not " + expected;
+    std::string actual, text;
+    switch (condition.attribute) {
+      case AttributeCode::Holding: {
+        const EntityId held = world.holding(state, node);
+        actual = held == kNoEntity ? "empty" : world.name(held);
+        if (condition.op == ConditionOp::Equals && options.front() == "empty")
+          text = node_name + " must be empty; it holds " + actual;
+        else if (condition.op == ConditionOp::NotEquals && options.front() == "empty")
+          text = node_name + " must hold something; it is empty";
+        else
+          text = node_name + " must hold " + expected + "; it " + (held == kNoEntity ? "is empty" : "holds " + actual);
+        break;
+      }
+      case AttributeCode::Contents: {
+        std::vector<std::string> inside;
+        for (EntityId id : world.contents(state, node)) inside.push_back(world.name(id));
+        actual = inside.empty() ? "empty" : join(inside);
+        const std::string contains = inside.empty() ? "it is empty" : "it contains " + actual;
+        if (condition.op == ConditionOp::Includes) {
+          expected = "includes " + options.front();
+          text = node_name + " must contain " + options.front() + "; " + contains;
+        } else if (condition.op == ConditionOp::NotEquals) {
+          text = node_name + " must not be empty; it is empty";
+        } else {
+          text = node_name + " must be empty; " + contains;
+        }
+        break;
+      }
+      case AttributeCode::Place:
+        actual = world.name(world.place(state, node));
+        text = node_name + " must " + (condition.op == ConditionOp::NotEquals ? "not be in " : "be in ") +
+               (condition.op == ConditionOp::NotEquals ? options.front() : expected) + "; it is in " + actual;
+        break;
+      case AttributeCode::Type:
+        actual = std::string(kind_name(world.entities()[node].kind));
+        text = node_name + " must be " + article(expected) + "; it is " + article(actual);
+        break;
+      case AttributeCode::Use: {
+        const std::string& use = world.use_name(world.entities()[node].use);
+        actual = use.empty() ? "none" : use;
+        text = node_name + " must be for " + expected + "; it is for " + actual;
+        break;
+      }
+      case AttributeCode::Declared:
+        actual = world.value_name(condition.declared, world.value(state, node, condition.declared));
+        text = node_name + " must be " + expected + "; it is " + actual;
+        break;
+    }
+    result.push_back(Mismatch{node_name, motion.variables[condition.variable].name, source.attribute, expected, actual,
+                              text, source.path});
+  }
+  return result;
+}
+
+std::optional<StepFailure> Validator::step(State& state, const Action& action, size_t index) const {
+  if (world_->holds(state, action)) {
+    State before = state;
+    world_->apply(before, action, state);
+    return std::nullopt;
+  }
+  PlanStep named = to_step(action);
+  StepFailure failure{index, FailureKind::Precondition, named.motion, named.arguments, mismatches(state, action), ""};
+  failure.message = failure.mismatches.front().text;
+  return failure;
+}
+
+ValidationResult Validator::validate(const Plan& plan, State start) const {
+  ValidationResult result;
+  State next = start;
+  for (size_t i = 0; i < plan.steps.size(); ++i) {
+    auto resolved = resolve(plan.steps[i], i);
+    if (auto* failure = std::get_if<StepFailure>(&resolved)) {
+      result.failure = std::move(*failure);
+      break;
+    }
+    const Action& action = std::get<Action>(resolved);
+    if (!world_->holds(start, action)) {
+      StepFailure failure{i, FailureKind::Precondition, plan.steps[i].motion, plan.steps[i].arguments,
+                          mismatches(start, action), ""};
+      failure.motion = world_->library().motions()[action.motion].name;
+      failure.message = failure.mismatches.front().text;
+      result.failure = std::move(failure);
+      break;
+    }
+    next.values = start.values;
+    world_->apply(start, action, next);
+    std::swap(start, next);
+    ++result.steps_checked;
+  }
+  result.final_state = std::move(start);
+  return result;
+}
+
+PlanStep Validator::to_step(const Action& action) const {
+  const Motion& motion = world_->library().motions()[action.motion];
+  PlanStep step{motion.name, {}, 0, 0};
+  for (size_t v = 0; v < motion.variables.size(); ++v)
+    step.arguments.emplace_back(motion.variables[v].name.substr(1), world_->name(action.binding[v]));
+  return step;
+}
+
+}  // namespace foonkb::task

@@ -1,0 +1,224 @@
+#include "planner/task/world.h"
+
+#include <algorithm>
+
+#include "src/model/error.h"
+#include "src/model/identity.h"
+
+namespace foonkb::task {
+namespace {
+
+EntityKind object_kind(const std::string& type) {
+  if (type == "ingredient") return EntityKind::Ingredient;
+  if (type == "container") return EntityKind::Container;
+  if (type == "tool") return EntityKind::Tool;
+  return EntityKind::Machine;
+}
+
+}  // namespace
+
+World::World(const MotionLibrary& library, const Environment& environment)
+    : library_(&library), environment_(&environment), uses_{""} {
+  auto add = [&](const std::string& name, EntityKind kind, uint16_t use) {
+    by_name_.emplace(normalize_label(name), static_cast<EntityId>(entities_.size()));
+    entities_.push_back(Entity{name, kind, use});
+  };
+  auto intern_use = [&](const std::string& use) -> uint16_t {
+    if (use.empty()) return 0;
+    auto found = std::find(uses_.begin(), uses_.end(), use);
+    if (found != uses_.end()) return static_cast<uint16_t>(found - uses_.begin());
+    uses_.push_back(use);
+    return static_cast<uint16_t>(uses_.size() - 1);
+  };
+  for (const Hand& hand : environment.hands) add(hand.name, EntityKind::Hand, 0);
+  for (const Region& region : environment.regions) add(region.name, EntityKind::Region, 0);
+  first_object_ = static_cast<EntityId>(entities_.size());
+  for (const EnvironmentObject& object : environment.objects)
+    add(object.name, object_kind(object.type), intern_use(object.use));
+  if (entities_.size() >= kNoEntity) throw Error(ErrorKind::BadInput, "too many things in the kitchen", {environment.file});
+
+  const auto& attributes = library.attributes();
+  stride_ = 1 + attributes.size();
+  initial_.values.assign(object_count() * stride_, 0);
+  for (size_t o = 0; o < environment.objects.size(); ++o) {
+    const EnvironmentObject& object = environment.objects[o];
+    initial_.values[o * stride_] = *find(object.place);  // the environment checked it exists
+    for (size_t a = 0; a < attributes.size(); ++a) {
+      const std::string value = Environment::attribute(object, attributes[a].name);
+      auto found = std::find(attributes[a].values.begin(), attributes[a].values.end(), value);
+      initial_.values[o * stride_ + 1 + a] =
+          found == attributes[a].values.end() ? 0 : static_cast<uint16_t>(found - attributes[a].values.begin());
+    }
+  }
+
+  auto declared_index = [&](const std::string& name) {
+    for (size_t a = 0; a < attributes.size(); ++a)
+      if (attributes[a].name == name) return static_cast<uint8_t>(a);
+    return uint8_t{0};
+  };
+  auto code = [](const std::string& name) {
+    if (name == "place") return AttributeCode::Place;
+    if (name == "holding") return AttributeCode::Holding;
+    if (name == "contents") return AttributeCode::Contents;
+    if (name == "type") return AttributeCode::Type;
+    if (name == "use") return AttributeCode::Use;
+    return AttributeCode::Declared;
+  };
+  for (const Motion& motion : library.motions()) {
+    if (motion.variables.size() > kMaxVariables)
+      throw Error(ErrorKind::BadInput, motion.name + " has more than " + std::to_string(kMaxVariables) + " variables",
+                  {library.file()});
+    CompiledMotion compiled;
+    compiled.variable_count = static_cast<uint8_t>(motion.variables.size());
+    for (size_t v = 0; v < motion.variables.size(); ++v) {
+      compiled.kinds[v] = motion.variables[v].kinds;
+      for (EntityId id = 0; id < entities_.size(); ++id)
+        if (motion.variables[v].kinds & kind_bit(entities_[id].kind)) compiled.domains[v].push_back(id);
+      std::stable_sort(compiled.domains[v].begin(), compiled.domains[v].end(), [&](EntityId a, EntityId b) {
+        return normalize_label(entities_[a].name) < normalize_label(entities_[b].name);
+      });
+    }
+    auto literal = [&](AttributeCode attribute, uint8_t declared, const Operand& operand, const std::string& path) {
+      CompiledOperand result;
+      if (operand.variable >= 0) {
+        result.variable = static_cast<int8_t>(operand.variable);
+        return result;
+      }
+      const std::string& text = operand.literal;
+      switch (attribute) {
+        case AttributeCode::Place:
+        case AttributeCode::Holding:
+        case AttributeCode::Contents: {
+          if (text == "empty") {
+            result.literal = kNoEntity;
+            break;
+          }
+          auto id = find(text);
+          if (!id)
+            throw Error(ErrorKind::BadInput, "'" + text + "' is not in the kitchen " + environment.file,
+                        {library.file(), 0, path});
+          result.literal = *id;
+          break;
+        }
+        case AttributeCode::Type: result.literal = static_cast<uint16_t>(object_kind(text)); break;
+        case AttributeCode::Use: result.literal = intern_use(text); break;
+        case AttributeCode::Declared: {
+          const auto& values = attributes[declared].values;
+          result.literal = static_cast<uint16_t>(std::find(values.begin(), values.end(), text) - values.begin());
+          break;
+        }
+      }
+      return result;
+    };
+    for (const Condition& condition : motion.conditions) {
+      CompiledCondition compiled_condition;
+      compiled_condition.variable = static_cast<uint8_t>(condition.variable);
+      compiled_condition.attribute = code(condition.attribute);
+      compiled_condition.declared = declared_index(condition.attribute);
+      compiled_condition.op = condition.op;
+      if (condition.operands.size() > kMaxOperands)
+        throw Error(ErrorKind::BadInput, "more than " + std::to_string(kMaxOperands) + " values", {library.file(), 0, condition.path});
+      compiled_condition.operand_count = static_cast<uint8_t>(condition.operands.size());
+      for (size_t i = 0; i < condition.operands.size(); ++i)
+        compiled_condition.operands[i] =
+            literal(compiled_condition.attribute, compiled_condition.declared, condition.operands[i], condition.path);
+      compiled.conditions.push_back(compiled_condition);
+    }
+    for (const Effect& effect : motion.effects) {
+      CompiledEffect compiled_effect;
+      compiled_effect.variable = static_cast<uint8_t>(effect.variable);
+      compiled_effect.on_contents = effect.on_contents;
+      compiled_effect.attribute = code(effect.attribute);
+      compiled_effect.declared = declared_index(effect.attribute);
+      compiled_effect.value = literal(compiled_effect.attribute, compiled_effect.declared, effect.value, effect.path);
+      compiled.effects.push_back(compiled_effect);
+    }
+    motions_.push_back(std::move(compiled));
+  }
+}
+
+std::optional<EntityId> World::find(std::string_view name) const {
+  auto found = by_name_.find(normalize_label(name));
+  if (found == by_name_.end()) return std::nullopt;
+  return found->second;
+}
+
+const std::string& World::name(EntityId id) const {
+  static const std::string nothing = "nothing";
+  return id < entities_.size() ? entities_[id].name : nothing;
+}
+
+const std::string& World::value_name(size_t declared, uint16_t value) const {
+  return library_->attributes()[declared].values[value];
+}
+
+EntityId World::holding(const State& state, EntityId hand) const {
+  for (size_t o = 0, n = object_count(); o < n; ++o)
+    if (state.values[o * stride_] == hand) return static_cast<EntityId>(first_object_ + o);
+  return kNoEntity;
+}
+
+std::vector<EntityId> World::contents(const State& state, EntityId holder) const {
+  std::vector<EntityId> result;
+  for (size_t o = 0, n = object_count(); o < n; ++o)
+    if (state.values[o * stride_] == holder) result.push_back(static_cast<EntityId>(first_object_ + o));
+  return result;
+}
+
+bool World::condition_holds(const State& state, const Action& action, const CompiledCondition& condition) const {
+  const EntityId node = action.binding[condition.variable];
+  auto operand = [&](const CompiledOperand& item) -> uint16_t {
+    return item.variable >= 0 ? action.binding[item.variable] : item.literal;
+  };
+  if (condition.attribute == AttributeCode::Contents) {
+    if (condition.op == ConditionOp::Includes) {
+      const EntityId inside = operand(condition.operands[0]);
+      return is_object(inside) && place(state, inside) == node;
+    }
+    bool empty = true;
+    for (size_t o = 0, n = object_count(); o < n && empty; ++o) empty = state.values[o * stride_] != node;
+    return condition.op == ConditionOp::Equals ? empty : !empty;
+  }
+  uint16_t actual = 0;
+  switch (condition.attribute) {
+    case AttributeCode::Place: actual = place(state, node); break;
+    case AttributeCode::Holding: actual = holding(state, node); break;
+    case AttributeCode::Type: actual = static_cast<uint16_t>(entities_[node].kind); break;
+    case AttributeCode::Use: actual = entities_[node].use; break;
+    case AttributeCode::Declared: actual = value(state, node, condition.declared); break;
+    case AttributeCode::Contents: break;
+  }
+  switch (condition.op) {
+    case ConditionOp::Equals: return actual == operand(condition.operands[0]);
+    case ConditionOp::NotEquals: return actual != operand(condition.operands[0]);
+    case ConditionOp::OneOf:
+      for (uint8_t i = 0; i < condition.operand_count; ++i)
+        if (actual == operand(condition.operands[i])) return true;
+      return false;
+    case ConditionOp::Includes: return false;
+  }
+  return false;
+}
+
+bool World::holds(const State& state, const Action& action) const {
+  for (const CompiledCondition& condition : motions_[action.motion].conditions)
+    if (!condition_holds(state, action, condition)) return false;
+  return true;
+}
+
+void World::apply(const State& before, const Action& action, State& after) const {
+  for (const CompiledEffect& effect : motions_[action.motion].effects) {
+    const uint16_t value = effect.value.variable >= 0 ? action.binding[effect.value.variable] : effect.value.literal;
+    const size_t offset = effect.attribute == AttributeCode::Place ? 0 : 1 + effect.declared;
+    const EntityId node = action.binding[effect.variable];
+    if (!effect.on_contents) {
+      after.values[(node - first_object_) * stride_ + offset] = value;
+      continue;
+    }
+    // Contents are read from `before`, so that one effect's moves do not feed the next.
+    for (size_t o = 0, n = object_count(); o < n; ++o)
+      if (before.values[o * stride_] == node) after.values[o * stride_ + offset] = value;
+  }
+}
+
+}  // namespace foonkb::task

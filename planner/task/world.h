@@ -1,0 +1,125 @@
+// World: the motion library and an environment compiled to integers so that checking a step is a
+// few array reads. Every name is interned once: entities (hands, regions, objects) get ids, attribute
+// values get indices. A kitchen State is a flat vector: per object its place, then each attribute
+// the library declares. An Action is a motion index and one entity per variable. Nothing on the
+// check/apply path allocates or looks a name up; the planners and the validator share this.
+// The library and the environment must outlive the World.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "planner/task/environment.h"
+#include "planner/task/motion_library.h"
+
+namespace foonkb::task {
+
+using EntityId = uint16_t;
+inline constexpr EntityId kNoEntity = 0xffff;
+inline constexpr int kMaxVariables = 8;
+inline constexpr int kMaxOperands = 8;
+
+struct Action {
+  uint16_t motion = 0;
+  std::array<EntityId, kMaxVariables> binding{};
+  bool operator==(const Action&) const = default;
+};
+
+struct State {
+  std::vector<uint16_t> values;
+  bool operator==(const State&) const = default;
+};
+
+struct Entity {
+  std::string name;  // as the environment spells it
+  EntityKind kind = EntityKind::Region;
+  uint16_t use = 0;  // interned "use" of an object, 0 = none
+};
+
+enum class AttributeCode : uint8_t { Place, Holding, Contents, Type, Use, Declared };
+
+struct CompiledOperand {
+  int8_t variable = -1;   // or a literal:
+  uint16_t literal = 0;   // entity id (kNoEntity = "empty"), kind, use id or value index
+};
+
+struct CompiledCondition {
+  uint8_t variable = 0;
+  AttributeCode attribute = AttributeCode::Place;
+  uint8_t declared = 0;  // index into MotionLibrary::attributes() when Declared
+  ConditionOp op = ConditionOp::Equals;
+  uint8_t operand_count = 0;
+  std::array<CompiledOperand, kMaxOperands> operands{};
+};
+
+struct CompiledEffect {
+  uint8_t variable = 0;
+  bool on_contents = false;
+  AttributeCode attribute = AttributeCode::Place;  // Place or Declared
+  uint8_t declared = 0;
+  CompiledOperand value;
+};
+
+struct CompiledMotion {
+  uint8_t variable_count = 0;
+  std::array<KindMask, kMaxVariables> kinds{};
+  std::array<std::vector<EntityId>, kMaxVariables> domains;  // entities of the right kinds, by name
+  std::vector<CompiledCondition> conditions;                 // same order as Motion::conditions
+  std::vector<CompiledEffect> effects;
+};
+
+class World {
+ public:
+  // Throws Error(BadInput) when the library names a thing (a place literal) the kitchen lacks,
+  // or a motion has more than kMaxVariables variables.
+  World(const MotionLibrary& library, const Environment& environment);
+
+  const MotionLibrary& library() const { return *library_; }
+  const Environment& environment() const { return *environment_; }
+  const std::vector<Entity>& entities() const { return entities_; }
+  const std::vector<CompiledMotion>& motions() const { return motions_; }
+  EntityId first_object() const { return first_object_; }
+  size_t object_count() const { return entities_.size() - first_object_; }
+  size_t stride() const { return stride_; }  // values per object in a State
+  bool is_object(EntityId id) const { return id != kNoEntity && id >= first_object_ && id < entities_.size(); }
+
+  std::optional<EntityId> find(std::string_view name) const;  // case-insensitive
+  const std::string& name(EntityId id) const;                 // "nothing" for kNoEntity
+  const std::string& use_name(uint16_t use) const { return uses_[use]; }
+  const std::string& value_name(size_t declared, uint16_t value) const;
+
+  State initial_state() const { return initial_; }
+  EntityId place(const State& state, EntityId object) const {
+    return state.values[(object - first_object_) * stride_];
+  }
+  uint16_t value(const State& state, EntityId object, size_t declared) const {
+    return state.values[(object - first_object_) * stride_ + 1 + declared];
+  }
+  EntityId holding(const State& state, EntityId hand) const;
+  // Objects whose place is `holder`, in entity order.
+  std::vector<EntityId> contents(const State& state, EntityId holder) const;
+
+  // The hot path: does every condition of the action hold? (Kinds are checked by the caller.)
+  bool holds(const State& state, const Action& action) const;
+  bool condition_holds(const State& state, const Action& action, const CompiledCondition& condition) const;
+  // Writes the action's effects into `after`, which must start equal to `before`.
+  void apply(const State& before, const Action& action, State& after) const;
+
+ private:
+  const MotionLibrary* library_;
+  const Environment* environment_;
+  std::vector<Entity> entities_;
+  std::unordered_map<std::string, EntityId> by_name_;  // normalised names; not on the hot path
+  std::vector<std::string> uses_;
+  EntityId first_object_ = 0;
+  size_t stride_ = 1;
+  State initial_;
+  std::vector<CompiledMotion> motions_;
+};
+
+}  // namespace foonkb::task
