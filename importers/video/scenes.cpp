@@ -34,6 +34,10 @@ SceneSplitter::SceneSplitter(double step, SceneSettings settings, std::function<
 void SceneSplitter::push(double seconds, int subtitle_index, double activity, const cv::Mat& thumbnail) {
   if (subtitle_index < 0) {
     if (current_ && current_->subtitle_index < 0) {
+      if (activity >= settings_.cut_activity) {
+        close(seconds);
+        current_ = Run{seconds};
+      }
       current_->add(activity, thumbnail);
       return;
     }

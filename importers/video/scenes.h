@@ -1,7 +1,8 @@
 // Scenes: the video split at subtitle changes. SceneSplitter works online on the sampled frames:
 // each run of samples showing one subtitle is a scene; a pause without subtitle shorter than
 // `min_gap` seconds belongs to the scene before it, a longer one is a scene of its own. Scenes tile
-// the video from 0 to its end. classify_scene() then decides what a scene is, by text similarity
+// the video from 0 to its end. Where no subtitle is shown, a cut (most of the picture changing
+// between two samples: a title card giving way to the kitchen) starts a new scene too. classify_scene() then decides what a scene is, by text similarity
 // of its subtitle with the allowed actions (the lexicon): a subtitle naming an action is cooking;
 // one naming none is talk; a scene without subtitle is cooking when the picture moves, else a
 // title card or still. Talk and titles are irrelevant.
@@ -38,6 +39,7 @@ struct Scene {
 struct SceneSettings {
   double min_gap = 1.0;            // seconds without subtitle that make a scene of their own
   double cooking_activity = 0.004; // mean activity above which a scene without subtitle is cooking
+  double cut_activity = 0.5;       // activity at or above which a sample without subtitle is a cut
 };
 
 // A finished span of samples, with key frames for its grid.

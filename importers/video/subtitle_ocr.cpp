@@ -84,18 +84,34 @@ SubtitleBand find_subtitle_band(const cv::Mat& frame, const OcrSettings& setting
 }
 
 struct SubtitleOcr::Engine {
+  explicit Engine(const std::string& language) {
+    if (api.Init(nullptr, language.c_str(), tesseract::OEM_LSTM_ONLY) != 0)
+      throw Error(ErrorKind::Failed, "Tesseract cannot load language '" + language + "' (install tesseract-ocr-" +
+                                         language + ")");
+    api.SetPageSegMode(tesseract::PSM_SINGLE_BLOCK);
+    api.SetVariable("tessedit_do_invert", "0");  // the mask is always dark text on white
+  }
+  ~Engine() { api.End(); }
   tesseract::TessBaseAPI api;
 };
 
-SubtitleOcr::SubtitleOcr(OcrSettings settings) : settings_(std::move(settings)), engine_(std::make_unique<Engine>()) {
-  if (engine_->api.Init(nullptr, settings_.language.c_str(), tesseract::OEM_LSTM_ONLY) != 0)
-    throw Error(ErrorKind::Failed, "Tesseract cannot load language '" + settings_.language +
-                                       "' (install tesseract-ocr-" + settings_.language + ")");
-  engine_->api.SetPageSegMode(tesseract::PSM_SINGLE_BLOCK);
-  engine_->api.SetVariable("tessedit_do_invert", "0");  // the mask is always dark text on white
+SubtitleOcr::SubtitleOcr(OcrSettings settings) : settings_(std::move(settings)), language_(settings_.language) {
+  if (language_ == "auto") {
+    engine_ = std::make_unique<Engine>("eng");
+    second_engine_ = std::make_unique<Engine>("jpn");
+  } else {
+    engine_ = std::make_unique<Engine>(language_);
+  }
 }
 
-SubtitleOcr::~SubtitleOcr() { engine_->api.End(); }
+SubtitleOcr::~SubtitleOcr() = default;
+
+std::pair<std::string, int> SubtitleOcr::recognise(Engine& engine, const cv::Mat& page) {
+  engine.api.SetImage(page.data, page.cols, page.rows, 1, static_cast<int>(page.step));
+  std::unique_ptr<char[]> raw(engine.api.GetUTF8Text());
+  ++recognitions_;
+  return {raw ? std::string(raw.get()) : "", engine.api.MeanTextConf()};
+}
 
 std::string SubtitleOcr::read(const cv::Mat& frame) {
   SubtitleBand band = find_subtitle_band(frame, settings_);
@@ -112,14 +128,25 @@ std::string SubtitleOcr::read(const cv::Mat& frame) {
       return previous_text_;
     }
   }
-  // Tesseract wants dark text on a light page with some border around it.
-  cv::Mat page;
-  cv::copyMakeBorder(~band.mask, page, 12, 12, 12, 12, cv::BORDER_CONSTANT, cv::Scalar(255));
-  engine_->api.SetImage(page.data, page.cols, page.rows, 1, static_cast<int>(page.step));
-  std::unique_ptr<char[]> raw(engine_->api.GetUTF8Text());
-  ++recognitions_;
-  std::string text = raw ? std::string(raw.get()) : "";
-  if (engine_->api.MeanTextConf() < settings_.min_confidence) text.clear();
+  // Tesseract wants dark text on a light page with some border around it; a slight blur gives the
+  // binary mask back the anti-aliased edges its models were trained on (measurably fewer errors
+  // on Japanese than the hard mask, or than upscaling it).
+  cv::Mat page, soft;
+  cv::GaussianBlur(~band.mask, soft, {3, 3}, 0);
+  cv::copyMakeBorder(soft, page, 12, 12, 12, 12, cv::BORDER_CONSTANT, cv::Scalar(255));
+  auto [text, confidence] = recognise(*engine_, page);
+  if (second_engine_) {
+    auto [japanese, japanese_confidence] = recognise(*second_engine_, page);
+    if (japanese_confidence > confidence) {
+      text = japanese, confidence = japanese_confidence;
+      std::swap(engine_, second_engine_);
+      language_ = "jpn";
+    } else {
+      language_ = "eng";
+    }
+    second_engine_.reset();
+  }
+  if (confidence < settings_.min_confidence) text.clear();
   // One line of text: line breaks and runs of spaces become one space; spaces that Tesseract
   // puts between CJK characters go away.
   std::u32string cleaned;

@@ -10,11 +10,14 @@
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
+#include <utility>
 
 namespace foonkb::video {
 
 struct OcrSettings {
-  std::string language = "eng";  // Tesseract language: "eng" or "jpn" (or "eng+jpn")
+  // Tesseract language: "eng", "jpn" (or "eng+jpn"), or "auto": the first subtitle band is read in
+  // English and in Japanese and the language Tesseract is more confident in is kept.
+  std::string language = "eng";
   double search_from = 0.62;     // the band is searched below this fraction of the frame height
   double min_confidence = 45;    // readings Tesseract is less sure of (0..100) count as no subtitle
   size_t min_glyphs = 3;         // fewer glyph-like components: no subtitle
@@ -40,13 +43,18 @@ class SubtitleOcr {
   // The subtitle text of a BGR frame, "" when there is none.
   std::string read(const cv::Mat& frame);
 
+  // The language in use; "auto" until the first subtitle band decided it.
+  const std::string& language() const { return language_; }
   size_t recognitions() const { return recognitions_; }  // Tesseract runs
   size_t reuses() const { return reuses_; }              // readings taken from the previous band
 
  private:
   struct Engine;
+  // Recognises a prepared page; the text and Tesseract's mean confidence.
+  std::pair<std::string, int> recognise(Engine& engine, const cv::Mat& page);
   OcrSettings settings_;
-  std::unique_ptr<Engine> engine_;
+  std::string language_;
+  std::unique_ptr<Engine> engine_, second_engine_;  // the second only while "auto" decides
   cv::Mat previous_mask_;
   cv::Rect previous_area_;
   std::string previous_text_;

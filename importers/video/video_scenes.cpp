@@ -107,6 +107,7 @@ VideoScenes preprocess_video(const std::filesystem::path& video, const Preproces
   if (ocr) {
     result.subtitles = merger.subtitles();
     result.ocr_runs = ocr->recognitions();
+    result.subtitle_source = "ocr:" + ocr->language();
   } else {
     result.subtitles = cues;
   }
