@@ -1,0 +1,39 @@
+// LexiconTargetEstimator: the offline target estimator. It grounds each relevant scene's subtitle
+// in the lexicon and the environment's objects and writes the object states that must hold at the
+// scene's end, in the task planner's targets format: "玉ねぎを切る" / "cut the onion" -> onion:
+// status cut. It follows the kitchen through the scenes, so that "牛肉を入れる" (no destination
+// named) goes into the vessel on the stove, cooking cooks everything in that vessel, and serving
+// "ご飯の上に" moves the vessel's contents to the container that holds the rice.
+// Roles come from Japanese particles (を object, に/へ/の上に destination, で place) or English
+// prepositions (in/into/on/onto/over/to: destination). What it cannot ground becomes a note.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "importers/video/lexicon.h"
+#include "importers/video/video_scenes.h"
+#include "planner/task/environment.h"
+#include "planner/task/targets.h"
+
+namespace foonkb::perception {
+
+struct EstimatedTargets {
+  task::Targets targets;
+  std::vector<std::string> notes;  // "scene 3: ..." for what could not be grounded
+};
+
+class LexiconTargetEstimator {
+ public:
+  // Both must outlive the estimator.
+  LexiconTargetEstimator(const video::Lexicon& lexicon, const task::Environment& environment);
+
+  // One targets scene per video scene, in order; irrelevant scenes carry no targets.
+  EstimatedTargets estimate(const video::VideoScenes& scenes, const std::string& recipe) const;
+
+ private:
+  const video::Lexicon& lexicon_;
+  const task::Environment& environment_;
+};
+
+}  // namespace foonkb::perception

@@ -1,0 +1,209 @@
+#include "planner/perception/llm_targets.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "src/model/error.h"
+
+namespace foonkb::perception {
+
+namespace {
+
+std::string read_bytes(const std::filesystem::path& file) {
+  std::ifstream input(file, std::ios::binary);
+  if (!input) throw Error(ErrorKind::NotFound, "cannot read the scene's grid image", {file.string()});
+  std::stringstream buffer;
+  buffer << input.rdbuf();
+  return buffer.str();
+}
+
+// The request body with image data replaced by a short placeholder, for a readable transcript.
+nlohmann::json without_images(nlohmann::json body) {
+  for (auto& message : body["messages"]) {
+    if (!message["content"].is_array()) continue;
+    for (auto& part : message["content"])
+      if (part.value("type", "") == "image_url") {
+        const std::string url = part["image_url"]["url"].get<std::string>();
+        part["image_url"]["url"] = url.substr(0, url.find(',') + 1) + "<" + std::to_string(url.size()) + " characters>";
+      }
+  }
+  return body;
+}
+
+}  // namespace
+
+std::filesystem::path default_llm_targets_schema_path() {
+  if (const char* data = std::getenv("FOONKB_DATA_DIR"); data && *data)
+    return std::filesystem::path(data) / "schemas" / "llm_targets.schema.json";
+  return std::filesystem::path(FOONKB_DATA_DIR_DEFAULT) / "schemas" / "llm_targets.schema.json";
+}
+
+LlmTargetEstimator::LlmTargetEstimator(llm::ChatClient& client, const task::MotionLibrary& library,
+                                       const task::Environment& environment, const video::Lexicon& lexicon,
+                                       LlmEstimateSettings settings)
+    : client_(client), library_(library), environment_(environment), lexicon_(lexicon), settings_(settings),
+      schema_(JsonSchema::load(default_llm_targets_schema_path())) {}
+
+std::string LlmTargetEstimator::system_prompt() const {
+  return
+      "Background: FOON (the Functional Object-Oriented Network) describes cooking as functional units: "
+      "input object nodes, a motion, output object nodes. An object node is an object with its state: "
+      "where it is (place), its cooking status, and for a container what it contains. A robot reaches "
+      "a dish by making the object states that each step of a recipe shows.\n"
+      "Task: you watch one scene of a cooking video, given as a 3x3 grid of key frames in time order "
+      "(left to right, top to bottom) and its subtitle. Say whether the scene shows a cooking step of "
+      "the recipe (relevant) or not (title card, talk, tasting), and give the target object nodes: the "
+      "states of the kitchen's objects that hold at the END of the scene.\n"
+      "Thought process: 1. Read the subtitle and find the action it names. 2. Look at the frames for "
+      "what is moved, cut, mixed or cooked and where it ends up. 3. Map every thing you mention to the "
+      "kitchen object of that name. 4. Write only the states this scene changes or shows.\n"
+      "Constraints: use only object names, places and status values listed by the user; a place is a "
+      "region, a container, a machine or a hand; contents is the complete set of objects in a "
+      "container; do not invent objects. Irrelevant scenes have no targets. Answer with one JSON "
+      "object that follows the given schema, nothing else.";
+}
+
+std::string LlmTargetEstimator::user_prompt(const video::VideoScenes& scenes, size_t scene,
+                                            const std::vector<task::TargetState>& state_so_far) const {
+  std::ostringstream text;
+  text << "Allowed actions:\n";
+  for (const task::Motion& motion : library_.motions()) text << "- " << motion.name << ": " << motion.description << "\n";
+  std::map<std::string, std::map<std::string, std::string>> current;
+  for (const task::TargetState& target : state_so_far)
+    for (const auto& [attribute, value] : target.attributes) current[target.object][attribute] = value;
+  text << "Objects in the kitchen (name, type, attributes as the earlier scenes left them):\n";
+  for (const task::EnvironmentObject& object : environment_.objects) {
+    std::string place = object.place, status = task::Environment::attribute(object, "status");
+    if (auto found = current.find(object.name); found != current.end()) {
+      if (found->second.count("place")) place = found->second["place"];
+      if (found->second.count("status")) status = found->second["status"];
+    }
+    text << "- " << object.name << " (" << object.type << "): place " << place;
+    if (!status.empty()) text << ", status " << status;
+    text << "\n";
+  }
+  text << "Places: ";
+  for (const task::Region& region : environment_.regions) text << region.name << ", ";
+  for (const task::Hand& hand : environment_.hands) text << hand.name << ", ";
+  text << "or any container or machine above.\n";
+  if (const task::AttributeSpec* status = library_.find_attribute("status")) {
+    text << "Status values:";
+    for (const std::string& value : status->values) text << " " << value;
+    text << "\n";
+  }
+  const video::Scene& current_scene = scenes.scenes[scene];
+  text << "Subtitles:\n";
+  for (size_t i = scene > 0 ? scene - 1 : 0; i < scenes.scenes.size() && i <= scene + 1; ++i) {
+    const video::Scene& other = scenes.scenes[i];
+    text << (i == scene ? "- THIS SCENE " : "- scene ") << other.index << " (" << other.start << "-" << other.end
+         << " s): " << (other.subtitle.empty() ? "(no subtitle)" : other.subtitle) << "\n";
+  }
+  text << "Scene " << current_scene.index << " of " << scenes.scenes.size() << "; the image is its key-frame grid.\n";
+  text << "Reply schema:\n" << schema_.document().dump();
+  return text.str();
+}
+
+std::vector<task::TargetState> LlmTargetEstimator::parse_reply(const std::string& content, bool& relevant) const {
+  nlohmann::json reply;
+  try {
+    reply = nlohmann::json::parse(content);
+  } catch (const nlohmann::json::parse_error& error) {
+    throw Error(ErrorKind::BadInput, std::string("the reply is not JSON: ") + error.what(), {"LLM reply"});
+  }
+  schema_.require_valid(reply, "LLM reply");
+  relevant = reply["relevant"].get<bool>();
+  const task::AttributeSpec* status = library_.find_attribute("status");
+  std::vector<task::TargetState> targets;
+  for (size_t i = 0; i < reply["targets"].size(); ++i) {
+    const nlohmann::json& item = reply["targets"][i];
+    const std::string path = "/targets/" + std::to_string(i);
+    const std::string object = item["object"].get<std::string>();
+    const task::EnvironmentObject* known = environment_.find_object(object);
+    if (!known && !environment_.find_hand(object))
+      throw Error(ErrorKind::BadInput, "'" + object + "' is not an object of the kitchen", {"LLM reply", 0, path + "/object"});
+    task::TargetState target{known ? known->name : environment_.find_hand(object)->name, {}, {}};
+    if (item.contains("place")) {
+      const std::string place = item["place"].get<std::string>();
+      const auto* region = environment_.find_region(place);
+      const auto* holder = environment_.find_object(place);
+      const auto* hand = environment_.find_hand(place);
+      if (!region && !hand && !(holder && (holder->type == "container" || holder->type == "machine")))
+        throw Error(ErrorKind::BadInput, "'" + place + "' is not a region, hand, container or machine of the kitchen",
+                    {"LLM reply", 0, path + "/place"});
+      target.attributes.emplace_back("place", region ? region->name : hand ? hand->name : holder->name);
+    }
+    if (item.contains("status")) {
+      const std::string value = item["status"].get<std::string>();
+      if (!status || std::find(status->values.begin(), status->values.end(), value) == status->values.end())
+        throw Error(ErrorKind::BadInput, "'" + value + "' is not a status the motion library declares",
+                    {"LLM reply", 0, path + "/status"});
+      target.attributes.emplace_back("status", value);
+    }
+    if (item.contains("contents")) {
+      std::vector<std::string> contents;
+      for (size_t j = 0; j < item["contents"].size(); ++j) {
+        const std::string name = item["contents"][j].get<std::string>();
+        const task::EnvironmentObject* inside = environment_.find_object(name);
+        if (!inside)
+          throw Error(ErrorKind::BadInput, "'" + name + "' is not an object of the kitchen",
+                      {"LLM reply", 0, path + "/contents/" + std::to_string(j)});
+        contents.push_back(inside->name);
+      }
+      target.contents = contents;
+    }
+    targets.push_back(std::move(target));
+  }
+  return targets;
+}
+
+EstimatedTargets LlmTargetEstimator::estimate(const video::VideoScenes& scenes, const std::filesystem::path& grid_folder,
+                                              const std::string& recipe, nlohmann::json& transcript) {
+  // The offline estimate is the fallback for scenes the LLM cannot answer well.
+  EstimatedTargets result = LexiconTargetEstimator(lexicon_, environment_).estimate(scenes, recipe);
+  if (!transcript.is_array()) transcript = nlohmann::json::array();
+  std::vector<task::TargetState> state_so_far;
+  const llm::ReplyFormat format{"scene_targets", schema_.document(), false};
+  for (size_t i = 0; i < scenes.scenes.size(); ++i) {
+    const video::Scene& scene = scenes.scenes[i];
+    task::Scene& target_scene = result.targets.scenes[i];
+    if (!scene.relevant && !settings_.irrelevant_scenes_too) continue;
+    llm::ChatRequest request;
+    request.messages.push_back(llm::ChatMessage::system(system_prompt()));
+    llm::ChatMessage user = llm::ChatMessage::user(user_prompt(scenes, i, state_so_far));
+    if (!scene.grid.empty()) user.add_image(llm::data_url("image/jpeg", read_bytes(grid_folder / scene.grid)));
+    request.messages.push_back(std::move(user));
+    request.reply_format = format;
+    bool accepted = false;
+    for (int round = 1; round <= settings_.max_rounds && !accepted; ++round) {
+      const llm::ChatReply reply = client_.complete(request);
+      nlohmann::json entry = {{"scene", scene.index}, {"round", round},
+                              {"request", without_images(client_.request_body(request))},
+                              {"reply", reply.content}};
+      try {
+        bool relevant = true;
+        std::vector<task::TargetState> targets = parse_reply(reply.content, relevant);
+        target_scene.relevant = relevant;
+        target_scene.targets = relevant ? targets : std::vector<task::TargetState>{};
+        target_scene.description = "LLM";
+        entry["verdict"] = "accepted";
+        accepted = true;
+      } catch (const Error& error) {
+        entry["verdict"] = std::string("refused: ") + error.what();
+        request.messages.push_back(llm::ChatMessage::assistant(reply.content));
+        request.messages.push_back(llm::ChatMessage::user(
+            std::string("Your reply was refused: ") + error.what() +
+            ". Answer again with one JSON object that follows the schema, using only the kitchen's names."));
+      }
+      transcript.push_back(std::move(entry));
+    }
+    if (!accepted)
+      result.notes.push_back("scene " + std::to_string(scene.index) + ": the LLM's replies were refused " +
+                             std::to_string(settings_.max_rounds) + " times; the lexicon estimate is used");
+    for (const task::TargetState& target : target_scene.targets) state_so_far.push_back(target);
+  }
+  return result;
+}
+
+}  // namespace foonkb::perception
