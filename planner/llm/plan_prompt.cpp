@@ -103,7 +103,11 @@ std::string describe_kitchen(const task::World& world, const task::State& state)
   for (task::EntityId id = 0; id < entities.size(); ++id) {
     const task::Entity& entity = entities[id];
     text << "- " << entity.name << " (" << task::kind_name(entity.kind);
-    if (entity.use != 0) text << ", to " << world.use_name(entity.use) << " with";
+    if (entity.use != 0) {
+      // "cut" reads "to cut with"; a use with its own preposition ("mix in", "cut on") stands alone.
+      const std::string& use = world.use_name(entity.use);
+      text << ", to " << use << (use.find(' ') == std::string::npos ? " with" : "");
+    }
     text << ")";
     if (entity.kind == EntityKind::Hand) {
       task::EntityId held = world.holding(state, id);
