@@ -1,0 +1,167 @@
+#include <catch2/catch.hpp>
+
+#include <string>
+#include <vector>
+
+#include "planner/task/offline_planner.h"
+#include "planner/task/validator.h"
+#include "src/model/error.h"
+
+using namespace foonkb;
+using namespace foonkb::task;
+
+namespace {
+
+const std::string kData = std::string(FOONKB_SOURCE_DIR) + "/data";
+const std::vector<std::string> kRecipes = {"gyudon", "beef_stir_fry", "onion_salad", "scrambled_egg", "tomato_salad"};
+
+struct Kitchen {
+  MotionLibrary library = MotionLibrary::load(kData + "/motion_library.json");
+  Environment environment = Environment::load(kData + "/environments/dual_ur3e.json", library);
+  World world{library, environment};
+  Validator validator{world};
+
+  Targets recipe(const std::string& name) const { return Targets::load(kData + "/recipes/" + name + "/targets.json", library); }
+};
+
+PlannerSettings mode(PlannerSettings::Mode mode) {
+  PlannerSettings settings;
+  settings.mode = mode;
+  return settings;
+}
+
+bool has_step(const Plan& plan, const std::string& text, const MotionLibrary& library) {
+  for (const PlanStep& step : plan.steps)
+    if (plan_to_text(Plan{"", {step}}, library).find(text) != std::string::npos) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("every sample recipe is planned, re-checked by the validator, and each scene holds at its end") {
+  Kitchen k;
+  for (const std::string& name : kRecipes) {
+    INFO(name);
+    const Targets targets = k.recipe(name);
+    const OfflinePlanner planner(k.world, targets);
+    const PlanResult result = planner.plan();
+    REQUIRE(result.solved);
+    CHECK_FALSE(result.plan.steps.empty());
+    const ValidationResult check = k.validator.validate(result.plan);
+    REQUIRE(check.ok());
+    CHECK(check.steps_checked == result.plan.steps.size());
+    // Replay step by step: when the steps of a scene are done, that scene's targets hold.
+    State state = k.world.initial_state();
+    for (size_t s = 0; s < result.plan.steps.size(); ++s) {
+      REQUIRE_FALSE(k.validator.step(state, result.actions[s], s).has_value());
+      const int scene = result.plan.steps[s].scene;
+      const bool last_of_scene = s + 1 == result.plan.steps.size() || result.plan.steps[s + 1].scene != scene;
+      if (last_of_scene) CHECK(planner.satisfied(state, static_cast<size_t>(scene - 1)));
+    }
+    for (size_t scene = 0; scene < targets.scenes.size(); ++scene)
+      if (targets.scenes[scene].targets.empty()) CHECK(planner.satisfied(state, scene));
+    CHECK(planner.satisfied(state, targets.scenes.size() - 1));
+  }
+}
+
+TEST_CASE("gyudon: the plan adds the onion cutting the video never shows") {
+  Kitchen k;
+  const Targets targets = k.recipe("gyudon");
+  const PlanResult result = OfflinePlanner(k.world, targets).plan();
+  REQUIRE(result.solved);
+  CHECK(has_step(result.plan, "Pick | knife |", k.library));
+  CHECK(has_step(result.plan, "Cut | onion |", k.library));
+  // The onion is cut before it goes into the pan (scene 4), not later.
+  for (const PlanStep& step : result.plan.steps)
+    if (step.motion == "Cut") CHECK(step.scene == 4);
+}
+
+TEST_CASE("the greedy trap: greedy parks the onion in the bowl and fails, lookahead solves it") {
+  Kitchen k;
+  const Targets targets = k.recipe("onion_salad");
+  const PlanResult greedy = OfflinePlanner(k.world, targets, mode(PlannerSettings::Mode::Greedy)).plan();
+  CHECK_FALSE(greedy.solved);
+  CHECK(greedy.failed_scene == 3);
+  CHECK(greedy.reason.find("onion") != std::string::npos);
+  CHECK(greedy.reason.find("mixed") != std::string::npos);
+  CHECK(has_step(greedy.plan, "Pour | cutting board | Right hand | bowl", k.library));
+
+  const PlanResult lookahead = OfflinePlanner(k.world, targets).plan();
+  REQUIRE(lookahead.solved);
+  REQUIRE(k.validator.validate(lookahead.plan).ok());
+  CHECK_FALSE(has_step(lookahead.plan, "Pour | cutting board | Right hand | bowl", k.library));
+  const State end = k.validator.validate(lookahead.plan).final_state;
+  const EntityId onion = *k.world.find("onion");
+  CHECK(k.world.value_name(0, k.world.value(end, onion, 0)) == "cut");
+  CHECK(k.world.name(k.world.place(end, onion)) == "plate");
+}
+
+TEST_CASE("joint search proves the lookahead plans of the short recipes shortest") {
+  Kitchen k;
+  for (const std::string name : {"beef_stir_fry", "tomato_salad"}) {
+    INFO(name);
+    const Targets targets = k.recipe(name);
+    const PlanResult joint = OfflinePlanner(k.world, targets, mode(PlannerSettings::Mode::Joint)).plan();
+    const PlanResult lookahead = OfflinePlanner(k.world, targets).plan();
+    REQUIRE(joint.solved);
+    REQUIRE(lookahead.solved);
+    CHECK(k.validator.validate(joint.plan).ok());
+    CHECK(joint.plan.steps.size() == lookahead.plan.steps.size());
+  }
+}
+
+TEST_CASE("an unreachable target is reported with its scene and the reason") {
+  Kitchen k;
+  Targets targets = k.recipe("tomato_salad");
+  // Cooked rice can never be cut: Cut wants a whole ingredient and nothing makes rice whole again.
+  targets.scenes[1].targets.push_back(TargetState{"rice", {{"status", "cut"}}, std::nullopt});
+  const PlanResult result = OfflinePlanner(k.world, targets).plan();
+  CHECK_FALSE(result.solved);
+  CHECK_FALSE(result.limit_reached);
+  CHECK(result.failed_scene == 2);
+  CHECK(result.reason.find("rice status cut") != std::string::npos);
+  CHECK(result.reason.find("unreachable") != std::string::npos);
+  CHECK(result.reason.find("status cooked") != std::string::npos);
+}
+
+TEST_CASE("a target naming a thing the kitchen lacks is bad input with the JSON path") {
+  Kitchen k;
+  Targets targets = k.recipe("tomato_salad");
+  targets.scenes[2].targets.push_back(TargetState{"saffron", {{"place", "plate"}}, std::nullopt});
+  try {
+    OfflinePlanner planner(k.world, targets);
+    FAIL("no error");
+  } catch (const Error& error) {
+    CHECK(error.kind() == ErrorKind::BadInput);
+    CHECK(std::string(error.what()).find("/scenes/2/targets/1/object") != std::string::npos);
+    CHECK(std::string(error.what()).find("saffron") != std::string::npos);
+  }
+}
+
+TEST_CASE("same input gives a byte-identical plan") {
+  Kitchen k;
+  for (const std::string& name : kRecipes) {
+    const Targets targets = k.recipe(name);
+    const std::string first = plan_to_json(OfflinePlanner(k.world, targets).plan().plan, k.library);
+    Kitchen again;
+    const std::string second = plan_to_json(OfflinePlanner(again.world, again.recipe(name)).plan().plan, again.library);
+    CHECK(first == second);
+  }
+}
+
+TEST_CASE("re-planning from a mid-recipe state finishes the remaining scenes") {
+  Kitchen k;
+  const Targets targets = k.recipe("gyudon");
+  const OfflinePlanner planner(k.world, targets);
+  const PlanResult whole = planner.plan();
+  REQUIRE(whole.solved);
+  State state = k.world.initial_state();
+  size_t s = 0;
+  for (; s < whole.actions.size() && whole.plan.steps[s].scene <= 4; ++s)
+    REQUIRE_FALSE(k.validator.step(state, whole.actions[s], s).has_value());
+  const PlanResult rest = planner.plan(state, 4);
+  REQUIRE(rest.solved);
+  CHECK(rest.plan.steps.front().scene == 5);
+  CHECK(k.validator.validate(rest.plan, state).ok());
+  CHECK(planner.satisfied(k.validator.validate(rest.plan, state).final_state, targets.scenes.size() - 2));
+}
