@@ -19,97 +19,9 @@ struct Kitchen {
   Environment environment = Environment::load(kData + "/environments/dual_ur3e.json", library);
   World world{library, environment};
   Validator validator{world};
-
-  // Runs `prefix` (which must hold) then `step`; the mismatches of `step`, empty when it holds.
-  std::vector<std::string> mismatches(const std::string& prefix, const std::string& step) {
-    Plan plan = parse_plan_text(prefix + "\n" + step + "\n", "test", library);
-    ValidationResult result = validator.validate(plan);
-    if (result.ok()) return {};
-    REQUIRE(result.failure->step == plan.steps.size() - 1);  // the prefix held
-    std::vector<std::string> texts;
-    for (const Mismatch& mismatch : result.failure->mismatches) texts.push_back(mismatch.text);
-    if (texts.empty()) texts.push_back(result.failure->message);
-    return texts;
-  }
 };
 
-using Texts = std::vector<std::string>;
-
 }  // namespace
-
-TEST_CASE("Pick: passes, and each precondition broken alone gives its mismatch") {
-  Kitchen k;
-  CHECK(k.mismatches("", "Pick | knife | Right hand | Right storage").empty());
-  CHECK(k.mismatches("Pick | chopsticks | Right hand | Right storage", "Pick | knife | Right hand | Right storage") ==
-        Texts{"Right hand must be empty; it holds chopsticks"});
-  CHECK(k.mismatches("", "Pick | knife | Right hand | Left storage") ==
-        Texts{"knife must be in Left storage; it is in Right storage"});
-  const std::string cut = "Pick | onion | Left hand | Left storage\nPlace | onion | Left hand | cutting board\n"
-                          "Pick | knife | Right hand | Right storage\nCut | onion | Right hand | knife | cutting board";
-  CHECK(k.mismatches(cut, "Pick | onion | Left hand | cutting board") == Texts{"onion must be one of none, whole; it is cut"});
-}
-
-TEST_CASE("Place: passes, and a hand that does not hold the object is named") {
-  Kitchen k;
-  CHECK(k.mismatches("Pick | knife | Right hand | Right storage", "Place | knife | Right hand | Workspace").empty());
-  CHECK(k.mismatches("Pick | knife | Right hand | Right storage", "Place | knife | Left hand | Workspace") ==
-        Texts{"Left hand must hold knife; it is empty"});
-}
-
-TEST_CASE("Pour: passes, wrong hand and empty container are each reported") {
-  Kitchen k;
-  CHECK(k.mismatches("Pick | meat tray | Left hand | Left storage", "Pour | meat tray | Left hand | frying pan").empty());
-  CHECK(k.mismatches("Pick | meat tray | Left hand | Left storage", "Pour | meat tray | Right hand | frying pan") ==
-        Texts{"Right hand must hold meat tray; it is empty"});
-  CHECK(k.mismatches("Pick | bowl | Right hand | Right storage", "Pour | bowl | Right hand | plate") ==
-        Texts{"bowl must not be empty; it is empty"});
-}
-
-TEST_CASE("Cut: passes, hand, tool use, board use, place and status each reported") {
-  Kitchen k;
-  const std::string ready = "Pick | onion | Left hand | Left storage\nPlace | onion | Left hand | cutting board\n";
-  CHECK(k.mismatches(ready + "Pick | knife | Right hand | Right storage", "Cut | onion | Right hand | knife | cutting board").empty());
-  CHECK(k.mismatches(ready + "Pick | knife | Right hand | Right storage", "Cut | onion | Left hand | knife | cutting board") ==
-        Texts{"Left hand must hold knife; it is empty"});
-  CHECK(k.mismatches(ready + "Pick | chopsticks | Right hand | Right storage",
-                     "Cut | onion | Right hand | chopsticks | cutting board") == Texts{"chopsticks must be for cut; it is for mix"});
-  CHECK(k.mismatches("Pick | onion | Left hand | Left storage\nPlace | onion | Left hand | plate\nPick | knife | Right hand | Right storage",
-                     "Cut | onion | Right hand | knife | plate") == Texts{"plate must be for cut on; it is for none"});
-  CHECK(k.mismatches("Pick | knife | Right hand | Right storage", "Cut | onion | Right hand | knife | cutting board") ==
-        Texts{"onion must be in cutting board; it is in Left storage"});
-  CHECK(k.mismatches(ready + "Pick | knife | Right hand | Right storage\nCut | onion | Right hand | knife | cutting board",
-                     "Cut | onion | Right hand | knife | cutting board") == Texts{"onion must be whole; it is cut"});
-}
-
-TEST_CASE("Mix: passes, hand, tool use, bowl use and emptiness each reported") {
-  Kitchen k;
-  const std::string sauce = "Pick | sauce cup | Left hand | Left storage\nPour | sauce cup | Left hand | bowl\n";
-  CHECK(k.mismatches(sauce + "Pick | chopsticks | Right hand | Right storage", "Mix | bowl | Right hand | chopsticks").empty());
-  CHECK(k.mismatches(sauce + "Pick | chopsticks | Right hand | Right storage", "Mix | bowl | Left hand | chopsticks") ==
-        Texts{"Left hand must hold chopsticks; it holds sauce cup"});
-  CHECK(k.mismatches(sauce + "Pick | knife | Right hand | Right storage", "Mix | bowl | Right hand | knife") ==
-        Texts{"knife must be for mix; it is for cut"});
-  CHECK(k.mismatches("Pick | sauce cup | Left hand | Left storage\nPour | sauce cup | Left hand | plate\nPick | chopsticks | Right hand | Right storage",
-                     "Mix | plate | Right hand | chopsticks") == Texts{"plate must be for mix in; it is for none"});
-  CHECK(k.mismatches("Pick | chopsticks | Right hand | Right storage", "Mix | bowl | Right hand | chopsticks") ==
-        Texts{"bowl must not be empty; it is empty"});
-}
-
-TEST_CASE("Cook: passes, hand, tool use, place on the machine and emptiness each reported") {
-  Kitchen k;
-  const std::string pan = "Pick | frying pan | Right hand | Right storage\nPlace | frying pan | Right hand | stove\n";
-  const std::string beef = "Pick | meat tray | Left hand | Left storage\nPour | meat tray | Left hand | frying pan\n"
-                           "Place | meat tray | Left hand | Left storage\n";
-  CHECK(k.mismatches(pan + beef + "Pick | spatula | Right hand | Right storage", "Cook | frying pan | Right hand | spatula | stove").empty());
-  CHECK(k.mismatches(pan + beef + "Pick | spatula | Right hand | Right storage", "Cook | frying pan | Left hand | spatula | stove") ==
-        Texts{"Left hand must hold spatula; it is empty"});
-  CHECK(k.mismatches(pan + beef + "Pick | knife | Right hand | Right storage", "Cook | frying pan | Right hand | knife | stove") ==
-        Texts{"knife must be for stir; it is for cut"});
-  CHECK(k.mismatches(beef + "Pick | spatula | Right hand | Right storage", "Cook | frying pan | Right hand | spatula | stove") ==
-        Texts{"frying pan must be in stove; it is in Right storage"});
-  CHECK(k.mismatches(pan + "Pick | spatula | Right hand | Right storage", "Cook | frying pan | Right hand | spatula | stove") ==
-        Texts{"frying pan must not be empty; it is empty"});
-}
 
 TEST_CASE("names, types and arity errors are failures of their own kind") {
   Kitchen k;

@@ -1,0 +1,109 @@
+// Every motion of the library: a passing instance, and for every precondition an instance that
+// breaks exactly it and gets exactly that mismatch back. The last case checks the table against the
+// library file, so a precondition added to the library without a case here fails the test.
+#include <catch2/catch.hpp>
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "planner/task/validator.h"
+
+using namespace foonkb::task;
+
+namespace {
+
+const std::string kData = std::string(FOONKB_SOURCE_DIR) + "/data";
+
+struct Instance {
+  std::string prefix;    // steps that hold and set the scene up
+  std::string step;      // the step under test
+  std::string mismatch;  // the one expected mismatch, empty when the step holds
+};
+
+const std::string kOnionOnBoard = "Pick | onion | Left hand | Left storage\nPlace | onion | Left hand | cutting board\n";
+const std::string kKnife = "Pick | knife | Right hand | Right storage\n";
+const std::string kSauceInBowl = "Pick | sauce cup | Left hand | Left storage\nPour | sauce cup | Left hand | bowl\n";
+const std::string kPanOnStove = "Pick | frying pan | Right hand | Right storage\nPlace | frying pan | Right hand | stove\n";
+const std::string kBeefInPan = "Pick | meat tray | Left hand | Left storage\nPour | meat tray | Left hand | frying pan\n"
+                               "Place | meat tray | Left hand | Left storage\n";
+const std::string kSpatula = "Pick | spatula | Right hand | Right storage\n";
+
+const std::vector<Instance> kInstances = {
+    {"", "Pick | knife | Right hand | Right storage", ""},
+    {"Pick | chopsticks | Right hand | Right storage", "Pick | knife | Right hand | Right storage",
+     "Right hand must be empty; it holds chopsticks"},
+    {"", "Pick | knife | Right hand | Left storage", "knife must be in Left storage; it is in Right storage"},
+    {kOnionOnBoard + kKnife + "Cut | onion | Right hand | knife | cutting board", "Pick | onion | Left hand | cutting board",
+     "onion must be one of none, whole; it is cut"},
+
+    {kKnife, "Place | knife | Right hand | Workspace", ""},
+    {kKnife, "Place | knife | Left hand | Workspace", "Left hand must hold knife; it is empty"},
+
+    {"Pick | meat tray | Left hand | Left storage", "Pour | meat tray | Left hand | frying pan", ""},
+    {"Pick | meat tray | Left hand | Left storage", "Pour | meat tray | Right hand | frying pan",
+     "Right hand must hold meat tray; it is empty"},
+    {"Pick | bowl | Right hand | Right storage", "Pour | bowl | Right hand | plate", "bowl must not be empty; it is empty"},
+
+    {kOnionOnBoard + kKnife, "Cut | onion | Right hand | knife | cutting board", ""},
+    {kOnionOnBoard + kKnife, "Cut | onion | Left hand | knife | cutting board", "Left hand must hold knife; it is empty"},
+    {kOnionOnBoard + "Pick | chopsticks | Right hand | Right storage", "Cut | onion | Right hand | chopsticks | cutting board",
+     "chopsticks must be for cut; it is for mix"},
+    {"Pick | onion | Left hand | Left storage\nPlace | onion | Left hand | plate\n" + kKnife, "Cut | onion | Right hand | knife | plate",
+     "plate must be for cut on; it is for none"},
+    {kKnife, "Cut | onion | Right hand | knife | cutting board", "onion must be in cutting board; it is in Left storage"},
+    {kOnionOnBoard + kKnife + "Cut | onion | Right hand | knife | cutting board", "Cut | onion | Right hand | knife | cutting board",
+     "onion must be whole; it is cut"},
+
+    {kSauceInBowl + "Pick | chopsticks | Right hand | Right storage", "Mix | bowl | Right hand | chopsticks", ""},
+    {kSauceInBowl + "Pick | chopsticks | Right hand | Right storage", "Mix | bowl | Left hand | chopsticks",
+     "Left hand must hold chopsticks; it holds sauce cup"},
+    {kSauceInBowl + kKnife, "Mix | bowl | Right hand | knife", "knife must be for mix; it is for cut"},
+    {"Pick | sauce cup | Left hand | Left storage\nPour | sauce cup | Left hand | plate\nPick | chopsticks | Right hand | Right storage",
+     "Mix | plate | Right hand | chopsticks", "plate must be for mix in; it is for none"},
+    {"Pick | chopsticks | Right hand | Right storage", "Mix | bowl | Right hand | chopsticks", "bowl must not be empty; it is empty"},
+
+    {kPanOnStove + kBeefInPan + kSpatula, "Cook | frying pan | Right hand | spatula | stove", ""},
+    {kPanOnStove + kBeefInPan + kSpatula, "Cook | frying pan | Left hand | spatula | stove", "Left hand must hold spatula; it is empty"},
+    {kPanOnStove + kBeefInPan + kKnife, "Cook | frying pan | Right hand | knife | stove", "knife must be for stir; it is for cut"},
+    {kBeefInPan + kSpatula, "Cook | frying pan | Right hand | spatula | stove", "frying pan must be in stove; it is in Right storage"},
+    {kPanOnStove + kSpatula, "Cook | frying pan | Right hand | spatula | stove", "frying pan must not be empty; it is empty"},
+};
+
+}  // namespace
+
+TEST_CASE("every motion has a passing instance and every precondition an instance breaking exactly it") {
+  const MotionLibrary library = MotionLibrary::load(kData + "/motion_library.json");
+  const Environment environment = Environment::load(kData + "/environments/dual_ur3e.json", library);
+  const World world(library, environment);
+  const Validator validator(world);
+  std::set<std::string> passing, broken;
+  for (const Instance& instance : kInstances) {
+    INFO(instance.prefix << instance.step);
+    const Plan plan = parse_plan_text(instance.prefix + "\n" + instance.step + "\n", "instance", library);
+    const ValidationResult result = validator.validate(plan);
+    if (instance.mismatch.empty()) {
+      CHECK(result.ok());
+      passing.insert(plan.steps.back().motion);
+      continue;
+    }
+    REQUIRE_FALSE(result.ok());
+    REQUIRE(result.failure->step == plan.steps.size() - 1);  // the prefix held
+    CHECK(result.failure->kind == FailureKind::Precondition);
+    REQUIRE(result.failure->mismatches.size() == 1);
+    const Mismatch& mismatch = result.failure->mismatches.front();
+    CHECK(mismatch.text == instance.mismatch);
+    CHECK_FALSE(mismatch.expected.empty());
+    CHECK_FALSE(mismatch.actual.empty());
+    CHECK(feedback_text(*result.failure).find(instance.mismatch) != std::string::npos);
+    broken.insert(mismatch.condition);
+  }
+  for (const Motion& motion : library.motions()) {
+    INFO(motion.name);
+    CHECK(passing.count(motion.name) == 1);
+    for (const Condition& condition : motion.conditions) {
+      INFO(condition.path);
+      CHECK(broken.count(condition.path) == 1);
+    }
+  }
+}
