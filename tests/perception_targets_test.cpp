@@ -33,27 +33,6 @@ nlohmann::json read_json(const std::filesystem::path& file) {
   return nlohmann::json::parse(input);
 }
 
-// {"scene": n, "targets": [...]} for every scene with targets, targets sorted by object.
-nlohmann::json targets_by_scene(const task::Targets& targets) {
-  nlohmann::json result = nlohmann::json::array();
-  const nlohmann::json document = targets.to_json();
-  for (size_t i = 0; i < document["scenes"].size(); ++i) {
-    nlohmann::json list = document["scenes"][i]["targets"];
-    if (list.empty()) continue;
-    std::sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a["object"] < b["object"]; });
-    result.push_back({{"scene", i + 1}, {"targets", list}});
-  }
-  return result;
-}
-
-nlohmann::json expected_by_scene(const nlohmann::json& expected) {
-  nlohmann::json result = expected;
-  for (auto& scene : result)
-    std::sort(scene["targets"].begin(), scene["targets"].end(),
-              [](const auto& a, const auto& b) { return a["object"] < b["object"]; });
-  return result;
-}
-
 video::VideoScenes sample_scenes(bool ocr, const std::filesystem::path& grids = {}) {
   video::PreprocessSettings settings;
   if (!ocr) settings.subtitle_file = source / "data/samples/gyudon.srt";
@@ -70,7 +49,8 @@ TEST_CASE("offline estimation grounds the sample's subtitles to the expected tar
     INFO((ocr ? "OCR" : "subtitle file"));
     const auto estimated = perception::LexiconTargetEstimator(kitchen().lexicon, kitchen().environment)
                                .estimate(sample_scenes(ocr), "gyudon");
-    CHECK(targets_by_scene(estimated.targets).dump(1) == expected_by_scene(truth["expected_targets"]).dump(1));
+    CHECK(test::targets_by_scene(estimated.targets.to_json()).dump(1) ==
+          test::sorted_expected_targets(truth["expected_targets"]).dump(1));
     // The cooking scene without subtitle is noted, not guessed.
     REQUIRE(estimated.notes.size() == 1);
     CHECK_THAT(estimated.notes[0], Catch::Contains("scene 7") && Catch::Contains("without subtitle"));

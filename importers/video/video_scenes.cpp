@@ -114,6 +114,7 @@ VideoScenes preprocess_video(const std::filesystem::path& video, const Preproces
 
   const double announced = result.video.announced_duration();
   if (announced > 0 && result.duration + 1.0 < announced) {
+    result.truncated = true;
     char text[160];
     std::snprintf(text, sizeof text, "the video ends after %.1f s of the %.1f s its header announces (truncated?)",
                   result.duration, announced);
@@ -144,6 +145,7 @@ void to_json(nlohmann::json& json, const VideoScenes& scenes) {
           {"sample_step", scenes.sample_step},
           {"subtitle_source", scenes.subtitle_source},
           {"ocr_runs", scenes.ocr_runs},
+          {"truncated", scenes.truncated},
           {"subtitles", scenes.subtitles},
           {"scenes", scenes.scenes},
           {"warnings", scenes.warnings}};
@@ -162,6 +164,7 @@ void from_json(const nlohmann::json& json, VideoScenes& scenes) {
   scenes.sample_step = json.at("sample_step").get<double>();
   scenes.subtitle_source = json.at("subtitle_source").get<std::string>();
   scenes.ocr_runs = json.value("ocr_runs", size_t{0});
+  scenes.truncated = json.value("truncated", false);
   scenes.subtitles = json.at("subtitles").get<std::vector<Subtitle>>();
   scenes.scenes = json.at("scenes").get<std::vector<Scene>>();
   scenes.warnings = json.value("warnings", std::vector<std::string>{});

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
@@ -20,7 +21,29 @@ std::string read_text(const std::filesystem::path& file) {
   return buffer.str();
 }
 
+void sort_by_object(nlohmann::json& targets) {
+  std::sort(targets.begin(), targets.end(), [](const auto& a, const auto& b) { return a["object"] < b["object"]; });
+}
+
 }  // namespace
+
+nlohmann::json targets_by_scene(const nlohmann::json& targets_document) {
+  nlohmann::json result = nlohmann::json::array();
+  const nlohmann::json& scenes = targets_document.at("scenes");
+  for (size_t i = 0; i < scenes.size(); ++i) {
+    nlohmann::json list = scenes[i].value("targets", nlohmann::json::array());
+    if (list.empty()) continue;
+    sort_by_object(list);
+    result.push_back({{"scene", i + 1}, {"targets", list}});
+  }
+  return result;
+}
+
+nlohmann::json sorted_expected_targets(const nlohmann::json& expected_targets) {
+  nlohmann::json result = expected_targets;
+  for (auto& scene : result) sort_by_object(scene["targets"]);
+  return result;
+}
 
 std::filesystem::path video_scratch_folder(const std::string& name) {
   const std::filesystem::path folder = std::filesystem::path(FOONKB_TEST_SCRATCH) / "video" / name;

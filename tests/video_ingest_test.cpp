@@ -1,0 +1,143 @@
+// `foonkb ingest` end to end through the binary, with a real database file: the committed sample
+// video ingested offline, ingested again, and inputs it must refuse without touching the database.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <sstream>
+
+#include "planner/task/environment.h"
+#include "planner/task/motion_library.h"
+#include "planner/task/plan.h"
+#include "planner/task/validator.h"
+#include "planner/task/world.h"
+#include "src/model/content_hash.h"
+#include "src/model/json_schema.h"
+#include "src/store/store.h"
+#include "tests/store_scratch.h"
+#include "tests/support/video_fixtures.h"
+
+using namespace foonkb;
+
+namespace {
+
+const std::filesystem::path source = FOONKB_SOURCE_DIR;
+const std::string environment_option = "--env '" + (source / "data/environments/dual_ur3e.json").string() + "'";
+
+std::string read_bytes(const std::filesystem::path& file) {
+  std::ifstream input(file, std::ios::binary);
+  std::stringstream buffer;
+  buffer << input.rdbuf();
+  return buffer.str();
+}
+
+nlohmann::json read_json(const std::filesystem::path& file) { return nlohmann::json::parse(read_bytes(file)); }
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST_CASE("ingest of the sample video: expected targets, a valid plan, units with the video as source, once") {
+  const auto folder = testing::scratch_folder("video_ingest_sample");
+  std::filesystem::copy_file(source / "data/samples/gyudon.mp4", folder / "gyudon.mp4");
+  CHECK(std::filesystem::file_size(folder / "gyudon.mp4") <= 2u * 1024 * 1024);
+  const nlohmann::json truth = read_json(source / "data/samples/gyudon.truth.json");
+
+  const auto first = testing::run_foonkb(folder, "--db kb.db ingest gyudon.mp4 --lang jpn " + environment_option);
+  INFO(first.output);
+  REQUIRE(first.exit_code == 0);
+  CHECK(contains(first.output, "frames decoded 690"));
+  CHECK(contains(first.output, "scenes found 11, 8 relevant"));
+  CHECK(contains(first.output, "validator: every step holds"));
+
+  // The work folder: every stage's value, readable on its own.
+  const std::filesystem::path work = folder / "gyudon.mp4.foonkb";
+  const nlohmann::json scenes = read_json(work / "scenes.json");
+  JsonSchema::load(source / "data/schemas/scenes.schema.json").require_valid(scenes, "scenes.json");
+  REQUIRE(scenes["scenes"].size() == truth["scenes"].size());
+  for (const auto& scene : scenes["scenes"]) CHECK(std::filesystem::exists(work / scene["grid"].get<std::string>()));
+  CHECK(test::targets_by_scene(read_json(work / "targets.json")).dump(1) ==
+        test::sorted_expected_targets(truth["expected_targets"]).dump(1));
+
+  const auto library = task::MotionLibrary::load(task::default_motion_library_path());
+  const auto environment = task::Environment::load(source / "data/environments/dual_ur3e.json", library);
+  const task::World world(library, environment);
+  const task::Plan plan = task::parse_plan_json(read_bytes(work / "plan.json"), "plan.json", library);
+  REQUIRE_FALSE(plan.steps.empty());
+  CHECK(task::Validator(world).validate(plan).ok());
+  CHECK(std::filesystem::exists(work / "plan.txt"));
+
+  // The knowledge base: one source of kind video, the video's hash and duration, scene spans.
+  {
+    Store store = Store::open(folder / "kb.db");
+    const auto recipes = store.recipes();
+    REQUIRE(recipes.size() == 1);
+    CHECK(recipes[0].kind == "video");
+    CHECK(recipes[0].name == "gyudon");
+    CHECK(recipes[0].path == "gyudon.mp4");
+    const auto recipe = store.recipe("gyudon");
+    REQUIRE(recipe);
+    CHECK(recipe->source.content_hash == content_hash(read_bytes(folder / "gyudon.mp4")));
+    const nlohmann::json details = nlohmann::json::parse(recipe->source.details_json);
+    CHECK(details["duration"].get<double>() == Approx(23.0));
+    CHECK(details["estimator"] == "lexicon");
+    REQUIRE(recipe->units.size() == plan.steps.size());
+    for (const UnitOccurrence& occurrence : recipe->units) {
+      REQUIRE(occurrence.span.start_seconds);
+      REQUIRE(occurrence.span.end_seconds);
+      // Each unit spans the relevant scene its step was planned for.
+      bool in_a_relevant_scene = false;
+      for (const auto& scene : truth["scenes"])
+        in_a_relevant_scene = in_a_relevant_scene ||
+                              (scene["relevant"].get<bool>() &&
+                               std::abs(*occurrence.span.start_seconds - scene["start"].get<double>()) <= 0.5 &&
+                               std::abs(*occurrence.span.end_seconds - scene["end"].get<double>()) <= 0.5);
+      CHECK(in_a_relevant_scene);
+    }
+    CHECK(store.stats().units > 0);
+  }
+
+  const std::string before = testing::database_dump(folder / "kb.db");
+  const auto second = testing::run_foonkb(folder, "--db kb.db ingest gyudon.mp4 --lang jpn " + environment_option);
+  INFO(second.output);
+  CHECK(second.exit_code == 0);
+  CHECK(contains(second.output, "already known, nothing added"));
+  CHECK(testing::database_dump(folder / "kb.db") == before);
+}
+
+TEST_CASE("ingest refuses broken videos, non-videos, videos without subtitles; the database is unchanged") {
+  const auto folder = testing::scratch_folder("video_ingest_refused");
+  REQUIRE(testing::run_foonkb(folder, "--db kb.db import '" + testing::project_recipe("gyudon").string() + "'")
+              .exit_code == 0);
+  const std::string before = testing::database_dump(folder / "kb.db");
+
+  const std::string sample = read_bytes(source / "data/samples/gyudon.mp4");
+  testing::write_file(folder / "notes.mp4", "this is a text file, not a video\n");
+  testing::write_file(folder / "truncated.mp4", sample.substr(0, sample.size() * 2 / 5));
+  std::string corrupt = sample;
+  for (size_t i = 64; i < corrupt.size(); ++i) corrupt[i] = static_cast<char>((i * 7919) & 0xFF);
+  testing::write_file(folder / "corrupt.mp4", corrupt);
+  testing::write_file(folder / "bad.srt", "1\n00:00:01,000 --> 00:00:0x,500\n牛肉を入れる\n");
+  std::filesystem::copy_file(test::generated_video("silent").video, folder / "silent.mp4");
+  std::filesystem::copy_file(source / "data/samples/gyudon.mp4", folder / "gyudon.mp4");
+
+  struct Case {
+    std::string arguments;
+    int exit_code;
+    std::vector<std::string> message;
+  };
+  const std::vector<Case> cases = {
+      {"missing.mp4", 3, {"missing.mp4", "no such video file"}},
+      {"notes.mp4", 2, {"notes.mp4", "not a video"}},
+      {"corrupt.mp4", 2, {"corrupt.mp4"}},
+      {"truncated.mp4 --lang jpn", 2, {"truncated.mp4", "truncated", "nothing merged"}},
+      {"silent.mp4 --lang eng", 2, {"silent.mp4", "no burned-in subtitle was found", "nothing to plan"}},
+      {"gyudon.mp4 --subtitles bad.srt", 2, {"bad.srt:2", "bad end timestamp"}},
+  };
+  for (const Case& refused : cases) {
+    const auto result = testing::run_foonkb(folder, "--db kb.db ingest " + refused.arguments + " " + environment_option);
+    INFO(refused.arguments << ":\n" << result.output);
+    CHECK(result.exit_code == refused.exit_code);
+    for (const std::string& part : refused.message) CHECK(contains(result.output, part));
+    CHECK(testing::database_dump(folder / "kb.db") == before);
+  }
+}
