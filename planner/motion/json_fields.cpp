@@ -82,6 +82,9 @@ nlohmann::json read_json_file(const std::string& file) {
     std::size_t end = std::min<std::size_t>(error.byte, text.size());
     int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + end, '\n'));
     throw Error(ErrorKind::BadInput, std::string("not valid JSON: ") + error.what(), Location{file, line});
+  } catch (const nlohmann::json::out_of_range& error) {
+    // A number too large for a double (1e400): not finite, so no pose or limit can use it.
+    throw Error(ErrorKind::BadInput, std::string("not a finite number: ") + error.what(), Location{file});
   }
 }
 

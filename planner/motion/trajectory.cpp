@@ -79,6 +79,20 @@ class Builder {
       }
     }
     if (along.back() <= 0) return;
+    // Through a waypoint the direction turns; at path speed v the joints' velocity changes by v * turn
+    // within the corner's share of the path, (h_before + h_after) / 2 long. Half of each joint's
+    // acceleration limit goes to these turns (speed capped), half to speeding up along the path.
+    if (path.size() > 2) {
+      acceleration /= 2;
+      for (std::size_t i = 1; i + 1 < path.size(); ++i) {
+        double before = along[i] - along[i - 1], after = along[i + 1] - along[i];
+        if (before <= 0 || after <= 0) continue;
+        JointVector turn = (path[i + 1] - path[i]) / after - (path[i] - path[i - 1]) / before;
+        for (int j = 0; j < kArmJoints; ++j)
+          if (std::abs(turn[j]) > 1e-12)
+            speed = std::min(speed, std::sqrt(model.max_acceleration[j] / 2 * (before + after) / 2 / std::abs(turn[j])));
+      }
+    }
     Trapezoid trapezoid(along.back(), speed, acceleration);
     std::vector<double> times;
     for (double s : along) times.push_back(trapezoid.time_of(s));
