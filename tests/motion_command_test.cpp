@@ -1,0 +1,341 @@
+// foonkb motion through the binary: the gyudon plan gets a motion for every step, the trajectory it
+// writes is re-checked collision-free by an independent replay (scene rebuilt from the files, every
+// point and every interpolated segment), within the UR3e limits, byte-identical for the same seed;
+// failures are named in robot terms, bad input names its file and field, and nothing is written.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+#include "planner/motion/kitchen.h"
+#include "planner/motion/trajectory.h"
+#include "planner/task/motion_library.h"
+
+using namespace foonkb;
+using namespace foonkb::motion;
+using nlohmann::json;
+
+namespace {
+
+const std::string kSource = FOONKB_SOURCE_DIR;
+const std::string kEnvironment = kSource + "/data/environments/dual_ur3e.json";
+const std::string kRobot = kSource + "/data/robot/dual_ur3e.json";
+const std::string kGyudonPlan = kSource + "/tests/support/motion_gyudon_plan.txt";
+
+struct Run {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+std::string quoted(const std::string& text) { return "'" + text + "'"; }
+
+Run run_motion(const std::string& arguments) {
+  Run result;
+  std::string command = std::string(FOONKB_BINARY) + " motion " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  char buffer[4096];
+  while (std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) result.output.append(buffer, n);
+  int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+std::filesystem::path scratch(const std::string& name) {
+  std::filesystem::path folder = std::filesystem::path(FOONKB_TEST_SCRATCH) / "motion";
+  std::filesystem::create_directories(folder);
+  return folder / name;
+}
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream input(file, std::ios::binary);
+  std::stringstream text;
+  text << input.rdbuf();
+  return text.str();
+}
+
+json read_json(const std::string& file) { return json::parse(read_text(file)); }
+
+void write_text(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream output(file, std::ios::binary);
+  output << text;
+  REQUIRE(output.good());
+}
+
+json& object_named(json& environment, const std::string& name) {
+  for (json& object : environment["objects"])
+    if (object["name"] == name) return object;
+  FAIL("no object " << name);
+  throw;
+}
+
+// The shipped kitchen with the Right storage given room for an open gripper between the knife,
+// chopsticks and spatula (3 cm apart in the shipped file, narrower than the gripper), without the
+// things gyudon never uses.
+std::string gyudon_kitchen() {
+  json environment = read_json(kEnvironment);
+  json kept = json::array();
+  for (const json& object : environment["objects"])
+    if (object["name"] != "plate" && object["name"] != "tomato" && object["name"] != "egg cup" && object["name"] != "egg")
+      kept.push_back(object);
+  environment["objects"] = kept;
+  object_named(environment, "knife")["position"] = {0.52, 0.12, 0.01};
+  object_named(environment, "chopsticks")["position"] = {0.52, 0.22, 0.01};
+  object_named(environment, "spatula")["position"] = {0.5, 0.33, 0.01};
+  std::filesystem::path file = scratch("gyudon_kitchen.json");
+  write_text(file, environment.dump(1));
+  return file.string();
+}
+
+// The largest joint change between two trajectory points.
+double joint_step(const std::vector<double>& a, const std::vector<double>& b) {
+  double largest = 0;
+  for (std::size_t j = 0; j < a.size(); ++j) largest = std::max(largest, std::abs(a[j] - b[j]));
+  return largest;
+}
+
+// An independent pass over a written trajectory: a fresh scene from the environment and robot files,
+// every point and every segment between consecutive points (every `resolution` radians) checked for
+// contacts of every body of both arms, with each phase's allowed contacts, grasps and releases
+// replayed from the file. Returns the contacts found, as text.
+std::vector<std::string> replay_contacts(const std::string& environment_file, const JointTrajectory& trajectory,
+                                         double resolution) {
+  RobotModel robot = load_robot_model(kRobot);
+  task::MotionLibrary library = task::MotionLibrary::load(task::default_motion_library_path());
+  task::Environment environment = task::Environment::load(environment_file, library);
+  Kitchen kitchen = Kitchen::from_environment(environment, robot);
+  Scene scene(robot);
+  kitchen.fill_scene(scene, robot);
+
+  auto set_point = [&](const std::vector<double>& positions) {
+    for (int a = 0; a < scene.arm_count(); ++a) {
+      JointVector joints;
+      for (int j = 0; j < kArmJoints; ++j) joints[j] = positions[a * kArmJoints + j];
+      scene.set_joints(a, joints);
+    }
+  };
+  std::vector<std::string> found;
+  auto check = [&](const std::string& where) {
+    for (const Contact& contact : scene.all_contacts()) found.push_back(where + ": " + contact.describe());
+  };
+
+  for (const TrajectorySegment& segment : trajectory.segments) {
+    const int arm = robot.arm_for_hand(segment.hand);
+    for (const TrajectoryPhase& phase : segment.phases) {
+      scene.clear_allowed_contacts();
+      for (const auto& [first, second] : phase.allowed_contacts) scene.allow_contact(first, second);
+      const std::string where = segment.name + " / " + phase.name;
+      set_point(trajectory.points[phase.first_point].positions);
+      check(where + " point " + std::to_string(phase.first_point));
+      for (std::size_t p = phase.first_point + 1; p <= phase.last_point; ++p) {
+        const auto& from = trajectory.points[p - 1].positions;
+        const auto& to = trajectory.points[p].positions;
+        const int steps = std::max(1, static_cast<int>(std::ceil(joint_step(from, to) / resolution)));
+        for (int s = 1; s <= steps; ++s) {
+          std::vector<double> between(from.size());
+          for (std::size_t j = 0; j < from.size(); ++j) between[j] = from[j] + (to[j] - from[j]) * s / steps;
+          set_point(between);
+          check(where + " point " + std::to_string(p) + (s < steps ? " (between)" : ""));
+        }
+      }
+      const Eigen::Isometry3d tool = scene.arm(arm).tool_pose(scene.joints(arm));
+      if (!phase.attach.empty()) {
+        KitchenObject* object = kitchen.find(phase.attach);
+        REQUIRE(object != nullptr);
+        object->tool_to_object = tool.inverse(Eigen::Isometry) * object->pose;
+        scene.attach(arm, object->name, object->shape, object->tool_to_object);
+      }
+      if (!phase.release.empty()) {
+        std::optional<std::string> released = scene.detach_to_fixed(arm);
+        REQUIRE(released);
+        KitchenObject* object = kitchen.find(*released);
+        kitchen.move(object->name, tool * object->tool_to_object);
+        if (phase.release == "content") {
+          // It went into the container it stands in; contents are no bodies of their own.
+          scene.remove_fixed(object->name);
+          for (const KitchenObject& container : kitchen.objects)
+            if (container.type == "container" && container.name != object->name && kitchen.is_fixed_body(container) &&
+                (container.pose.translation().head<2>() - object->pose.translation().head<2>()).norm() < 0.02)
+              kitchen.put_inside(object->name, container.name);
+        }
+      }
+    }
+  }
+  return found;
+}
+
+int count_lines_with(const std::string& text, const std::string& part) {
+  int count = 0;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) count += line.find(part) != std::string::npos ? 1 : 0;
+  return count;
+}
+
+}  // namespace
+
+TEST_CASE("motion command: every gyudon step gets a motion; the trajectory replays collision-free within the limits") {
+  const std::string kitchen = gyudon_kitchen();
+  const std::filesystem::path out = scratch("gyudon.traj.json"), csv = scratch("gyudon.csv");
+  std::filesystem::remove(out);
+  std::filesystem::remove(csv);
+  Run run = run_motion("--env " + quoted(kitchen) + " --plan " + quoted(kGyudonPlan) + " --out " + quoted(out.string()) +
+                       " --csv " + quoted(csv.string()) + " --seed 1 --time-limit 2");
+  INFO(run.output);
+  REQUIRE(run.exit_code == 0);
+  CHECK(count_lines_with(run.output, " rad") == 33);  // one line a step with its path length
+  CHECK(count_lines_with(run.output, "FAILED") == 0);
+  CHECK_THAT(run.output, Catch::Contains("step 33  Place frying pan") && Catch::Contains("Left hand"));
+
+  JointTrajectory trajectory = trajectory_from_json(read_json(out.string()), out.string());
+  // The ROS JointTrajectory layout: 12 prefixed joints, every point with all of them.
+  REQUIRE(trajectory.joint_names.size() == 12);
+  CHECK(trajectory.joint_names.front() == "left_shoulder_pan_joint");
+  CHECK(trajectory.joint_names.back() == "right_wrist_3_joint");
+  // One segment per plan step, named after it, in order and back to back.
+  REQUIRE(trajectory.segments.size() == 33);
+  CHECK(trajectory.segments[0].name == "step 1: Pick frying pan (Right hand)");
+  CHECK(trajectory.segments[32].name == "step 33: Place frying pan (Left hand)");
+  for (std::size_t s = 1; s < trajectory.segments.size(); ++s)
+    CHECK(trajectory.segments[s].first_point == trajectory.segments[s - 1].last_point);
+
+  // Time runs forward; no joint beyond its limits of position and speed, nor of acceleration measured
+  // over the 0.1 s sample period (a waypoint of a straight line is a corner of the sampled path, so
+  // closer points would see its turn as a jump).
+  RobotModel robot = load_robot_model(kRobot);
+  auto limit = [&](std::size_t j, const JointVector ArmModel::*field) {
+    return (robot.arms[j / kArmJoints].*field)[static_cast<int>(j % kArmJoints)];
+  };
+  double worst_speed = 0, worst_acceleration = 0;
+  std::size_t window_end = 0;
+  for (std::size_t p = 0; p < trajectory.points.size(); ++p) {
+    const TrajectoryPoint& point = trajectory.points[p];
+    REQUIRE(point.positions.size() == 12);
+    if (p > 0) REQUIRE(point.time >= trajectory.points[p - 1].time);
+    window_end = std::max(window_end, p + 1);
+    while (window_end < trajectory.points.size() && trajectory.points[window_end].time - point.time < 0.1 - 1e-9)
+      ++window_end;
+    for (std::size_t j = 0; j < 12; ++j) {
+      CHECK(point.positions[j] >= limit(j, &ArmModel::lower) - 1e-9);
+      CHECK(point.positions[j] <= limit(j, &ArmModel::upper) + 1e-9);
+      worst_speed = std::max(worst_speed, std::abs(point.velocities[j]) / limit(j, &ArmModel::max_velocity));
+      if (window_end >= trajectory.points.size()) continue;
+      const TrajectoryPoint& later = trajectory.points[window_end];
+      worst_acceleration = std::max(worst_acceleration, std::abs(later.velocities[j] - point.velocities[j]) /
+                                                            (later.time - point.time) / limit(j, &ArmModel::max_acceleration));
+    }
+  }
+  CHECK(worst_speed <= 1 + 1e-9);
+  CHECK(worst_acceleration <= 1 + 1e-6);
+  // The last point rests.
+  for (double velocity : trajectory.points.back().velocities) CHECK(velocity == 0);
+
+  // The independent re-check: every waypoint and every interpolated segment is collision-free.
+  std::vector<std::string> contacts = replay_contacts(kitchen, trajectory, 0.01);
+  for (std::size_t i = 0; i < contacts.size() && i < 10; ++i) UNSCOPED_INFO(contacts[i]);
+  CHECK(contacts.empty());
+
+  // CSV: a header and one row a point, the segment named in each.
+  std::string text = read_text(csv);
+  CHECK(text.rfind("segment,phase,time_from_start,left_shoulder_pan_joint", 0) == 0);
+  CHECK(std::count(text.begin(), text.end(), '\n') == static_cast<long>(trajectory.points.size()) + 1);
+  CHECK(count_lines_with(text, "\"step 12: Pour cutting board (Left hand)\",tilt") > 0);
+
+  SECTION("the same seed gives byte-identical output") {
+    const std::filesystem::path again = scratch("gyudon.again.traj.json"), again_csv = scratch("gyudon.again.csv");
+    Run second = run_motion("--env " + quoted(kitchen) + " --plan " + quoted(kGyudonPlan) + " --out " +
+                            quoted(again.string()) + " --csv " + quoted(again_csv.string()) + " --seed 1 --time-limit 2");
+    REQUIRE(second.exit_code == 0);
+    CHECK(read_text(again) == read_text(out));
+    CHECK(read_text(again_csv) == read_text(csv));
+  }
+}
+
+TEST_CASE("motion command: a step without a motion is named in robot terms, exit 4, nothing written") {
+  json environment = read_json(kEnvironment);
+  // The onion out in the far corner of the table, beyond the left arm's reach.
+  object_named(environment, "onion")["position"] = {-0.7, 0.75, 0.01};
+  json& left_storage = environment["regions"][0];
+  REQUIRE(left_storage["name"] == "Left storage");
+  left_storage["center"] = {-0.55, 0.4, 0.005};
+  left_storage["size"] = {0.4, 0.8, 0.01};
+  const std::filesystem::path kitchen = scratch("far_onion.json"), plan = scratch("pick_onion.plan.txt"),
+                              out = scratch("far_onion.traj.json");
+  write_text(kitchen, environment.dump(1));
+  write_text(plan, "Pick | onion | Left hand | Left storage\nPlace | onion | Left hand | cutting board\n");
+  std::filesystem::remove(out);
+  Run run = run_motion("--env " + quoted(kitchen.string()) + " --plan " + quoted(plan.string()) + " --out " +
+                       quoted(out.string()));
+  INFO(run.output);
+  CHECK(run.exit_code == 4);
+  CHECK_THAT(run.output, Catch::Contains("FAILED: no IK solution for the grasp pose of onion (Left hand)"));
+  CHECK_THAT(run.output, Catch::Contains("not planned (an earlier step has no motion)"));
+  CHECK_THAT(run.output, Catch::Contains("2 of 2 steps have no motion; nothing written"));
+  CHECK_FALSE(std::filesystem::exists(out));
+}
+
+TEST_CASE("motion command: bad input names the file and the field, exit 2, nothing written") {
+  const std::filesystem::path out = scratch("bad.traj.json");
+  std::filesystem::remove(out);
+  const std::filesystem::path plan = scratch("pick_onion_only.plan.txt");
+  write_text(plan, "Pick | onion | Left hand | Left storage\n");
+
+  SECTION("a plan step whose object has no pose") {
+    json environment = read_json(kEnvironment);
+    object_named(environment, "onion").erase("geometry");
+    object_named(environment, "onion").erase("position");
+    const std::filesystem::path kitchen = scratch("onion_without_pose.json");
+    write_text(kitchen, environment.dump(1));
+    Run run = run_motion("--env " + quoted(kitchen.string()) + " --plan " + quoted(plan.string()) + " --out " +
+                         quoted(out.string()));
+    INFO(run.output);
+    CHECK(run.exit_code == 2);
+    CHECK_THAT(run.output, Catch::Contains("onion_without_pose.json") && Catch::Contains("object \"onion\" has no pose"));
+  }
+  SECTION("a robot file with a missing joint") {
+    json robot = read_json(kRobot);
+    json& joints = robot["arm_model"]["joints"];
+    joints.erase(joints.begin() + 2);  // no elbow
+    const std::filesystem::path file = scratch("robot_without_elbow.json");
+    write_text(file, robot.dump(1));
+    Run run = run_motion("--env " + quoted(kEnvironment) + " --plan " + quoted(plan.string()) + " --robot " +
+                         quoted(file.string()) + " --out " + quoted(out.string()));
+    INFO(run.output);
+    CHECK(run.exit_code == 2);
+    CHECK_THAT(run.output, Catch::Contains("robot_without_elbow.json") && Catch::Contains("/arm_model/joints/2") &&
+                               Catch::Contains("elbow_joint"));
+  }
+  SECTION("NaN in a pose") {
+    json robot = read_json(kRobot);
+    robot["arms"][1]["base"]["position"][1] = "NaN-marker";
+    const std::filesystem::path file = scratch("robot_nan_base.json");
+    std::string text = robot.dump(1);
+    text.replace(text.find("\"NaN-marker\""), 12, "NaN");
+    write_text(file, text);
+    Run run = run_motion("--env " + quoted(kEnvironment) + " --plan " + quoted(plan.string()) + " --robot " +
+                         quoted(file.string()) + " --out " + quoted(out.string()));
+    INFO(run.output);
+    CHECK(run.exit_code == 2);
+    // JSON has no NaN: the file is rejected at the line that holds it.
+    const long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(text.find("NaN")), '\n');
+    CHECK_THAT(run.output, Catch::Contains("robot_nan_base.json:" + std::to_string(line) + ": not valid JSON"));
+  }
+  SECTION("an infinite number in a pose") {
+    json robot = read_json(kRobot);
+    robot["arms"][0]["base"]["rpy"][2] = 1e308;
+    std::string text = robot.dump(1);
+    const std::string finite = json(1e308).dump();
+    text.replace(text.find(finite), finite.size(), "1e400");
+    const std::filesystem::path file = scratch("robot_infinite_yaw.json");
+    write_text(file, text);
+    Run run = run_motion("--env " + quoted(kEnvironment) + " --plan " + quoted(plan.string()) + " --robot " +
+                         quoted(file.string()) + " --out " + quoted(out.string()));
+    INFO(run.output);
+    CHECK(run.exit_code == 2);
+    CHECK_THAT(run.output, Catch::Contains("robot_infinite_yaw.json: not a finite number"));
+  }
+  CHECK_FALSE(std::filesystem::exists(out));
+}
