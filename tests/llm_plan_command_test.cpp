@@ -50,12 +50,12 @@ bool contains(const std::string& text, const std::string& part) { return text.fi
 
 // The key is only ever taken from the environment; the URL and model are given as flags.
 testing::CommandResult plan_llm(const std::filesystem::path& folder, const OpenAiTestServer& server,
-                                const std::string& extra = "") {
+                                const std::string& extra = "", const std::string& timeout_seconds = "10") {
   setenv("FOONKB_LLM_API_KEY", kApiKey.c_str(), 1);
   unsetenv("FOONKB_LLM_URL");
   unsetenv("FOONKB_LLM_MODEL");
   auto result = testing::run_foonkb(folder, "plan --planner llm --llm-url " + server.base_url() +
-                                                " --model test-model --timeout 10 --env '" + kData +
+                                                " --model test-model --timeout " + timeout_seconds + " --env '" + kData +
                                                 "/environments/dual_ur3e.json' --targets '" + kData +
                                                 "/recipes/beef_stir_fry/targets.json' --out plan.json " + extra);
   unsetenv("FOONKB_LLM_API_KEY");
@@ -141,6 +141,27 @@ TEST_CASE("plan --planner llm --no-repair fails with exit 4 after the round limi
     CHECK(contains(repaired.output, "failed checks repaired: 2\n"));
     CHECK(std::filesystem::exists(folder / "plan.json"));
   }
+}
+
+TEST_CASE("plan --planner llm against a stalled endpoint fails with exit 4 and keeps the transcript") {
+  const auto folder = testing::scratch_folder("llm_plan_command_stalled");
+  OpenAiTestServer server;
+  auto stalled = OpenAiTestServer::assistant(stir_fry_reply());
+  stalled.delay = std::chrono::milliseconds(10'000);
+  server.enqueue(stalled);
+  auto result = plan_llm(folder, server, "", "0.3");
+  INFO(result.output);
+  CHECK(result.exit_code == 4);
+  CHECK(contains(result.output, "no answer within the timeout"));
+  CHECK_FALSE(contains(result.output, kApiKey));
+  CHECK_FALSE(std::filesystem::exists(folder / "plan.json"));
+  CHECK_FALSE(std::filesystem::exists(folder / "foonkb.db"));
+  const std::string transcript_text = read_text(folder / "plan.transcript.json");
+  CHECK_FALSE(contains(transcript_text, kApiKey));
+  const json transcript = json::parse(transcript_text);
+  REQUIRE(transcript["rounds"].size() == 1);
+  CHECK(contains(transcript["rounds"][0]["error"].get<std::string>(), "no answer within the timeout"));
+  CHECK(transcript["rounds"][0]["messages"].size() == 2);
 }
 
 TEST_CASE("plan --planner llm without an endpoint is a usage error naming what is missing") {

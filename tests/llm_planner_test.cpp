@@ -371,18 +371,32 @@ TEST_CASE("an HTTP 500 is retried inside the round, and a stalled server is a cl
   CHECK(result.report.rounds == 1);
   CHECK(result.transcript["rounds"][0]["http_attempts"] == 2);
 
-  auto stalled = OpenAiTestServer::assistant(reply_with(kitchen().correct.steps));
+  // A stall in the second round: the error names the timeout, and the transcript keeps round 1
+  // and the request that got no answer.
+  auto [bad_step, with_wrong_hand] = wrong_hand(kitchen().correct);
+  server.enqueue(OpenAiTestServer::assistant(reply_with(with_wrong_hand)));
+  auto stalled = OpenAiTestServer::assistant(reply_with(kitchen().correct.steps, bad_step));
   stalled.delay = std::chrono::milliseconds(10'000);
   server.enqueue(stalled);
   llm::ChatSettings settings = settings_for(server);
   settings.total_timeout = std::chrono::milliseconds(300);
+  llm::ChatClient client(settings);
+  llm::LlmPlanner planner(client, kitchen().world, kitchen().targets);
   try {
-    run(server, {}, settings);
+    planner.plan();
     FAIL("a stalled server did not fail the run");
   } catch (const Error& error) {
     CHECK(error.kind() == ErrorKind::Failed);
     CHECK(std::string(error.what()).find("no answer within the timeout") != std::string::npos);
   }
+  const json& transcript = planner.transcript();
+  REQUIRE(transcript["rounds"].size() == 2);
+  CHECK(transcript["rounds"][0]["verdict"] == "step failed");
+  CHECK(transcript["rounds"][1]["messages"][0]["content"][0]["text"] == transcript["rounds"][0]["feedback"]);
+  CHECK(transcript["rounds"][1]["error"].get<std::string>().find("no answer within the timeout") != std::string::npos);
+  CHECK(transcript["result"]["solved"] == false);
+  CHECK(transcript["result"]["rounds"] == 1);
+  CHECK(transcript["result"]["llm_steps"] == bad_step);
 }
 
 TEST_CASE("the transcript has prompts, replies and verdicts, and never the API key") {

@@ -5,6 +5,7 @@
 #include "planner/llm/plan_prompt.h"
 #include "planner/llm/reply_schemas.h"
 #include "planner/task/validator.h"
+#include "src/model/error.h"
 
 namespace foonkb::llm {
 
@@ -115,13 +116,43 @@ LlmPlanResult LlmPlanner::plan() {
   LlmPlanResult result;
   result.plan.recipe = targets_->recipe;
   LlmPlanReport& report = result.report;
-  json rounds = json::array();
+  transcript_ = {{"format", "foonkb-llm-transcript/1"},
+                 {"recipe", targets_->recipe},
+                 {"targets", targets_->file},
+                 {"environment", world_->environment().file},
+                 {"motion_library", library.file()},
+                 {"client", client_->settings().describe()},
+                 {"endpoint", client_->endpoint()},
+                 {"planner", {{"max_rounds", settings_.max_rounds}, {"repair", settings_.repair}}},
+                 {"response_format", client_->request_body(ChatRequest{{}, request.reply_format})["response_format"]},
+                 {"rounds", json::array()},
+                 {"repair", nullptr}};
+  auto record_result = [&] {
+    transcript_["result"] = {{"solved", report.solved},
+                             {"rounds", report.rounds},
+                             {"steps", result.plan.steps.size()},
+                             {"llm_steps", report.llm_steps},
+                             {"repaired", report.repaired},
+                             {"repaired_steps", report.repaired_steps},
+                             {"failure", report.failure}};
+  };
   task::State state = world_->initial_state();
   size_t next_scene = advance(state, 0);  // 0-based: the first scene whose targets are not reached yet
   size_t first_new_message = 0;
 
   for (int round = 1; round <= settings_.max_rounds && next_scene < scene_count; ++round) {
-    ChatReply reply = client_->complete(request);
+    ChatReply reply;
+    try {
+      reply = client_->complete(request);
+    } catch (const Error& error) {
+      // The rounds so far stay in the transcript, with the request that failed.
+      transcript_["rounds"].push_back(
+          {{"round", round}, {"messages", messages_json(request.messages, first_new_message)}, {"error", error.what()}});
+      report.llm_steps = result.plan.steps.size();
+      report.failure = error.what();
+      record_result();
+      throw;
+    }
     RoundReport round_report;
     round_report.round = round;
     std::string feedback;
@@ -182,7 +213,7 @@ LlmPlanResult LlmPlanner::plan() {
       }
     }
 
-    rounds.push_back({{"round", round},
+    transcript_["rounds"].push_back({{"round", round},
                       {"messages", messages_json(request.messages, first_new_message)},
                       {"reply", reply.content},
                       {"finish_reason", reply.finish_reason},
@@ -203,10 +234,9 @@ LlmPlanResult LlmPlanner::plan() {
   report.llm_steps = result.plan.steps.size();
   report.solved = next_scene >= scene_count;
 
-  json repair = nullptr;
   if (!report.solved && settings_.repair) {
     task::PlanResult repaired = offline_.plan(state, next_scene);
-    repair = {{"from_step", result.plan.steps.size() + 1},
+    transcript_["repair"] = {{"from_step", result.plan.steps.size() + 1},
               {"from_scene", next_scene + 1},
               {"solved", repaired.solved},
               {"steps", repaired.plan.steps.size()},
@@ -227,25 +257,8 @@ LlmPlanResult LlmPlanner::plan() {
     report.failure = "no valid plan after " + std::to_string(report.rounds) + " rounds (repair off); last: " + last;
   }
 
-  result.transcript = {{"format", "foonkb-llm-transcript/1"},
-                       {"recipe", targets_->recipe},
-                       {"targets", targets_->file},
-                       {"environment", world_->environment().file},
-                       {"motion_library", library.file()},
-                       {"client", client_->settings().describe()},
-                       {"endpoint", client_->endpoint()},
-                       {"planner", {{"max_rounds", settings_.max_rounds}, {"repair", settings_.repair}}},
-                       {"response_format", client_->request_body(ChatRequest{{}, request.reply_format})["response_format"]},
-                       {"rounds", std::move(rounds)},
-                       {"repair", std::move(repair)},
-                       {"result",
-                        {{"solved", report.solved},
-                         {"rounds", report.rounds},
-                         {"steps", result.plan.steps.size()},
-                         {"llm_steps", report.llm_steps},
-                         {"repaired", report.repaired},
-                         {"repaired_steps", report.repaired_steps},
-                         {"failure", report.failure}}}};
+  record_result();
+  result.transcript = transcript_;
   return result;
 }
 

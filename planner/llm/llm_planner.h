@@ -5,7 +5,8 @@
 // failed step (the steps before it are kept). After max_rounds failed rounds the offline planner
 // repairs the rest of the plan from where the accepted steps left the kitchen, unless repair is
 // off. The result carries the plan, a report and the whole transcript (prompts, replies,
-// verdicts; never the API key). Network failures are not rounds: they throw Error(Failed).
+// verdicts; never the API key). Network failures are not rounds: they throw Error(Failed), and
+// transcript() keeps what happened until then.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -59,6 +60,9 @@ class LlmPlanner {
              LlmPlannerSettings settings = {});
 
   LlmPlanResult plan();
+  // The transcript of the last plan(); after plan() threw, the rounds before the failure and the
+  // failed request with its error, so a caller can still save it.
+  const nlohmann::json& transcript() const { return transcript_; }
 
  private:
   ChatClient* client_;
@@ -66,6 +70,7 @@ class LlmPlanner {
   const task::Targets* targets_;
   LlmPlannerSettings settings_;
   task::OfflinePlanner offline_;
+  nlohmann::json transcript_;
 };
 
 }  // namespace foonkb::llm

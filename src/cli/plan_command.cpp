@@ -73,7 +73,16 @@ PlannerOutcome plan_with_llm(const PlanOptions& options, const World& world, con
   settings.max_rounds = options.max_rounds;
   settings.repair = !options.no_repair;
   settings.offline.max_expansions = options.max_expansions;
-  llm::LlmPlanResult result = llm::LlmPlanner(client, world, targets, settings).plan();
+  llm::LlmPlanner planner(client, world, targets, settings);
+  llm::LlmPlanResult result;
+  try {
+    result = planner.plan();
+  } catch (const Error& error) {
+    if (error.kind() != ErrorKind::Failed) throw;
+    // An HTTP error or a timeout: no plan, but the rounds until then are worth keeping.
+    PlannerOutcome failed{{}, "llm", chat.model, 0, 0, {}, false, error.what(), planner.transcript()};
+    return failed;
+  }
   const llm::LlmPlanReport& report = result.report;
 
   PlannerOutcome outcome{std::move(result.plan), "llm", chat.model, 0, 0, {}, report.solved, report.failure,
