@@ -54,8 +54,9 @@ VideoScenes read_video(const test::GeneratedVideo& video, const std::string& lan
 
 }  // namespace
 
-// Thresholds are what these videos measured (eng: recall 0.98, precision 0.98; jpn: recall 0.96,
-// precision 0.95, on white, yellow, noisy and near-white backgrounds) less a margin.
+// Thresholds are what these videos measured with Debian 12's Tesseract 5.3 (eng: recall 0.957,
+// precision 0.957, one word of 23 wrong; jpn: recall 0.943, precision 0.926, on white, yellow,
+// noisy and near-white backgrounds) less a margin: eng may lose one more word, jpn three more characters.
 TEST_CASE("OCR of burned-in English subtitles: word recall and precision") {
   const auto& video = test::generated_video("english");
   const VideoScenes scenes = read_video(video, "eng");
