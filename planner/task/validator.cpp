@@ -68,6 +68,7 @@ std::variant<Action, StepFailure> Validator::resolve(const PlanStep& step, size_
   failure.kind = FailureKind::BadArguments;
   for (const auto& [key, value] : step.arguments)
     if (motion.variable_index(key) < 0) {
+      failure.argument = key;
       failure.message = motion.name + " has no variable " + (key.empty() ? "(unnamed)" : "?" + key);
       return failure;
     }
@@ -81,6 +82,7 @@ std::variant<Action, StepFailure> Validator::resolve(const PlanStep& step, size_
     auto id = world.find(*value);
     if (!id) {
       failure.kind = FailureKind::UnknownName;
+      failure.argument = motion.variables[v].name.substr(1);
       failure.message = "nothing in the kitchen is named '" + *value + "' (" + motion.variables[v].name + ")";
       return failure;
     }

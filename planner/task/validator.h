@@ -43,6 +43,7 @@ struct StepFailure {
   std::vector<std::pair<std::string, std::string>> binding;  // as given: variable (no '?'), value
   std::vector<Mismatch> mismatches;  // every mismatch of the step (Precondition, WrongType, SameThing)
   std::string message;               // one line summary
+  std::string argument;  // UnknownName, BadArguments: the argument at fault (variable, no '?'), if one
 };
 
 // "Step 4 (Pick | knife | Right hand | Right storage) cannot be done: Right hand must be empty; it

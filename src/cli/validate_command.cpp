@@ -35,9 +35,11 @@ void run(const ValidateOptions& options) {
   for (const Mismatch& mismatch : failure.mismatches)
     std::cout << "  " << mismatch.text << " [" << mismatch.variable << " " << mismatch.attribute << ": expected "
               << mismatch.expected << ", actual " << mismatch.actual << "]\n";
+  // A text plan is named by line, a JSON plan by the JSON path of the step (and its argument).
   const int line = plan.steps[failure.step].line;
-  throw Error(ErrorKind::BadInput, "the plan does not hold: " + failure.message,
-              Location{options.plan, line, "", line > 0 ? -1 : static_cast<int>(failure.step)});
+  const std::string path = line > 0 ? "" : "/steps/" + std::to_string(failure.step) +
+                                               (failure.argument.empty() ? "" : "/" + failure.argument);
+  throw Error(ErrorKind::BadInput, "the plan does not hold: " + failure.message, Location{options.plan, line, path});
 }
 
 }  // namespace
