@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "bench/synthetic_corpus.h"
 #include "importers/recipe_reader.h"
 #include "src/store/store.h"
@@ -55,7 +57,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "import_bench: set FOON_CORPUS_DIR to the FOON-111 folder (or run from the project root)\n");
     return 1;
   }
-  const size_t largest = argc > 1 ? std::stoul(argv[1]) : 1000;
+  size_t largest = 1000;
+  CLI::App app("Import+merge speed on the corpus and synthetic universes");
+  app.add_option("largest", largest, "largest synthetic multiple of the corpus (10, 100, 1000)");
+  CLI11_PARSE(app, argc, argv);
   const std::filesystem::path work = std::filesystem::temp_directory_path() / "foonkb_import_bench";
   std::filesystem::create_directories(work);
 

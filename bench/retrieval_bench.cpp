@@ -1,0 +1,144 @@
+// Task-tree retrieval speed: for the corpus ($FOON_CORPUS_DIR, else ./data/foon) and the synthetic
+// universes x10, x100, x1000 (bench/synthetic_corpus.h), the universe is merged into a fresh
+// database, loaded once (timed: store load, graph build, default kitchen), and then retrieval is
+// timed alone for every recipe's tagged goal with the default kitchen, both strategies: p50, p99
+// and max per goal. Universes with more goals than --sample are timed on an evenly spread sample.
+// One line per figure; peak memory (getrusage) after each universe.
+//   retrieval_bench [--largest 1000] [--sample 2000] [--work DIR]
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "bench/synthetic_corpus.h"
+#include "importers/recipe_reader.h"
+#include "src/graph/retrieval.h"
+#include "src/model/error.h"
+#include "src/store/store.h"
+
+using namespace foonkb;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+double percentile(std::vector<double> values, double fraction) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  const size_t index = std::min(values.size() - 1, static_cast<size_t>(fraction * static_cast<double>(values.size())));
+  return values[index];
+}
+
+double peak_mebibytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
+
+std::vector<Recipe> read_corpus(const std::filesystem::path& folder) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(folder))
+    if (entry.path().extension() == ".txt") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  std::vector<Recipe> recipes;
+  for (const auto& file : files) recipes.push_back(read_recipe_file(file, ReadOptions{.skip_bad_units = true}).recipe);
+  return recipes;
+}
+
+void bench_universe(const std::vector<Recipe>& corpus, size_t copies, size_t sample, const std::filesystem::path& work) {
+  const std::string name = "x" + std::to_string(copies);
+  const std::filesystem::path database = work / ("retrieval-" + name + ".db");
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(database.string() + suffix);
+  {
+    Store store = Store::open(database);
+    const std::set<std::string> shared = bench::shared_labels(corpus, 10);
+    store.transaction([&] {
+      for (size_t k = 0; k < copies; ++k)
+        for (const Recipe& recipe : bench::synthetic_copy(corpus, shared, k)) store.merge(recipe);
+    });
+  }
+
+  auto start = Clock::now();
+  Store store = Store::open(database);
+  const Universe universe = store.universe();
+  const double load = seconds_since(start);
+  start = Clock::now();
+  const UniverseGraph graph(universe);
+  const double graph_build = seconds_since(start);
+  start = Clock::now();
+  const Kitchen kitchen = Kitchen::recipe_starts(graph);
+  const double kitchen_build = seconds_since(start);
+  std::printf("%s universe load: %zu units, %zu object nodes, %zu recipes in %.3f s\n", name.c_str(),
+              universe.units.size(), universe.objects.size(), universe.recipes.size(), load);
+  std::printf("%s graph build: %zu vertices, %zu edges in %.3f s\n", name.c_str(), boost::num_vertices(graph.graph()),
+              boost::num_edges(graph.graph()), graph_build);
+  std::printf("%s default kitchen: %zu object nodes in %.3f s\n", name.c_str(), kitchen.objects().size(), kitchen_build);
+
+  std::vector<size_t> goals;
+  for (const UniverseRecipe& recipe : universe.recipes)
+    for (const RecipeGoal& goal : recipe.goals) goals.push_back(goal.object);
+  const size_t all_goals = goals.size();
+  if (goals.size() > sample) {
+    std::vector<size_t> spread;
+    for (size_t i = 0; i < sample; ++i) spread.push_back(goals[i * goals.size() / sample]);
+    goals = std::move(spread);
+  }
+  const UnitCosts costs;
+  for (const char* strategy_name : {"greedy", "optimal"}) {
+    const auto strategy = make_retrieval_strategy(strategy_name);
+    std::vector<double> milliseconds;
+    size_t units = 0, no_tree = 0;
+    for (size_t goal : goals) {
+      const auto begin = Clock::now();
+      try {
+        units += retrieve_task_tree(graph, kitchen, costs, {goal}, *strategy).units.size();
+      } catch (const Error&) {
+        ++no_tree;
+      }
+      milliseconds.push_back(seconds_since(begin) * 1e3);
+    }
+    std::printf("%s retrieval %s: p50 %.3f ms, p99 %.3f ms, max %.3f ms over %zu of %zu goals (%zu units, %zu without tree)\n",
+                name.c_str(), strategy_name, percentile(milliseconds, 0.5), percentile(milliseconds, 0.99),
+                percentile(milliseconds, 1.0), goals.size(), all_goals, units, no_tree);
+  }
+  std::printf("%s peak memory so far: %.1f MiB\n", name.c_str(), peak_mebibytes());
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(database.string() + suffix);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  size_t largest = 1000, sample = 2000;
+  std::filesystem::path work = std::filesystem::temp_directory_path();
+  CLI::App app("Task-tree retrieval speed on the corpus and synthetic universes");
+  app.add_option("--largest", largest, "largest synthetic multiple of the corpus (1, 10, 100, 1000)");
+  app.add_option("--sample", sample, "goals timed per universe at most");
+  app.add_option("--work", work, "folder for the benchmark databases");
+  CLI11_PARSE(app, argc, argv);
+  std::filesystem::create_directories(work);
+  std::filesystem::path corpus = "data/foon";
+  if (const char* folder = std::getenv("FOON_CORPUS_DIR"); folder && *folder) corpus = folder;
+  if (!std::filesystem::is_directory(corpus)) {
+    std::fprintf(stderr, "retrieval_bench: no corpus at %s (set FOON_CORPUS_DIR or run from the project root)\n",
+                 corpus.c_str());
+    return 1;
+  }
+  try {
+    const std::vector<Recipe> recipes = read_corpus(corpus);
+    std::printf("corpus: %zu recipes from %s\n", recipes.size(), corpus.c_str());
+    for (size_t copies : {size_t{1}, size_t{10}, size_t{100}, size_t{1000}})
+      if (copies <= largest) bench_universe(recipes, copies, sample, work);
+  } catch (const Error& error) {
+    std::fprintf(stderr, "retrieval_bench: %s\n", error.what());
+    return 1;
+  }
+  return 0;
+}
