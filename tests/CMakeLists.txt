@@ -3,14 +3,20 @@
 # the FOON corpus comes at run time from $FOON_CORPUS_DIR (tests that need it skip without it).
 set(areas core store import graph export cli task llm perception motion video)
 
-# Shared test support (loopback OpenAI server, video fixtures), compiled once for all areas.
-file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
-add_library(foonkb_test_support STATIC ${support_sources})
-target_link_libraries(foonkb_test_support PUBLIC foonkb_layers Catch2::Catch2 PRIVATE foonkb_warnings)
-target_compile_definitions(foonkb_test_support PUBLIC
+# Where tests find the binary, the source tree and their scratch folder.
+add_library(foonkb_test_paths INTERFACE)
+target_compile_definitions(foonkb_test_paths INTERFACE
   FOONKB_BINARY="$<TARGET_FILE:foonkb>"
   FOONKB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FOONKB_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+
+# Shared test support (loopback OpenAI server, video fixtures), compiled once for the planner areas.
+file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(foonkb_test_support STATIC ${support_sources})
+target_link_libraries(foonkb_test_support PUBLIC foonkb_layers foonkb_test_paths Catch2::Catch2 PRIVATE foonkb_warnings)
+
+# The knowledge-base areas link only the core and its readers and writers, not the planner layers.
+set(core_areas core store import graph export cli)
 
 foreach(area IN LISTS areas)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}_*_test.cpp)
@@ -18,7 +24,12 @@ foreach(area IN LISTS areas)
     continue()
   endif()
   add_executable(foonkb_${area}_tests ${sources})
-  target_link_libraries(foonkb_${area}_tests PRIVATE foonkb_test_support Catch2::Catch2WithMain foonkb_warnings)
+  if(area IN_LIST core_areas)
+    target_link_libraries(foonkb_${area}_tests PRIVATE foonkb_core foonkb_importers foonkb_exporters foonkb_test_paths)
+  else()
+    target_link_libraries(foonkb_${area}_tests PRIVATE foonkb_test_support)
+  endif()
+  target_link_libraries(foonkb_${area}_tests PRIVATE Catch2::Catch2WithMain foonkb_warnings)
   add_dependencies(foonkb_${area}_tests foonkb)
   catch_discover_tests(foonkb_${area}_tests
     TEST_PREFIX "${area}: "
