@@ -14,6 +14,7 @@
 #include "src/model/json_schema.h"
 #include "src/store/store.h"
 #include "tests/store_scratch.h"
+#include "tests/support/openai_test_server.h"
 #include "tests/support/video_fixtures.h"
 
 using namespace foonkb;
@@ -140,4 +141,38 @@ TEST_CASE("ingest refuses broken videos, non-videos, videos without subtitles; t
     for (const std::string& part : refused.message) CHECK(contains(result.output, part));
     CHECK(testing::database_dump(folder / "kb.db") == before);
   }
+}
+
+TEST_CASE("ingest with an LLM: the loopback server's targets are planned and merged, the transcript kept") {
+  const auto folder = testing::scratch_folder("video_ingest_llm");
+  const auto& video = test::generated_video("english");
+  std::filesystem::copy_file(video.video, folder / "english.mp4");
+  // Relevant scenes: 3 (cut), 4 (cook), 5 (no subtitle), 6 (pour); the first reply is refused.
+  test::OpenAiTestServer server;
+  server.enqueue(test::OpenAiTestServer::assistant(R"({"relevant":true,"targets":[{"object":"onion","status":"chopped"}]})"));
+  server.enqueue(test::OpenAiTestServer::assistant(R"({"relevant":true,"targets":[{"object":"onion","status":"cut"}]})"));
+  server.enqueue(test::OpenAiTestServer::assistant(
+      R"({"relevant":true,"targets":[{"object":"beef","place":"frying pan","status":"cooked"}]})"));
+  server.enqueue(test::OpenAiTestServer::assistant(R"({"relevant":true,"targets":[{"object":"onion","place":"frying pan"}]})"));
+  server.enqueue(test::OpenAiTestServer::assistant(R"({"relevant":false,"targets":[]})"));
+
+  const auto result = testing::run_foonkb(folder, "--db kb.db ingest english.mp4 --subtitles '" + video.srt.string() +
+                                                      "' --llm-url " + server.base_url() + " --model vision-test " +
+                                                      environment_option);
+  INFO(result.output);
+  REQUIRE(result.exit_code == 0);
+  CHECK(server.pending() == 0);
+  CHECK(contains(result.output, "(LLM vision-test)"));
+  const nlohmann::json targets = read_json(folder / "english.mp4.foonkb/targets.json");
+  CHECK(targets["scenes"][2]["targets"] == nlohmann::json::parse(R"([{"object":"onion","status":"cut"}])"));
+  CHECK(targets["scenes"][5]["relevant"] == false);
+  const nlohmann::json transcript = read_json(folder / "english.mp4.foonkb/llm_transcript.json");
+  REQUIRE(transcript.size() == 5);
+  CHECK_THAT(transcript[0]["verdict"].get<std::string>(), Catch::Contains("refused"));
+  CHECK(transcript[1]["verdict"] == "accepted");
+  Store store = Store::open(folder / "kb.db");
+  const auto recipe = store.recipe("english");
+  REQUIRE(recipe);
+  CHECK(recipe->source.kind == "video");
+  CHECK(nlohmann::json::parse(recipe->source.details_json)["estimator"] == "llm vision-test");
 }
