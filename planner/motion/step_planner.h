@@ -23,7 +23,7 @@ struct StepPlannerSettings {
   TransferSettings transfer;
   StraightLineSettings line;
   MotionPoseSettings poses;
-  int max_goal_configurations = 12;  // viable goal joint vectors handed to RRT-Connect
+  int max_goal_configurations = 4;   // viable goal joint vectors handed to RRT-Connect
   bool return_home = true;
 };
 

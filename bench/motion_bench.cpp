@@ -1,0 +1,174 @@
+// Motion planning speed: collision checks per second (one arm state against the kitchen scene),
+// inverse-kinematics calls per second (the closed form alone, and with limits and seed ordering),
+// planning time per step (p50/p95) and success rate over plans x 20 seeds, and the floor: the same
+// RRT-Connect transfer queries through OMPL with a validity checker that always says yes.
+// Usage: motion_bench [--env FILE] [--seeds N] [PLAN ...]
+//   defaults (relative to the source tree, where it runs): data/environments/dual_ur3e.json, 20 seeds,
+//   tests/support/motion_gyudon_plan.txt.
+// A step counts as feasible when its poses have inverse-kinematics solutions (a plan that hands an
+// object to an arm that cannot reach it is infeasible there, not a planner failure).
+// Rates are per CPU second of the benchmark's thread; planning times are wall-clock, as the planner
+// reports them (so they grow when the machine is shared). One line per figure.
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "planner/motion/motion_planner.h"
+#include "planner/task/plan.h"
+#include "src/model/error.h"
+
+using namespace foonkb;
+using namespace foonkb::motion;
+
+namespace {
+
+double percentile(std::vector<double> values, double fraction) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  return values[static_cast<std::size_t>(fraction * static_cast<double>(values.size() - 1) + 0.5)];
+}
+
+JointVector random_joints(const ArmModel& arm, std::mt19937_64& random) {
+  JointVector joints;
+  for (int j = 0; j < kArmJoints; ++j) joints[j] = std::uniform_real_distribution<double>(arm.lower[j], arm.upper[j])(random);
+  return joints;
+}
+
+// CPU time of this thread: rates that do not depend on what else the machine runs.
+double thread_cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + static_cast<double>(now.tv_nsec) / 1e9;
+}
+
+// Runs `call` in batches until at least a CPU second has passed; calls per CPU second.
+template <typename Call>
+double rate(Call&& call) {
+  const double start = thread_cpu_seconds();
+  long calls = 0;
+  while (thread_cpu_seconds() - start < 1.0)
+    for (int i = 0; i < 1000; ++i, ++calls) call(calls);
+  return static_cast<double>(calls) / (thread_cpu_seconds() - start);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  std::string environment_file = "data/environments/dual_ur3e.json";
+  int seeds = 20;
+  std::vector<std::string> plan_files;
+  for (int i = 1; i < argc; ++i) {
+    std::string argument = argv[i];
+    if (argument == "--env" && i + 1 < argc) environment_file = argv[++i];
+    else if (argument == "--seeds" && i + 1 < argc) seeds = std::max(1, std::atoi(argv[++i]));
+    else plan_files.push_back(argument);
+  }
+  if (plan_files.empty()) plan_files.push_back("tests/support/motion_gyudon_plan.txt");
+
+  auto library = task::MotionLibrary::load(task::default_motion_library_path());
+  auto environment = task::Environment::load(environment_file, library);
+  RobotModel robot = load_robot_model(default_robot_model_path());
+  std::printf("environment: %s\n", environment_file.c_str());
+
+  // Collision checks: random in-limit states of the left arm against the whole kitchen.
+  {
+    Kitchen kitchen = Kitchen::from_environment(environment, robot);
+    Scene scene(robot);
+    kitchen.fill_scene(scene, robot);
+    std::mt19937_64 random(1);
+    std::vector<JointVector> states;
+    for (int i = 0; i < 4096; ++i) states.push_back(random_joints(robot.arms[0], random));
+    long colliding = 0, checked = 0;
+    double per_second = rate([&](long call) {
+      colliding += scene.collision(0, states[call % states.size()]) ? 1 : 0;
+      ++checked;
+    });
+    std::printf("collision checks: %.0f /CPU s (one arm state against the scene; %.0f%% of random states collide)\n",
+                per_second, 100.0 * colliding / checked);
+  }
+
+  // Inverse kinematics of reachable poses (forward kinematics of random states).
+  {
+    Arm arm(robot.arms[0]);
+    ArmKinematics kinematics(robot.arms[0].dh);
+    std::mt19937_64 random(2);
+    std::vector<Eigen::Isometry3d> flanges, tools;
+    for (int i = 0; i < 4096; ++i) {
+      JointVector joints = random_joints(robot.arms[0], random);
+      flanges.push_back(kinematics.forward(joints));
+      tools.push_back(arm.tool_pose(joints));
+    }
+    long solutions = 0;
+    double closed_form = rate([&](long call) { solutions += kinematics.inverse(flanges[call % flanges.size()]).count; });
+    std::printf("IK calls (closed form, up to 8 solutions): %.0f /CPU s\n", closed_form);
+    double ordered = rate([&](long call) {
+      solutions += static_cast<long>(arm.inverse(tools[call % tools.size()], robot.arms[0].home).size());
+    });
+    std::printf("IK calls (world TCP pose, joint limits, ordered by seed): %.0f /CPU s\n", ordered);
+  }
+
+  // Planning: every plan with seeds 1..N.
+  std::vector<double> step_ms, transfer_floor_ms;
+  long steps_attempted = 0, steps_solved = 0, steps_infeasible = 0, plans_solved = 0, runs = 0, planned_steps = 0;
+  double planning_cpu_seconds = 0;
+  for (const std::string& plan_file : plan_files) {
+    task::Plan plan = task::read_plan(plan_file, library);
+    long plan_solved_runs = 0;
+    std::vector<double> plan_ms;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      StepPlannerSettings settings;
+      settings.transfer.seed = static_cast<std::uint32_t>(seed);
+      MotionPlanner planner(robot, library, environment, settings);
+      const double cpu_before = thread_cpu_seconds();
+      PlanMotions motions = planner.plan(plan);
+      planning_cpu_seconds += thread_cpu_seconds() - cpu_before;
+      planned_steps += static_cast<long>(motions.steps.size());
+      ++runs;
+      if (motions.solved()) ++plans_solved, ++plan_solved_runs;
+      for (const StepMotion& step : motions.steps) {
+        ++steps_attempted;
+        if (step.solved) {
+          ++steps_solved;
+          step_ms.push_back(step.planning_seconds * 1000);
+          plan_ms.push_back(step.planning_seconds * 1000);
+        } else if (step.failure.rfind("no IK solution", 0) == 0) {
+          ++steps_infeasible;
+        }
+      }
+      // The floor: each transfer of the solved steps again, every state valid.
+      if (seed != 1) continue;
+      Scene empty(robot);
+      TransferSettings floor;
+      floor.check_collisions = false;
+      for (const StepMotion& step : motions.steps)
+        for (const MotionPhase& phase : step.phases) {
+          if (phase.straight_line || phase.path.size() < 2) continue;
+          for (int repeat = 1; repeat <= seeds; ++repeat) {
+            floor.seed = static_cast<std::uint32_t>(repeat);
+            TransferResult result = TransferPlanner(empty, step.arm, floor).plan(phase.path.front(), {phase.path.back()});
+            if (result.status == TransferStatus::Solved) transfer_floor_ms.push_back(result.seconds * 1000);
+          }
+        }
+    }
+    std::printf("plan %s: %zu steps, %ld/%d seeds with every step planned, step p50 %.1f ms, p95 %.1f ms\n",
+                plan_file.c_str(), plan.steps.size(), plan_solved_runs, seeds, percentile(plan_ms, 0.5),
+                percentile(plan_ms, 0.95));
+  }
+  const long feasible = steps_attempted - steps_infeasible;
+  std::printf("planning time per step: p50 %.1f ms, p95 %.1f ms, max %.1f ms over %zu solved steps\n",
+              percentile(step_ms, 0.5), percentile(step_ms, 0.95), percentile(step_ms, 1.0), step_ms.size());
+  std::printf("planning CPU time per step: mean %.1f ms (%ld steps)\n",
+              planned_steps > 0 ? 1000 * planning_cpu_seconds / static_cast<double>(planned_steps) : 0.0, planned_steps);
+  std::printf("success rate: %.1f%% of feasible steps (%ld/%ld), %ld infeasible (no IK), %ld/%ld runs with every step\n",
+              feasible > 0 ? 100.0 * steps_solved / feasible : 0.0, steps_solved, feasible, steps_infeasible, plans_solved, runs);
+  std::printf("floor (OMPL RRT-Connect, validity always yes, same transfer queries): p50 %.3f ms, p95 %.3f ms over %zu queries\n",
+              percentile(transfer_floor_ms, 0.5), percentile(transfer_floor_ms, 0.95), transfer_floor_ms.size());
+  return 0;
+} catch (const Error& error) {
+  std::fprintf(stderr, "motion_bench: %s\n", error.what());
+  return 2;
+}
