@@ -67,10 +67,11 @@ void write_text(const std::filesystem::path& file, const std::string& text) {
 }
 
 json& object_named(json& environment, const std::string& name) {
-  for (json& object : environment["objects"])
-    if (object["name"] == name) return object;
-  FAIL("no object " << name);
-  throw;
+  json& objects = environment["objects"];
+  auto found = std::find_if(objects.begin(), objects.end(), [&](const json& object) { return object["name"] == name; });
+  INFO("object " << name);
+  REQUIRE(found != objects.end());
+  return *found;
 }
 
 // The shipped kitchen with the Right storage given room for an open gripper between the knife,
@@ -177,7 +178,7 @@ int count_lines_with(const std::string& text, const std::string& part) {
 
 }  // namespace
 
-TEST_CASE("motion command: every gyudon step gets a motion; the trajectory replays collision-free within the limits") {
+TEST_CASE("motion command: every gyudon step gets a motion, the trajectory replays collision-free within the limits") {
   const std::string kitchen = gyudon_kitchen();
   const std::filesystem::path out = scratch("gyudon.traj.json"), csv = scratch("gyudon.csv");
   std::filesystem::remove(out);
@@ -254,7 +255,7 @@ TEST_CASE("motion command: every gyudon step gets a motion; the trajectory repla
   }
 }
 
-TEST_CASE("motion command: a step without a motion is named in robot terms, exit 4, nothing written") {
+TEST_CASE("motion command: a step without a motion is named in robot terms, exit 4, nothing written, placement search fixes it") {
   json environment = read_json(kEnvironment);
   // The onion out in the far corner of the table, beyond the left arm's reach.
   object_named(environment, "onion")["position"] = {-0.7, 0.75, 0.01};
@@ -275,6 +276,17 @@ TEST_CASE("motion command: a step without a motion is named in robot terms, exit
   CHECK_THAT(run.output, Catch::Contains("not planned (an earlier step has no motion)"));
   CHECK_THAT(run.output, Catch::Contains("2 of 2 steps have no motion; nothing written"));
   CHECK_FALSE(std::filesystem::exists(out));
+
+  SECTION("--find-placement moves the onion within the arm's reach, then every step has a motion") {
+    Run placed = run_motion("--env " + quoted(kitchen.string()) + " --plan " + quoted(plan.string()) + " --out " +
+                            quoted(out.string()) + " --find-placement");
+    INFO(placed.output);
+    CHECK(placed.exit_code == 0);
+    CHECK_THAT(placed.output, Catch::Contains("placement search: every step has a motion") &&
+                                  Catch::Contains("moved onion from [-0.700, 0.750, 0.010] to "));
+    CHECK_THAT(placed.output, Catch::Contains("step  2  Place onion"));
+    CHECK(std::filesystem::exists(out));
+  }
 }
 
 TEST_CASE("motion command: bad input names the file and the field, exit 2, nothing written") {
