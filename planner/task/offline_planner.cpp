@@ -28,7 +28,12 @@ uint64_t hash_values(const uint16_t* values, size_t count, uint32_t scene) {
     hash ^= values[i];
     hash *= 1099511628211ull;
   }
-  return hash ^ (hash >> 29);
+  // Multiplying only carries low bits upwards, and the table takes the low bits: mix them all.
+  hash ^= hash >> 33;
+  hash *= 0xff51afd7ed558ccdull;
+  hash ^= hash >> 33;
+  hash *= 0xc4ceb9fe1a85ec53ull;
+  return hash ^ (hash >> 33);
 }
 
 }  // namespace
@@ -615,11 +620,13 @@ PlanResult OfflinePlanner::plan(const State& start, size_t first_scene) const {
   PlanResult unreachable;
   unreachable.plan.recipe = targets_->recipe;
   if (explain_unreachable(start, first, unreachable)) return unreachable;
-  if (settings_.mode == PlannerSettings::Mode::Joint) return search(start, first, scenes_.size(), true, {});
-  return scene_by_scene(start, first, settings_.mode == PlannerSettings::Mode::Lookahead);
+  if (settings_.mode == PlannerSettings::Mode::Joint)
+    return search(start, first, scenes_.size(), true, {}, settings_.max_expansions);
+  size_t budget = settings_.max_expansions;
+  return scene_by_scene(start, first, settings_.mode == PlannerSettings::Mode::Lookahead, budget);
 }
 
-PlanResult OfflinePlanner::scene_by_scene(const State& start, size_t scene, bool lookahead) const {
+PlanResult OfflinePlanner::scene_by_scene(const State& start, size_t scene, bool lookahead, size_t& budget) const {
   PlanResult total;
   total.plan.recipe = targets_->recipe;
   if (scene == scenes_.size()) {
@@ -629,12 +636,16 @@ PlanResult OfflinePlanner::scene_by_scene(const State& start, size_t scene, bool
   if (explain_unreachable(start, scene, total)) return total;
   std::vector<State> excluded;
   PlanResult failure;
+  bool gave_up = true;  // tried every end state allowed, and the scenes after failed from each
   for (size_t attempt = 0; attempt <= (lookahead ? settings_.max_backtracks : 0); ++attempt) {
-    PlanResult part = search(start, scene, scene + 1, lookahead, excluded);
+    PlanResult part = search(start, scene, scene + 1, lookahead, excluded, budget);
+    budget -= std::min(budget, part.expansions);
     total.expansions += part.expansions;
     total.generated += part.generated;
     if (!part.solved) {
-      failure = std::move(part);
+      // Keep the deeper failure of a later scene unless this scene itself cannot be reached.
+      if (failure.failed_scene == 0 || part.limit_reached) failure = std::move(part);
+      gave_up = false;
       break;
     }
     State end = start;
@@ -643,7 +654,7 @@ PlanResult OfflinePlanner::scene_by_scene(const State& start, size_t scene, bool
       world_->apply(end, action, next);
       end = std::move(next);
     }
-    PlanResult rest = scene_by_scene(end, scene + 1, lookahead);
+    PlanResult rest = scene_by_scene(end, scene + 1, lookahead, budget);
     total.expansions += rest.expansions;
     total.generated += rest.generated;
     if (rest.solved || !lookahead) {
@@ -654,8 +665,17 @@ PlanResult OfflinePlanner::scene_by_scene(const State& start, size_t scene, bool
       rest.plan.recipe = targets_->recipe;
       return rest;
     }
-    if (failure.failed_scene == 0 || rest.failed_scene > failure.failed_scene) failure = std::move(rest);
+    if (failure.failed_scene == 0 || rest.failed_scene > failure.failed_scene || rest.limit_reached) failure = std::move(rest);
+    if (failure.limit_reached) {
+      gave_up = false;
+      break;
+    }
     excluded.push_back(std::move(end));
+  }
+  if (gave_up && lookahead) {
+    failure.limit_reached = true;
+    failure.reason += "; gave up after " + std::to_string(settings_.max_backtracks + 1) + " end states of " +
+                      scene_name(scene) + ", so no plan is not proven";
   }
   failure.expansions = total.expansions;
   failure.generated = total.generated;
@@ -692,7 +712,7 @@ bool OfflinePlanner::explain_unreachable(const State& start, size_t first, PlanR
 }
 
 PlanResult OfflinePlanner::search(const State& start, size_t first, size_t last, bool prune_dead_ends,
-                                  const std::vector<State>& excluded) const {
+                                  const std::vector<State>& excluded, size_t budget) const {
   const World& world = *world_;
   PlanResult result;
   result.plan.recipe = targets_->recipe;
@@ -802,7 +822,7 @@ PlanResult OfflinePlanner::search(const State& start, size_t first, size_t last,
       result.solved = true;
       return result;
     }
-    if (result.expansions++ >= settings_.max_expansions) {
+    if (result.expansions++ >= budget) {
       result.limit_reached = true;
       break;
     }
@@ -822,7 +842,7 @@ PlanResult OfflinePlanner::search(const State& start, size_t first, size_t last,
   if (!nodes.empty()) closest.values.assign(state_of(best), state_of(best) + width);
   std::string misses = nodes.empty() ? "" : join(unmet(closest, scenes_[std::min(stuck, last - 1)].index), "; ");
   result.reason = scene_name(std::min(stuck, last - 1)) + ": targets unreachable " +
-                  (result.limit_reached ? "within the search limit of " + std::to_string(settings_.max_expansions) + " states"
+                  (result.limit_reached ? "within the search limit of " + std::to_string(settings_.max_expansions) + " states in all"
                                         : "from every state that satisfies the scenes before it (" +
                                               std::to_string(result.expansions) + " states searched)") +
                   (misses.empty() ? "" : "; the closest state misses: " + misses);

@@ -32,7 +32,7 @@
 namespace foonkb::task {
 
 struct PlannerSettings {
-  size_t max_expansions = 2'000'000;  // states taken from the open list before giving up
+  size_t max_expansions = 1'000'000;  // states taken from the open lists of one plan() call, in all
   size_t max_depth = 250;             // actions in a plan
   enum class Mode { Lookahead, Joint, Greedy } mode = Mode::Lookahead;
   size_t max_backtracks = 16;  // Lookahead: other end states tried per scene
@@ -124,10 +124,11 @@ class OfflinePlanner {
   // A* from `start` (at scene `first`) until scene `last` is reached in a state not in `excluded`.
   // prune_dead_ends: cut states from which some later scene is unreachable.
   PlanResult search(const State& start, size_t first, size_t last, bool prune_dead_ends,
-                    const std::vector<State>& excluded) const;
+                    const std::vector<State>& excluded, size_t budget) const;
   bool explain_unreachable(const State& start, size_t first, PlanResult& result) const;
   std::string scene_name(size_t compiled) const;
-  PlanResult scene_by_scene(const State& start, size_t scene, bool lookahead) const;
+  // `budget`: expansions left for the whole plan() call, shared by every search it runs.
+  PlanResult scene_by_scene(const State& start, size_t scene, bool lookahead, size_t& budget) const;
 
   const World* world_;
   const Targets* targets_;
