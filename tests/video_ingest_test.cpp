@@ -105,7 +105,7 @@ TEST_CASE("ingest of the sample video: expected targets, a valid plan, units wit
   CHECK(testing::database_dump(folder / "kb.db") == before);
 }
 
-TEST_CASE("ingest refuses broken videos, non-videos, videos without subtitles; the database is unchanged") {
+TEST_CASE("ingest refuses broken videos, non-videos and videos without subtitles, leaving the database unchanged") {
   const auto folder = testing::scratch_folder("video_ingest_refused");
   REQUIRE(testing::run_foonkb(folder, "--db kb.db import '" + testing::project_recipe("gyudon").string() + "'")
               .exit_code == 0);
