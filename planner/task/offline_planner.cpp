@@ -594,7 +594,9 @@ unsigned OfflinePlanner::heuristic(const State& state, size_t first, size_t last
     const uint8_t distance = goal.distance[abstract_node(state, goal.object)];
     if (distance == kFar) return kUnreachable;
     const EntityId self = static_cast<EntityId>(world.first_object() + goal.object);
-    unsigned extra = static_cast<unsigned>(missing);
+    // Picking this object up is counted by its own distance already.
+    unsigned extra = static_cast<unsigned>(
+        missing - std::count(missing_uses.begin(), missing_uses.begin() + missing, world.entities()[self].use));
     // A pick needs an empty hand: with every hand holding something other than this object, one
     // of them must first put its thing down.
     if (extra > 0 && std::none_of(hands_.begin(), hands_.end(), [&](EntityId hand) {

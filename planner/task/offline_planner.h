@@ -2,8 +2,10 @@
 // library from the start state through the targets of every relevant scene in order (a scene counts
 // as reached as soon as its targets hold) and fills the steps a video omits (cutting the onion) on
 // the way. The search is A* with an admissible, consistent heuristic: the largest, over the targeted
-// objects, of the object's own distance to its targets in a relaxation of the library (every
-// condition on other things dropped). The same relaxation through the targets of ALL remaining
+// objects, of the object's own distance to its targets in a relaxation of the library (conditions
+// on other things' state dropped), plus the tool picks (and the hand to free for them) that no
+// object's distance counts. Ties among equally short ways prefer end states closer to the later
+// targets (Lookahead, Joint). The same relaxation through the targets of ALL remaining
 // scenes is the dead-end test: a state in which some object can no longer reach a later target
 // (onion mixed with the sauce although the last scene wants it cut) is cut, so an early choice that
 // makes a later scene impossible is never kept. What is proven:
@@ -11,13 +13,16 @@
 //     the end states that pass the dead-end test (backtracking to the scene's next end state when a
 //     later scene still fails). The recipe as a whole is not proven shortest.
 //   Joint: one A* over (state, scenes reached): the fewest actions for the whole recipe; its cost
-//     grows quickly with plan length, so it suits short recipes.
+//     grows quickly with plan length (onion salad, 15 steps: ~1 M states), so it suits short recipes
+//     and checks Lookahead: on the four recipes it finishes, both give plans of the same length.
 //   Greedy: the baseline the paper's failure is shown with, scene by scene with no lookahead.
 // Both proofs hold among plans that bind only relevant things: the targets' objects and places,
-// what holds them, what is in a hand, the tools and containers whose use a needed motion demands
-// and machines; free regions are interchangeable, so only the first of them is a destination.
-// Ties go to the earlier motion in the library, then to things by name. When no plan exists it
-// says which scene's targets are unreachable and why.
+// what holds them, what is in a hand, the tools and containers whose use a needed motion demands,
+// and the machines of motions that set a wanted value; free regions are interchangeable, so only
+// the first of them is a destination. Other ties go to the earlier motion in the library, then to
+// regions before containers as destinations, then to things by name. When no plan exists it says
+// which scene's targets are unreachable and why; limit_reached marks a "no plan" that is not proven
+// (the expansion budget or the backtracks ran out).
 #pragma once
 
 #include <array>
