@@ -165,3 +165,15 @@ TEST_CASE("re-planning from a mid-recipe state finishes the remaining scenes") {
   CHECK(k.validator.validate(rest.plan, state).ok());
   CHECK(planner.satisfied(k.validator.validate(rest.plan, state).final_state, targets.scenes.size() - 2));
 }
+
+TEST_CASE("a search cut short by its budget says that no plan is not proven") {
+  Kitchen k;
+  const Targets targets = k.recipe("gyudon");
+  PlannerSettings settings;
+  settings.max_expansions = 50;  // gyudon needs about 600
+  const PlanResult result = OfflinePlanner(k.world, targets, settings).plan();
+  CHECK_FALSE(result.solved);
+  CHECK(result.limit_reached);
+  CHECK(result.expansions <= 50 + targets.scenes.size());
+  CHECK(result.reason.find("search limit of 50 states") != std::string::npos);
+}
