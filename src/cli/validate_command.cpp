@@ -46,7 +46,7 @@ void run(const ValidateOptions& options) {
 
 void add_validate_command(CLI::App& app, const GlobalOptions&) {
   auto options = std::make_shared<ValidateOptions>();
-  CLI::App* command = app.add_subcommand("validate", "check a plan against a kitchen; exit 0 only if every step holds");
+  CLI::App* command = app.add_subcommand("validate", "Check a plan against a kitchen; exit 0 only if every step holds");
   command->add_option("--env", options->environment, "environment JSON (the kitchen)")->required();
   command->add_option("--plan", options->plan, "plan, JSON or the text form")->required();
   command->add_option("--library", options->library, "motion library JSON (default data/motion_library.json)");
