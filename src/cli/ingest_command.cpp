@@ -10,13 +10,10 @@
 // needed and the variable is unset, the command re-executes itself once with OMP_THREAD_LIMIT=1.
 #include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "importers/video/video_scenes.h"
 #include "planner/llm/chat_client.h"
@@ -26,7 +23,7 @@
 #include "planner/task/robot_foon.h"
 #include "planner/task/validator.h"
 #include "src/cli/command.h"
-#include "src/model/content_hash.h"
+#include "src/cli/command_files.h"
 #include "src/model/error.h"
 #include "src/store/store.h"
 
@@ -57,24 +54,6 @@ class Progress {
   bool tty_;
 };
 
-void write_text(const std::filesystem::path& file, const std::string& text) {
-  const std::filesystem::path partial = file.string() + ".partial";
-  {
-    std::ofstream output(partial, std::ios::binary | std::ios::trunc);
-    output << text;
-    if (!output) throw Error(ErrorKind::Failed, "cannot write", {partial.string()});
-  }
-  std::filesystem::rename(partial, file);
-}
-
-std::string read_bytes(const std::filesystem::path& file) {
-  std::ifstream input(file, std::ios::binary);
-  if (!input) throw Error(ErrorKind::NotFound, "cannot read", {file.string()});
-  std::stringstream buffer;
-  buffer << input.rdbuf();
-  return buffer.str();
-}
-
 // Re-executes this process with OMP_THREAD_LIMIT=1 (see the file comment); returns when it
 // cannot, and the run goes on, only slower.
 void restart_with_single_omp_thread() {
@@ -90,20 +69,13 @@ void restart_with_single_omp_thread() {
   execv("/proc/self/exe", pointers.data());
 }
 
-std::string now_iso8601() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  return text;
-}
-
 // The plan as robot-level FOON with the video as its source: the identity is the video's bytes,
 // so the same video ingested again (whatever estimated or planned it) is a known source.
 Recipe video_recipe(const task::World& world, const task::Plan& plan, const task::Targets& targets,
                     const video::VideoScenes& scenes, const std::filesystem::path& video,
                     const std::filesystem::path& targets_file, const std::string& estimator) {
   Recipe recipe = task::plan_to_recipe(world, plan, &targets,
-                                       task::PlanProvenance{targets_file.string(), "offline", "", now_iso8601()});
+                                       task::PlanProvenance{targets_file.string(), "offline", "", utc_now_iso8601()});
   nlohmann::ordered_json details;
   details["recipe"] = recipe.source.name;
   details["duration"] = scenes.duration;
@@ -120,10 +92,10 @@ Recipe video_recipe(const task::World& world, const task::Plan& plan, const task
   details["estimator"] = estimator;
   details["planner"] = "offline";
   details["steps"] = plan.steps.size();
-  details["time"] = now_iso8601();
+  details["time"] = utc_now_iso8601();
   recipe.source.kind = "video";
   recipe.source.path = video.string();
-  recipe.source.content_hash = content_hash(read_bytes(video));
+  recipe.source.content_hash = file_content_hash(video);
   recipe.source.details_json = details.dump();
   return recipe;
 }
@@ -167,7 +139,7 @@ void run_ingest(const IngestOptions& options, const GlobalOptions& global) {
                         std::to_string(at.frames_announced) + ", subtitles " + std::to_string(at.subtitles) +
                         ", scenes " + std::to_string(at.scenes));
       });
-  write_text(work / "scenes.json", nlohmann::json(scenes).dump(2) + "\n");
+  write_text_file(work / "scenes.json", nlohmann::json(scenes).dump(2) + "\n");
   size_t relevant = 0;
   for (const video::Scene& scene : scenes.scenes) relevant += scene.relevant ? 1 : 0;
   progress.done("frames decoded " + std::to_string(scenes.frames_decoded) + " (" + seconds_text(scenes.duration) +
@@ -194,16 +166,16 @@ void run_ingest(const IngestOptions& options, const GlobalOptions& global) {
     try {
       estimated = estimator.estimate(scenes, work, recipe, transcript);
     } catch (...) {
-      write_text(work / "llm_transcript.json", transcript.dump(2) + "\n");
+      write_text_file(work / "llm_transcript.json", transcript.dump(2) + "\n");
       throw;
     }
-    write_text(work / "llm_transcript.json", transcript.dump(2) + "\n");
+    write_text_file(work / "llm_transcript.json", transcript.dump(2) + "\n");
   } else {
     estimated = perception::LexiconTargetEstimator(lexicon, environment).estimate(scenes, recipe);
   }
   for (const std::string& note : estimated.notes) std::cerr << "note: " << note << "\n";
   const std::filesystem::path targets_file = work / "targets.json";
-  write_text(targets_file, estimated.targets.to_json().dump(2) + "\n");
+  write_text_file(targets_file, estimated.targets.to_json().dump(2) + "\n");
   // Read back through the planner's own reader: the file we hand on passes its schema and checks.
   const task::Targets targets = task::Targets::load(targets_file, library);
   size_t target_count = 0;
@@ -229,8 +201,8 @@ void run_ingest(const IngestOptions& options, const GlobalOptions& global) {
   const task::ValidationResult checked = task::Validator(world).validate(planned.plan);
   if (!checked.ok())
     throw Error(ErrorKind::Failed, "the planner's plan fails validation: " + checked.failure->message, {targets_file.string()});
-  write_text(work / "plan.json", task::plan_to_json(planned.plan, library));
-  write_text(work / "plan.txt", task::plan_to_text(planned.plan, library));
+  write_text_file(work / "plan.json", task::plan_to_json(planned.plan, library));
+  write_text_file(work / "plan.txt", task::plan_to_text(planned.plan, library));
   progress.done("planning rounds 1 (offline), " + std::to_string(planned.plan.steps.size()) + " steps, " +
                 std::to_string(planned.expansions) + " states expanded; validator: every step holds");
 

@@ -4,7 +4,6 @@
 // motion. --find-placement first searches initial object placements that make every step feasible.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <ompl/util/RandomNumbers.h>
 
@@ -13,6 +12,7 @@
 #include "planner/motion/trajectory.h"
 #include "planner/task/plan.h"
 #include "src/cli/command.h"
+#include "src/cli/command_files.h"
 #include "src/model/error.h"
 
 namespace foonkb::cli {
@@ -25,17 +25,6 @@ struct MotionOptions {
   double time_limit = 2.0;
   bool find_placement = false;
 };
-
-// Writes beside the target and renames, so a failed run leaves no half-written file.
-void write_file(const std::string& path, const std::string& text) {
-  std::string temporary = path + ".partial";
-  {
-    std::ofstream output(temporary, std::ios::binary);
-    output << text;
-    if (!output) throw Error(ErrorKind::Failed, "cannot write file", Location{temporary});
-  }
-  std::filesystem::rename(temporary, path);
-}
 
 void print_steps(const motion::PlanMotions& motions, const task::Plan& plan) {
   for (const motion::StepMotion& step : motions.steps) {
@@ -85,11 +74,11 @@ void run(const MotionOptions& options) {
   std::printf("%zu steps planned in %.1f ms; trajectory %.1f s, %zu points\n", motions.steps.size(), total * 1000,
               trajectory.points.empty() ? 0.0 : trajectory.points.back().time, trajectory.points.size());
   if (!options.out.empty()) {
-    write_file(options.out, motion::trajectory_to_json(trajectory).dump(1) + "\n");
+    write_text_file(options.out, motion::trajectory_to_json(trajectory).dump(1) + "\n");
     std::printf("wrote %s\n", options.out.c_str());
   }
   if (!options.csv.empty()) {
-    write_file(options.csv, motion::trajectory_to_csv(trajectory));
+    write_text_file(options.csv, motion::trajectory_to_csv(trajectory));
     std::printf("wrote %s\n", options.csv.c_str());
   }
 }

@@ -2,8 +2,6 @@
 // text form beside it), print a short report, and merge the robot-level FOON into the knowledge base.
 #include <algorithm>
 #include <chrono>
-#include <ctime>
-#include <fstream>
 #include <functional>
 #include <iostream>
 #include <optional>
@@ -14,6 +12,7 @@
 #include "planner/task/robot_foon.h"
 #include "planner/task/validator.h"
 #include "src/cli/command.h"
+#include "src/cli/command_files.h"
 #include "src/model/error.h"
 #include "src/store/store.h"
 
@@ -118,25 +117,6 @@ PlannerFunction make_planner(const PlanOptions& options) {
   throw Error(ErrorKind::Usage, "unknown planner '" + options.planner + "' (use offline or llm)");
 }
 
-// Writes beside the final path first, so that a failed write leaves no half file.
-void write_file(const std::filesystem::path& path, const std::string& text) {
-  std::filesystem::path temporary = path;
-  temporary += ".tmp";
-  {
-    std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
-    stream << text;
-    if (!stream.flush()) throw Error(ErrorKind::Failed, "cannot write file", Location{temporary.string()});
-  }
-  std::filesystem::rename(temporary, path);
-}
-
-std::string now_iso8601() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  return text;
-}
-
 void run(const PlanOptions& options, const GlobalOptions& global) {
   const std::filesystem::path library_path =
       options.library.empty() ? default_motion_library_path() : std::filesystem::path(options.library);
@@ -153,7 +133,7 @@ void run(const PlanOptions& options, const GlobalOptions& global) {
   if (outcome.transcript) {
     transcript_path = options.transcript.empty() ? std::filesystem::path(out).replace_extension(".transcript.json")
                                                  : std::filesystem::path(options.transcript);
-    write_file(*transcript_path, outcome.transcript->dump(2) + "\n");
+    write_text_file(*transcript_path, outcome.transcript->dump(2) + "\n");
   }
   if (!outcome.solved) {
     for (const std::string& note : outcome.notes) std::cout << note << "\n";
@@ -166,7 +146,7 @@ void run(const PlanOptions& options, const GlobalOptions& global) {
   if (!check.ok()) throw Error(ErrorKind::Failed, "the planner's plan does not hold: " + feedback_text(*check.failure));
 
   const Recipe recipe = plan_to_recipe(world, outcome.plan, &targets,
-                                       PlanProvenance{options.targets, outcome.planner, outcome.model, now_iso8601()});
+                                       PlanProvenance{options.targets, outcome.planner, outcome.model, utc_now_iso8601()});
   std::optional<MergeReport> merged;
   if (!options.no_merge) {
     Store store = Store::open(global.database_path());
@@ -175,8 +155,8 @@ void run(const PlanOptions& options, const GlobalOptions& global) {
   std::filesystem::path text_path = out;
   text_path.replace_extension(".txt");
   if (text_path == out) text_path += ".txt";
-  write_file(out, plan_to_json(outcome.plan, library));
-  write_file(text_path, plan_to_text(outcome.plan, library));
+  write_text_file(out, plan_to_json(outcome.plan, library));
+  write_text_file(text_path, plan_to_text(outcome.plan, library));
 
   std::cout << "plan: " << outcome.plan.steps.size() << " steps for " << targets.recipe << " (" << outcome.planner
             << (outcome.model.empty() ? "" : ", " + outcome.model) << ")\n"

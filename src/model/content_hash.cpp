@@ -1,19 +1,25 @@
 #include "src/model/content_hash.h"
 
-#include <cstdint>
-
 namespace foonkb {
 
-std::string content_hash(std::string_view bytes) {
-  uint64_t hash = 14695981039346656037ull;  // FNV-1a offset basis
+void ContentHasher::update(std::string_view bytes) {
   for (unsigned char byte : bytes) {
-    hash ^= byte;
-    hash *= 1099511628211ull;  // FNV prime
+    hash_ ^= byte;
+    hash_ *= 1099511628211ull;  // FNV prime
   }
+}
+
+std::string ContentHasher::text() const {
   static constexpr char kHex[] = "0123456789abcdef";
   std::string text = "fnv1a64:";
-  for (int shift = 60; shift >= 0; shift -= 4) text += kHex[(hash >> shift) & 0xf];
+  for (int shift = 60; shift >= 0; shift -= 4) text += kHex[(hash_ >> shift) & 0xf];
   return text;
+}
+
+std::string content_hash(std::string_view bytes) {
+  ContentHasher hasher;
+  hasher.update(bytes);
+  return hasher.text();
 }
 
 }  // namespace foonkb
