@@ -85,25 +85,27 @@ struct TreeCost {
 };
 
 // The set-additive valuation (Keyder & Geffner 2008): a unit offers the set of units below it and
-// itself, each counted once, so that sharing is paid for once as when the tree is executed.
+// itself, each counted once, so that sharing is paid for once as when the tree is executed. The set
+// is kept sorted and sparse, so combining costs the size of the trees, not of the cone.
 struct SharedCost {
   struct Value {
     double cost = 0;
-    std::vector<uint64_t> units;  // bit set over the cone's units
+    std::vector<uint32_t> units;  // cone units, sorted, no repeats
   };
   const Cone& cone;
   const RetrievalProblem& problem;
   const std::vector<char>& committed;  // per cone unit: already in the tree being improved, so free
   Value combine(uint32_t unit, double, const std::vector<const Value*>& inputs) const {
-    Value value{0, std::vector<uint64_t>((cone.units.size() + 63) / 64, 0)};
-    value.units[unit / 64] |= uint64_t{1} << (unit % 64);
-    for (const Value* input : inputs)
-      for (size_t word = 0; word < input->units.size(); ++word) value.units[word] |= input->units[word];
-    for (size_t word = 0; word < value.units.size(); ++word)
-      for (uint64_t bits = value.units[word]; bits; bits &= bits - 1) {
-        const size_t member = word * 64 + static_cast<size_t>(__builtin_ctzll(bits));
-        if (!committed[member]) value.cost += problem.costs.of(problem.graph.universe().units[cone.units[member]].motion);
-      }
+    Value value;
+    value.units.push_back(unit);
+    for (const Value* input : inputs) {
+      const size_t middle = value.units.size();
+      value.units.insert(value.units.end(), input->units.begin(), input->units.end());
+      std::inplace_merge(value.units.begin(), value.units.begin() + static_cast<std::ptrdiff_t>(middle), value.units.end());
+      value.units.erase(std::unique(value.units.begin(), value.units.end()), value.units.end());
+    }
+    for (uint32_t member : value.units)
+      if (!committed[member]) value.cost += problem.costs.of(problem.graph.universe().units[cone.units[member]].motion);
     return value;
   }
 };
@@ -192,11 +194,7 @@ Found least_tree_cost(const RetrievalProblem& problem, const Cone& cone) {
 Found least_shared_cost(const RetrievalProblem& problem, const Cone& cone, const std::vector<char>& committed) {
   const Search<SharedCost> search = best_first(problem, cone, SharedCost{cone, problem, committed});
   if (!search.reached) return std::nullopt;
-  const std::vector<uint64_t>& bits = search.value[*search.reached]->units;
-  std::vector<uint32_t> units;
-  for (uint32_t unit = 0; unit < cone.units.size(); ++unit)
-    if (!bits.empty() && (bits[unit / 64] >> (unit % 64) & 1)) units.push_back(unit);
-  return in_firing_order(cone, *search.reached, std::move(units), search.fired_at);
+  return in_firing_order(cone, *search.reached, search.value[*search.reached]->units, search.fired_at);
 }
 
 }  // namespace
