@@ -24,6 +24,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS graph filesystem system)
 # Every header is included from the project root: "src/model/foon.h", "importers/foon_text.h", ...
 include_directories(${PROJECT_SOURCE_DIR})
 include(cmake/FoonkbLayer.cmake)
+include(cmake/FoonkbEmbed.cmake)
 
 add_subdirectory(src)          # core: model, store, graph (knows no layer above it)
 add_subdirectory(importers)
