@@ -13,6 +13,7 @@
 #include "importers/foon_json.h"
 #include "importers/foon_text.h"
 #include "tests/graph_fixture.h"
+#include "tests/store_scratch.h"
 
 using namespace foonkb;
 using namespace foonkb::testing;
@@ -45,16 +46,6 @@ std::string run(const std::string& command) {
 std::filesystem::path scratch(const std::string& name) {
   std::filesystem::create_directories(FOONKB_TEST_SCRATCH);
   return std::filesystem::path(FOONKB_TEST_SCRATCH) / name;
-}
-
-std::vector<std::string> unit_keys(const Recipe& recipe) {
-  std::vector<std::string> keys;
-  for (const UnitOccurrence& occurrence : recipe.units) {
-    FunctionalUnit unit = occurrence.unit;
-    canonicalize(unit);
-    keys.push_back(unit_key(unit));
-  }
-  return keys;
 }
 
 }  // namespace

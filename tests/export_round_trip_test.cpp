@@ -2,7 +2,6 @@
 // text, import those files into a fresh database, and get the same universe (counts and keys).
 #include <catch2/catch.hpp>
 
-#include <algorithm>
 #include <set>
 
 #include "src/model/identity.h"
@@ -34,13 +33,10 @@ UniverseKeys keys_of(const std::filesystem::path& database) {
   return keys;
 }
 
-std::string quoted_corpus_files(const std::filesystem::path& folder) {
-  std::vector<std::string> files;
-  for (const auto& entry : std::filesystem::directory_iterator(folder))
-    if (entry.path().extension() == ".txt") files.push_back("'" + entry.path().string() + "'");
-  std::sort(files.begin(), files.end());
+// The folder's FOON text files as quoted shell words.
+std::string quoted_files(const std::filesystem::path& folder) {
   std::string words;
-  for (const std::string& file : files) words += " " + file;
+  for (const auto& file : testing::corpus_files(folder)) words += " '" + file.string() + "'";
   return words;
 }
 
@@ -57,7 +53,7 @@ TEST_CASE("corpus round trip: export each recipe as FOON text, import into a fre
   const auto exported = folder / "exported";
   std::filesystem::create_directories(exported);
 
-  const auto imported = testing::run_foonkb(folder, "import --quiet --skip-bad-units" + quoted_corpus_files(corpus), first.string());
+  const auto imported = testing::run_foonkb(folder, "import --quiet --skip-bad-units" + quoted_files(corpus), first.string());
   INFO(imported.output);
   REQUIRE(imported.exit_code == 0);
 
@@ -70,7 +66,7 @@ TEST_CASE("corpus round trip: export each recipe as FOON text, import into a fre
     INFO(name << ": " << written.output);
     REQUIRE(written.exit_code == 0);
   }
-  const auto reimported = testing::run_foonkb(folder, "import --quiet" + quoted_corpus_files(exported), second.string());
+  const auto reimported = testing::run_foonkb(folder, "import --quiet" + quoted_files(exported), second.string());
   INFO(reimported.output);
   REQUIRE(reimported.exit_code == 0);
 

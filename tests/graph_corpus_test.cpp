@@ -23,14 +23,6 @@ Universe import_universe(const std::string& scratch, const std::vector<std::file
   return store.universe();
 }
 
-std::vector<std::filesystem::path> corpus_files(const std::filesystem::path& folder) {
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(folder))
-    if (entry.path().extension() == ".txt") files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
 }  // namespace
 
 TEST_CASE("the peanut butter and jelly recipe alone: its four units, in its order") {

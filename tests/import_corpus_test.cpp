@@ -12,25 +12,13 @@
 
 using namespace foonkb;
 
-namespace {
-
-std::vector<std::filesystem::path> corpus_files(const std::filesystem::path& folder) {
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(folder))
-    if (entry.path().extension() == ".txt") files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
-}  // namespace
-
 TEST_CASE("every corpus file imports with 1,954 occurrences and one unit skipped") {
   const auto folder = testing::corpus_folder();
   if (folder.empty()) {
     WARN("FOON_CORPUS_DIR is not set to the FOON-111 folder: corpus test skipped");
     return;
   }
-  const auto files = corpus_files(folder);
+  const auto files = testing::corpus_files(folder);
   REQUIRE(files.size() == 100);
   size_t occurrences = 0, tagged = 0;
   std::vector<std::string> skipped, warnings;

@@ -26,16 +26,6 @@ const std::string kFry =
     "O1\tonion\t0\nS5\tsliced\nO6\tpan\t0\nM7\tfry\t0:10\t0:20\nO1\tonion\t0\nS8\tfried\nS9\tin\t[pan]\n//\n";
 const std::string kServe = "O1\tonion\t0\nS8\tfried\nS9\tin\t[pan]\nM10\tserve\t1:00\t1:05\nO11\tdish\t0\t7\nS12\tcontains\t{onion}\n//\n";
 
-std::vector<std::string> unit_keys(const Recipe& recipe) {
-  std::vector<std::string> keys;
-  for (const UnitOccurrence& occurrence : recipe.units) {
-    FunctionalUnit unit = occurrence.unit;
-    canonicalize(unit);
-    keys.push_back(unit_key(unit));
-  }
-  return keys;
-}
-
 void set_user_version(const std::filesystem::path& path, int version) {
   sqlite3* db = nullptr;
   sqlite3_open(path.string().c_str(), &db);
@@ -186,7 +176,7 @@ TEST_CASE("recipe() gives the units back in source order, canonical, with spans,
   REQUIRE(stored);
   CHECK(stored->source.kind == "foon-text");
   CHECK(stored->source.content_hash == original.source.content_hash);
-  CHECK(unit_keys(*stored) == unit_keys(original));
+  CHECK(testing::unit_keys(*stored) == testing::unit_keys(original));
   REQUIRE(stored->units.size() == original.units.size());
   for (size_t i = 0; i < original.units.size(); ++i) {
     CHECK(stored->units[i].span.position == static_cast<int>(i));
@@ -208,7 +198,7 @@ TEST_CASE("recipe() gives the units back in source order, canonical, with spans,
   fresh.merge(copy);
   CHECK(fresh.stats().units == store.stats().units);
   CHECK(fresh.stats().object_nodes == store.stats().object_nodes);
-  CHECK(unit_keys(*fresh.recipe("gyudon")) == unit_keys(original));
+  CHECK(testing::unit_keys(*fresh.recipe("gyudon")) == testing::unit_keys(original));
   CHECK(!store.recipe("no such recipe"));
   CHECK(!store.unit(12345));
   CHECK(!store.object(12345));

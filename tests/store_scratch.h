@@ -4,12 +4,18 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <vector>
+
+#include "src/model/foon.h"
+#include "src/model/identity.h"
 
 namespace foonkb::testing {
 
@@ -36,6 +42,27 @@ inline std::filesystem::path corpus_folder() {
   const char* folder = std::getenv("FOON_CORPUS_DIR");
   if (!folder || !*folder || !std::filesystem::is_directory(folder)) return {};
   return folder;
+}
+
+// The FOON text files of a corpus folder, sorted by name.
+inline std::vector<std::filesystem::path> corpus_files(const std::filesystem::path& folder) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(folder))
+    if (entry.path().extension() == ".txt") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// The canonical key of each unit occurrence, in source order: two recipes with equal lists hold the
+// same units in the same order.
+inline std::vector<std::string> unit_keys(const Recipe& recipe) {
+  std::vector<std::string> keys;
+  for (const UnitOccurrence& occurrence : recipe.units) {
+    FunctionalUnit unit = occurrence.unit;
+    canonicalize(unit);
+    keys.push_back(unit_key(unit));
+  }
+  return keys;
 }
 
 struct CommandResult {
