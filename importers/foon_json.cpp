@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "src/model/content_hash.h"
+#include "importers/recipe_reader.h"
 #include "src/model/error.h"
 #include "src/model/identity.h"
 
@@ -140,11 +140,7 @@ ReadResult parse_foon_json(std::string_view bytes, const std::string& file, cons
 ReadResult read_foon_json(const std::filesystem::path& path, const ReadOptions& options) {
   const std::string bytes = read_file_bytes(path);
   ReadResult result = parse_foon_json(bytes, path.string(), options);
-  Source& source = result.recipe.source;
-  source.kind = "foon-json";
-  source.name = path.stem().string();
-  source.path = path.string();
-  source.content_hash = content_hash(bytes);
+  name_file_source(result.recipe.source, "foon-json", path, bytes);
   return result;
 }
 

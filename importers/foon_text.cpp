@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "importers/foon_time.h"
-#include "src/model/content_hash.h"
+#include "importers/recipe_reader.h"
 #include "src/model/error.h"
 #include "src/model/identity.h"
 
@@ -292,11 +292,7 @@ ReadResult parse_foon_text(std::string_view bytes, const std::string& file, cons
 ReadResult read_foon_text(const std::filesystem::path& path, const ReadOptions& options) {
   const std::string bytes = read_file_bytes(path);
   ReadResult result = parse_foon_text(bytes, path.string(), options);
-  Source& source = result.recipe.source;
-  source.kind = "foon-text";
-  source.name = path.stem().string();
-  source.path = path.string();
-  source.content_hash = content_hash(bytes);
+  name_file_source(result.recipe.source, "foon-text", path, bytes);
   return result;
 }
 

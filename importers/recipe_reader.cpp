@@ -5,9 +5,17 @@
 
 #include "importers/foon_json.h"
 #include "importers/foon_text.h"
+#include "src/model/content_hash.h"
 #include "src/model/error.h"
 
 namespace foonkb {
+
+void name_file_source(Source& source, std::string kind, const std::filesystem::path& path, std::string_view bytes) {
+  source.kind = std::move(kind);
+  source.name = path.stem().string();
+  source.path = path.string();
+  source.content_hash = content_hash(bytes);
+}
 
 std::string read_file_bytes(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "src/model/foon.h"
@@ -23,6 +24,9 @@ struct ReadResult {
 // Reads `path` by its extension; throws Error(BadInput) for another extension or a bad file,
 // Error(Failed) when it cannot be read.
 ReadResult read_recipe_file(const std::filesystem::path& path, const ReadOptions& options = {});
+
+// Fills the source's kind, name (the file's stem), path and content hash for a file read as `bytes`.
+void name_file_source(Source& source, std::string kind, const std::filesystem::path& path, std::string_view bytes);
 
 // The whole file as bytes (Error(Failed) naming the file when it cannot be read).
 std::string read_file_bytes(const std::filesystem::path& path);
