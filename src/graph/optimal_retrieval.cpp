@@ -1,11 +1,13 @@
 // Knuth's algorithm on the goal's backward cone: the object nodes from which the goal can be reached
-// backwards through producers, cut at kitchen items, and the units producing them. Objects settle in
-// order of least cost as in Dijkstra; a unit fires once its last input settles, offering
-// (its cost + the sum of its input costs) to each of its outputs. With non-negative costs these are
-// superior functions, so an object's cost is final when it settles. The first goal to settle wins.
+// backwards through producers, cut at kitchen items and at the depth the greedy tree's cost allows,
+// and the units producing them. Objects settle in order of least cost as in Dijkstra; a unit fires
+// once its last input settles, offering (its cost + the sum of its input costs) to each of its
+// outputs. With non-negative costs these are superior functions, so an object's cost is final when it
+// settles. The first goal to settle wins.
 #include "src/graph/optimal_retrieval.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <queue>
 #include <unordered_map>
@@ -36,14 +38,18 @@ struct Cone {
   }
 };
 
-Cone backward_cone(const RetrievalProblem& problem) {
+// Units more than `max_depth` units below the goal are left out: breadth-first order gives each
+// object its least depth, and a unit at depth d is in no tree cheaper than d times the least unit cost.
+Cone backward_cone(const RetrievalProblem& problem, size_t max_depth) {
   const Universe& universe = problem.graph.universe();
   Cone cone;
   for (size_t goal : problem.goals) cone.object(goal);
+  std::vector<uint32_t> depth(cone.objects.size(), 0);  // per cone object: units between it and the goal
   std::unordered_map<size_t, uint32_t> unit_local;
   for (size_t next = 0; next < cone.objects.size(); ++next) {
     const size_t object = cone.objects[next];
-    if (problem.kitchen.has(object)) continue;
+    if (problem.kitchen.has(object) || depth[next] >= max_depth) continue;
+    const uint32_t unit_depth = depth[next] + 1;
     problem.graph.for_each_producer(object, [&](size_t unit) {
       auto [found, inserted] = unit_local.emplace(unit, static_cast<uint32_t>(cone.units.size()));
       if (!inserted) return;
@@ -53,6 +59,7 @@ Cone backward_cone(const RetrievalProblem& problem) {
       cone.outputs.emplace_back();
       for (const UnitEdge& input : universe.units[unit].inputs) {
         const uint32_t input_local = cone.object(input.object);
+        if (input_local == depth.size()) depth.push_back(unit_depth);
         cone.inputs[local].push_back(input_local);
         cone.consumers[input_local].push_back(local);
       }
@@ -200,12 +207,21 @@ Found least_shared_cost(const RetrievalProblem& problem, const Cone& cone, const
 }  // namespace
 
 std::optional<TaskTree> OptimalRetrieval::solve(const RetrievalProblem& problem) const {
-  const Cone cone = backward_cone(problem);
-  Found least = least_tree_cost(problem, cone);
-  if (!least) return std::nullopt;
   auto tree = [&](Found& found) {
     return make_task_tree(problem.graph, problem.kitchen, problem.costs, name(), found->first, std::move(found->second));
   };
+  // The greedy tree, when there is one, bounds the cost and so the depth of the search: the cone then
+  // grows with the trees, not with the universe.
+  std::optional<TaskTree> greedy_tree;
+  if (auto greedy = GreedyRetrieval().solve(problem))
+    greedy_tree = make_task_tree(problem.graph, problem.kitchen, problem.costs, name(), greedy->goal,
+                                 needed_units(problem.graph.universe(), problem.kitchen, greedy->goal, greedy->units));
+  size_t max_depth = std::numeric_limits<size_t>::max();
+  if (greedy_tree && problem.costs.least() > 0)
+    max_depth = static_cast<size_t>(std::floor(greedy_tree->cost / problem.costs.least() + 1e-9));
+  const Cone cone = backward_cone(problem, max_depth);
+  Found least = least_tree_cost(problem, cone);
+  if (!least) return greedy_tree;
   TaskTree best = tree(least);
   // Sharing can make a tree of higher tree cost cheaper to execute (see the header).
   auto keep_cheaper = [&](TaskTree candidate) {
@@ -225,9 +241,7 @@ std::optional<TaskTree> OptimalRetrieval::solve(const RetrievalProblem& problem)
     std::fill(committed.begin(), committed.end(), 0);
     for (size_t unit : best.units) committed[unit_local.at(unit)] = 1;
   }
-  if (auto greedy = GreedyRetrieval().solve(problem))
-    keep_cheaper(make_task_tree(problem.graph, problem.kitchen, problem.costs, name(), greedy->goal,
-                                needed_units(problem.graph.universe(), problem.kitchen, greedy->goal, greedy->units)));
+  if (greedy_tree) keep_cheaper(std::move(*greedy_tree));
   return best;
 }
 

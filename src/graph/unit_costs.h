@@ -4,6 +4,7 @@
 // Motion labels are normalised like every label; costs must be finite and non-negative.
 #pragma once
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <unordered_map>
@@ -19,6 +20,13 @@ class UnitCosts {
   double of(const std::string& motion) const {  // `motion` canonical
     auto found = by_motion_.find(motion);
     return found == by_motion_.end() ? default_cost_ : found->second;
+  }
+  // The least cost any unit can have: a tree whose goal is d units above some unit costs at least
+  // d times this, which bounds how deep an exact search needs to look.
+  double least() const {
+    double least = default_cost_;
+    for (const auto& [motion, cost] : by_motion_) least = std::min(least, cost);
+    return least;
   }
 
  private:
