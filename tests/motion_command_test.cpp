@@ -74,24 +74,6 @@ json& object_named(json& environment, const std::string& name) {
   return *found;
 }
 
-// The shipped kitchen with the Right storage given room for an open gripper between the knife,
-// chopsticks and spatula (3 cm apart in the shipped file, narrower than the gripper), without the
-// things gyudon never uses.
-std::string gyudon_kitchen() {
-  json environment = read_json(kEnvironment);
-  json kept = json::array();
-  for (const json& object : environment["objects"])
-    if (object["name"] != "plate" && object["name"] != "tomato" && object["name"] != "egg cup" && object["name"] != "egg")
-      kept.push_back(object);
-  environment["objects"] = kept;
-  object_named(environment, "knife")["position"] = {0.52, 0.12, 0.01};
-  object_named(environment, "chopsticks")["position"] = {0.52, 0.22, 0.01};
-  object_named(environment, "spatula")["position"] = {0.5, 0.33, 0.01};
-  std::filesystem::path file = scratch("gyudon_kitchen.json");
-  write_text(file, environment.dump(1));
-  return file.string();
-}
-
 // The largest joint change between two trajectory points.
 double joint_step(const std::vector<double>& a, const std::vector<double>& b) {
   double largest = 0;
@@ -179,7 +161,7 @@ int count_lines_with(const std::string& text, const std::string& part) {
 }  // namespace
 
 TEST_CASE("motion command: every gyudon step gets a motion, the trajectory replays collision-free within the limits") {
-  const std::string kitchen = gyudon_kitchen();
+  const std::string kitchen = kEnvironment;  // the shipped kitchen, every object in it
   const std::filesystem::path out = scratch("gyudon.traj.json"), csv = scratch("gyudon.csv");
   std::filesystem::remove(out);
   std::filesystem::remove(csv);

@@ -45,16 +45,16 @@ TEST_CASE("validate exits 0 only when every step holds, else 2 naming the failin
   REQUIRE(planned.exit_code == 0);
   const auto good = run_foonkb(folder, "validate --env '" + kKitchen + "' --plan plan.json");
   CHECK(good.exit_code == 0);
-  CHECK(contains(good.output, "plan holds: 9 steps"));
+  CHECK(contains(good.output, "plan holds: 12 steps"));
   CHECK(run_foonkb(folder, "validate --env '" + kKitchen + "' --plan plan.txt").exit_code == 0);
 
   // The text form with the knife picked by the wrong hand: step 3 fails, with the mismatch.
-  testing::write_file(folder / "wrong_hand.txt", replaced(read(folder / "plan.txt"), "Pick | knife | Left hand", "Pick | knife | Right hand"));
+  testing::write_file(folder / "wrong_hand.txt", replaced(read(folder / "plan.txt"), "Pick | knife | Right hand", "Pick | knife | Left hand"));
   const auto wrong = run_foonkb(folder, "validate --env '" + kKitchen + "' --plan wrong_hand.txt");
   INFO(wrong.output);
   CHECK(wrong.exit_code == 2);
-  CHECK(contains(wrong.output, "step 4 fails (precondition): Cut | tomato | Left hand | knife | cutting board"));
-  CHECK(contains(wrong.output, "Left hand must hold knife; it is empty"));
+  CHECK(contains(wrong.output, "step 3 fails (precondition): Pick | knife | Left hand | Right storage"));
+  CHECK(contains(wrong.output, "Left hand cannot reach Right storage; it reaches Left storage, Workspace"));
   CHECK(contains(wrong.output, "wrong_hand.txt:"));
 }
 

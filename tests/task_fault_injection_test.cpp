@@ -25,11 +25,19 @@ const std::string kData = std::string(FOONKB_SOURCE_DIR) + "/data";
 // The kitchen as plain strings, read straight from the environment file.
 struct OracleKitchen {
   std::map<std::string, std::string> kind, use, place, status;
+  std::map<std::string, std::set<std::string>> reached;  // per hand: the regions it works in
 
   explicit OracleKitchen(const std::string& file) {
     const nlohmann::json document = parse_json(read_text_file(file), file);
-    for (const auto& region : document["regions"]) kind[region["name"]] = "region";
-    for (const auto& hand : document["hands"]) kind[hand["name"]] = "hand";
+    std::set<std::string> regions;
+    for (const auto& region : document["regions"]) {
+      kind[region["name"]] = "region";
+      regions.insert(region["name"].get<std::string>());
+    }
+    for (const auto& hand : document["hands"]) {
+      kind[hand["name"]] = "hand";
+      reached[hand["name"]] = hand.contains("reaches") ? hand["reaches"].get<std::set<std::string>>() : regions;
+    }
     for (const auto& object : document["objects"]) {
       const std::string name = object["name"];
       kind[name] = object["type"];
@@ -50,6 +58,11 @@ struct OracleKitchen {
     return std::none_of(place.begin(), place.end(), [&](const auto& item) { return item.second == hand; });
   }
   bool has_contents(const std::string& container) const { return !empty_hand(container); }
+  // The hand reaches the region the thing stands in (up through containers and machines).
+  bool reaches(const std::string& hand, std::string thing) const {
+    for (size_t depth = 0; place.count(thing) && depth <= place.size(); ++depth) thing = place.at(thing);
+    return is(thing, {"region"}) && reached.at(hand).count(thing) > 0;
+  }
   void for_contents(const std::string& container, auto&& change) {
     for (auto& [object, where] : place)
       if (where == container) change(object);
@@ -66,7 +79,7 @@ struct OracleKitchen {
     if (step.motion == "Pick" || step.motion == "Place") {
       const std::string location = arg("location");
       if (!is(object, {"ingredient", "container", "tool"}) || !is(location, {"region", "container", "machine"}) ||
-          object == location)
+          object == location || !reaches(hand, location))
         return false;
       if (step.motion == "Pick") {
         if (!empty_hand(hand) || place[object] != location || (status[object] != "none" && status[object] != "whole")) return false;
@@ -79,7 +92,8 @@ struct OracleKitchen {
     }
     if (step.motion == "Pour") {
       const std::string to = arg("to");
-      if (!is(object, {"container"}) || !is(to, {"container"}) || object == to || !holds(hand, object) || !has_contents(object))
+      if (!is(object, {"container"}) || !is(to, {"container"}) || object == to || !holds(hand, object) ||
+          !has_contents(object) || !reaches(hand, to))
         return false;
       for_contents(object, [&](const std::string& inside) { place[inside] = to; });
       return true;
@@ -89,20 +103,20 @@ struct OracleKitchen {
     if (step.motion == "Cut") {
       const std::string board = arg("location");
       if (!is(object, {"ingredient"}) || !is(board, {"container"}) || use[tool] != "cut" || use[board] != "cut on" ||
-          place[object] != board || status[object] != "whole")
+          place[object] != board || status[object] != "whole" || !reaches(hand, board))
         return false;
       status[object] = "cut";
       return true;
     }
     if (!is(object, {"container"}) || !has_contents(object)) return false;
     if (step.motion == "Mix") {
-      if (use[tool] != "mix" || use[object] != "mix in") return false;
+      if (use[tool] != "mix" || use[object] != "mix in" || !reaches(hand, object)) return false;
       for_contents(object, [&](const std::string& inside) { status[inside] = "mixed"; });
       return true;
     }
     if (step.motion == "Cook") {
       const std::string machine = arg("machine");
-      if (!is(machine, {"machine"}) || use[tool] != "stir" || place[object] != machine) return false;
+      if (!is(machine, {"machine"}) || use[tool] != "stir" || place[object] != machine || !reaches(hand, machine)) return false;
       for_contents(object, [&](const std::string& inside) { status[inside] = "cooked"; });
       return true;
     }

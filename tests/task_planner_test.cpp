@@ -76,7 +76,7 @@ TEST_CASE("gyudon: the plan adds the onion cutting the video never shows") {
     if (step.motion == "Cut") CHECK(step.scene == 4);
 }
 
-TEST_CASE("the greedy trap: greedy parks the onion in the bowl and fails, lookahead solves it") {
+TEST_CASE("the greedy trap: greedy parks the onion in the sauce cup and fails, lookahead solves it") {
   Kitchen k;
   const Targets targets = k.recipe("onion_salad");
   const PlanResult greedy = OfflinePlanner(k.world, targets, mode(PlannerSettings::Mode::Greedy)).plan();
@@ -84,21 +84,21 @@ TEST_CASE("the greedy trap: greedy parks the onion in the bowl and fails, lookah
   CHECK(greedy.failed_scene == 3);
   CHECK(greedy.reason.find("onion") != std::string::npos);
   CHECK(greedy.reason.find("mixed") != std::string::npos);
-  CHECK(has_step(greedy.plan, "Pour | cutting board | Right hand | bowl", k.library));
+  CHECK(has_step(greedy.plan, "Pour | cutting board | Left hand | sauce cup", k.library));
 
   const PlanResult lookahead = OfflinePlanner(k.world, targets).plan();
   REQUIRE(lookahead.solved);
   REQUIRE(k.validator.validate(lookahead.plan).ok());
-  CHECK_FALSE(has_step(lookahead.plan, "Pour | cutting board | Right hand | bowl", k.library));
+  CHECK_FALSE(has_step(lookahead.plan, "Pour | cutting board | Left hand | sauce cup", k.library));
   const State end = k.validator.validate(lookahead.plan).final_state;
   const EntityId onion = *k.world.find("onion");
   CHECK(k.world.value_name(0, k.world.value(end, onion, 0)) == "cut");
   CHECK(k.world.name(k.world.place(end, onion)) == "plate");
 }
 
-TEST_CASE("joint search proves the lookahead plans of the short recipes shortest") {
+TEST_CASE("joint search proves the lookahead plans of beef stir fry and scrambled egg shortest, and beats tomato salad's") {
   Kitchen k;
-  for (const std::string name : {"beef_stir_fry", "tomato_salad"}) {
+  for (const std::string name : {"beef_stir_fry", "scrambled_egg", "tomato_salad"}) {
     INFO(name);
     const Targets targets = k.recipe(name);
     const PlanResult joint = OfflinePlanner(k.world, targets, mode(PlannerSettings::Mode::Joint)).plan();
@@ -106,7 +106,15 @@ TEST_CASE("joint search proves the lookahead plans of the short recipes shortest
     REQUIRE(joint.solved);
     REQUIRE(lookahead.solved);
     CHECK(k.validator.validate(joint.plan).ok());
-    CHECK(joint.plan.steps.size() == lookahead.plan.steps.size());
+    if (name == "tomato_salad") {
+      // Scene by scene, the tomato goes onto the plate first (fewest steps) and the plate must then
+      // come to the Workspace for the left hand's sauce cup: 12 steps. Joint pours the sauce onto
+      // the board first and both onto the plate with one pour: 9.
+      CHECK(joint.plan.steps.size() == 9);
+      CHECK(lookahead.plan.steps.size() == 12);
+    } else {
+      CHECK(joint.plan.steps.size() == lookahead.plan.steps.size());
+    }
   }
 }
 

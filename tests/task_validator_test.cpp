@@ -84,12 +84,62 @@ std::string library_error(const std::string& edit_from, const std::string& edit_
 
 TEST_CASE("library load checks name the entry") {
   CHECK(library_error(R"("name": "Place",)", R"("name": "pick",)").find("/motions/1/name: duplicate motion 'pick'") != std::string::npos);
-  CHECK(library_error(R"({"node": "?hand", "require": {"holding": "?object"}})",
-                      R"({"node": "?hand", "require": {"holding": "?thing"}})")
+  CHECK(library_error(R"({"node": "?hand", "require": {"holding": "?object", "reaches": "?location"}})",
+                      R"({"node": "?hand", "require": {"holding": "?thing", "reaches": "?location"}})")
             .find("unknown variable ?thing") != std::string::npos);
+  // reaches: a hand's, of one thing that stands somewhere.
+  CHECK(library_error(R"({"node": "?object", "require": {"contents": {"not": "empty"}}})",
+                      R"({"node": "?object", "require": {"reaches": "?to"}})")
+            .find("/motions/2/inputs/1/require/reaches: ?object may be bound to things that have no reaches") != std::string::npos);
+  CHECK(library_error(R"("reaches": "?to")", R"("reaches": "?hand")")
+            .find("/motions/2/inputs/0/require/reaches: ?hand may be bound to a hand, which stands in no region") !=
+        std::string::npos);
+  CHECK(library_error(R"("reaches": "?to")", R"("reaches": {"not": "?to"})")
+            .find("/motions/2/inputs/0/require/reaches") != std::string::npos);
+  CHECK(library_error(R"({"node": "?object", "set": {"place": "?hand"}})", R"({"node": "?hand", "set": {"reaches": "?location"}})")
+            .find("/motions/0/outputs/0/set/reaches: an effect cannot set reaches: it is fixed by the environment") !=
+        std::string::npos);
   CHECK(library_error(R"({"node": "?object", "set": {"status": "cut"}})", R"({"node": "?object", "set": {"sharpness": "cut"}})")
             .find("/motions/3/outputs/0/set/sharpness: effect on attribute 'sharpness', which nobody declares") != std::string::npos);
   CHECK(library_error(R"("format": "foonkb-motion-library/1",)", R"("format": 7,)").find("/format") != std::string::npos);
+}
+
+TEST_CASE("a hand's reach names regions of the kitchen, and absent reaches every region") {
+  const MotionLibrary library = MotionLibrary::load(kData + "/motion_library.json");
+  const std::string file = kData + "/environments/dual_ur3e.json";
+  nlohmann::json kitchen = parse_json(read_text_file(file), file);
+  kitchen["hands"][1]["reaches"] = {"Right storage", "Top shelf"};
+  try {
+    Environment::parse(kitchen, "edited.json", library);
+    FAIL("an unknown region in reaches was accepted");
+  } catch (const Error& error) {
+    CHECK(error.kind() == ErrorKind::BadInput);
+    CHECK(std::string(error.what()).find("edited.json: /hands/1/reaches/1: Right hand reaches 'Top shelf', which is not a region") !=
+          std::string::npos);
+  }
+  kitchen["hands"][1]["reaches"] = {"Right storage", "cutting board"};
+  CHECK_THROWS_AS(Environment::parse(kitchen, "edited.json", library), Error);
+
+  // Without "reaches" a hand works everywhere: the left hand may pick from the Right storage.
+  kitchen["hands"][0].erase("reaches");
+  kitchen["hands"][1].erase("reaches");
+  const Environment everywhere = Environment::parse(kitchen, "edited.json", library);
+  CHECK_FALSE(everywhere.to_json()["hands"][0].contains("reaches"));
+  const World world(library, everywhere);
+  CHECK(Validator(world).validate(parse_plan_text("Pick | knife | Left hand | Right storage\n", "t", library)).ok());
+
+  // The shipped kitchen: the left arm cannot reach the Right storage, and says what it reaches.
+  const Environment shipped = Environment::load(file, library);
+  CHECK(shipped.to_json()["hands"][0]["reaches"] == nlohmann::json({"Left storage", "Workspace"}));
+  const World arms(library, shipped);
+  const ValidationResult far = Validator(arms).validate(parse_plan_text("Pick | knife | Left hand | Right storage\n", "t", library));
+  REQUIRE_FALSE(far.ok());
+  REQUIRE(far.failure->mismatches.size() == 1);
+  CHECK(far.failure->mismatches[0].attribute == "reaches");
+  CHECK(far.failure->mismatches[0].expected == "reaches Right storage");
+  CHECK(far.failure->mismatches[0].actual == "Left storage, Workspace");
+  CHECK(feedback_text(*far.failure).find("Left hand cannot reach Right storage; it reaches Left storage, Workspace") !=
+        std::string::npos);
 }
 
 TEST_CASE("a motion added to the library file is validated without code changes") {

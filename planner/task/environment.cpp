@@ -77,8 +77,15 @@ Environment Environment::parse(const json& document, const std::string& file, co
   }
   for (size_t i = 0; i < document["hands"].size(); ++i) {
     const json& entry = document["hands"][i];
-    Hand hand{entry["name"].get<std::string>(), entry.value("arm", "")};
+    Hand hand{entry["name"].get<std::string>(), entry.value("arm", ""), std::nullopt};
     define(hand.name, json_path(json_path("/hands", i), "name"));
+    if (entry.contains("reaches")) {
+      hand.reaches = entry["reaches"].get<std::vector<std::string>>();
+      for (size_t r = 0; r < hand.reaches->size(); ++r)
+        if (!environment.find_region((*hand.reaches)[r]))
+          fail(file, json_path(json_path(json_path("/hands", i), "reaches"), r),
+               hand.name + " reaches '" + (*hand.reaches)[r] + "', which is not a region of this kitchen");
+    }
     environment.hands.push_back(std::move(hand));
   }
   const json& objects = document["objects"];
@@ -190,6 +197,7 @@ json Environment::to_json() const {
   for (const Hand& hand : hands) {
     json entry = {{"name", hand.name}};
     if (!hand.arm.empty()) entry["arm"] = hand.arm;
+    if (hand.reaches) entry["reaches"] = *hand.reaches;
     std::string holding = "empty";
     for (const EnvironmentObject& object : objects)
       if (find_hand(object.place) == &hand) holding = object.name;

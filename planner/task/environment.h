@@ -1,6 +1,6 @@
 // Environment: the robot's kitchen as object nodes, read from data/environments/*.json (schema
 // data/schemas/environment.schema.json). Regions (Left storage, Right storage, Workspace), hands
-// (one per arm) and objects, each object with its type (ingredient, container, tool, machine),
+// (one per arm, each with the regions it reaches) and objects, each object with its type (ingredient, container, tool, machine),
 // place (a region, a container, a machine or a hand), status and other attributes the motion
 // library declares. Containers' contents and hands' holdings are derived from the places; a file
 // may list them too, and then they must agree. Geometry is optional and only for motion planning:
@@ -30,6 +30,8 @@ struct Region {
 struct Hand {
   std::string name;  // "Left hand"
   std::string arm;   // "left" or "right": which robot arm it ends
+  // The regions the arm can work in (a UR3e reaches about 0.5 m from its base); none given = all.
+  std::optional<std::vector<std::string>> reaches;
 };
 
 // {"shape":"box","size":[x,y,z]} or {"shape":"cylinder","radius":r,"height":h}.

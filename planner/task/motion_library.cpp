@@ -28,6 +28,7 @@ constexpr BuiltIn kBuiltIns[] = {
     {"contents", kObjectKinds, false, "is derived from place; set the place of the objects instead"},
     {"type", kObjectKinds, false, "is fixed by the environment"},
     {"use", kObjectKinds, false, "is fixed by the environment"},
+    {"reaches", kind_bit(EntityKind::Hand), false, "is fixed by the environment"},
 };
 
 const BuiltIn* find_built_in(std::string_view name) {
@@ -64,8 +65,11 @@ struct MotionParser {
   // Is `value` a possible value of `attribute`? Places and uses are names from the kitchen.
   void check_literal(const std::string& attribute, const Operand& value, const std::string& path) const {
     if (value.variable >= 0) {
-      if (attribute != "place" && attribute != "holding" && attribute != "contents")
+      if (attribute != "place" && attribute != "holding" && attribute != "contents" && attribute != "reaches")
         fail(file, path, "attribute " + attribute + " cannot be compared with a variable");
+      // A hand reaches the region a thing stands in; a hand stands in none.
+      if (attribute == "reaches" && (motion.variables[value.variable].kinds & kind_bit(EntityKind::Hand)) != 0)
+        fail(file, path, motion.variables[value.variable].name + " may be bound to a hand, which stands in no region");
       return;
     }
     if (value.literal == "empty") {
@@ -93,7 +97,7 @@ struct MotionParser {
       return;
     }
     if (!library.find_attribute(attribute))
-      fail(file, path, "attribute '" + attribute + "' is not declared (built-ins: place, holding, contents, type, use)");
+      fail(file, path, "attribute '" + attribute + "' is not declared (built-ins: place, holding, contents, type, use, reaches)");
     if ((kinds & ~kObjectKinds) != 0)
       fail(file, path, motion.variables[variable].name + " may be bound to hands or regions, which have no " + attribute);
   }
@@ -125,6 +129,8 @@ struct MotionParser {
             if (item.variable < 0) fail(file, path, "\"includes\" takes a variable");
             continue;
           }
+          if (attribute == "reaches" && (condition.op != ConditionOp::Equals || item.literal == "empty"))
+            fail(file, path, "reaches takes one ?variable or one region, object or machine name");
           if (attribute == "contents" && !(item.variable < 0 && item.literal == "empty"))
             fail(file, path, "contents can be compared with \"empty\" only (use {\"includes\": ?x})");
           check_literal(attribute, item, path);

@@ -26,7 +26,9 @@ std::string_view kind_name(EntityKind kind);  // "hand", "region", "ingredient",
 
 // Built-in attributes: place (where an object is: a region, a container, a machine or a hand; the
 // only writable built-in), holding (a hand's object, derived from place), contents (a container's
-// objects, derived from place), type and use (fixed by the environment). Further state attributes
+// objects, derived from place), type and use (fixed by the environment), reaches (a hand's regions,
+// fixed by the environment: "reaches": "?location" holds when the hand reaches the region the bound
+// thing stands in, following places up through containers and machines). Further state attributes
 // (status, power ...) are declared by the library with a closed value set; values[0] is the default.
 struct AttributeSpec {
   std::string name;

@@ -49,6 +49,21 @@ OfflinePlanner::OfflinePlanner(const World& world, const Targets& targets, Plann
   if (world.entities().size() * value_combinations_ > 0xfffe)
     throw Error(ErrorKind::BadInput, "too many attribute values for the planner's projections", {world.library().file()});
   edges_into_.resize(world.object_count());
+  sealed_in_place_.resize(world.object_count());
+  home_region_.assign(world.entities().size(), kNoEntity);
+  const State initial = world.initial_state();
+  for (EntityId id = world.first_object(); id < world.entities().size(); ++id)
+    if (const EntityId place = world.place(initial, id); world.entities()[place].kind == EntityKind::Region)
+      home_region_[id] = place;
+  for (const CompiledMotion& motion : world.motions())
+    for (const CompiledEffect& effect : motion.effects) {
+      if (!effect.on_contents || effect.attribute != AttributeCode::Place) continue;
+      contents_move_from_hand_ = contents_move_from_hand_ &&
+                                 std::any_of(motion.conditions.begin(), motion.conditions.end(), [&](const CompiledCondition& held) {
+                                   return held.attribute == AttributeCode::Holding && held.op == ConditionOp::Equals &&
+                                          held.operands[0].variable == effect.variable;
+                                 });
+    }
   plan_bindings();
   for (EntityId id = 0; id < world.entities().size(); ++id)
     if (world.entities()[id].kind == EntityKind::Hand) hands_.push_back(id);
@@ -156,7 +171,10 @@ OfflinePlanner::OfflinePlanner(const World& world, const Targets& targets, Plann
       build_projection(object);
       std::vector<bool> goal = goal_nodes(object, checks);
       const std::vector<uint8_t> zero(goal.size(), 0);
-      compiled.goals.push_back(ObjectGoal{object, distances_to(object, goal, zero), goal});
+      std::vector<bool> may_end_in(world.entities().size(), false);
+      for (size_t node = 0; node < goal.size(); ++node)
+        if (goal[node]) may_end_in[node / value_combinations_] = true;
+      compiled.goals.push_back(ObjectGoal{object, distances_to(object, goal, zero), goal, std::move(may_end_in)});
     }
     scenes_.push_back(std::move(compiled));
   }
@@ -167,7 +185,7 @@ OfflinePlanner::OfflinePlanner(const World& world, const Targets& targets, Plann
     for (const ObjectGoal& goal : scenes_[s].goals) {
       auto later = std::find_if(chain.begin(), chain.end(), [&](const ObjectGoal& item) { return item.object == goal.object; });
       const std::vector<uint8_t> initial = later != chain.end() ? later->distance : std::vector<uint8_t>(goal.goal.size(), 0);
-      ObjectGoal linked{goal.object, distances_to(goal.object, goal.goal, initial), goal.goal};
+      ObjectGoal linked{goal.object, distances_to(goal.object, goal.goal, initial), goal.goal, goal.may_end_in};
       if (later != chain.end()) *later = std::move(linked);
       else chain.push_back(std::move(linked));
     }
@@ -212,9 +230,11 @@ void OfflinePlanner::plan_bindings() {
         }
       }
       bound[next.variable] = true;
-      next.destination = std::any_of(motion.effects.begin(), motion.effects.end(), [&](const CompiledEffect& effect) {
-        return effect.attribute == AttributeCode::Place && effect.value.variable == next.variable;
-      });
+      for (const CompiledEffect& effect : motion.effects)
+        if (effect.attribute == AttributeCode::Place && effect.value.variable == next.variable) {
+          next.destination = true;
+          if (!effect.on_contents && bound[effect.variable]) next.moved = static_cast<int8_t>(effect.variable);
+        }
       // Things are put down on the table before they go into other things: regions first.
       next.domain = motion.domains[next.variable];
       if (next.destination)
@@ -260,10 +280,21 @@ void OfflinePlanner::successors(const State& state, const Relevance& relevance, 
         self(self, depth + 1);
       };
       switch (step.how) {
-        case BindStep::Enumerate:
+        case BindStep::Enumerate: {
+          // A thing put down goes back to its own region first, if it may go there at all.
+          EntityId home = kNoEntity;
+          if (step.moved >= 0) {
+            home = home_region_[action.binding[step.moved]];
+            if (home == kNoEntity || !relevance.destination[home] ||
+                std::find(step.domain.begin(), step.domain.end(), home) == step.domain.end())
+              home = kNoEntity;
+            else
+              try_value(home);
+          }
           for (EntityId value : step.domain)
-            if ((step.destination ? relevance.destination : relevance.any)[value]) try_value(value);
+            if (value != home && (step.destination ? relevance.destination : relevance.any)[value]) try_value(value);
           break;
+        }
         case BindStep::PlaceOf: {
           const EntityId source = action.binding[step.source];
           if (world.is_object(source)) try_value(world.place(state, source));
@@ -323,16 +354,37 @@ OfflinePlanner::Relevance OfflinePlanner::relevant_things(const State& state, si
       any[at] = true;
     }
   relevance.destination = any;
-  // Regions no target names are interchangeable as destinations: only the first by name stays.
-  bool free_region_kept = false;
-  for (const CompiledMotion& motion : world.motions())
-    for (uint8_t v = 0; v < motion.variable_count; ++v)
-      for (EntityId id : motion.domains[v]) {
-        if (world.entities()[id].kind != EntityKind::Region || any[id]) continue;
-        relevance.destination[id] = !free_region_kept;
-        free_region_kept = true;
-        any[id] = true;  // may be enumerated where it is not a destination (Pick from it)
-      }
+  // Regions no target names differ only in the hands that reach them: a thing put down in one
+  // can be put down in another that every one of those hands reaches instead. So the destinations
+  // among them are those no other free region dominates (reached by a strict superset of hands,
+  // or by the same hands and earlier by name).
+  std::vector<EntityId> free_regions;
+  for (EntityId id = 0; id < count; ++id)
+    if (world.entities()[id].kind == EntityKind::Region && !any[id]) free_regions.push_back(id);
+  std::stable_sort(free_regions.begin(), free_regions.end(), [&](EntityId a, EntityId b) {
+    return normalize_label(world.name(a)) < normalize_label(world.name(b));
+  });
+  auto reached_by = [&](EntityId region) {
+    std::vector<bool> hands;
+    for (EntityId hand : hands_) hands.push_back(world.reaches(hand, region));
+    return hands;
+  };
+  auto covers = [](const std::vector<bool>& wide, const std::vector<bool>& narrow) {
+    for (size_t h = 0; h < wide.size(); ++h)
+      if (narrow[h] && !wide[h]) return false;
+    return true;
+  };
+  for (size_t i = 0; i < free_regions.size(); ++i) {
+    const std::vector<bool> mine = reached_by(free_regions[i]);
+    bool dominated = false;
+    for (size_t j = 0; j < free_regions.size() && !dominated; ++j) {
+      if (j == i) continue;
+      const std::vector<bool> other = reached_by(free_regions[j]);
+      dominated = covers(other, mine) && (!covers(mine, other) || j < i);
+    }
+    relevance.destination[free_regions[i]] = !dominated;
+    any[free_regions[i]] = true;  // may be enumerated where it is not a destination (Pick from it)
+  }
   return relevance;
 }
 
@@ -346,10 +398,20 @@ size_t OfflinePlanner::abstract_node(const State& state, size_t object) const {
 // The object's own transitions under every motion, every condition on other things dropped
 // (a relaxation, so distances are lower bounds on the actions that change the object).
 // The type and use conditions on the things a projection edge pins down (the board must be for
-// cutting on, the bowl for mixing in): fixed by the environment, so keeping them stays a relaxation.
+// cutting on, the bowl for mixing in) and a hand's reach of a region it works on (the left hand
+// cannot pick from the Right storage): fixed by the environment, so keeping them stays a relaxation.
 bool OfflinePlanner::fixed_conditions_hold(const CompiledMotion& motion, const std::array<EntityId, kMaxVariables>& forced) const {
   for (const CompiledCondition& condition : motion.conditions) {
     const EntityId node = forced[condition.variable];
+    if (condition.attribute == AttributeCode::Reaches) {
+      // Fixed when the hand works on a region itself; where a container stands is state, so dropped.
+      const CompiledOperand& operand = condition.operands[0];
+      const EntityId thing = operand.variable >= 0 ? forced[operand.variable] : operand.literal;
+      if (node != kNoEntity && thing != kNoEntity && world_->entities()[thing].kind == EntityKind::Region &&
+          !world_->reaches(node, thing))
+        return false;
+      continue;
+    }
     if (node == kNoEntity || (condition.attribute != AttributeCode::Type && condition.attribute != AttributeCode::Use)) continue;
     const Entity& entity = world_->entities()[node];
     const uint16_t actual = condition.attribute == AttributeCode::Type ? static_cast<uint16_t>(entity.kind) : entity.use;
@@ -372,6 +434,7 @@ void OfflinePlanner::build_projection(size_t object) {
   const EntityId self = static_cast<EntityId>(world.first_object() + object);
   const Entity& me = world.entities()[self];
   into.resize(entity_count * value_combinations_);
+  std::vector<bool> leaves_alone(into.size(), false);  // an own motion takes it out of its place
   const auto& attributes = world.library().attributes();
   std::vector<uint16_t> values(attributes.size());
   for (size_t from = 0; from < into.size(); ++from) {
@@ -435,6 +498,7 @@ void OfflinePlanner::build_projection(size_t object) {
           if (!possible || !fixed_conditions_hold(motion, forced)) continue;
           // Apply the effects: a free variable as a new place means every entity of its domain.
           std::vector<EntityId> places{place};
+          int destination = -1;  // the variable whose every value is a new place, if any
           std::vector<uint16_t> next_values = values;
           for (const CompiledEffect& effect : motion.effects) {
             if (effect.variable != v || effect.on_contents != bool(as_content)) continue;
@@ -445,20 +509,47 @@ void OfflinePlanner::build_projection(size_t object) {
             places.clear();
             if (effect.value.variable < 0) places.push_back(effect.value.literal);
             else if (forced[effect.value.variable] != kNoEntity) places.push_back(forced[effect.value.variable]);
-            else
+            else {
+              destination = effect.value.variable;
               for (EntityId candidate : motion.domains[effect.value.variable])
                 if (candidate != self && candidate != forced[v]) places.push_back(candidate);
+            }
           }
           size_t value_part = 0;
           for (size_t a = 0; a < attributes.size(); ++a) value_part += next_values[a] * value_multipliers_[a];
           for (EntityId next_place : places) {
+            if (destination >= 0) {
+              std::array<EntityId, kMaxVariables> chosen = forced;
+              chosen[destination] = next_place;
+              if (!fixed_conditions_hold(motion, chosen)) continue;
+            }
             const size_t to = next_place * value_combinations_ + value_part;
-            if (to != from && next_place != self) into[to].push_back(static_cast<uint16_t>(from));
+            if (to == from || next_place == self) continue;
+            into[to].push_back(static_cast<uint16_t>(from));
+            if (!as_content && next_place != place) leaves_alone[from] = true;
           }
         }
       }
     }
   }
+  // Sealed: no node reachable without leaving the place has an own way out. Backwards from the
+  // nodes that do, along the edges that stay in the place.
+  std::vector<bool> open = leaves_alone;
+  std::vector<size_t> pending;
+  for (size_t node = 0; node < open.size(); ++node)
+    if (open[node]) pending.push_back(node);
+  while (!pending.empty()) {
+    const size_t node = pending.back();
+    pending.pop_back();
+    for (const uint16_t from : into[node])
+      if (!open[from] && from / value_combinations_ == node / value_combinations_) {
+        open[from] = true;
+        pending.push_back(from);
+      }
+  }
+  auto& sealed = sealed_in_place_[object];
+  sealed.resize(open.size());
+  for (size_t node = 0; node < open.size(); ++node) sealed[node] = !open[node];
 }
 
 std::vector<bool> OfflinePlanner::goal_nodes(size_t object, const std::vector<const Check*>& checks) const {
@@ -590,13 +681,24 @@ unsigned OfflinePlanner::heuristic(const State& state, size_t first, size_t last
       if (!held && missing < missing_uses.size()) missing_uses[missing++] = use;
     }
   unsigned largest = 0;
+  auto missing_use = [&](uint16_t use) {
+    return std::count(missing_uses.begin(), missing_uses.begin() + missing, use);
+  };
   for (const ObjectGoal& goal : goals) {
-    const uint8_t distance = goal.distance[abstract_node(state, goal.object)];
+    const size_t node = abstract_node(state, goal.object);
+    const uint8_t distance = goal.distance[node];
     if (distance == kFar) return kUnreachable;
     const EntityId self = static_cast<EntityId>(world.first_object() + goal.object);
     // Picking this object up is counted by its own distance already.
-    unsigned extra = static_cast<unsigned>(
-        missing - std::count(missing_uses.begin(), missing_uses.begin() + missing, world.entities()[self].use));
+    unsigned extra = static_cast<unsigned>(missing - missing_use(world.entities()[self].use));
+    // Sealed in a container no hand holds, and wanted elsewhere: that container must be picked up
+    // (the seasoning leaves its cup only by a Pour from a hand), which moves the object not at all.
+    const EntityId holder = world.place(state, self);
+    if (contents_move_from_hand_ && world.is_object(holder) && !goal.may_end_in[holder] &&
+        sealed_in_place_[goal.object][node] &&
+        world.entities()[world.place(state, holder)].kind != EntityKind::Hand &&
+        missing_use(world.entities()[holder].use) == 0)
+      ++extra;
     // A pick needs an empty hand: with every hand holding something other than this object, one
     // of them must first put its thing down.
     if (extra > 0 && std::none_of(hands_.begin(), hands_.end(), [&](EntityId hand) {
@@ -628,7 +730,8 @@ PlanResult OfflinePlanner::plan(const State& start, size_t first_scene) const {
   return scene_by_scene(start, first, settings_.mode == PlannerSettings::Mode::Lookahead, budget);
 }
 
-PlanResult OfflinePlanner::scene_by_scene(const State& start, size_t scene, bool lookahead, size_t& budget) const {
+PlanResult OfflinePlanner::scene_by_scene(const State& start, size_t scene, bool lookahead, size_t& budget,
+                                          bool after_end_state) const {
   PlanResult total;
   total.plan.recipe = targets_->recipe;
   if (scene == scenes_.size()) {
@@ -640,7 +743,11 @@ PlanResult OfflinePlanner::scene_by_scene(const State& start, size_t scene, bool
   PlanResult failure;
   bool gave_up = true;  // tried every end state allowed, and the scenes after failed from each
   for (size_t attempt = 0; attempt <= (lookahead ? settings_.max_backtracks : 0); ++attempt) {
-    PlanResult part = search(start, scene, scene + 1, lookahead, excluded, budget);
+    // A scene after an end state the previous scene can exchange gets a share of the budget only:
+    // proving it unreachable from a bad end state (the cut onion poured in with the seasoning)
+    // can take millions of states, which the previous scene's next end states need more.
+    const size_t allowed = lookahead && after_end_state ? budget / (settings_.max_backtracks + 1) : budget;
+    PlanResult part = search(start, scene, scene + 1, lookahead, excluded, allowed);
     budget -= std::min(budget, part.expansions);
     total.expansions += part.expansions;
     total.generated += part.generated;
@@ -656,7 +763,7 @@ PlanResult OfflinePlanner::scene_by_scene(const State& start, size_t scene, bool
       world_->apply(end, action, next);
       end = std::move(next);
     }
-    PlanResult rest = scene_by_scene(end, scene + 1, lookahead, budget);
+    PlanResult rest = scene_by_scene(end, scene + 1, lookahead, budget, true);
     total.expansions += rest.expansions;
     total.generated += rest.generated;
     if (rest.solved || !lookahead) {
@@ -668,7 +775,7 @@ PlanResult OfflinePlanner::scene_by_scene(const State& start, size_t scene, bool
       return rest;
     }
     if (failure.failed_scene == 0 || rest.failed_scene > failure.failed_scene || rest.limit_reached) failure = std::move(rest);
-    if (failure.limit_reached) {
+    if (failure.limit_reached && budget == 0) {
       gave_up = false;
       break;
     }

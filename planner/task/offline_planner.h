@@ -3,8 +3,9 @@
 // as reached as soon as its targets hold) and fills the steps a video omits (cutting the onion) on
 // the way. The search is A* with an admissible, consistent heuristic: the largest, over the targeted
 // objects, of the object's own distance to its targets in a relaxation of the library (conditions
-// on other things' state dropped), plus the tool picks (and the hand to free for them) that no
-// object's distance counts. Ties among equally short ways prefer end states closer to the later
+// on other things' state dropped; a hand's reach of a region kept, as the environment fixes it),
+// plus the tool picks, the pick of a container the object can leave only with (and the hand to
+// free for them) that no object's distance counts. Ties among equally short ways prefer end states closer to the later
 // targets (Lookahead, Joint). The same relaxation through the targets of ALL remaining
 // scenes is the dead-end test: a state in which some object can no longer reach a later target
 // (onion mixed with the sauce although the last scene wants it cut) is cut, so an early choice that
@@ -13,14 +14,17 @@
 //     the end states that pass the dead-end test (backtracking to the scene's next end state when a
 //     later scene still fails). The recipe as a whole is not proven shortest.
 //   Joint: one A* over (state, scenes reached): the fewest actions for the whole recipe; its cost
-//     grows quickly with plan length (onion salad, 15 steps: ~1 M states), so it suits short recipes
-//     and checks Lookahead: on the four recipes it finishes, both give plans of the same length.
+//     grows quickly with plan length (onion salad, 17 steps: ~0.5 M states), so it suits short
+//     recipes and checks Lookahead: on beef stir fry, scrambled egg and onion salad both give plans
+//     of the same length; on tomato salad Joint needs 9 steps where Lookahead takes 12.
 //   Greedy: the baseline the paper's failure is shown with, scene by scene with no lookahead.
 // Both proofs hold among plans that bind only relevant things: the targets' objects and places,
 // what holds them, what is in a hand, the tools and containers whose use a needed motion demands,
-// and the machines of motions that set a wanted value; free regions are interchangeable, so only
-// the first of them is a destination. Other ties go to the earlier motion in the library, then to
-// regions before containers as destinations, then to things by name. When no plan exists it says
+// and the machines of motions that set a wanted value; of the free regions (no target names them)
+// only those no other free region dominates are destinations (one reached by more hands, or by
+// the same hands and first by name). Other ties go to the earlier motion in the library, then to
+// a thing's own region in the kitchen file as its destination (the board goes back to the
+// Workspace), then to regions before containers, then to things by name. When no plan exists it says
 // which scene's targets are unreachable and why; limit_reached marks a "no plan" that is not proven
 // (the expansion budget or the backtracks ran out).
 #pragma once
@@ -84,6 +88,7 @@ class OfflinePlanner {
     size_t object = 0;              // object index
     std::vector<uint8_t> distance;  // per abstract node: actions changing the object, 255 = unreachable
     std::vector<bool> goal;         // abstract nodes where this scene's targets on it hold
+    std::vector<bool> may_end_in;   // per entity: the place of some goal node
   };
   struct CompiledScene {
     size_t index = 0;  // into Targets::scenes
@@ -99,6 +104,7 @@ class OfflinePlanner {
     uint8_t source = 0;
     enum How : uint8_t { Enumerate, PlaceOf, HeldBy } how = Enumerate;
     bool destination = false;      // an effect sets a place to this variable
+    int8_t moved = -1;             // the variable whose place it sets, when that is one thing
     std::vector<EntityId> domain;  // Enumerate: the values in tie-break order
     std::vector<uint16_t> checks;
   };
@@ -133,7 +139,9 @@ class OfflinePlanner {
   bool explain_unreachable(const State& start, size_t first, PlanResult& result) const;
   std::string scene_name(size_t compiled) const;
   // `budget`: expansions left for the whole plan() call, shared by every search it runs.
-  PlanResult scene_by_scene(const State& start, size_t scene, bool lookahead, size_t& budget) const;
+  // after_end_state: `start` is one of the previous scene's end states, which may be exchanged.
+  PlanResult scene_by_scene(const State& start, size_t scene, bool lookahead, size_t& budget,
+                            bool after_end_state = false) const;
 
   const World* world_;
   const Targets* targets_;
@@ -146,6 +154,13 @@ class OfflinePlanner {
   std::vector<std::vector<uint16_t>> tool_use_for_value_;  // per declared attribute, per value
   // Per object, per abstract node: the nodes with an edge into it; empty for untargeted objects.
   std::vector<std::vector<std::vector<uint16_t>>> edges_into_;
+  // Per object, per abstract node: no motion of the object itself takes it out of its place from
+  // here (seasoning in the sauce cup cannot be picked), so it leaves only with its container.
+  std::vector<std::vector<bool>> sealed_in_place_;
+  // Every motion that moves a container's contents needs the container in a hand (Pour), so a
+  // sealed object's container must be picked up: an action none of the object's distances counts.
+  bool contents_move_from_hand_ = true;
+  std::vector<EntityId> home_region_;  // per entity: the region the kitchen file puts it on, or kNoEntity
 };
 
 }  // namespace foonkb::task

@@ -138,7 +138,8 @@ std::vector<Mismatch> Validator::mismatches(const State& state, const Action& ac
       switch (condition.attribute) {
         case AttributeCode::Place:
         case AttributeCode::Holding:
-        case AttributeCode::Contents: return operand.literal == kNoEntity ? "empty" : world.name(operand.literal);
+        case AttributeCode::Contents:
+        case AttributeCode::Reaches: return operand.literal == kNoEntity ? "empty" : world.name(operand.literal);
         case AttributeCode::Type: return std::string(kind_name(static_cast<EntityKind>(operand.literal)));
         case AttributeCode::Use: return world.use_name(operand.literal);
         case AttributeCode::Declared: return world.value_name(condition.declared, operand.literal);
@@ -182,6 +183,27 @@ std::vector<Mismatch> Validator::mismatches(const State& state, const Action& ac
         text = node_name + " must " + (condition.op == ConditionOp::NotEquals ? "not be in " : "be in ") +
                (condition.op == ConditionOp::NotEquals ? options.front() : expected) + "; it is in " + actual;
         break;
+      case AttributeCode::Reaches: {
+        // The actual value is what the hand does reach, so that a planner can pick another hand.
+        std::vector<std::string> reached;
+        for (EntityId id = 0; id < world.entities().size(); ++id)
+          if (world.entities()[id].kind == EntityKind::Region && world.reaches(node, id)) reached.push_back(world.name(id));
+        actual = reached.empty() ? "no region" : join(reached);
+        const std::string& target = options.front();
+        const EntityId region = world.region_of(state, condition.operands[0].variable >= 0
+                                                           ? action.binding[condition.operands[0].variable]
+                                                           : condition.operands[0].literal);
+        if (region == kNoEntity) {
+          expected = "reaches " + target;
+          text = node_name + " cannot reach " + target + ", which stands in no region";
+        } else {
+          expected = "reaches " + world.name(region);
+          text = node_name + " cannot reach " + world.name(region) +
+                 (region == world.find(target) ? "" : " (where " + target + " is)");
+        }
+        text += "; it reaches " + actual;
+        break;
+      }
       case AttributeCode::Type:
         actual = std::string(kind_name(world.entities()[node].kind));
         text = node_name + " must be " + article(expected) + "; it is " + article(actual);

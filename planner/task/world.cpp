@@ -37,6 +37,17 @@ World::World(const MotionLibrary& library, const Environment& environment)
     add(object.name, object_kind(object.type), intern_use(object.use));
   if (entities_.size() >= kNoEntity) throw Error(ErrorKind::BadInput, "too many things in the kitchen", {environment.file});
 
+  reach_.assign(environment.hands.size() * entities_.size(), false);
+  for (size_t h = 0; h < environment.hands.size(); ++h) {
+    const Hand& hand = environment.hands[h];
+    for (const Region& region : environment.regions) {
+      bool reached = !hand.reaches;
+      for (const std::string& name : hand.reaches.value_or(std::vector<std::string>{}))
+        reached = reached || normalize_label(name) == normalize_label(region.name);
+      if (reached) reach_[h * entities_.size() + *find(region.name)] = true;
+    }
+  }
+
   const auto& attributes = library.attributes();
   stride_ = 1 + attributes.size();
   initial_.values.assign(object_count() * stride_, 0);
@@ -62,6 +73,7 @@ World::World(const MotionLibrary& library, const Environment& environment)
     if (name == "contents") return AttributeCode::Contents;
     if (name == "type") return AttributeCode::Type;
     if (name == "use") return AttributeCode::Use;
+    if (name == "reaches") return AttributeCode::Reaches;
     return AttributeCode::Declared;
   };
   for (const Motion& motion : library.motions()) {
@@ -88,7 +100,8 @@ World::World(const MotionLibrary& library, const Environment& environment)
       switch (attribute) {
         case AttributeCode::Place:
         case AttributeCode::Holding:
-        case AttributeCode::Contents: {
+        case AttributeCode::Contents:
+        case AttributeCode::Reaches: {
           if (text == "empty") {
             result.literal = kNoEntity;
             break;
@@ -165,6 +178,12 @@ std::vector<EntityId> World::contents(const State& state, EntityId holder) const
   return result;
 }
 
+EntityId World::region_of(const State& state, EntityId thing) const {
+  // Bounded by the object count: a plan may nest containers into a cycle (bowl in pan in bowl).
+  for (size_t depth = 0; is_object(thing) && depth <= object_count(); ++depth) thing = place(state, thing);
+  return thing != kNoEntity && entities_[thing].kind == EntityKind::Region ? thing : kNoEntity;
+}
+
 bool World::condition_holds(const State& state, const Action& action, const CompiledCondition& condition) const {
   const EntityId node = action.binding[condition.variable];
   auto operand = [&](const CompiledOperand& item) -> uint16_t {
@@ -179,6 +198,10 @@ bool World::condition_holds(const State& state, const Action& action, const Comp
     for (size_t o = 0, n = object_count(); o < n && empty; ++o) empty = state.values[o * stride_] != node;
     return condition.op == ConditionOp::Equals ? empty : !empty;
   }
+  if (condition.attribute == AttributeCode::Reaches) {
+    const EntityId region = region_of(state, operand(condition.operands[0]));
+    return region != kNoEntity && reaches(node, region);
+  }
   uint16_t actual = 0;
   switch (condition.attribute) {
     case AttributeCode::Place: actual = place(state, node); break;
@@ -186,7 +209,8 @@ bool World::condition_holds(const State& state, const Action& action, const Comp
     case AttributeCode::Type: actual = static_cast<uint16_t>(entities_[node].kind); break;
     case AttributeCode::Use: actual = entities_[node].use; break;
     case AttributeCode::Declared: actual = value(state, node, condition.declared); break;
-    case AttributeCode::Contents: break;
+    case AttributeCode::Contents:
+    case AttributeCode::Reaches: break;
   }
   switch (condition.op) {
     case ConditionOp::Equals: return actual == operand(condition.operands[0]);

@@ -41,7 +41,7 @@ struct Entity {
   uint16_t use = 0;  // interned "use" of an object, 0 = none
 };
 
-enum class AttributeCode : uint8_t { Place, Holding, Contents, Type, Use, Declared };
+enum class AttributeCode : uint8_t { Place, Holding, Contents, Type, Use, Reaches, Declared };
 
 struct CompiledOperand {
   int8_t variable = -1;   // or a literal:
@@ -103,6 +103,11 @@ class World {
   EntityId holding(const State& state, EntityId hand) const;
   // Objects whose place is `holder`, in entity order.
   std::vector<EntityId> contents(const State& state, EntityId holder) const;
+  // The region a thing stands in, following places up through containers and machines; the
+  // region itself for a region, kNoEntity for a hand or a thing in a hand.
+  EntityId region_of(const State& state, EntityId thing) const;
+  // Does the environment let `hand` work in `region`? Both are entity ids.
+  bool reaches(EntityId hand, EntityId region) const { return reach_[size_t(hand) * entities_.size() + region]; }
 
   // The hot path: does every condition of the action hold? (Kinds are checked by the caller.)
   bool holds(const State& state, const Action& action) const;
@@ -119,6 +124,7 @@ class World {
   EntityId first_object_ = 0;
   size_t stride_ = 1;
   State initial_;
+  std::vector<bool> reach_;  // hand id * entity count + region id; hands are the first entities
   std::vector<CompiledMotion> motions_;
 };
 
