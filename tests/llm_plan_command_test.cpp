@@ -21,17 +21,19 @@ const std::string kData = std::string(FOONKB_SOURCE_DIR) + "/data";
 const std::string kApiKey = "sk-end-to-end-secret-7";
 
 // The correct plan in the reply format, from step `from` (0-based) on.
-std::string stir_fry_reply(size_t from = 0, const std::string& second_hand = "Left hand") {
+std::string stir_fry_reply(size_t from = 0, const std::string& second_hand = "Right hand") {
+  // The pan and the plate are in the Right storage, which only the right arm reaches.
   const std::vector<std::pair<std::string, std::vector<std::string>>> steps = {
-      {"Pick", {"frying pan", "Left hand", "Right storage"}},
+      {"Pick", {"frying pan", "Right hand", "Right storage"}},
       {"Place", {"frying pan", second_hand, "stove"}},
       {"Pick", {"meat tray", "Left hand", "Left storage"}},
       {"Pour", {"meat tray", "Left hand", "frying pan"}},
       {"Pick", {"spatula", "Right hand", "Right storage"}},
       {"Cook", {"frying pan", "Right hand", "spatula", "stove"}},
       {"Place", {"meat tray", "Left hand", "Left storage"}},
-      {"Pick", {"frying pan", "Left hand", "stove"}},
-      {"Pour", {"frying pan", "Left hand", "plate"}},
+      {"Place", {"spatula", "Right hand", "Right storage"}},
+      {"Pick", {"frying pan", "Right hand", "stove"}},
+      {"Pour", {"frying pan", "Right hand", "plate"}},
   };
   json reply = {{"thoughts", "Pan on the stove, beef in, cook, serve."}, {"steps", json::array()}};
   for (size_t i = from; i < steps.size(); ++i)
@@ -68,17 +70,17 @@ TEST_CASE("plan --planner llm writes plan, text and transcript, merges once, nev
   const auto folder = testing::scratch_folder("llm_plan_command");
   OpenAiTestServer server;
   // Step 2 with the wrong hand, then the rest from step 2 after the feedback.
-  server.enqueue(OpenAiTestServer::assistant(stir_fry_reply(0, "Right hand")));
+  server.enqueue(OpenAiTestServer::assistant(stir_fry_reply(0, "Left hand")));
   server.enqueue(OpenAiTestServer::assistant(stir_fry_reply(1)));
   auto first = plan_llm(folder, server);
   INFO(first.output);
   REQUIRE(first.exit_code == 0);
-  CHECK(contains(first.output, "plan: 9 steps for beef_stir_fry (llm, test-model)\n"));
+  CHECK(contains(first.output, "plan: 10 steps for beef_stir_fry (llm, test-model)\n"));
   CHECK(contains(first.output, "re-planning rounds: 1\n"));
   CHECK(contains(first.output, "failed checks repaired: 1\n"));
-  CHECK(contains(first.output, "note: round 1: step failed (1 of 9 steps held): Right hand must hold frying pan"));
-  CHECK(contains(first.output, "note: round 2: accepted (8 of 8 steps held)"));
-  CHECK(contains(first.output, "merged: 9 new units"));
+  CHECK(contains(first.output, "note: round 1: step failed (1 of 10 steps held): Left hand must hold frying pan"));
+  CHECK(contains(first.output, "note: round 2: accepted (9 of 9 steps held)"));
+  CHECK(contains(first.output, "merged: 10 new units"));
   CHECK_FALSE(contains(first.output, kApiKey));
 
   const auto requests = server.requests();
@@ -88,10 +90,10 @@ TEST_CASE("plan --planner llm writes plan, text and transcript, merges once, nev
   CHECK_FALSE(contains(requests[0].body, kApiKey));
 
   const json plan = json::parse(read_text(folder / "plan.json"));
-  REQUIRE(plan["steps"].size() == 9);
+  REQUIRE(plan["steps"].size() == 10);
   CHECK(plan["recipe"] == "beef_stir_fry");
   CHECK(plan["steps"][1] ==
-        json({{"motion", "Place"}, {"object", "frying pan"}, {"hand", "Left hand"}, {"location", "stove"}, {"scene", 1}}));
+        json({{"motion", "Place"}, {"object", "frying pan"}, {"hand", "Right hand"}, {"location", "stove"}, {"scene", 1}}));
   CHECK(contains(read_text(folder / "plan.txt"), "Cook | frying pan | Right hand | spatula | stove\n"));
   const std::string transcript_text = read_text(folder / "plan.transcript.json");
   CHECK_FALSE(contains(transcript_text, kApiKey));
@@ -100,7 +102,7 @@ TEST_CASE("plan --planner llm writes plan, text and transcript, merges once, nev
   CHECK(transcript["client"]["api_key"] == "set (not recorded)");
   REQUIRE(transcript["rounds"].size() == 2);
   CHECK(transcript["rounds"][0]["verdict"] == "step failed");
-  CHECK(contains(transcript["rounds"][0]["feedback"].get<std::string>(), "Right hand must hold frying pan"));
+  CHECK(contains(transcript["rounds"][0]["feedback"].get<std::string>(), "Left hand must hold frying pan"));
   CHECK(transcript["rounds"][1]["verdict"] == "accepted");
   CHECK(transcript["result"]["solved"] == true);
 

@@ -218,7 +218,9 @@ TEST_CASE("a wrong hand is fed back, naming the hand, and the LLM re-plans from 
   std::string feedback = last_user_message(second);
   INFO(feedback);
   CHECK(feedback.find("Step " + std::to_string(bad_step + 1) + " (") == 0);
-  CHECK(feedback.find(wrong + " must") != std::string::npos);
+  // The fixture's first step is the right hand's pick from the Right storage.
+  CHECK(bad_step == 0);
+  CHECK(feedback.find(wrong + " cannot reach Right storage; it reaches Left storage, Workspace") != std::string::npos);
   CHECK(feedback.find("from step " + std::to_string(bad_step + 1)) != std::string::npos);
   CHECK(feedback.find("The kitchen after the steps that hold") != std::string::npos);
   // The transcript keeps the verdict and the feedback of the failed round.
@@ -266,8 +268,8 @@ TEST_CASE("a reply that never recovers ends at the round limit, then the offline
   // Three good steps, then a motion the library does not have, every round.
   std::vector<task::PlanStep> steps =
       plan_from_text(stir_fry(),
-                     "Pick | frying pan | Left hand | Right storage\n"
-                     "Place | frying pan | Left hand | stove\n"
+                     "Pick | frying pan | Right hand | Right storage\n"
+                     "Place | frying pan | Right hand | stove\n"
                      "Pick | meat tray | Left hand | Left storage\n",
                      "three_steps.txt")
           .steps;
@@ -313,11 +315,11 @@ TEST_CASE("a reply that never recovers ends at the round limit, then the offline
 
 TEST_CASE("steps after the last scene is reached are dropped, so they cannot undo a target") {
   std::vector<task::PlanStep> steps = kitchen().correct.steps;
-  // Pouring the rice bowl onto the plate would undo the last scene.
+  // Pouring the rice bowl back into the pan would undo the last scene.
   const task::Plan extra = plan_from_text(kitchen(),
-                                          "Place | frying pan | Right hand | Workspace\n"
-                                          "Pick | rice bowl | Right hand | Left storage\n"
-                                          "Pour | rice bowl | Right hand | plate\n",
+                                          "Place | frying pan | Left hand | stove\n"
+                                          "Pick | rice bowl | Left hand | Left storage\n"
+                                          "Pour | rice bowl | Left hand | frying pan\n",
                                           "extra.txt");
   steps.insert(steps.end(), extra.steps.begin(), extra.steps.end());
   OpenAiTestServer server;
