@@ -5,14 +5,15 @@
 // objects, of the object's own distance to its targets in a relaxation of the library (conditions
 // on other things' state dropped; a hand's reach of a region kept, as the environment fixes it),
 // plus the tool picks, the pick of a container the object can leave only with (and the hand to
-// free for them) that no object's distance counts. Ties among equally short ways prefer end states closer to the later
-// targets (Lookahead, Joint). The same relaxation through the targets of ALL remaining
-// scenes is the dead-end test: a state in which some object can no longer reach a later target
+// free for them) that no object's distance counts. Ties among equally short ways prefer end
+// states closer to the later targets (Lookahead, Joint). The same relaxation through the targets
+// of ALL remaining scenes is the dead-end test: a state in which some object can no longer reach a later target
 // (onion mixed with the sauce although the last scene wants it cut) is cut, so an early choice that
 // makes a later scene impossible is never kept. What is proven:
 //   Lookahead (default): each scene's steps are the fewest from the previous scene's end state among
 //     the end states that pass the dead-end test (backtracking to the scene's next end state when a
-//     later scene still fails). The recipe as a whole is not proven shortest.
+//     later scene still fails, or exceeds its share, 1 / (max_backtracks + 1), of the budget left).
+//     The recipe as a whole is not proven shortest.
 //   Joint: one A* over (state, scenes reached): the fewest actions for the whole recipe; its cost
 //     grows quickly with plan length (onion salad, 17 steps: ~0.5 M states), so it suits short
 //     recipes and checks Lookahead: on beef stir fry, scrambled egg and onion salad both give plans
@@ -24,8 +25,8 @@
 // only those no other free region dominates are destinations (one reached by more hands, or by
 // the same hands and first by name). Other ties go to the earlier motion in the library, then to
 // a thing's own region in the kitchen file as its destination (the board goes back to the
-// Workspace), then to regions before containers, then to things by name. When no plan exists it says
-// which scene's targets are unreachable and why; limit_reached marks a "no plan" that is not proven
+// Workspace), then to regions before containers, then to things by name. When no plan exists it
+// says which scene's targets are unreachable and why; limit_reached marks a "no plan" that is not proven
 // (the expansion budget or the backtracks ran out).
 #pragma once
 
