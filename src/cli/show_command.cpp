@@ -6,26 +6,16 @@
 #include <iostream>
 
 #include "src/cli/command.h"
+#include "src/graph/state_syntax.h"
 #include "src/model/error.h"
 #include "src/store/store.h"
 
 namespace foonkb::cli {
 namespace {
 
-std::string describe_state(const State& state) {
-  std::string text = state.label;
-  if (!state.ingredients.empty()) {
-    text += "{";
-    for (size_t i = 0; i < state.ingredients.size(); ++i) text += (i ? ", " : "") + state.ingredients[i];
-    text += "}";
-  }
-  if (!state.related.empty()) text += "[" + state.related + "]";
-  return text;
-}
-
 std::string describe_object(const ObjectNode& node) {
   std::string text = node.label;
-  for (size_t i = 0; i < node.states.size(); ++i) text += (i ? ", " : ": ") + describe_state(node.states[i]);
+  for (size_t i = 0; i < node.states.size(); ++i) text += (i ? ", " : ": ") + state_text(node.states[i]);
   return text;
 }
 
