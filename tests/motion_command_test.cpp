@@ -169,9 +169,9 @@ TEST_CASE("motion command: every gyudon step gets a motion, the trajectory repla
                        " --csv " + quoted(csv.string()) + " --seed 1 --time-limit 2");
   INFO(run.output);
   REQUIRE(run.exit_code == 0);
-  CHECK(count_lines_with(run.output, " rad") == 33);  // one line a step with its path length
+  CHECK(count_lines_with(run.output, " rad") == 31);  // one line a step with its path length
   CHECK(count_lines_with(run.output, "FAILED") == 0);
-  CHECK_THAT(run.output, Catch::Contains("step 33  Place frying pan") && Catch::Contains("Left hand"));
+  CHECK_THAT(run.output, Catch::Contains("step 31  Pour frying pan") && Catch::Contains("Left hand"));
 
   JointTrajectory trajectory = trajectory_from_json(read_json(out.string()), out.string());
   // The ROS JointTrajectory layout: 12 prefixed joints, every point with all of them.
@@ -179,9 +179,9 @@ TEST_CASE("motion command: every gyudon step gets a motion, the trajectory repla
   CHECK(trajectory.joint_names.front() == "left_shoulder_pan_joint");
   CHECK(trajectory.joint_names.back() == "right_wrist_3_joint");
   // One segment per plan step, named after it, in order and back to back.
-  REQUIRE(trajectory.segments.size() == 33);
+  REQUIRE(trajectory.segments.size() == 31);
   CHECK(trajectory.segments[0].name == "step 1: Pick frying pan (Right hand)");
-  CHECK(trajectory.segments[32].name == "step 33: Place frying pan (Left hand)");
+  CHECK(trajectory.segments[30].name == "step 31: Pour frying pan (Left hand)");
   for (std::size_t s = 1; s < trajectory.segments.size(); ++s)
     CHECK(trajectory.segments[s].first_point == trajectory.segments[s - 1].last_point);
 
@@ -225,7 +225,7 @@ TEST_CASE("motion command: every gyudon step gets a motion, the trajectory repla
   std::string text = read_text(csv);
   CHECK(text.rfind("segment,phase,time_from_start,left_shoulder_pan_joint", 0) == 0);
   CHECK(std::count(text.begin(), text.end(), '\n') == static_cast<long>(trajectory.points.size()) + 1);
-  CHECK(count_lines_with(text, "\"step 12: Pour cutting board (Left hand)\",tilt") > 0);
+  CHECK(count_lines_with(text, "\"step 11: Pour cutting board (Left hand)\",tilt") > 0);
 
   SECTION("the same seed gives byte-identical output") {
     const std::filesystem::path again = scratch("gyudon.again.traj.json"), again_csv = scratch("gyudon.again.csv");

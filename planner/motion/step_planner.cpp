@@ -46,9 +46,16 @@ void set_allowed(Scene& scene, const AllowedContacts& allowed) {
 }
 
 // Bottom centres on a region for a placed object: its spot before the plan when that is in the
-// region, then free spots on a 3 cm grid, nearest the arm's base first.
+// region, then free spots on a 3 cm grid within reach of the placing arm (`base`): first those that
+// more arms reach (a thing put down on a shared region is usually handed over), then nearest `base`.
 std::vector<Eigen::Vector3d> region_spots(const Kitchen& kitchen, const Kitchen& initial, const KitchenRegion& region,
-                                          const KitchenObject& held, const Eigen::Vector3d& base) {
+                                          const KitchenObject& held, const Eigen::Vector3d& base,
+                                          const std::vector<Eigen::Vector3d>& all_bases) {
+  constexpr double kNearest = 0.2, kFarthest = 0.45;  // comfortable placing distances from an arm's base
+  auto within_reach = [&](const Eigen::Vector2d& centre, const Eigen::Vector3d& arm_base) {
+    const double distance = (centre - arm_base.head<2>()).norm();
+    return distance >= kNearest && distance <= kFarthest;
+  };
   const double z = region.center.z() + region.size.z() / 2;
   Eigen::Vector2d half = held.shape.kind == Shape::Kind::Box ? Eigen::Vector2d(held.shape.size.head<2>() / 2)
                                                                : Eigen::Vector2d(held.shape.radius, held.shape.radius);
@@ -57,18 +64,26 @@ std::vector<Eigen::Vector3d> region_spots(const Kitchen& kitchen, const Kitchen&
   const KitchenObject* before = initial.find(held.name);
   if (before && before->place == region.name && free(before->bottom().head<2>()))
     spots.push_back(before->bottom());
-  std::vector<std::pair<double, Eigen::Vector3d>> grid;
+  struct Candidate {
+    long arms_reaching = 0;
+    double distance = 0;
+    Eigen::Vector3d bottom;
+  };
+  std::vector<Candidate> grid;
   Eigen::Vector2d low = region.center.head<2>() - region.size.head<2>() / 2 + half;
   Eigen::Vector2d high = region.center.head<2>() + region.size.head<2>() / 2 - half;
   for (double y = low.y(); y <= high.y() + 1e-9; y += 0.03)
     for (double x = low.x(); x <= high.x() + 1e-9; x += 0.03) {
       Eigen::Vector2d centre(x, y);
-      double distance = (centre - base.head<2>()).norm();
-      if (distance < 0.2 || distance > 0.45 || !free(centre)) continue;
-      grid.push_back({distance, Eigen::Vector3d(x, y, z)});
+      if (!within_reach(centre, base) || !free(centre)) continue;
+      const long arms = std::count_if(all_bases.begin(), all_bases.end(),
+                                      [&](const Eigen::Vector3d& other) { return within_reach(centre, other); });
+      grid.push_back({arms, (centre - base.head<2>()).norm(), Eigen::Vector3d(x, y, z)});
     }
-  std::stable_sort(grid.begin(), grid.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (std::size_t i = 0; i < grid.size() && spots.size() < 6; ++i) spots.push_back(grid[i].second);
+  std::stable_sort(grid.begin(), grid.end(), [](const Candidate& a, const Candidate& b) {
+    return a.arms_reaching != b.arms_reaching ? a.arms_reaching > b.arms_reaching : a.distance < b.distance;
+  });
+  for (std::size_t i = 0; i < grid.size() && spots.size() < 6; ++i) spots.push_back(grid[i].bottom);
   return spots;
 }
 
@@ -274,7 +289,9 @@ StepMotion StepPlanner::plan(const task::PlanStep& step, int index, Kitchen& kit
     if (const KitchenRegion* region = kitchen.find_region(location)) {
       if (!region->has_geometry)
         throw Error(ErrorKind::BadInput, "region \"" + location + "\" has no geometry (center, size)", Location{kitchen.file, 0, "/regions"});
-      bottoms = region_spots(kitchen, initial, *region, object, attempt.base());
+      std::vector<Eigen::Vector3d> bases;
+      for (const auto& arm : robot_.arms) bases.push_back(arm.base.translation());
+      bottoms = region_spots(kitchen, initial, *region, object, attempt.base(), bases);
     } else {
       const KitchenObject& support = kitchen.solid(location);
       Eigen::Vector3d spot = support.pose.translation();
