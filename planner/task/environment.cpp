@@ -12,10 +12,6 @@ namespace {
 
 using nlohmann::json;
 
-[[noreturn]] void fail(const std::string& file, const std::string& path, const std::string& message) {
-  throw Error(ErrorKind::BadInput, message, Location{file, 0, path});
-}
-
 Vector3 vector3(const json& value) { return {value[0].get<double>(), value[1].get<double>(), value[2].get<double>()}; }
 
 json to_json(const Vector3& value) { return json::array({value[0], value[1], value[2]}); }
@@ -26,15 +22,6 @@ const Item* find_named(const std::vector<Item>& items, std::string_view name) {
   for (const Item& item : items)
     if (normalize_label(item.name) == wanted) return &item;
   return nullptr;
-}
-
-void check_attribute(const MotionLibrary& library, const std::string& name, const std::string& value,
-                     const std::string& file, const std::string& path) {
-  const AttributeSpec* spec = library.find_attribute(name);
-  if (!spec) fail(file, path, "attribute '" + name + "' is not declared by the motion library " + library.file());
-  for (const std::string& allowed : spec->values)
-    if (allowed == value) return;
-  fail(file, path, "'" + value + "' is not a value of " + name);
 }
 
 }  // namespace
@@ -100,13 +87,13 @@ Environment Environment::parse(const json& document, const std::string& file, co
     object.place = entry["place"].get<std::string>();
     if (entry.contains("status")) {
       object.attributes.emplace_back("status", entry["status"].get<std::string>());
-      check_attribute(library, "status", object.attributes.back().second, file, json_path(base, "status"));
+      library.check_value("status", object.attributes.back().second, file, json_path(base, "status"));
     }
     if (entry.contains("attributes")) {
       for (const auto& [key, value] : entry["attributes"].items()) {
         const std::string path = json_path(json_path(base, "attributes"), key);
         if (key == "status" && entry.contains("status")) fail(file, path, "status is given twice");
-        check_attribute(library, key, value.get<std::string>(), file, path);
+        library.check_value(key, value.get<std::string>(), file, path);
         object.attributes.emplace_back(key, value.get<std::string>());
       }
     }

@@ -63,4 +63,8 @@ std::string json_path(std::string_view base, size_t index) {
   return std::string(base) + "/" + std::to_string(index);
 }
 
+void fail(const std::string& file, const std::string& path, const std::string& message) {
+  throw Error(ErrorKind::BadInput, message, Location{file, 0, path});
+}
+
 }  // namespace foonkb::task

@@ -15,6 +15,9 @@ nlohmann::json parse_json(std::string_view text, const std::string& file);
 // schema: "motion_library", "environment", "targets" or "plan".
 void check_schema(const nlohmann::json& document, std::string_view schema, const std::string& file);
 
+// Throws Error(BadInput) with `message` at `file` and JSON `path`.
+[[noreturn]] void fail(const std::string& file, const std::string& path, const std::string& message);
+
 // "/objects/3/place" from parts.
 std::string json_path(std::string_view base, std::string_view key);
 std::string json_path(std::string_view base, size_t index);

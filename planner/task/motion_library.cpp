@@ -37,10 +37,6 @@ const BuiltIn* find_built_in(std::string_view name) {
   return nullptr;
 }
 
-[[noreturn]] void fail(const std::string& file, const std::string& path, const std::string& message) {
-  throw Error(ErrorKind::BadInput, message, Location{file, 0, path});
-}
-
 KindMask parse_kind(const std::string& name, const std::string& file, const std::string& path) {
   if (name == "object") return kObjectKinds;
   for (int kind = 0; kind < kEntityKinds; ++kind)
@@ -224,6 +220,15 @@ MotionLibrary MotionLibrary::parse(const json& document, const std::string& file
     library.motions_.push_back(std::move(motion));
   }
   return library;
+}
+
+void MotionLibrary::check_value(const std::string& attribute, const std::string& value, const std::string& file,
+                                const std::string& path) const {
+  const AttributeSpec* spec = find_attribute(attribute);
+  if (!spec) fail(file, path, "attribute '" + attribute + "' is not declared by the motion library " + file_);
+  for (const std::string& allowed : spec->values)
+    if (allowed == value) return;
+  fail(file, path, "'" + value + "' is not a value of " + attribute);
 }
 
 int MotionLibrary::motion_index(std::string_view name) const {

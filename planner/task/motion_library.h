@@ -95,6 +95,9 @@ class MotionLibrary {
   // Case-insensitive; nullptr when absent.
   const Motion* find_motion(std::string_view name) const;
   const AttributeSpec* find_attribute(std::string_view name) const;
+  // Throws Error(BadInput) at `file` and JSON `path` unless `value` is a value of the declared attribute.
+  void check_value(const std::string& attribute, const std::string& value, const std::string& file,
+                   const std::string& path) const;
   int motion_index(std::string_view name) const;  // -1 when absent
 
  private:

@@ -5,24 +5,8 @@
 #include "src/model/error.h"
 
 namespace foonkb::task {
-namespace {
 
 using nlohmann::json;
-
-[[noreturn]] void fail(const std::string& file, const std::string& path, const std::string& message) {
-  throw Error(ErrorKind::BadInput, message, Location{file, 0, path});
-}
-
-void check_value(const MotionLibrary& library, const std::string& attribute, const std::string& value,
-                 const std::string& file, const std::string& path) {
-  const AttributeSpec* spec = library.find_attribute(attribute);
-  if (!spec) fail(file, path, "attribute '" + attribute + "' is not declared by the motion library " + library.file());
-  for (const std::string& allowed : spec->values)
-    if (allowed == value) return;
-  fail(file, path, "'" + value + "' is not a value of " + attribute);
-}
-
-}  // namespace
 
 Targets Targets::load(const std::filesystem::path& file, const MotionLibrary& library) {
   const std::string name = file.string();
@@ -52,14 +36,14 @@ Targets Targets::parse(const json& document, const std::string& file, const Moti
       for (const char* key : {"place", "holding"})
         if (item.contains(key)) target.attributes.emplace_back(key, item[key].get<std::string>());
       if (item.contains("status")) {
-        check_value(library, "status", item["status"].get<std::string>(), file, json_path(path, "status"));
+        library.check_value("status", item["status"].get<std::string>(), file, json_path(path, "status"));
         target.attributes.emplace_back("status", item["status"].get<std::string>());
       }
       if (item.contains("attributes")) {
         for (const auto& [key, value] : item["attributes"].items()) {
           const std::string value_path = json_path(json_path(path, "attributes"), key);
           if (key == "status" && item.contains("status")) fail(file, value_path, "status is given twice");
-          check_value(library, key, value.get<std::string>(), file, value_path);
+          library.check_value(key, value.get<std::string>(), file, value_path);
           target.attributes.emplace_back(key, value.get<std::string>());
         }
       }
