@@ -726,12 +726,22 @@ PlanResult OfflinePlanner::plan(const State& start, size_t first_scene) const {
   if (explain_unreachable(start, first, unreachable)) return unreachable;
   if (settings_.mode == PlannerSettings::Mode::Joint)
     return search(start, first, scenes_.size(), true, {}, settings_.max_expansions);
-  size_t budget = settings_.max_expansions;
-  return scene_by_scene(start, first, settings_.mode == PlannerSettings::Mode::Lookahead, budget);
+  const bool lookahead = settings_.mode == PlannerSettings::Mode::Lookahead;
+  size_t budget = settings_.max_expansions, spent = 0;
+  // Later scenes first get a small share of the budget, then the full share: most are reached with
+  // little search, and proving one unreachable from a bad end state costs the most.
+  PlanResult result;
+  for (size_t divisor : {size_t{16}, size_t{1}}) {
+    result = scene_by_scene(start, first, lookahead, budget, false, divisor);
+    spent += result.expansions;
+    if (result.solved || !lookahead || budget == 0) break;
+  }
+  result.expansions = spent;
+  return result;
 }
 
 PlanResult OfflinePlanner::scene_by_scene(const State& start, size_t scene, bool lookahead, size_t& budget,
-                                          bool after_end_state) const {
+                                          bool after_end_state, size_t share_divisor) const {
   PlanResult total;
   total.plan.recipe = targets_->recipe;
   if (scene == scenes_.size()) {
@@ -746,7 +756,8 @@ PlanResult OfflinePlanner::scene_by_scene(const State& start, size_t scene, bool
     // A scene after an end state the previous scene can exchange gets a share of the budget only:
     // proving it unreachable from a bad end state (the cut onion poured in with the seasoning)
     // can take millions of states, which the previous scene's next end states need more.
-    const size_t allowed = lookahead && after_end_state ? budget / (settings_.max_backtracks + 1) : budget;
+    const size_t allowed =
+        lookahead && after_end_state ? budget / (settings_.max_backtracks + 1) / share_divisor : budget;
     PlanResult part = search(start, scene, scene + 1, lookahead, excluded, allowed);
     budget -= std::min(budget, part.expansions);
     total.expansions += part.expansions;
@@ -763,7 +774,7 @@ PlanResult OfflinePlanner::scene_by_scene(const State& start, size_t scene, bool
       world_->apply(end, action, next);
       end = std::move(next);
     }
-    PlanResult rest = scene_by_scene(end, scene + 1, lookahead, budget, true);
+    PlanResult rest = scene_by_scene(end, scene + 1, lookahead, budget, true, share_divisor);
     total.expansions += rest.expansions;
     total.generated += rest.generated;
     if (rest.solved || !lookahead) {

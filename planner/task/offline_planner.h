@@ -140,9 +140,10 @@ class OfflinePlanner {
   bool explain_unreachable(const State& start, size_t first, PlanResult& result) const;
   std::string scene_name(size_t compiled) const;
   // `budget`: expansions left for the whole plan() call, shared by every search it runs.
-  // after_end_state: `start` is one of the previous scene's end states, which may be exchanged.
+  // after_end_state: `start` is one of the previous scene's end states, which may be exchanged; a
+  // search from one gets budget / (max_backtracks + 1) / share_divisor expansions at most.
   PlanResult scene_by_scene(const State& start, size_t scene, bool lookahead, size_t& budget,
-                            bool after_end_state = false) const;
+                            bool after_end_state, size_t share_divisor) const;
 
   const World* world_;
   const Targets* targets_;
