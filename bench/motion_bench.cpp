@@ -1,7 +1,8 @@
 // Motion planning speed: collision checks per second (one arm state against the kitchen scene),
 // inverse-kinematics calls per second (the closed form alone, and with limits and seed ordering),
-// planning time per step (p50/p95) and success rate over plans x 20 seeds, and the floor: the same
-// RRT-Connect transfer queries through OMPL with a validity checker that always says yes.
+// planning time per step (p50/p95), success rate and failed steps by cause (no IK, collision, time
+// limit) over plans x 20 seeds, and the floor: the same RRT-Connect transfer queries through OMPL
+// with a validity checker that always says yes.
 // Usage: motion_bench [--env FILE] [--seeds N] [PLAN ...]
 //   defaults (relative to the source tree, where it runs): data/environments/dual_ur3e.json, 20 seeds,
 //   tests/support/motion_gyudon_plan.txt.
@@ -117,7 +118,7 @@ int main(int argc, char** argv) try {
   double planning_cpu_seconds = 0;
   for (const std::string& plan_file : plan_files) {
     task::Plan plan = task::read_plan(plan_file, library);
-    long plan_solved_runs = 0;
+    long plan_solved_runs = 0, no_inverse = 0, in_collision = 0, out_of_time = 0, other = 0;
     std::vector<double> plan_ms;
     for (int seed = 1; seed <= seeds; ++seed) {
       StepPlannerSettings settings;
@@ -137,6 +138,13 @@ int main(int argc, char** argv) try {
           plan_ms.push_back(step.planning_seconds * 1000);
         } else if (step.failure.rfind("no IK solution", 0) == 0) {
           ++steps_infeasible;
+          ++no_inverse;
+        } else if (step.contact) {
+          ++in_collision;
+        } else if (step.failure.find("within the") != std::string::npos) {
+          ++out_of_time;
+        } else {
+          ++other;
         }
       }
       // The floor: each transfer of the solved steps again, every state valid.
@@ -157,6 +165,8 @@ int main(int argc, char** argv) try {
     std::printf("plan %s: %zu steps, %ld/%d seeds with every step planned, step p50 %.1f ms, p95 %.1f ms\n",
                 plan_file.c_str(), plan.steps.size(), plan_solved_runs, seeds, percentile(plan_ms, 0.5),
                 percentile(plan_ms, 0.95));
+    std::printf("  failed steps over %d seeds: %ld no IK solution, %ld in collision, %ld no path within the time limit, %ld other\n",
+                seeds, no_inverse, in_collision, out_of_time, other);
   }
   const long feasible = steps_attempted - steps_infeasible;
   std::printf("planning time per step: p50 %.1f ms, p95 %.1f ms, max %.1f ms over %zu solved steps\n",

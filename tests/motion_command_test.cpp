@@ -271,6 +271,43 @@ TEST_CASE("motion command: a step without a motion is named in robot terms, exit
   }
 }
 
+TEST_CASE("motion command: --find-placement moves two objects together when both block the plan") {
+  json environment = read_json(kEnvironment);
+  // Onion and tomato both out in the far corner of an enlarged Left storage, beyond the left arm.
+  object_named(environment, "onion")["position"] = {-0.7, 0.75, 0.01};
+  object_named(environment, "tomato")["position"] = {-0.7, 0.62, 0.01};
+  json& left_storage = environment["regions"][0];
+  REQUIRE(left_storage["name"] == "Left storage");
+  left_storage["center"] = {-0.55, 0.4, 0.005};
+  left_storage["size"] = {0.4, 0.8, 0.01};
+  const std::filesystem::path kitchen = scratch("far_onion_and_tomato.json"), plan = scratch("onion_and_tomato.plan.txt"),
+                              out = scratch("onion_and_tomato.traj.json"), again = scratch("onion_and_tomato.again.traj.json");
+  write_text(kitchen, environment.dump(1));
+  write_text(plan,
+             "Pick | onion | Left hand | Left storage\nPlace | onion | Left hand | cutting board\n"
+             "Pick | tomato | Left hand | Left storage\nPlace | tomato | Left hand | Workspace\n");
+  std::filesystem::remove(out);
+  Run unplaced = run_motion("--env " + quoted(kitchen.string()) + " --plan " + quoted(plan.string()));
+  INFO(unplaced.output);
+  CHECK(unplaced.exit_code == 4);
+
+  Run placed = run_motion("--env " + quoted(kitchen.string()) + " --plan " + quoted(plan.string()) + " --out " +
+                          quoted(out.string()) + " --find-placement");
+  INFO(placed.output);
+  CHECK(placed.exit_code == 0);
+  CHECK_THAT(placed.output, Catch::Contains("placement search: every step has a motion") &&
+                                Catch::Contains("moved onion from [-0.700, 0.750, 0.010] to ") &&
+                                Catch::Contains("moved tomato from [-0.700, 0.620, 0.010] to "));
+  CHECK_THAT(placed.output, Catch::Contains("step  4  Place tomato"));
+  REQUIRE(std::filesystem::exists(out));
+
+  // Deterministic: the same seed finds the same placement and writes the same trajectory.
+  Run second = run_motion("--env " + quoted(kitchen.string()) + " --plan " + quoted(plan.string()) + " --out " +
+                          quoted(again.string()) + " --find-placement");
+  REQUIRE(second.exit_code == 0);
+  CHECK(read_text(again) == read_text(out));
+}
+
 TEST_CASE("motion command: bad input names the file and the field, exit 2, nothing written") {
   const std::filesystem::path out = scratch("bad.traj.json");
   std::filesystem::remove(out);

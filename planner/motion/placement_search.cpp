@@ -75,37 +75,69 @@ PlacementResult PlacementSearch::find(const task::Plan& plan) const {
     return kitchen.footprint_free(object, bottom.head<2>());
   };
 
-  std::map<std::string, std::size_t> next_slot;
-  std::map<std::string, std::vector<Eigen::Vector3d>> slot_cache;
-  Kitchen& kitchen = result.kitchen;
-  for (result.rounds = 1; result.rounds <= settings_.max_rounds; ++result.rounds) {
-    PlanMotions motions = planner_.plan(plan, kitchen);
-    if (motions.solved()) {
-      result.found = true;
-      break;
-    }
-    const StepMotion& failed = motions.steps.back();
-    result.failure = "step " + std::to_string(failed.step + 1) + " (" + failed.name + "): " + failed.failure;
-    std::vector<std::string> blamed{failed.object};
-    if (failed.contact) blamed.insert(blamed.end(), {failed.contact->first, failed.contact->second});
-    bool moved = false;
-    for (const std::string& name : blamed) {
+  // Objects the failed step may be blamed on, in this order: the one it handles, the receiver or
+  // support it names (a pour's "to", a place's or cut's "location"), the bodies the failure names as
+  // touching. Only objects standing on a region can move.
+  auto blamed = [&](const Kitchen& kitchen, const StepMotion& failed) {
+    std::vector<std::string> names{failed.object};
+    const task::PlanStep& step = plan.steps[static_cast<std::size_t>(failed.step)];
+    for (const char* argument : {"to", "location"})
+      if (const std::string* value = step.argument(argument)) names.push_back(*value);
+    if (failed.contact) names.insert(names.end(), {failed.contact->first, failed.contact->second});
+    std::vector<std::string> movable;
+    for (const std::string& name : names) {
       const KitchenObject* object = kitchen.find(name);
       if (!object || !object->has_geometry || !initial.find_region(object->place)) continue;
-      if (!slot_cache.count(name)) slot_cache[name] = slots(*object);
-      const auto& candidates = slot_cache[name];
-      std::size_t& next = next_slot[name];
-      while (next < candidates.size() && !fits(kitchen, *object, candidates[next])) ++next;
-      if (next >= candidates.size()) continue;
-      Eigen::Isometry3d pose = object->pose;
-      pose.translation() = candidates[next++] + Eigen::Vector3d(0, 0, object->shape.height() / 2);
-      kitchen.move(name, pose);
-      moved = true;
-      break;
+      if (std::find(movable.begin(), movable.end(), name) == movable.end()) movable.push_back(name);
     }
-    if (!moved) break;
+    return movable;
+  };
+  // Progress of a placement: the steps that have a motion before the first that has none.
+  auto progress = [](const PlanMotions& motions) {
+    return static_cast<long>(motions.steps.size()) - (motions.solved() ? 0 : 1);
+  };
+
+  std::map<std::string, std::vector<Eigen::Vector3d>> slot_cache;
+  Kitchen& kitchen = result.kitchen;
+  PlanMotions motions = planner_.plan(plan, kitchen);
+  result.rounds = 1;
+  long best = progress(motions);
+  // First-improvement hill climbing over placements: a relocation is kept only when more steps get a
+  // motion, so an object moved for one step stays put while a later step's object moves; ties are
+  // not taken, so the search cannot cycle. Deterministic: slots in a fixed order, the planner seeded.
+  while (!motions.solved() && result.rounds < settings_.max_rounds) {
+    const StepMotion failed = motions.steps.back();
+    result.failure = "step " + std::to_string(failed.step + 1) + " (" + failed.name + "): " + failed.failure;
+    bool improved = false;
+    for (const std::string& name : blamed(kitchen, failed)) {
+      const KitchenObject& object = *kitchen.find(name);
+      if (!slot_cache.count(name)) slot_cache[name] = slots(object);
+      int tried = 0;
+      for (const Eigen::Vector3d& slot : slot_cache[name]) {
+        if (tried >= settings_.slots_per_object || result.rounds >= settings_.max_rounds) break;
+        if ((slot - object.bottom()).norm() < 1e-9 || !fits(kitchen, object, slot)) continue;
+        ++tried;
+        Kitchen trial = kitchen;
+        Eigen::Isometry3d pose = object.pose;
+        pose.translation() = slot + Eigen::Vector3d(0, 0, object.shape.height() / 2);
+        trial.move(name, pose);
+        PlanMotions trial_motions = planner_.plan(plan, trial);
+        ++result.rounds;
+        if (progress(trial_motions) > best) {
+          best = progress(trial_motions);
+          kitchen = trial;
+          motions = trial_motions;
+          improved = true;
+          break;
+        }
+      }
+      if (improved) break;
+    }
+    if (!improved) break;
   }
-  if (result.rounds > settings_.max_rounds) result.rounds = settings_.max_rounds;
+  result.found = motions.solved();
+  if (result.found) result.failure.clear();
+  else result.failure = "step " + std::to_string(motions.steps.back().step + 1) + " (" + motions.steps.back().name + "): " + motions.steps.back().failure;
 
   std::string& report = result.report;
   for (const KitchenObject& object : kitchen.objects) {

@@ -2,9 +2,11 @@
 // motion (the paper's method). The reachable table is discretised: for each object the plan handles,
 // the slots of a grid over its region where its footprint fits and the arms that handle it can
 // grasp it from above. Starting from the environment's placement, the plan is motion-planned; at the
-// first step without a motion the object to blame (the one the step handles, else the object the
-// failure names as touching) moves to its next untried slot, nearest its arm first, and planning
-// runs again, until every step has a motion or the slots run out.
+// first step without a motion the objects to blame (the one the step handles, the receiver or support
+// it names, the bodies the failure names as touching) are tried in their slots, nearest their arms
+// first, and a relocation is kept when more steps of the plan get a motion (first-improvement hill
+// climbing). Kept relocations accumulate, so several objects move together when the plan needs it.
+// Bounded by a number of motion-planning runs; deterministic for a seeded planner.
 #pragma once
 
 #include <string>
@@ -17,6 +19,7 @@ namespace foonkb::motion {
 struct PlacementSettings {
   double grid = 0.04;   // slot spacing, metres
   int max_rounds = 60;  // full motion-planning runs
+  int slots_per_object = 8;  // relocations of one blamed object tried per failing step
 };
 
 struct PlacementMove {
