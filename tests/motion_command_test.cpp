@@ -254,7 +254,7 @@ TEST_CASE("motion command: a step without a motion is named in robot terms, exit
                        quoted(out.string()));
   INFO(run.output);
   CHECK(run.exit_code == 4);
-  CHECK_THAT(run.output, Catch::Contains("FAILED: no IK solution for the grasp pose of onion (Left hand)"));
+  CHECK_THAT(run.output, Catch::Contains("FAILED: no IK solution for the grasp pose of onion at [-0.700, 0.750], 0.75 m from the arm's base (Left hand)"));
   CHECK_THAT(run.output, Catch::Contains("not planned (an earlier step has no motion)"));
   CHECK_THAT(run.output, Catch::Contains("2 of 2 steps have no motion; nothing written"));
   CHECK_FALSE(std::filesystem::exists(out));

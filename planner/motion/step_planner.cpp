@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "src/model/error.h"
 
@@ -38,6 +39,15 @@ std::string required(const task::PlanStep& step, const char* name, int index) {
   if (!value || value->empty())
     throw Error(ErrorKind::BadInput, step.motion + " step has no \"" + name + "\"", Location{"", step.line, name, index});
   return *value;
+}
+
+// Where a thing stands relative to the acting arm, so a "no IK solution" names how far out it is.
+std::string where(const KitchenObject& object, const Eigen::Vector3d& base) {
+  const Eigen::Vector3d bottom = object.bottom();
+  char text[96];
+  std::snprintf(text, sizeof text, " at [%.3f, %.3f], %.2f m from the arm's base", bottom.x(), bottom.y(),
+                (bottom - base).head<2>().norm());
+  return text;
 }
 
 void set_allowed(Scene& scene, const AllowedContacts& allowed) {
@@ -274,7 +284,7 @@ StepMotion StepPlanner::plan(const task::PlanStep& step, int index, Kitchen& kit
   if (motion_name == "pick") {
     const KitchenObject& object = kitchen.solid(motion.object);
     manipulation.targets = grasp_targets(object, attempt.base(), poses);
-    manipulation.target_description = "the grasp pose of " + object.name;
+    manipulation.target_description = "the grasp pose of " + object.name + where(object, attempt.base());
     manipulation.in_name = "approach";
     manipulation.out_name = "retreat";
     manipulation.allowed = {{gripper, object.name}};
@@ -311,7 +321,7 @@ StepMotion StepPlanner::plan(const task::PlanStep& step, int index, Kitchen& kit
     const KitchenObject& object = held();
     const KitchenObject& receiver = kitchen.solid(required(step, "to", index));
     manipulation.targets = pour_targets(object, receiver, attempt.base(), poses);
-    manipulation.target_description = "the pour pose of " + object.name + " over " + receiver.name;
+    manipulation.target_description = "the pour pose of " + object.name + " over " + receiver.name + where(receiver, attempt.base());
     manipulation.in_name = "tilt";
     manipulation.out_name = "untilt";
   } else if (motion_name == "cut" || motion_name == "mix" || motion_name == "cook") {
@@ -328,7 +338,7 @@ StepMotion StepPlanner::plan(const task::PlanStep& step, int index, Kitchen& kit
       manipulation.allowed = {{tool.name, target.name}};
     }
     manipulation.targets = stroke_targets(tool, target.pose.translation(), top, bottom);
-    manipulation.target_description = "the " + motion_name + " pose of " + tool.name + " over " + target.name;
+    manipulation.target_description = "the " + motion_name + " pose of " + tool.name + " over " + target.name + where(target, attempt.base());
     manipulation.in_name = "stroke down";
     manipulation.out_name = "stroke up";
   } else {
