@@ -3,15 +3,22 @@
 // planning time per step (p50/p95), success rate and failed steps by cause (no IK, collision, time
 // limit) over plans x 20 seeds, and the floor: the same RRT-Connect transfer queries through OMPL
 // with a validity checker that always says yes.
-// Usage: motion_bench [--env FILE] [--seeds N] [PLAN ...]
+// Usage: motion_bench [--env FILE] [--seeds N] [--arena FILE.db] [PLAN ...]
 //   defaults (relative to the source tree, where it runs): data/environments/dual_ur3e.json, 20 seeds,
 //   tests/support/motion_gyudon_plan.txt.
+//   --arena writes the planning runs in OMPL's benchmark database format (the SQLite schema that
+//   ompl_benchmark_statistics.py writes and Planner Arena opens; the file is replaced): one experiment
+//   per plan, the step planner and the always-valid floor as two planner configurations, one run per
+//   step and seed (time, solved, status, path_length, step, seed).
 // A step counts as feasible when its poses have inverse-kinematics solutions (a plan that hands an
 // object to an arm that cannot reach it is infeasible there, not a planner failure).
 // Rates are per CPU second of the benchmark's thread; planning times are wall-clock, as the planner
 // reports them (so they grow when the machine is shared). One line per figure.
 #include <algorithm>
+#include <array>
 #include <cstdio>
+#include <filesystem>
+#include <unistd.h>
 #include <cstdlib>
 #include <ctime>
 #include <random>
@@ -21,6 +28,7 @@
 #include "planner/motion/motion_planner.h"
 #include "planner/task/plan.h"
 #include "src/model/error.h"
+#include "src/store/sqlite.h"
 
 using namespace foonkb;
 using namespace foonkb::motion;
@@ -56,16 +64,110 @@ double rate(Call&& call) {
   return static_cast<double>(calls) / (thread_cpu_seconds() - start);
 }
 
+// Why a step has no motion, as the planner reports it; also the Planner Arena "status" enum.
+enum class StepOutcome { Solved, NoInverse, InCollision, OutOfTime, Other };
+constexpr std::array<const char*, 5> kOutcomeNames{"solved", "no IK solution", "in collision",
+                                                   "no path within the time limit", "other failure"};
+
+StepOutcome outcome_of(const StepMotion& step) {
+  if (step.solved) return StepOutcome::Solved;
+  if (step.failure.rfind("no IK solution", 0) == 0) return StepOutcome::NoInverse;
+  if (step.contact) return StepOutcome::InCollision;
+  if (step.failure.find("within the") != std::string::npos) return StepOutcome::OutOfTime;
+  return StepOutcome::Other;
+}
+
+// One planner query for the benchmark database.
+struct ArenaRun {
+  int planner = 0;  // 0: the step planner, 1: the floor (RRT-Connect, every state valid)
+  double seconds = 0, path_length = 0;
+  StepOutcome outcome = StepOutcome::Solved;
+  int step = 0, seed = 0;
+};
+
+struct ArenaExperiment {
+  std::string name;
+  double total_seconds = 0;
+  std::vector<ArenaRun> runs;
+};
+
+// Writes the experiments in the schema of OMPL's ompl_benchmark_statistics.py, in one transaction.
+void write_arena(const std::filesystem::path& file, const std::vector<ArenaExperiment>& experiments,
+                 const StepPlannerSettings& settings, int seeds) {
+  std::filesystem::remove(file);
+  sqlite::Database database = sqlite::Database::open(file);
+  database.execute(R"(
+    CREATE TABLE experiments (id INTEGER PRIMARY KEY AUTOINCREMENT, name VARCHAR(512), totaltime REAL,
+      timelimit REAL, memorylimit REAL, runcount INTEGER, version VARCHAR(128), hostname VARCHAR(1024),
+      cpuinfo TEXT, date DATETIME, seed INTEGER, setup TEXT);
+    CREATE TABLE plannerConfigs (id INTEGER PRIMARY KEY AUTOINCREMENT, name VARCHAR(512) NOT NULL, settings TEXT);
+    CREATE TABLE enums (name VARCHAR(512), value INTEGER, description TEXT, PRIMARY KEY (name, value));
+    CREATE TABLE runs (id INTEGER PRIMARY KEY AUTOINCREMENT, experimentid INTEGER, plannerid INTEGER,
+      time REAL, solved BOOLEAN, status ENUM, path_length REAL, step INTEGER, seed INTEGER,
+      FOREIGN KEY (experimentid) REFERENCES experiments(id) ON DELETE CASCADE,
+      FOREIGN KEY (plannerid) REFERENCES plannerConfigs(id) ON DELETE CASCADE);
+    CREATE TABLE progress (runid INTEGER, time REAL, PRIMARY KEY (runid, time),
+      FOREIGN KEY (runid) REFERENCES runs(id) ON DELETE CASCADE);
+    BEGIN;)", "create the benchmark database");
+  sqlite::Statement add_enum(database, "INSERT INTO enums (name, value, description) VALUES ('status', ?, ?)", "enum");
+  for (std::size_t value = 0; value < kOutcomeNames.size(); ++value)
+    add_enum.start().bind(1, static_cast<int64_t>(value)).bind(2, kOutcomeNames[value]).run();
+  sqlite::Statement add_planner(database, "INSERT INTO plannerConfigs (name, settings) VALUES (?, ?)", "planner");
+  const std::string planner_settings = "{\"time_limit\": " + std::to_string(settings.transfer.time_limit_seconds) +
+                                       ", \"max_goal_configurations\": " + std::to_string(settings.max_goal_configurations) + "}";
+  add_planner.start().bind(1, "geometric_StepPlanner_RRTConnect").bind(2, planner_settings).run();
+  add_planner.start().bind(1, "geometric_RRTConnect_always_valid").bind(2, planner_settings).run();
+  char host[256] = "";
+  gethostname(host, sizeof host - 1);
+  char date[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S", std::gmtime(&now));
+  sqlite::Statement add_experiment(database,
+                                   "INSERT INTO experiments (name, totaltime, timelimit, memorylimit, runcount, version, "
+                                   "hostname, cpuinfo, date, seed, setup) VALUES (?, ?, ?, 0, ?, 'foonkb motion_bench', ?, '', ?, 1, ?)",
+                                   "experiment");
+  sqlite::Statement add_run(database,
+                            "INSERT INTO runs (experimentid, plannerid, time, solved, status, path_length, step, seed) "
+                            "VALUES (?, ?, ?, ?, ?, ?, ?, ?)",
+                            "run");
+  for (const ArenaExperiment& experiment : experiments) {
+    add_experiment.start()
+        .bind(1, experiment.name)
+        .bind(2, std::optional<double>(experiment.total_seconds))
+        .bind(3, std::optional<double>(settings.transfer.time_limit_seconds))
+        .bind(4, static_cast<int64_t>(experiment.runs.size()))
+        .bind(5, std::string_view(host))
+        .bind(6, std::string_view(date))
+        .bind(7, "every step of the plan, seeds 1.." + std::to_string(seeds))
+        .run();
+    const int64_t experiment_id = database.last_insert_id();
+    for (const ArenaRun& run : experiment.runs)
+      add_run.start()
+          .bind(1, experiment_id)
+          .bind(2, static_cast<int64_t>(run.planner + 1))
+          .bind(3, std::optional<double>(run.seconds))
+          .bind(4, static_cast<int64_t>(run.outcome == StepOutcome::Solved))
+          .bind(5, static_cast<int64_t>(run.outcome))
+          .bind(6, std::optional<double>(run.path_length))
+          .bind(7, static_cast<int64_t>(run.step))
+          .bind(8, static_cast<int64_t>(run.seed))
+          .run();
+  }
+  database.execute("COMMIT", "commit the benchmark database");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) try {
   std::string environment_file = "data/environments/dual_ur3e.json";
   int seeds = 20;
   std::vector<std::string> plan_files;
+  std::string arena_file;
   for (int i = 1; i < argc; ++i) {
     std::string argument = argv[i];
     if (argument == "--env" && i + 1 < argc) environment_file = argv[++i];
     else if (argument == "--seeds" && i + 1 < argc) seeds = std::max(1, std::atoi(argv[++i]));
+    else if (argument == "--arena" && i + 1 < argc) arena_file = argv[++i];
     else plan_files.push_back(argument);
   }
   if (plan_files.empty()) plan_files.push_back("tests/support/motion_gyudon_plan.txt");
@@ -116,10 +218,14 @@ int main(int argc, char** argv) try {
   std::vector<double> step_ms, transfer_floor_ms;
   long steps_attempted = 0, steps_solved = 0, steps_infeasible = 0, plans_solved = 0, runs = 0, planned_steps = 0;
   double planning_cpu_seconds = 0;
+  std::vector<ArenaExperiment> experiments;
   for (const std::string& plan_file : plan_files) {
     task::Plan plan = task::read_plan(plan_file, library);
-    long plan_solved_runs = 0, no_inverse = 0, in_collision = 0, out_of_time = 0, other = 0;
+    long plan_solved_runs = 0;
+    std::array<long, kOutcomeNames.size()> outcomes{};
     std::vector<double> plan_ms;
+    ArenaExperiment& experiment = experiments.emplace_back();
+    experiment.name = std::filesystem::path(plan_file).stem().string() + " in " + std::filesystem::path(environment_file).stem().string();
     for (int seed = 1; seed <= seeds; ++seed) {
       StepPlannerSettings settings;
       settings.transfer.seed = static_cast<std::uint32_t>(seed);
@@ -132,19 +238,16 @@ int main(int argc, char** argv) try {
       if (motions.solved()) ++plans_solved, ++plan_solved_runs;
       for (const StepMotion& step : motions.steps) {
         ++steps_attempted;
-        if (step.solved) {
+        const StepOutcome outcome = outcome_of(step);
+        ++outcomes[static_cast<std::size_t>(outcome)];
+        experiment.runs.push_back({0, step.planning_seconds, step.path_length(), outcome, step.step + 1, seed});
+        experiment.total_seconds += step.planning_seconds;
+        if (outcome == StepOutcome::Solved) {
           ++steps_solved;
           step_ms.push_back(step.planning_seconds * 1000);
           plan_ms.push_back(step.planning_seconds * 1000);
-        } else if (step.failure.rfind("no IK solution", 0) == 0) {
+        } else if (outcome == StepOutcome::NoInverse) {
           ++steps_infeasible;
-          ++no_inverse;
-        } else if (step.contact) {
-          ++in_collision;
-        } else if (step.failure.find("within the") != std::string::npos) {
-          ++out_of_time;
-        } else {
-          ++other;
         }
       }
       // The floor: each transfer of the solved steps again, every state valid.
@@ -158,15 +261,22 @@ int main(int argc, char** argv) try {
           for (int repeat = 1; repeat <= seeds; ++repeat) {
             floor.seed = static_cast<std::uint32_t>(repeat);
             TransferResult result = TransferPlanner(empty, step.arm, floor).plan(phase.path.front(), {phase.path.back()});
-            if (result.status == TransferStatus::Solved) transfer_floor_ms.push_back(result.seconds * 1000);
+            const bool solved = result.status == TransferStatus::Solved;
+            if (solved) transfer_floor_ms.push_back(result.seconds * 1000);
+            double length = 0;
+            for (std::size_t i = 1; i < result.path.size(); ++i) length += (result.path[i] - result.path[i - 1]).norm();
+            experiment.runs.push_back({1, result.seconds, length, solved ? StepOutcome::Solved : StepOutcome::OutOfTime,
+                                       step.step + 1, repeat});
           }
         }
     }
     std::printf("plan %s: %zu steps, %ld/%d seeds with every step planned, step p50 %.1f ms, p95 %.1f ms\n",
                 plan_file.c_str(), plan.steps.size(), plan_solved_runs, seeds, percentile(plan_ms, 0.5),
                 percentile(plan_ms, 0.95));
-    std::printf("  failed steps over %d seeds: %ld no IK solution, %ld in collision, %ld no path within the time limit, %ld other\n",
-                seeds, no_inverse, in_collision, out_of_time, other);
+    std::printf("  failed steps over %d seeds:", seeds);
+    for (std::size_t outcome = 1; outcome < outcomes.size(); ++outcome)
+      std::printf("%s %ld %s", outcome == 1 ? "" : ",", outcomes[outcome], kOutcomeNames[outcome]);
+    std::printf("\n");
   }
   const long feasible = steps_attempted - steps_infeasible;
   std::printf("planning time per step: p50 %.1f ms, p95 %.1f ms, max %.1f ms over %zu solved steps\n",
@@ -177,6 +287,10 @@ int main(int argc, char** argv) try {
               feasible > 0 ? 100.0 * steps_solved / feasible : 0.0, steps_solved, feasible, steps_infeasible, plans_solved, runs);
   std::printf("floor (OMPL RRT-Connect, validity always yes, same transfer queries): p50 %.3f ms, p95 %.3f ms over %zu queries\n",
               percentile(transfer_floor_ms, 0.5), percentile(transfer_floor_ms, 0.95), transfer_floor_ms.size());
+  if (!arena_file.empty()) {
+    write_arena(arena_file, experiments, StepPlannerSettings{}, seeds);
+    std::printf("wrote %s (OMPL benchmark database)\n", arena_file.c_str());
+  }
   return 0;
 } catch (const Error& error) {
   std::fprintf(stderr, "motion_bench: %s\n", error.what());
