@@ -1,7 +1,8 @@
 // foonkb motion through the binary: the gyudon plan gets a motion for every step, the trajectory it
 // writes is re-checked collision-free by an independent replay (scene rebuilt from the files, every
 // point and every interpolated segment), within the UR3e limits, byte-identical for the same seed;
-// failures are named in robot terms, bad input names its file and field, and nothing is written.
+// the salads get a motion for every step; failures are named in robot terms, bad input names its file
+// and field, and nothing is written; the placement search moves several objects when needed.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -234,6 +235,17 @@ TEST_CASE("motion command: every gyudon step gets a motion, the trajectory repla
     REQUIRE(second.exit_code == 0);
     CHECK(read_text(again) == read_text(out));
     CHECK(read_text(again_csv) == read_text(csv));
+  }
+}
+
+TEST_CASE("motion command: the salads get a motion for every step in the shipped kitchen") {
+  // onion_salad as foonkb plan writes it; tomato_salad with the sauce cup handed over (see the plan file).
+  for (const char* recipe : {"onion_salad", "tomato_salad"}) {
+    const std::string plan = kSource + "/tests/support/motion_" + recipe + "_plan.txt";
+    Run run = run_motion("--env " + quoted(kEnvironment) + " --plan " + quoted(plan) + " --seed 1");
+    INFO(recipe << "\n" << run.output);
+    CHECK(run.exit_code == 0);
+    CHECK(count_lines_with(run.output, "FAILED") == 0);
   }
 }
 
