@@ -106,8 +106,7 @@ PlacementResult PlacementSearch::find(const task::Plan& plan) const {
   // motion, so an object moved for one step stays put while a later step's object moves; ties are
   // not taken, so the search cannot cycle. Deterministic: slots in a fixed order, the planner seeded.
   while (!motions.solved() && result.rounds < settings_.max_rounds) {
-    const StepMotion failed = motions.steps.back();
-    result.failure = "step " + std::to_string(failed.step + 1) + " (" + failed.name + "): " + failed.failure;
+    const StepMotion failed = motions.steps.back();  // a copy: `motions` changes when a relocation is kept
     bool improved = false;
     for (const std::string& name : blamed(kitchen, failed)) {
       const KitchenObject& object = *kitchen.find(name);
@@ -136,8 +135,10 @@ PlacementResult PlacementSearch::find(const task::Plan& plan) const {
     if (!improved) break;
   }
   result.found = motions.solved();
-  if (result.found) result.failure.clear();
-  else result.failure = "step " + std::to_string(motions.steps.back().step + 1) + " (" + motions.steps.back().name + "): " + motions.steps.back().failure;
+  if (!result.found) {
+    const StepMotion& failed = motions.steps.back();
+    result.failure = "step " + std::to_string(failed.step + 1) + " (" + failed.name + "): " + failed.failure;
+  }
 
   std::string& report = result.report;
   for (const KitchenObject& object : kitchen.objects) {
