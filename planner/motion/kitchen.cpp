@@ -175,11 +175,17 @@ Kitchen Kitchen::from_environment(const task::Environment& environment, const Ro
 }
 
 bool Kitchen::footprint_free(const KitchenObject& object, const Eigen::Vector2d& centre) const {
+  return footprint_blockers(object, centre).empty();
+}
+
+std::vector<std::string> Kitchen::footprint_blockers(const KitchenObject& object, const Eigen::Vector2d& centre) const {
+  std::vector<std::string> blockers;
   for (const KitchenObject& other : objects) {
     if (other.name == object.name || !is_fixed_body(other)) continue;
-    if (overlaps(centre, half_footprint(object), other.pose.translation().head<2>(), half_footprint(other))) return false;
+    if (overlaps(centre, half_footprint(object), other.pose.translation().head<2>(), half_footprint(other)))
+      blockers.push_back(other.name);
   }
-  return true;
+  return blockers;
 }
 
 void Kitchen::fill_scene(Scene& scene, const RobotModel& robot) const {

@@ -61,6 +61,8 @@ class Kitchen {
   // Whether `object` (as it is turned now) fits with its footprint centred at `centre` without
   // overlapping the footprint of another fixed body (1 cm apart).
   bool footprint_free(const KitchenObject& object, const Eigen::Vector2d& centre) const;
+  // The fixed bodies in the way of that footprint, in kitchen order.
+  std::vector<std::string> footprint_blockers(const KitchenObject& object, const Eigen::Vector2d& centre) const;
 
   // The table and the fixed bodies into the scene; held objects attached to their arms.
   void fill_scene(Scene& scene, const RobotModel& robot) const;

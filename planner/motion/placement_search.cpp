@@ -31,14 +31,20 @@ PlacementResult PlacementSearch::find(const task::Plan& plan) const {
   PlacementResult result;
   result.kitchen = initial;
 
-  // The arms that handle each object somewhere in the plan.
+  // The arms that act on each object where it starts, before it is first picked up: they pick it,
+  // pour into it, place on it or cut on it there, so its slots must be within their reach.
   std::map<std::string, std::set<int>> arms_of;
+  std::set<std::string> picked;
   for (const task::PlanStep& step : plan.steps) {
-    const std::string* object = step.argument("object");
     const std::string* hand = step.argument("hand");
-    if (!object || !hand) continue;
-    for (std::size_t a = 0; a < robot.arms.size(); ++a)
-      if (robot.arms[a].hand == *hand) arms_of[*object].insert(static_cast<int>(a));
+    if (!hand) continue;
+    for (const char* argument : {"object", "to", "location"}) {
+      const std::string* object = step.argument(argument);
+      if (!object || picked.count(*object)) continue;
+      for (std::size_t a = 0; a < robot.arms.size(); ++a)
+        if (robot.arms[a].hand == *hand) arms_of[*object].insert(static_cast<int>(a));
+    }
+    if (const std::string* object = step.argument("object"); object && step.motion == "Pick") picked.insert(*object);
   }
 
   // Slots of an object: grid points of its region where it fits and every arm handling it can grasp it.
@@ -71,10 +77,11 @@ PlacementResult PlacementSearch::find(const task::Plan& plan) const {
     for (const auto& entry : ranked) found.push_back(entry.second);
     return found;
   };
-  auto fits = [&](const Kitchen& kitchen, const KitchenObject& object, const Eigen::Vector3d& bottom) {
-    return kitchen.footprint_free(object, bottom.head<2>());
-  };
 
+  auto movable = [&](const Kitchen& kitchen, const std::string& name) {
+    const KitchenObject* object = kitchen.find(name);
+    return object && object->has_geometry && initial.find_region(object->place);
+  };
   // Objects the failed step may be blamed on, in this order: the one it handles, the receiver or
   // support it names (a pour's "to", a place's or cut's "location"), the bodies the failure names as
   // touching. Only objects standing on a region can move.
@@ -84,20 +91,66 @@ PlacementResult PlacementSearch::find(const task::Plan& plan) const {
     for (const char* argument : {"to", "location"})
       if (const std::string* value = step.argument(argument)) names.push_back(*value);
     if (failed.contact) names.insert(names.end(), {failed.contact->first, failed.contact->second});
-    std::vector<std::string> movable;
-    for (const std::string& name : names) {
-      const KitchenObject* object = kitchen.find(name);
-      if (!object || !object->has_geometry || !initial.find_region(object->place)) continue;
-      if (std::find(movable.begin(), movable.end(), name) == movable.end()) movable.push_back(name);
+    std::vector<std::string> result;
+    for (const std::string& name : names)
+      if (movable(kitchen, name) && std::find(result.begin(), result.end(), name) == result.end()) result.push_back(name);
+    return result;
+  };
+  std::map<std::string, std::vector<Eigen::Vector3d>> slot_cache;
+  auto slots_of = [&](const Kitchen& kitchen, const std::string& name) -> const std::vector<Eigen::Vector3d>& {
+    if (!slot_cache.count(name)) slot_cache[name] = slots(*kitchen.find(name));
+    return slot_cache[name];
+  };
+  // A relocation moves one object and the bodies that were in its way (bottom centres), together.
+  using Relocation = std::vector<std::pair<std::string, Eigen::Vector3d>>;
+  auto relocated = [](Kitchen kitchen, const Relocation& relocation) {
+    for (const auto& [name, bottom] : relocation) {
+      const KitchenObject& object = *kitchen.find(name);
+      Eigen::Isometry3d pose = object.pose;
+      pose.translation() = bottom + Eigen::Vector3d(0, 0, object.shape.height() / 2);
+      kitchen.move(name, pose);
     }
-    return movable;
+    return kitchen;
+  };
+  // Up to `slots_per_object` relocations of `name`: into a free slot, or into a slot that at most
+  // `max_blockers` movable bodies block, each of them moved in turn to its first slot where it then
+  // fits (so a packed region is re-laid several objects at a time).
+  auto relocations = [&](const Kitchen& kitchen, const std::string& name) {
+    std::vector<Relocation> found;
+    const KitchenObject& object = *kitchen.find(name);
+    for (const Eigen::Vector3d& slot : slots_of(kitchen, name)) {
+      if (static_cast<int>(found.size()) >= settings_.slots_per_object) break;
+      if ((slot - object.bottom()).norm() < 1e-9) continue;
+      const std::vector<std::string> blockers = kitchen.footprint_blockers(object, slot.head<2>());
+      if (static_cast<int>(blockers.size()) > settings_.max_blockers) continue;
+      Relocation relocation{{name, slot}};
+      Kitchen cleared = relocated(kitchen, relocation);
+      bool cleared_all = true;
+      for (const std::string& blocker : blockers) {
+        if (!movable(kitchen, blocker)) {
+          cleared_all = false;
+          break;
+        }
+        const KitchenObject& body = *cleared.find(blocker);
+        const std::vector<Eigen::Vector3d>& options = slots_of(kitchen, blocker);
+        auto free = std::find_if(options.begin(), options.end(),
+                                 [&](const Eigen::Vector3d& other) { return cleared.footprint_free(body, other.head<2>()); });
+        if (free == options.end()) {
+          cleared_all = false;
+          break;
+        }
+        relocation.push_back({blocker, *free});
+        cleared = relocated(cleared, {{blocker, *free}});
+      }
+      if (cleared_all) found.push_back(relocation);
+    }
+    return found;
   };
   // Progress of a placement: the steps that have a motion before the first that has none.
   auto progress = [](const PlanMotions& motions) {
     return static_cast<long>(motions.steps.size()) - (motions.solved() ? 0 : 1);
   };
 
-  std::map<std::string, std::vector<Eigen::Vector3d>> slot_cache;
   Kitchen& kitchen = result.kitchen;
   PlanMotions motions = planner_.plan(plan, kitchen);
   result.rounds = 1;
@@ -109,23 +162,15 @@ PlacementResult PlacementSearch::find(const task::Plan& plan) const {
     const StepMotion failed = motions.steps.back();  // a copy: `motions` changes when a relocation is kept
     bool improved = false;
     for (const std::string& name : blamed(kitchen, failed)) {
-      const KitchenObject& object = *kitchen.find(name);
-      if (!slot_cache.count(name)) slot_cache[name] = slots(object);
-      int tried = 0;
-      for (const Eigen::Vector3d& slot : slot_cache[name]) {
-        if (tried >= settings_.slots_per_object || result.rounds >= settings_.max_rounds) break;
-        if ((slot - object.bottom()).norm() < 1e-9 || !fits(kitchen, object, slot)) continue;
-        ++tried;
-        Kitchen trial = kitchen;
-        Eigen::Isometry3d pose = object.pose;
-        pose.translation() = slot + Eigen::Vector3d(0, 0, object.shape.height() / 2);
-        trial.move(name, pose);
+      for (const Relocation& relocation : relocations(kitchen, name)) {
+        if (result.rounds >= settings_.max_rounds) break;
+        Kitchen trial = relocated(kitchen, relocation);
         PlanMotions trial_motions = planner_.plan(plan, trial);
         ++result.rounds;
         if (progress(trial_motions) > best) {
           best = progress(trial_motions);
-          kitchen = trial;
-          motions = trial_motions;
+          kitchen = std::move(trial);
+          motions = std::move(trial_motions);
           improved = true;
           break;
         }

@@ -1,12 +1,13 @@
 // PlacementSearch: initial object placements for which every step of a plan has a collision-free
-// motion (the paper's method). The reachable table is discretised: for each object the plan handles,
-// the slots of a grid over its region where its footprint fits and the arms that handle it can
-// grasp it from above. Starting from the environment's placement, the plan is motion-planned; at the
+// motion (the paper's method). The reachable table is discretised: for each object the plan uses,
+// the slots of a grid over its region where the arms that act on it there (pick it, pour into it,
+// place or cut on it before it is first picked up) can grasp it from above. Starting from the environment's placement, the plan is motion-planned; at the
 // first step without a motion the objects to blame (the one the step handles, the receiver or support
 // it names, the bodies the failure names as touching) are tried in their slots, nearest their arms
-// first, and a relocation is kept when more steps of the plan get a motion (first-improvement hill
-// climbing). Kept relocations accumulate, so several objects move together when the plan needs it.
-// Bounded by a number of motion-planning runs; deterministic for a seeded planner.
+// first; a slot that other movable bodies block is tried with those bodies moved to their own first
+// free slots at the same time. A relocation is kept when more steps of the plan get a motion
+// (first-improvement hill climbing); kept relocations accumulate, so several objects move when the
+// plan needs it. Bounded by a number of motion-planning runs; deterministic for a seeded planner.
 #pragma once
 
 #include <string>
@@ -20,6 +21,7 @@ struct PlacementSettings {
   double grid = 0.04;   // slot spacing, metres
   int max_rounds = 60;  // full motion-planning runs
   int slots_per_object = 8;  // relocations of one blamed object tried per failing step
+  int max_blockers = 2;      // bodies in the way of a slot that are moved along with the object
 };
 
 struct PlacementMove {
