@@ -320,6 +320,34 @@ TEST_CASE("motion command: --find-placement moves two objects together when both
   CHECK(read_text(again) == read_text(out));
 }
 
+TEST_CASE("motion command: --find-placement moves a body out of the way so the object can take its slot") {
+  json environment = read_json(kEnvironment);
+  // The Left storage cut down to a strip: its part within the left arm's reach is taken by the meat
+  // tray and the rice bowl; the onion stands at the far end, out of reach.
+  json& left_storage = environment["regions"][0];
+  REQUIRE(left_storage["name"] == "Left storage");
+  left_storage["center"] = {-0.45, 0.55, 0.005};
+  left_storage["size"] = {0.2, 0.5, 0.01};
+  object_named(environment, "onion")["position"] = {-0.45, 0.74, 0.01};
+  object_named(environment, "meat tray")["position"] = {-0.45, 0.37, 0.01};
+  object_named(environment, "rice bowl")["position"] = {-0.45, 0.55, 0.01};
+  // The rest stands aside, off the strip.
+  object_named(environment, "tomato")["position"] = {-0.68, 0.3, 0.01};
+  object_named(environment, "sauce cup")["position"] = {-0.68, 0.45, 0.01};
+  object_named(environment, "egg cup")["position"] = {-0.68, 0.6, 0.01};
+  const std::filesystem::path kitchen = scratch("packed_left_storage.json"), plan = scratch("packed_onion.plan.txt");
+  write_text(kitchen, environment.dump(1));
+  write_text(plan, "Pick | onion | Left hand | Left storage\nPlace | onion | Left hand | cutting board\n");
+
+  Run placed = run_motion("--env " + quoted(kitchen.string()) + " --plan " + quoted(plan.string()) + " --find-placement");
+  INFO(placed.output);
+  CHECK(placed.exit_code == 0);
+  CHECK_THAT(placed.output, Catch::Contains("placement search: every step has a motion") &&
+                                Catch::Contains("moved onion from [-0.450, 0.740, 0.010] to ") &&
+                                Catch::Contains("moved meat tray from [-0.450, 0.370, 0.010] to "));
+  CHECK_THAT(placed.output, Catch::Contains("step  2  Place onion"));
+}
+
 TEST_CASE("motion command: bad input names the file and the field, exit 2, nothing written") {
   const std::filesystem::path out = scratch("bad.traj.json");
   std::filesystem::remove(out);
