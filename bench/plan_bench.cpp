@@ -1,12 +1,12 @@
 // Task planning speed and the paper's table. For every recipe in data/recipes/*/targets.json in the
-// dual UR3e kitchen: offline plan time (targets compiled and plan searched, as `foonkb plan` does)
-// p50/p99 and plans per second; validator steps checked per second over the offline plans, on
+// dual UR3e kitchen: offline plan steps, whether the plan is proven shortest, states expanded, plan
+// time (targets compiled and plan searched, as `foonkb plan` does) p50/p99 and plans per second; validator steps checked per second over the offline plans, on
 // resolved actions (the planners' hot path) and on named steps (`foonkb validate`); then the table
 // (recipes planned, success rate, re-planning rounds) for the offline planner and, when an
 // endpoint is given, for the LLM with validation feedback (`llm`: at most --max-rounds replies, no
 // offline repair, so a success is the LLM's own) and without (`llm --no-validate`: its first reply,
 // judged by the validator afterwards). Run from the project root. One line per figure.
-// Usage: plan_bench [--runs N] [--seconds S] [--max-expansions N] [--recipe NAME]...
+// Usage: plan_bench [--runs N] [--seconds S] [--max-expansions N] [--proof-expansions N] [--recipe NAME]...
 //                   [--llm-url URL] [--model M] [--max-rounds N] [--timeout S]
 // The endpoint also comes from FOONKB_LLM_URL / FOONKB_LLM_MODEL, the key from FOONKB_LLM_API_KEY.
 #include <algorithm>
@@ -36,6 +36,7 @@ struct BenchOptions {
   size_t runs = 50;             // offline plans per recipe at most
   double seconds = 2.0;         // offline time per recipe at most (at least 3 runs when a plan is fast)
   size_t max_expansions = task::PlannerSettings{}.max_expansions;
+  size_t proof_expansions = task::PlannerSettings{}.proof_expansions;
   std::vector<std::string> recipes;  // empty: every folder in data/recipes
   llm::ChatSettings chat;
   int max_rounds = llm::LlmPlannerSettings{}.max_rounds;
@@ -60,6 +61,7 @@ BenchOptions parse_options(int argc, char** argv) {
     if (flag == "--runs") options.runs = std::max<size_t>(1, std::stoul(value()));
     else if (flag == "--seconds") options.seconds = std::stod(value());
     else if (flag == "--max-expansions") options.max_expansions = std::stoul(value());
+    else if (flag == "--proof-expansions") options.proof_expansions = std::stoul(value());
     else if (flag == "--recipe") options.recipes.push_back(value());
     else if (flag == "--llm-url") options.chat.base_url = value();
     else if (flag == "--model") options.chat.model = value();
@@ -96,6 +98,7 @@ void print_row(const TableRow& row) {
 TableRow bench_offline(const task::World& world, std::vector<Recipe>& recipes, const BenchOptions& options) {
   task::PlannerSettings settings;
   settings.max_expansions = options.max_expansions;
+  settings.proof_expansions = options.proof_expansions;
   TableRow row{"offline", recipes.size(), 0, 0, 0};
   for (Recipe& recipe : recipes) {
     std::vector<double> times;
@@ -110,9 +113,13 @@ TableRow bench_offline(const task::World& world, std::vector<Recipe>& recipes, c
     const task::PlanResult& first = *recipe.offline;
     double total = 0;
     for (double t : times) total += t;
-    std::printf("offline %-14s %s, %zu steps, %zu states expanded; %zu runs: p50 %.3f ms, p99 %.3f ms, %.1f plans/s\n",
+    const std::string shortest = first.proven_shortest ? "proven shortest"
+                                 : first.fewest_possible > 0 ? "NOT proven shortest (no plan has fewer than " +
+                                                                   std::to_string(first.fewest_possible) + ")"
+                                                             : "NOT proven shortest";
+    std::printf("offline %-14s %s, %zu steps, %s, %zu states expanded; %zu runs: p50 %.3f ms, p99 %.3f ms, %.1f plans/s\n",
                 recipe.name.c_str(), first.solved ? "solved" : ("NOT solved (" + first.reason + ")").c_str(),
-                first.plan.steps.size(), first.expansions, times.size(), percentile(times, 0.5) * 1e3,
+                first.plan.steps.size(), shortest.c_str(), first.expansions, times.size(), percentile(times, 0.5) * 1e3,
                 percentile(times, 0.99) * 1e3, static_cast<double>(times.size()) / total);
     if (first.solved) ++row.planned;
     row.seconds += percentile(times, 0.5);

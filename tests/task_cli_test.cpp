@@ -45,15 +45,15 @@ TEST_CASE("validate exits 0 only when every step holds, else 2 naming the failin
   REQUIRE(planned.exit_code == 0);
   const auto good = run_foonkb(folder, "validate --env '" + kKitchen + "' --plan plan.json");
   CHECK(good.exit_code == 0);
-  CHECK(contains(good.output, "plan holds: 12 steps"));
+  CHECK(contains(good.output, "plan holds: 9 steps"));
   CHECK(run_foonkb(folder, "validate --env '" + kKitchen + "' --plan plan.txt").exit_code == 0);
 
-  // The text form with the knife picked by the wrong hand: step 3 fails, with the mismatch.
+  // The text form with the knife picked by the wrong hand: step 4 fails, with the mismatch.
   testing::write_file(folder / "wrong_hand.txt", replaced(read(folder / "plan.txt"), "Pick | knife | Right hand", "Pick | knife | Left hand"));
   const auto wrong = run_foonkb(folder, "validate --env '" + kKitchen + "' --plan wrong_hand.txt");
   INFO(wrong.output);
   CHECK(wrong.exit_code == 2);
-  CHECK(contains(wrong.output, "step 3 fails (precondition): Pick | knife | Left hand | Right storage"));
+  CHECK(contains(wrong.output, "step 4 fails (precondition): Pick | knife | Left hand | Right storage"));
   CHECK(contains(wrong.output, "Left hand cannot reach Right storage; it reaches Left storage, Workspace"));
   CHECK(contains(wrong.output, "wrong_hand.txt:"));
 }
@@ -104,7 +104,7 @@ TEST_CASE("bad environment, targets and plan files: exit 2 with the file and JSO
   const std::vector<BadFile> plans = {
       {"plan_not_json.json", plan.substr(0, plan.size() / 2), "plan_not_json.json:"},
       {"plan_schema.json", replaced(plan, R"("motion": "Pick")", R"("motion": 7)"), "plan_schema.json: /steps/0/motion"},
-      {"plan_unknown.json", replaced(plan, R"("object": "knife")", R"("object": "saffron")"), "plan_unknown.json: /steps/2/object"},
+      {"plan_unknown.json", replaced(plan, R"("object": "knife")", R"("object": "saffron")"), "plan_unknown.json: /steps/3/object"},
   };
   for (const BadFile& file : plans) {
     testing::write_file(folder / file.name, file.text);

@@ -96,15 +96,17 @@ TEST_CASE("the greedy trap: greedy parks the onion in the sauce cup and fails, l
   CHECK(k.world.name(k.world.place(end, onion)) == "plate");
 }
 
-TEST_CASE("joint search proves the lookahead plans of beef stir fry and scrambled egg shortest, and beats tomato salad's") {
+TEST_CASE("joint search agrees with lookahead on beef stir fry and scrambled egg, and beats it on tomato salad") {
   Kitchen k;
   for (const std::string name : {"beef_stir_fry", "scrambled_egg", "tomato_salad"}) {
     INFO(name);
     const Targets targets = k.recipe(name);
     const PlanResult joint = OfflinePlanner(k.world, targets, mode(PlannerSettings::Mode::Joint)).plan();
-    const PlanResult lookahead = OfflinePlanner(k.world, targets).plan();
+    const PlanResult lookahead = OfflinePlanner(k.world, targets, mode(PlannerSettings::Mode::Lookahead)).plan();
     REQUIRE(joint.solved);
     REQUIRE(lookahead.solved);
+    CHECK(joint.proven_shortest);
+    CHECK_FALSE(lookahead.proven_shortest);
     CHECK(k.validator.validate(joint.plan).ok());
     if (name == "tomato_salad") {
       // Scene by scene, the tomato goes onto the plate first (fewest steps) and the plate must then
@@ -116,6 +118,56 @@ TEST_CASE("joint search proves the lookahead plans of beef stir fry and scramble
       CHECK(joint.plan.steps.size() == lookahead.plan.steps.size());
     }
   }
+}
+
+TEST_CASE("the default planner's plans: valid, as short as joint search's, and proven shortest or saying not") {
+  Kitchen k;
+  for (const std::string& name : kRecipes) {
+    INFO(name);
+    const Targets targets = k.recipe(name);
+    const PlanResult shortest = OfflinePlanner(k.world, targets).plan();
+    REQUIRE(shortest.solved);
+    CHECK(k.validator.validate(shortest.plan).ok());
+    if (shortest.proven_shortest) {
+      CHECK(shortest.fewest_possible == shortest.plan.steps.size());
+    } else {
+      CHECK(shortest.fewest_possible > 0);
+      CHECK(shortest.fewest_possible < shortest.plan.steps.size());
+    }
+  }
+  // Where joint search alone is quick, both give plans of the same length, proven.
+  for (const std::string name : {"beef_stir_fry", "scrambled_egg", "tomato_salad"}) {
+    INFO(name);
+    const Targets targets = k.recipe(name);
+    const PlanResult shortest = OfflinePlanner(k.world, targets).plan();
+    const PlanResult joint = OfflinePlanner(k.world, targets, mode(PlannerSettings::Mode::Joint)).plan();
+    REQUIRE(joint.solved);
+    CHECK(joint.proven_shortest);
+    CHECK(shortest.proven_shortest);
+    CHECK(joint.plan.steps.size() == shortest.plan.steps.size());
+    if (name == "tomato_salad") CHECK(shortest.plan.steps.size() == 9);
+  }
+  // The greedy trap's 17 steps are proven shortest with a larger proof budget.
+  PlannerSettings generous;
+  generous.proof_expansions = 50'000;
+  const PlanResult onion = OfflinePlanner(k.world, k.recipe("onion_salad"), generous).plan();
+  REQUIRE(onion.solved);
+  CHECK(onion.proven_shortest);
+  CHECK(onion.plan.steps.size() == 17);
+  CHECK(k.validator.validate(onion.plan).ok());
+}
+
+TEST_CASE("a proof search cut short keeps the lookahead plan and says it is not proven shortest") {
+  Kitchen k;
+  const Targets targets = k.recipe("gyudon");
+  PlannerSettings settings;
+  settings.proof_expansions = 10;
+  const PlanResult result = OfflinePlanner(k.world, targets, settings).plan();
+  REQUIRE(result.solved);
+  CHECK_FALSE(result.proven_shortest);
+  CHECK(result.fewest_possible > 0);
+  CHECK(result.fewest_possible < result.plan.steps.size());
+  CHECK(k.validator.validate(result.plan).ok());
 }
 
 TEST_CASE("an unreachable target is reported with its scene and the reason") {

@@ -1,6 +1,7 @@
 #include "planner/task/offline_planner.h"
 
 #include <algorithm>
+#include <bit>
 #include <deque>
 #include <limits>
 #include <queue>
@@ -64,6 +65,42 @@ OfflinePlanner::OfflinePlanner(const World& world, const Targets& targets, Plann
                                           held.operands[0].variable == effect.variable;
                                  });
     }
+  pour_needs_pick_ = contents_move_from_hand_;
+  for (const CompiledMotion& motion : world.motions())
+    for (const CompiledEffect& effect : motion.effects) {
+      if (effect.attribute != AttributeCode::Place) continue;
+      const bool reached = effect.value.variable >= 0
+                               ? std::any_of(motion.conditions.begin(), motion.conditions.end(),
+                                             [&](const CompiledCondition& reach) {
+                                               return reach.attribute == AttributeCode::Reaches &&
+                                                      reach.operands[0].variable == effect.value.variable;
+                                             })
+                               : effect.value.literal == kNoEntity ||
+                                     world.entities()[effect.value.literal].kind == EntityKind::Region;
+      const bool into_container = effect.value.variable < 0 ||
+                                  (motion.kinds[effect.value.variable] & kind_bit(EntityKind::Container)) != 0;
+      if (into_container && !reached) pour_needs_pick_ = false;
+      if (effect.on_contents) {
+        const bool hand_value = effect.value.variable >= 0 ? (motion.kinds[effect.value.variable] & kind_bit(EntityKind::Hand)) != 0
+                                                            : effect.value.literal != kNoEntity &&
+                                                                  world.entities()[effect.value.literal].kind == EntityKind::Hand;
+        if ((motion.kinds[effect.variable] & kind_bit(EntityKind::Hand)) || hand_value) one_thing_a_hand_ = false;
+        continue;
+      }
+      if (effect.value.variable < 0) {
+        one_thing_a_hand_ = one_thing_a_hand_ && (effect.value.literal == kNoEntity ||
+                                                  world.entities()[effect.value.literal].kind != EntityKind::Hand);
+        continue;
+      }
+      const uint8_t into = static_cast<uint8_t>(effect.value.variable);
+      if ((motion.kinds[into] & kind_bit(EntityKind::Hand)) == 0) continue;
+      one_thing_a_hand_ = one_thing_a_hand_ &&
+                          std::any_of(motion.conditions.begin(), motion.conditions.end(), [&](const CompiledCondition& empty) {
+                            return empty.variable == into && empty.attribute == AttributeCode::Holding &&
+                                   empty.op == ConditionOp::Equals && empty.operands[0].variable < 0 &&
+                                   empty.operands[0].literal == kNoEntity;
+                          });
+    }
   plan_bindings();
   for (EntityId id = 0; id < world.entities().size(); ++id)
     if (world.entities()[id].kind == EntityKind::Hand) hands_.push_back(id);
@@ -90,7 +127,17 @@ OfflinePlanner::OfflinePlanner(const World& world, const Targets& targets, Plann
         agreed = (!agreed || *agreed == use) ? use : 0;
       }
       tool_use_for_value_[a][v] = agreed.value_or(0);
+      if (tool_use_.size() <= tool_use_for_value_[a][v]) tool_use_.resize(tool_use_for_value_[a][v] + 1, false);
+      if (tool_use_for_value_[a][v] != 0) tool_use_[tool_use_for_value_[a][v]] = true;
     }
+  }
+
+  pour_container_bit_.assign(world.entities().size(), 0);
+  for (EntityId id = world.first_object(); id < world.entities().size() && pour_containers_.size() < 32; ++id) {
+    const Entity& thing = world.entities()[id];
+    if (thing.kind != EntityKind::Container || (thing.use < tool_use_.size() && tool_use_[thing.use])) continue;
+    pour_container_bit_[id] = uint32_t{1} << pour_containers_.size();
+    pour_containers_.push_back(id);
   }
 
   auto fail = [&](const std::string& path, const std::string& message) {
@@ -167,25 +214,28 @@ OfflinePlanner::OfflinePlanner(const World& world, const Targets& targets, Plann
       if (check.attribute == AttributeCode::Contents)
         for (EntityId member : check.members) add_goal(member, &check);
     }
+    std::vector<bool> goal_objects(world.entities().size(), false);
+    for (const auto& item : by_object) goal_objects[world.first_object() + item.first] = true;
     for (auto& [object, checks] : by_object) {
       build_projection(object);
       std::vector<bool> goal = goal_nodes(object, checks);
-      const std::vector<uint8_t> zero(goal.size(), 0);
       std::vector<bool> may_end_in(world.entities().size(), false);
       for (size_t node = 0; node < goal.size(); ++node)
         if (goal[node]) may_end_in[node / value_combinations_] = true;
-      compiled.goals.push_back(ObjectGoal{object, distances_to(object, goal, zero), goal, std::move(may_end_in)});
+      compiled.goals.push_back(costs_to(object, std::move(goal), std::move(may_end_in), nullptr, goal_objects));
     }
     scenes_.push_back(std::move(compiled));
   }
   // Chains, from the last scene backwards: an object's distance through its targets of scene s and
   // then of every later scene, in order (each later target must hold at its own scene's end).
+  std::vector<bool> chain_objects(world.entities().size(), false);
   for (size_t s = scenes_.size(); s-- > 0;) {
     std::vector<ObjectGoal> chain = s + 1 < scenes_.size() ? scenes_[s + 1].chain : std::vector<ObjectGoal>{};
+    for (const ObjectGoal& goal : scenes_[s].goals) chain_objects[world.first_object() + goal.object] = true;
     for (const ObjectGoal& goal : scenes_[s].goals) {
       auto later = std::find_if(chain.begin(), chain.end(), [&](const ObjectGoal& item) { return item.object == goal.object; });
-      const std::vector<uint8_t> initial = later != chain.end() ? later->distance : std::vector<uint8_t>(goal.goal.size(), 0);
-      ObjectGoal linked{goal.object, distances_to(goal.object, goal.goal, initial), goal.goal, goal.may_end_in};
+      ObjectGoal linked =
+          costs_to(goal.object, goal.goal, goal.may_end_in, later != chain.end() ? &*later : nullptr, chain_objects);
       if (later != chain.end()) *later = std::move(linked);
       else chain.push_back(std::move(linked));
     }
@@ -443,6 +493,10 @@ void OfflinePlanner::build_projection(size_t object) {
     for (size_t a = 0; a < attributes.size(); ++a)
       values[a] = static_cast<uint16_t>(from / value_multipliers_[a] % attributes[a].values.size());
     for (const CompiledMotion& motion : world.motions()) {
+      // Changes this object and nothing else (Pick, Place, Cut), or may change several (Pour, Mix, Cook).
+      const bool exclusive = std::all_of(motion.effects.begin(), motion.effects.end(), [&](const CompiledEffect& effect) {
+        return !effect.on_contents && effect.variable == motion.effects.front().variable;
+      });
       for (uint8_t v = 0; v < motion.variable_count; ++v) {
         const bool bound_here = (motion.kinds[v] & kind_bit(me.kind)) != 0;
         const bool inside_here = (motion.kinds[v] & kind_bit(world.entities()[place].kind)) != 0;
@@ -525,7 +579,13 @@ void OfflinePlanner::build_projection(size_t object) {
             }
             const size_t to = next_place * value_combinations_ + value_part;
             if (to == from || next_place == self) continue;
-            into[to].push_back(static_cast<uint16_t>(from));
+            const bool from_hand = world.entities()[place].kind == EntityKind::Hand;
+            const bool to_hand = world.entities()[next_place].kind == EntityKind::Hand;
+            const Edge::Kind kind = !exclusive ? (as_content && next_place != place ? Edge::Pour : Edge::Shared)
+                                    : to_hand  ? Edge::Pick
+                                    : from_hand ? Edge::Put
+                                               : Edge::Change;
+            into[to].push_back(Edge{static_cast<uint16_t>(from), kind});
             if (!as_content && next_place != place) leaves_alone[from] = true;
           }
         }
@@ -541,10 +601,10 @@ void OfflinePlanner::build_projection(size_t object) {
   while (!pending.empty()) {
     const size_t node = pending.back();
     pending.pop_back();
-    for (const uint16_t from : into[node])
-      if (!open[from] && from / value_combinations_ == node / value_combinations_) {
-        open[from] = true;
-        pending.push_back(from);
+    for (const Edge& edge : into[node])
+      if (!open[edge.from] && edge.from / value_combinations_ == node / value_combinations_) {
+        open[edge.from] = true;
+        pending.push_back(edge.from);
       }
   }
   auto& sealed = sealed_in_place_[object];
@@ -569,8 +629,9 @@ std::vector<bool> OfflinePlanner::goal_nodes(size_t object, const std::vector<co
   return goal;
 }
 
+template <typename Cost>
 std::vector<uint8_t> OfflinePlanner::distances_to(size_t object, const std::vector<bool>& goal,
-                                                  const std::vector<uint8_t>& initial) const {
+                                                  const std::vector<uint8_t>& initial, Cost&& cost) const {
   const auto& into = edges_into_[object];
   std::vector<uint8_t> distance(into.size(), kFar);
   using Entry = std::pair<unsigned, size_t>;
@@ -580,19 +641,58 @@ std::vector<uint8_t> OfflinePlanner::distances_to(size_t object, const std::vect
       distance[node] = initial[node];
       queue.emplace(initial[node], node);
     }
-  // Dijkstra backwards over the unit edges, from goal nodes that start at different costs.
+  // Dijkstra backwards over edges of cost 0 or 1, from goal nodes that start at different costs.
   while (!queue.empty()) {
     const auto [at, node] = queue.top();
     queue.pop();
     if (at != distance[node]) continue;
-    for (const uint16_t from : into[node]) {
-      const unsigned candidate = std::min<unsigned>(at + 1, kFar - 1);
-      if (candidate >= distance[from]) continue;
-      distance[from] = static_cast<uint8_t>(candidate);
-      queue.emplace(candidate, from);
+    for (const Edge& edge : into[node]) {
+      const uint8_t step = cost(edge);
+      if (step == kFar) continue;
+      const unsigned candidate = std::min<unsigned>(at + step, kFar - 1);
+      if (candidate >= distance[edge.from]) continue;
+      distance[edge.from] = static_cast<uint8_t>(candidate);
+      queue.emplace(candidate, edge.from);
     }
   }
   return distance;
+}
+
+OfflinePlanner::ObjectGoal OfflinePlanner::costs_to(size_t object, std::vector<bool> goal, std::vector<bool> may_end_in,
+                                                    const ObjectGoal* later, const std::vector<bool>& goal_objects) const {
+  const std::vector<uint8_t> zero(goal.size(), 0);
+  ObjectGoal costs{object, {}, {}, {}, {}, {}, {}, {}, {}, std::move(goal), std::move(may_end_in)};
+  auto kinds = [](std::initializer_list<Edge::Kind> counted) {
+    return [counted](const Edge& edge) -> uint8_t {
+      return std::find(counted.begin(), counted.end(), edge.kind) != counted.end() ? 1 : 0;
+    };
+  };
+  costs.distance = distances_to(object, costs.goal, later ? later->distance : zero, [](const Edge&) { return 1; });
+  costs.exclusive = distances_to(object, costs.goal, later ? later->exclusive : zero, kinds({Edge::Pick, Edge::Put, Edge::Change}));
+  costs.picks = distances_to(object, costs.goal, later ? later->picks : zero, kinds({Edge::Pick}));
+  costs.changes = distances_to(object, costs.goal, later ? later->changes : zero, kinds({Edge::Change}));
+  costs.shared = distances_to(object, costs.goal, later ? later->shared : zero, kinds({Edge::Shared, Edge::Pour}));
+  // A pour out of a container no goal object is, nor a tool that a pick for a tool use counts.
+  costs.pour_picks = distances_to(object, costs.goal, later ? later->pour_picks : zero, [&](const Edge& edge) {
+    const EntityId container = static_cast<EntityId>(edge.from / value_combinations_);
+    const uint16_t use = world_->entities()[container].use;
+    return edge.kind == Edge::Pour && !goal_objects[container] && (use >= tool_use_.size() || !tool_use_[use]) ? 1 : 0;
+  });
+  // Forced: with the pours out of the container taken away, the goals (and the later ones of a
+  // chain) cannot be reached. A goal object's picks count already, so its pours are not forced.
+  costs.forced_pours.assign(costs.goal.size(), 0);
+  costs.without_pours.resize(pour_containers_.size());
+  for (size_t k = 0; k < pour_containers_.size(); ++k) {
+    const EntityId container = pour_containers_[k];
+    if (goal_objects[container]) continue;
+    costs.without_pours[k] = distances_to(object, costs.goal, later ? later->without_pours[k] : zero, [&](const Edge& edge) {
+      return edge.kind == Edge::Pour && edge.from / value_combinations_ == container ? kFar : uint8_t{1};
+    });
+    for (size_t node = 0; node < costs.goal.size(); ++node)
+      if (costs.without_pours[k][node] == kFar && costs.distance[node] != kFar)
+        costs.forced_pours[node] |= pour_container_bit_[container];
+  }
+  return costs;
 }
 
 bool OfflinePlanner::holds(const State& state, const Check& check) const {
@@ -680,25 +780,52 @@ unsigned OfflinePlanner::heuristic(const State& state, size_t first, size_t last
       });
       if (!held && missing < missing_uses.size()) missing_uses[missing++] = use;
     }
-  unsigned largest = 0;
   auto missing_use = [&](uint16_t use) {
     return std::count(missing_uses.begin(), missing_uses.begin() + missing, use);
   };
+  auto is_goal_object = [&](EntityId entity) {
+    return std::any_of(goals.begin(), goals.end(),
+                       [&](const ObjectGoal& goal) { return goal.object + world.first_object() == entity; });
+  };
+  // Three bounds, the largest wins. Largest: one object's way and the picks it needs. Additive: the
+  // exclusive actions of every object's way (none changes two objects, so they add up), the picks
+  // of things no goal object is (each changes only the thing picked), and the shared actions of
+  // the object that needs the most of them. Hands: the picks of both kinds, the puts they force,
+  // the other exclusive actions and the shared ones.
+  unsigned largest = 0, exclusive_sum = 0, shared_largest = 0, pick_sum = 0, change_sum = 0, pour_picks = 0;
+  uint32_t forced_pours = 0;
+  std::array<EntityId, 8> sealed_holders{};  // containers to be picked up, not goal objects themselves
+  size_t sealed = 0;
   for (const ObjectGoal& goal : goals) {
     const size_t node = abstract_node(state, goal.object);
     const uint8_t distance = goal.distance[node];
     if (distance == kFar) return kUnreachable;
     const EntityId self = static_cast<EntityId>(world.first_object() + goal.object);
+    const EntityId holder = world.place(state, self);
+    exclusive_sum += goal.exclusive[node];
+    pick_sum += goal.picks[node];
+    change_sum += goal.changes[node];
+    if (pour_needs_pick_) {
+      // The first pour out of a container in a hand now needs no pick.
+      const bool held_now = world.is_object(holder) && world.entities()[world.place(state, holder)].kind == EntityKind::Hand;
+      pour_picks = std::max<unsigned>(pour_picks, goal.pour_picks[node] - (held_now && goal.pour_picks[node] > 0 ? 1 : 0));
+      // Distinct containers that must be picked up: one pick each, whoever is in them.
+      forced_pours |= goal.forced_pours[node] & ~(held_now ? pour_container_bit_[holder] : 0);
+    }
+    shared_largest = std::max<unsigned>(shared_largest, goal.shared[node]);
     // Picking this object up is counted by its own distance already.
     unsigned extra = static_cast<unsigned>(missing - missing_use(world.entities()[self].use));
     // Sealed in a container no hand holds, and wanted elsewhere: that container must be picked up
     // (the seasoning leaves its cup only by a Pour from a hand), which moves the object not at all.
-    const EntityId holder = world.place(state, self);
     if (contents_move_from_hand_ && world.is_object(holder) && !goal.may_end_in[holder] &&
         sealed_in_place_[goal.object][node] &&
         world.entities()[world.place(state, holder)].kind != EntityKind::Hand &&
-        missing_use(world.entities()[holder].use) == 0)
+        missing_use(world.entities()[holder].use) == 0) {
       ++extra;
+      if (!is_goal_object(holder) && sealed < sealed_holders.size() &&
+          std::find(sealed_holders.begin(), sealed_holders.begin() + sealed, holder) == sealed_holders.begin() + sealed)
+        sealed_holders[sealed++] = holder;
+    }
     // A pick needs an empty hand: with every hand holding something other than this object, one
     // of them must first put its thing down.
     if (extra > 0 && std::none_of(hands_.begin(), hands_.end(), [&](EntityId hand) {
@@ -708,7 +835,29 @@ unsigned OfflinePlanner::heuristic(const State& state, size_t first, size_t last
       ++extra;
     largest = std::max<unsigned>(largest, distance + extra);
   }
-  return largest;
+  // Containers to pick up: those sealing an object now, or the pours one object's way needs.
+  unsigned picks = std::max({static_cast<unsigned>(sealed), pour_picks, static_cast<unsigned>(std::popcount(forced_pours))});
+  for (size_t m = 0; m < missing; ++m)
+    if (std::none_of(goals.begin(), goals.end(), [&](const ObjectGoal& goal) {
+          return world.entities()[goal.object + world.first_object()].use == missing_uses[m];
+        }))
+      ++picks;
+  // Hands: what is picked up is put down again, but for what the hands empty now may hold at the
+  // end. So the puts are at least the picks less those hands.
+  unsigned hands_bound = 0;
+  if (one_thing_a_hand_) {
+    const unsigned all_picks = pick_sum + picks;
+    const auto empty = static_cast<unsigned>(std::count_if(
+        hands_.begin(), hands_.end(), [&](EntityId hand) { return world.holding(state, hand) == kNoEntity; }));
+    hands_bound = all_picks + (all_picks > empty ? all_picks - empty : 0) + change_sum + shared_largest;
+  }
+  // Every hand full of things that are no goal object's: one of them is put down before a pick.
+  if (picks > 0 && std::none_of(hands_.begin(), hands_.end(), [&](EntityId hand) {
+        const EntityId object = world.holding(state, hand);
+        return object == kNoEntity || is_goal_object(object);
+      }))
+    ++picks;
+  return std::max({largest, exclusive_sum + picks + shared_largest, hands_bound});
 }
 
 unsigned OfflinePlanner::future_cost(const State& state, size_t scene) const {
@@ -719,14 +868,19 @@ unsigned OfflinePlanner::future_cost(const State& state, size_t scene) const {
 }
 
 PlanResult OfflinePlanner::plan(const State& start, size_t first_scene) const {
+  using Mode = PlannerSettings::Mode;
   size_t first = 0;
   while (first < scenes_.size() && scenes_[first].index < first_scene) ++first;
   PlanResult unreachable;
   unreachable.plan.recipe = targets_->recipe;
   if (explain_unreachable(start, first, unreachable)) return unreachable;
-  if (settings_.mode == PlannerSettings::Mode::Joint)
-    return search(start, first, scenes_.size(), true, {}, settings_.max_expansions);
-  const bool lookahead = settings_.mode == PlannerSettings::Mode::Lookahead;
+  auto joint = [&](size_t budget, unsigned bound) {
+    PlanResult result = search(start, first, scenes_.size(), true, {}, budget, bound);
+    result.proven_shortest = result.solved;
+    return result;
+  };
+  if (settings_.mode == Mode::Joint) return joint(settings_.max_expansions, kUnreachable);
+  const bool lookahead = settings_.mode != Mode::Greedy;
   size_t budget = settings_.max_expansions, spent = 0;
   // Later scenes first get a small share of the budget, then the full share: most are reached with
   // little search, and proving one unreachable from a bad end state costs the most.
@@ -737,6 +891,27 @@ PlanResult OfflinePlanner::plan(const State& start, size_t first_scene) const {
     if (result.solved || !lookahead || budget == 0) break;
   }
   result.expansions = spent;
+  result.fewest_possible = 0;  // the scene searches' bounds are for one scene each
+  if (settings_.mode != Mode::Shortest) return result;
+  if (!result.solved) {
+    // Lookahead gave up (its backtracks or its shares of the budget ran out), so a plan may still
+    // exist: the joint search decides with what is left.
+    if (!result.limit_reached || budget == 0) return result;
+    PlanResult decided = joint(budget, kUnreachable);
+    decided.expansions += spent;
+    decided.generated += result.generated;
+    return decided;
+  }
+  // The Lookahead plan is an upper bound: a joint search for a plan with fewer steps that runs out
+  // of states without finding one proves it shortest.
+  PlanResult shorter = joint(std::min(budget, settings_.proof_expansions), static_cast<unsigned>(result.plan.steps.size()));
+  shorter.expansions += spent;
+  shorter.generated += result.generated;
+  if (shorter.solved) return shorter;
+  result.proven_shortest = !shorter.limit_reached;
+  result.fewest_possible = shorter.fewest_possible;
+  result.expansions = shorter.expansions;
+  result.generated = shorter.generated;
   return result;
 }
 
@@ -758,7 +933,7 @@ PlanResult OfflinePlanner::scene_by_scene(const State& start, size_t scene, bool
     // can take millions of states, which the previous scene's next end states need more.
     const size_t allowed =
         lookahead && after_end_state ? budget / (settings_.max_backtracks + 1) / share_divisor : budget;
-    PlanResult part = search(start, scene, scene + 1, lookahead, excluded, allowed);
+    PlanResult part = search(start, scene, scene + 1, lookahead, excluded, allowed, kUnreachable);
     budget -= std::min(budget, part.expansions);
     total.expansions += part.expansions;
     total.generated += part.generated;
@@ -832,7 +1007,7 @@ bool OfflinePlanner::explain_unreachable(const State& start, size_t first, PlanR
 }
 
 PlanResult OfflinePlanner::search(const State& start, size_t first, size_t last, bool prune_dead_ends,
-                                  const std::vector<State>& excluded, size_t budget) const {
+                                  const std::vector<State>& excluded, size_t budget, unsigned bound) const {
   const World& world = *world_;
   PlanResult result;
   result.plan.recipe = targets_->recipe;
@@ -884,16 +1059,20 @@ PlanResult OfflinePlanner::search(const State& start, size_t first, size_t last,
       if (entry) lookup(state_of(entry - 1), nodes[entry - 1].scene) = entry;
   };
   auto add = [&](const State& state, uint32_t scene, uint32_t parent, uint16_t g, const Action& action) {
+    uint32_t& entry = lookup(state.values.data(), scene);
+    if (entry && nodes[entry - 1].g <= g) return;
     const unsigned h = heuristic(state, scene, last);
-    const unsigned future = prune_dead_ends ? future_cost(state, scene) : 0;
     if (h == kUnreachable || g + h > settings_.max_depth) return;
+    if (g + h >= bound) return;
     if (prune_dead_ends && scene < scenes_.size() && last != scenes_.size() &&
         heuristic(state, scene, scenes_.size()) == kUnreachable)
       return;
-    uint32_t& entry = lookup(state.values.data(), scene);
+    const unsigned future = prune_dead_ends ? future_cost(state, scene) : 0;
     if (entry) {
+      // Found a shorter way: the heuristic is admissible but not always consistent, so a closed
+      // state is opened again and the first plan taken from the open list stays the shortest.
       Node& known = nodes[entry - 1];
-      if (known.closed || known.g <= g) return;
+      known.closed = false;
       known.g = g;
       known.parent = parent;
       known.action = action;
@@ -920,6 +1099,8 @@ PlanResult OfflinePlanner::search(const State& start, size_t first, size_t last,
     Node& node = nodes[top.node];
     if (node.closed || top.f != node.g + top.h) continue;
     node.closed = true;
+    // Every plan passes through an open state whose f is at most its length: none is shorter than the least f open.
+    result.fewest_possible = std::max<size_t>(result.fewest_possible, top.f);
     if (node.scene > nodes[best].scene || (node.scene == nodes[best].scene && top.h < best_h)) {
       best = top.node;
       best_h = top.h;
@@ -956,6 +1137,7 @@ PlanResult OfflinePlanner::search(const State& start, size_t first, size_t last,
       add(next, static_cast<uint32_t>(advance(next, scene)), parent, g, action);
     });
   }
+  if (!result.limit_reached && bound != kUnreachable) result.fewest_possible = bound;
   const size_t stuck = nodes.empty() ? first : nodes[best].scene;
   result.failed_scene = static_cast<int>(scenes_[std::min(stuck, last - 1)].index + 1);
   State closest;

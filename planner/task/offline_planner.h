@@ -44,8 +44,9 @@ namespace foonkb::task {
 struct PlannerSettings {
   size_t max_expansions = 1'000'000;  // states taken from the open lists of one plan() call, in all
   size_t max_depth = 250;             // actions in a plan
-  enum class Mode { Lookahead, Joint, Greedy } mode = Mode::Lookahead;
-  size_t max_backtracks = 16;  // Lookahead: other end states tried per scene
+  enum class Mode { Shortest, Lookahead, Joint, Greedy } mode = Mode::Shortest;
+  size_t max_backtracks = 16;          // Lookahead, Shortest: other end states tried per scene
+  size_t proof_expansions = 2'000;   // Shortest: states for proving the Lookahead plan shortest, at most
 };
 
 struct PlanResult {
@@ -54,6 +55,8 @@ struct PlanResult {
   std::vector<Action> actions;  // the same steps, resolved
   size_t expansions = 0, generated = 0;
   bool limit_reached = false;   // gave up at a setting, so "no plan" is not proven
+  bool proven_shortest = false;  // no plan has fewer steps (Shortest, Joint)
+  size_t fewest_possible = 0;    // proven: no plan has fewer steps (Shortest, Joint; 0 = not known)
   int failed_scene = 0;         // 1-based targets scene that could not be reached, 0 when solved
   std::string reason;           // why not, in words
 };
@@ -87,9 +90,27 @@ class OfflinePlanner {
   };
   struct ObjectGoal {
     size_t object = 0;              // object index
-    std::vector<uint8_t> distance;  // per abstract node: actions changing the object, 255 = unreachable
+    // Per abstract node, lower bounds on the actions changing the object on its way (255 =
+    // unreachable): all of them; those of exclusive motions, which change it and nothing else
+    // (Pick, Place, Cut); of those, the ones putting it into a hand (Pick) and the ones neither
+    // putting it into nor taking it out of a hand (Cut); those of shared motions, which may change
+    // several things (Pour, Mix, Cook); and the pours out of containers that are no goal object's
+    // of the same goals (each needs its container picked up after the object went in).
+    std::vector<uint8_t> distance, exclusive, picks, changes, shared, pour_picks;
+    // Per abstract node, bit k: every way pours the object out of pour_containers_[k] (a cut onion
+    // leaves the board only so), whose pick up no other term counts.
+    std::vector<uint32_t> forced_pours;
+    std::vector<std::vector<uint8_t>> without_pours;  // per pour container: distance with its pours taken away
     std::vector<bool> goal;         // abstract nodes where this scene's targets on it hold
     std::vector<bool> may_end_in;   // per entity: the place of some goal node
+  };
+  struct Edge {
+    // Shared: by a motion that may change other things too, Pour: one that moves everything in
+    // the object's container; the others change the object alone, and Pick puts it into a hand,
+    // Put takes it out of one, Change does neither.
+    enum Kind : uint8_t { Shared, Pour, Pick, Put, Change };
+    uint16_t from = 0;  // abstract node
+    Kind kind = Shared;
   };
   struct CompiledScene {
     size_t index = 0;  // into Targets::scenes
@@ -115,9 +136,15 @@ class OfflinePlanner {
   void build_projection(size_t object);
   bool fixed_conditions_hold(const CompiledMotion& motion, const std::array<EntityId, kMaxVariables>& forced) const;
   std::vector<bool> goal_nodes(size_t object, const std::vector<const Check*>& checks) const;
-  // Shortest distances to the goal nodes, each goal node starting at its `initial` cost.
-  std::vector<uint8_t> distances_to(size_t object, const std::vector<bool>& goal,
-                                    const std::vector<uint8_t>& initial) const;
+  // Shortest distances to the goal nodes, each goal node starting at its `initial` cost and an
+  // edge costing cost(edge), 0 or 1; an edge costing kFar is not taken.
+  template <typename Cost>
+  std::vector<uint8_t> distances_to(size_t object, const std::vector<bool>& goal, const std::vector<uint8_t>& initial,
+                                    Cost&& cost) const;
+  // Every cost to `goal`, and from there on to `later`'s goals when it is given (a chain);
+  // goal_objects: per entity, is it an object of the same goals?
+  ObjectGoal costs_to(size_t object, std::vector<bool> goal, std::vector<bool> may_end_in, const ObjectGoal* later,
+                      const std::vector<bool>& goal_objects) const;
   void plan_bindings();
   // Per entity: may a motion variable that is enumerated take it (relevance for scenes from
   // `first` on, in `state`)? Destination variables also skip all but the first free region.
@@ -133,10 +160,12 @@ class OfflinePlanner {
   // Sum over objects of their distances through every scene from `scene` on: the tie-break that
   // prefers, among equally short ways, end states closer to the later targets.
   unsigned future_cost(const State& state, size_t scene) const;
-  // A* from `start` (at scene `first`) until scene `last` is reached in a state not in `excluded`.
-  // prune_dead_ends: cut states from which some later scene is unreachable.
+  // A* from `start` (at scene `first`) until scene `last` is reached in a state not in `excluded`,
+  // by a plan of fewer than `bound` actions. prune_dead_ends: cut states from which some later
+  // scene is unreachable. fewest_possible: the least f ever taken from the open list, or `bound`
+  // when the search ran out of states; with last = all scenes, no plan is shorter.
   PlanResult search(const State& start, size_t first, size_t last, bool prune_dead_ends,
-                    const std::vector<State>& excluded, size_t budget) const;
+                    const std::vector<State>& excluded, size_t budget, unsigned bound) const;
   bool explain_unreachable(const State& start, size_t first, PlanResult& result) const;
   std::string scene_name(size_t compiled) const;
   // `budget`: expansions left for the whole plan() call, shared by every search it runs.
@@ -154,14 +183,25 @@ class OfflinePlanner {
   std::vector<std::vector<BindStep>> binding_plans_;  // per motion
   std::vector<EntityId> hands_;
   std::vector<std::vector<uint16_t>> tool_use_for_value_;  // per declared attribute, per value
+  std::vector<bool> tool_use_;                             // per use: some value needs a held tool of it
+  std::vector<EntityId> pour_containers_;                  // containers no tool use is, at most 32
+  std::vector<uint32_t> pour_container_bit_;               // per entity: its bit in forced_pours, or 0
   // Per object, per abstract node: the nodes with an edge into it; empty for untargeted objects.
-  std::vector<std::vector<std::vector<uint16_t>>> edges_into_;
+  std::vector<std::vector<std::vector<Edge>>> edges_into_;
   // Per object, per abstract node: no motion of the object itself takes it out of its place from
   // here (seasoning in the sauce cup cannot be picked), so it leaves only with its container.
   std::vector<std::vector<bool>> sealed_in_place_;
   // Every motion that moves a container's contents needs the container in a hand (Pour), so a
   // sealed object's container must be picked up: an action none of the object's distances counts.
   bool contents_move_from_hand_ = true;
+  // And nothing goes into a container in a hand (a move into a thing needs a hand to reach it,
+  // and nothing held stands in a region): so every pour out of a container after the object went
+  // in needs its own pick of that container.
+  bool pour_needs_pick_ = true;
+  // A hand holds one thing: every motion that puts a thing into a hand needs it empty, and only a
+  // motion of the held thing itself takes it out. So the puts are at least the picks less the
+  // hands empty now.
+  bool one_thing_a_hand_ = true;
   std::vector<EntityId> home_region_;  // per entity: the region the kitchen file puts it on, or kNoEntity
 };
 
