@@ -147,26 +147,24 @@ TEST_CASE("the default planner's plans: valid, as short as joint search's, and p
     CHECK(joint.plan.steps.size() == shortest.plan.steps.size());
     if (name == "tomato_salad") CHECK(shortest.plan.steps.size() == 9);
   }
-  // The greedy trap's 17 steps are proven shortest with a larger proof budget.
-  PlannerSettings generous;
-  generous.proof_expansions = 50'000;
-  const PlanResult onion = OfflinePlanner(k.world, k.recipe("onion_salad"), generous).plan();
+  // The greedy trap's 17 steps of lookahead are proven shortest too.
+  const PlanResult onion = OfflinePlanner(k.world, k.recipe("onion_salad")).plan();
   REQUIRE(onion.solved);
   CHECK(onion.proven_shortest);
   CHECK(onion.plan.steps.size() == 17);
-  CHECK(k.validator.validate(onion.plan).ok());
 }
 
 TEST_CASE("a proof search cut short keeps the lookahead plan and says it is not proven shortest") {
   Kitchen k;
-  const Targets targets = k.recipe("gyudon");
+  const Targets targets = k.recipe("onion_salad");
   PlannerSettings settings;
-  settings.proof_expansions = 10;
+  settings.proof_expansions = 10;  // the proof needs about 800
   const PlanResult result = OfflinePlanner(k.world, targets, settings).plan();
   REQUIRE(result.solved);
   CHECK_FALSE(result.proven_shortest);
   CHECK(result.fewest_possible > 0);
   CHECK(result.fewest_possible < result.plan.steps.size());
+  CHECK(result.plan.steps.size() == 17);
   CHECK(k.validator.validate(result.plan).ok());
 }
 

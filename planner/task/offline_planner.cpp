@@ -135,7 +135,7 @@ OfflinePlanner::OfflinePlanner(const World& world, const Targets& targets, Plann
   pour_container_bit_.assign(world.entities().size(), 0);
   for (EntityId id = world.first_object(); id < world.entities().size() && pour_containers_.size() < 32; ++id) {
     const Entity& thing = world.entities()[id];
-    if (thing.kind != EntityKind::Container || (thing.use < tool_use_.size() && tool_use_[thing.use])) continue;
+    if (thing.kind != EntityKind::Container) continue;
     pour_container_bit_[id] = uint32_t{1} << pour_containers_.size();
     pour_containers_.push_back(id);
   }
@@ -661,7 +661,10 @@ std::vector<uint8_t> OfflinePlanner::distances_to(size_t object, const std::vect
 OfflinePlanner::ObjectGoal OfflinePlanner::costs_to(size_t object, std::vector<bool> goal, std::vector<bool> may_end_in,
                                                     const ObjectGoal* later, const std::vector<bool>& goal_objects) const {
   const std::vector<uint8_t> zero(goal.size(), 0);
-  ObjectGoal costs{object, {}, {}, {}, {}, {}, {}, {}, {}, std::move(goal), std::move(may_end_in)};
+  ObjectGoal costs;
+  costs.object = object;
+  costs.goal = std::move(goal);
+  costs.may_end_in = std::move(may_end_in);
   auto kinds = [](std::initializer_list<Edge::Kind> counted) {
     return [counted](const Edge& edge) -> uint8_t {
       return std::find(counted.begin(), counted.end(), edge.kind) != counted.end() ? 1 : 0;
@@ -672,6 +675,7 @@ OfflinePlanner::ObjectGoal OfflinePlanner::costs_to(size_t object, std::vector<b
   costs.picks = distances_to(object, costs.goal, later ? later->picks : zero, kinds({Edge::Pick}));
   costs.changes = distances_to(object, costs.goal, later ? later->changes : zero, kinds({Edge::Change}));
   costs.shared = distances_to(object, costs.goal, later ? later->shared : zero, kinds({Edge::Shared, Edge::Pour}));
+  costs.stirs = distances_to(object, costs.goal, later ? later->stirs : zero, kinds({Edge::Shared}));
   // A pour out of a container no goal object is, nor a tool that a pick for a tool use counts.
   costs.pour_picks = distances_to(object, costs.goal, later ? later->pour_picks : zero, [&](const Edge& edge) {
     const EntityId container = static_cast<EntityId>(edge.from / value_combinations_);
@@ -679,12 +683,13 @@ OfflinePlanner::ObjectGoal OfflinePlanner::costs_to(size_t object, std::vector<b
     return edge.kind == Edge::Pour && !goal_objects[container] && (use >= tool_use_.size() || !tool_use_[use]) ? 1 : 0;
   });
   // Forced: with the pours out of the container taken away, the goals (and the later ones of a
-  // chain) cannot be reached. A goal object's picks count already, so its pours are not forced.
+  // chain) cannot be reached.
   costs.forced_pours.assign(costs.goal.size(), 0);
   costs.without_pours.resize(pour_containers_.size());
   for (size_t k = 0; k < pour_containers_.size(); ++k) {
     const EntityId container = pour_containers_[k];
-    if (goal_objects[container]) continue;
+    const uint16_t use = world_->entities()[container].use;
+    if (!goal_objects[container] && (use >= tool_use_.size() || !tool_use_[use])) costs.pick_bits |= pour_container_bit_[container];
     costs.without_pours[k] = distances_to(object, costs.goal, later ? later->without_pours[k] : zero, [&](const Edge& edge) {
       return edge.kind == Edge::Pour && edge.from / value_combinations_ == container ? kFar : uint8_t{1};
     });
@@ -793,7 +798,8 @@ unsigned OfflinePlanner::heuristic(const State& state, size_t first, size_t last
   // the object that needs the most of them. Hands: the picks of both kinds, the puts they force,
   // the other exclusive actions and the shared ones.
   unsigned largest = 0, exclusive_sum = 0, shared_largest = 0, pick_sum = 0, change_sum = 0, pour_picks = 0;
-  uint32_t forced_pours = 0;
+  uint32_t forced_pours = 0, forced_picks = 0;
+  unsigned stirs_largest = 0;
   std::array<EntityId, 8> sealed_holders{};  // containers to be picked up, not goal objects themselves
   size_t sealed = 0;
   for (const ObjectGoal& goal : goals) {
@@ -810,8 +816,11 @@ unsigned OfflinePlanner::heuristic(const State& state, size_t first, size_t last
       const bool held_now = world.is_object(holder) && world.entities()[world.place(state, holder)].kind == EntityKind::Hand;
       pour_picks = std::max<unsigned>(pour_picks, goal.pour_picks[node] - (held_now && goal.pour_picks[node] > 0 ? 1 : 0));
       // Distinct containers that must be picked up: one pick each, whoever is in them.
-      forced_pours |= goal.forced_pours[node] & ~(held_now ? pour_container_bit_[holder] : 0);
+      forced_picks |= goal.forced_pours[node] & goal.pick_bits & ~(held_now ? pour_container_bit_[holder] : 0);
     }
+    // Distinct containers that must be poured out: one pour each.
+    forced_pours |= goal.forced_pours[node];
+    stirs_largest = std::max<unsigned>(stirs_largest, goal.stirs[node]);
     shared_largest = std::max<unsigned>(shared_largest, goal.shared[node]);
     // Picking this object up is counted by its own distance already.
     unsigned extra = static_cast<unsigned>(missing - missing_use(world.entities()[self].use));
@@ -836,7 +845,9 @@ unsigned OfflinePlanner::heuristic(const State& state, size_t first, size_t last
     largest = std::max<unsigned>(largest, distance + extra);
   }
   // Containers to pick up: those sealing an object now, or the pours one object's way needs.
-  unsigned picks = std::max({static_cast<unsigned>(sealed), pour_picks, static_cast<unsigned>(std::popcount(forced_pours))});
+  unsigned picks = std::max({static_cast<unsigned>(sealed), pour_picks, static_cast<unsigned>(std::popcount(forced_picks))});
+  // A pour empties one container, a stir (Mix, Cook) moves nothing: they are different actions.
+  shared_largest = std::max(shared_largest, static_cast<unsigned>(std::popcount(forced_pours)) + stirs_largest);
   for (size_t m = 0; m < missing; ++m)
     if (std::none_of(goals.begin(), goals.end(), [&](const ObjectGoal& goal) {
           return world.entities()[goal.object + world.first_object()].use == missing_uses[m];

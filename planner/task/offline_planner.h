@@ -46,7 +46,7 @@ struct PlannerSettings {
   size_t max_depth = 250;             // actions in a plan
   enum class Mode { Shortest, Lookahead, Joint, Greedy } mode = Mode::Shortest;
   size_t max_backtracks = 16;          // Lookahead, Shortest: other end states tried per scene
-  size_t proof_expansions = 2'000;   // Shortest: states for proving the Lookahead plan shortest, at most
+  size_t proof_expansions = 1'000;   // Shortest: states for proving the Lookahead plan shortest, at most
 };
 
 struct PlanResult {
@@ -96,10 +96,13 @@ class OfflinePlanner {
     // putting it into nor taking it out of a hand (Cut); those of shared motions, which may change
     // several things (Pour, Mix, Cook); and the pours out of containers that are no goal object's
     // of the same goals (each needs its container picked up after the object went in).
-    std::vector<uint8_t> distance, exclusive, picks, changes, shared, pour_picks;
+    // stirs: the shared ones that move nothing (Mix, Cook).
+    std::vector<uint8_t> distance, exclusive, picks, changes, shared, stirs, pour_picks;
     // Per abstract node, bit k: every way pours the object out of pour_containers_[k] (a cut onion
-    // leaves the board only so), whose pick up no other term counts.
+    // leaves the board only so); pick_bits: the containers whose pick up no other term counts,
+    // neither goal objects of the same goals nor tools.
     std::vector<uint32_t> forced_pours;
+    uint32_t pick_bits = 0;
     std::vector<std::vector<uint8_t>> without_pours;  // per pour container: distance with its pours taken away
     std::vector<bool> goal;         // abstract nodes where this scene's targets on it hold
     std::vector<bool> may_end_in;   // per entity: the place of some goal node
@@ -184,7 +187,7 @@ class OfflinePlanner {
   std::vector<EntityId> hands_;
   std::vector<std::vector<uint16_t>> tool_use_for_value_;  // per declared attribute, per value
   std::vector<bool> tool_use_;                             // per use: some value needs a held tool of it
-  std::vector<EntityId> pour_containers_;                  // containers no tool use is, at most 32
+  std::vector<EntityId> pour_containers_;                  // the first 32 containers
   std::vector<uint32_t> pour_container_bit_;               // per entity: its bit in forced_pours, or 0
   // Per object, per abstract node: the nodes with an edge into it; empty for untargeted objects.
   std::vector<std::vector<std::vector<Edge>>> edges_into_;
