@@ -68,6 +68,7 @@ OfflinePlanner::OfflinePlanner(const World& world, const Targets& targets, Plann
   pour_needs_pick_ = contents_move_from_hand_;
   for (const CompiledMotion& motion : world.motions())
     for (const CompiledEffect& effect : motion.effects) {
+      if (effect.variable != motion.effects.front().variable) one_variable_a_motion_ = false;
       if (effect.attribute != AttributeCode::Place) continue;
       const bool reached = effect.value.variable >= 0
                                ? std::any_of(motion.conditions.begin(), motion.conditions.end(),
@@ -847,7 +848,8 @@ unsigned OfflinePlanner::heuristic(const State& state, size_t first, size_t last
   // Containers to pick up: those sealing an object now, or the pours one object's way needs.
   unsigned picks = std::max({static_cast<unsigned>(sealed), pour_picks, static_cast<unsigned>(std::popcount(forced_picks))});
   // A pour empties one container, a stir (Mix, Cook) moves nothing: they are different actions.
-  shared_largest = std::max(shared_largest, static_cast<unsigned>(std::popcount(forced_pours)) + stirs_largest);
+  if (one_variable_a_motion_)
+    shared_largest = std::max(shared_largest, static_cast<unsigned>(std::popcount(forced_pours)) + stirs_largest);
   for (size_t m = 0; m < missing; ++m)
     if (std::none_of(goals.begin(), goals.end(), [&](const ObjectGoal& goal) {
           return world.entities()[goal.object + world.first_object()].use == missing_uses[m];

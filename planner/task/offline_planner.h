@@ -1,33 +1,52 @@
 // OfflinePlanner: the default task planner; deterministic, no network. It searches over the motion
 // library from the start state through the targets of every relevant scene in order (a scene counts
 // as reached as soon as its targets hold) and fills the steps a video omits (cutting the onion) on
-// the way. The search is A* with an admissible, consistent heuristic: the largest, over the targeted
-// objects, of the object's own distance to its targets in a relaxation of the library (conditions
-// on other things' state dropped; a hand's reach of a region kept, as the environment fixes it),
-// plus the tool picks, the pick of a container the object can leave only with (and the hand to
-// free for them) that no object's distance counts. Ties among equally short ways prefer end
-// states closer to the later targets (Lookahead, Joint). The same relaxation through the targets
-// of ALL remaining scenes is the dead-end test: a state in which some object can no longer reach a later target
-// (onion mixed with the sauce although the last scene wants it cut) is cut, so an early choice that
-// makes a later scene impossible is never kept. What is proven:
-//   Lookahead (default): each scene's steps are the fewest from the previous scene's end state among
-//     the end states that pass the dead-end test (backtracking to the scene's next end state when a
-//     later scene still fails, or exceeds its share, 1 / (max_backtracks + 1), of the budget left).
-//     The recipe as a whole is not proven shortest.
-//   Joint: one A* over (state, scenes reached): the fewest actions for the whole recipe; its cost
-//     grows quickly with plan length (onion salad, 17 steps: ~0.5 M states), so it suits short
-//     recipes and checks Lookahead: on beef stir fry, scrambled egg and onion salad both give plans
-//     of the same length; on tomato salad Joint needs 9 steps where Lookahead takes 12.
+// the way. Every search is A* with an admissible heuristic, the largest of three lower bounds built
+// on a relaxation of the library per targeted object (conditions on other things' state dropped; a
+// hand's reach of a region kept, as the environment fixes it), each object's distance to its
+// targets through the scenes in order:
+//   - one object's own actions, plus the tool picks and the pick of a container it can leave only
+//     with (and the hand to free for them) that no object's distance counts;
+//   - additive: the actions of every object that change it alone (Pick, Place, Cut: none changes
+//     two objects, so they add up), the picks of tools and containers no target names, and the
+//     shared actions (Pour, Mix, Cook), at least those of one object and at least one pour per
+//     container some object must be poured out of on every way (the board under the cut onion)
+//     plus one object's stirs;
+//   - hands: a hand holds one thing, so the puts are at least the picks less the hands empty now.
+// Each bound is checked against the library at load (one thing a hand, pours from a hand, nothing
+// put into a held container, a motion's effects on one thing or its contents) and left out where
+// the library breaks its premise. The heuristic is
+// not always consistent, so a state is opened again when a shorter way to it turns up. Ties among
+// equally short ways prefer end states closer to the later targets. The same relaxation through
+// the targets of ALL remaining scenes is the dead-end test: a state in which some object can no
+// longer reach a later target (onion mixed with the sauce although the last scene wants it cut) is
+// cut, so an early choice that makes a later scene impossible is never kept. Modes:
+//   Shortest (default): the Lookahead plan, then one A* over (state, scenes reached) for a plan of
+//     fewer steps, with the Lookahead plan's length as the bound (f >= bound is cut) and
+//     proof_expansions states at most. If it finds one, that plan is returned; if it runs out of
+//     states below the bound, the Lookahead plan is the fewest actions for the whole recipe. Either
+//     way proven_shortest is set. If it runs out of budget, the Lookahead plan is returned with
+//     proven_shortest false and fewest_possible the largest f it took from the open list: no
+//     plan is shorter than that.
+//     Sample recipes: beef stir fry 9, onion salad 17, scrambled egg 17 and tomato salad 9 (where
+//     Lookahead alone takes 12) are proven; gyudon's 31 is not (no plan has fewer than 26).
+//     When Lookahead gives up, the joint search decides with the budget left.
+//   Lookahead: each scene's steps are the fewest from the previous scene's end state among the end
+//     states that pass the dead-end test (backtracking to the scene's next end state when a later
+//     scene still fails, or exceeds its share, 1 / (max_backtracks + 1), of the budget left). The
+//     recipe as a whole is not proven shortest.
+//   Joint: the same joint A* with no bound: the fewest actions for the whole recipe when it ends
+//     within max_expansions (proven_shortest), but slow on long recipes.
 //   Greedy: the baseline the paper's failure is shown with, scene by scene with no lookahead.
-// Both proofs hold among plans that bind only relevant things: the targets' objects and places,
-// what holds them, what is in a hand, the tools and containers whose use a needed motion demands,
-// and the machines of motions that set a wanted value; of the free regions (no target names them)
-// only those no other free region dominates are destinations (one reached by more hands, or by
-// the same hands and first by name). Other ties go to the earlier motion in the library, then to
-// a thing's own region in the kitchen file as its destination (the board goes back to the
-// Workspace), then to regions before containers, then to things by name. When no plan exists it
-// says which scene's targets are unreachable and why; limit_reached marks a "no plan" that is not proven
-// (the expansion budget or the backtracks ran out).
+// Proofs hold among plans that bind only relevant things: the targets' objects and places, what
+// holds them, what is in a hand, the tools and containers whose use a needed motion demands, and
+// the machines of motions that set a wanted value; of the free regions (no target names them) only
+// those no other free region dominates are destinations (one reached by more hands, or by the same
+// hands and first by name); and among plans of at most max_depth steps. Other ties go to the
+// earlier motion in the library, then to a thing's own region in the kitchen file as its
+// destination (the board goes back to the Workspace), then to regions before containers, then to
+// things by name. When no plan exists it says which scene's targets are unreachable and why;
+// limit_reached marks a "no plan" that is not proven (the expansion budget or the backtracks ran out).
 #pragma once
 
 #include <array>
@@ -56,7 +75,7 @@ struct PlanResult {
   size_t expansions = 0, generated = 0;
   bool limit_reached = false;   // gave up at a setting, so "no plan" is not proven
   bool proven_shortest = false;  // no plan has fewer steps (Shortest, Joint)
-  size_t fewest_possible = 0;    // proven: no plan has fewer steps (Shortest, Joint; 0 = not known)
+  size_t fewest_possible = 0;    // proven: no plan has fewer steps than this (Shortest, Joint; 0 = not known)
   int failed_scene = 0;         // 1-based targets scene that could not be reached, 0 when solved
   std::string reason;           // why not, in words
 };
@@ -165,7 +184,7 @@ class OfflinePlanner {
   unsigned future_cost(const State& state, size_t scene) const;
   // A* from `start` (at scene `first`) until scene `last` is reached in a state not in `excluded`,
   // by a plan of fewer than `bound` actions. prune_dead_ends: cut states from which some later
-  // scene is unreachable. fewest_possible: the least f ever taken from the open list, or `bound`
+  // scene is unreachable. fewest_possible: the largest f taken from the open list, or `bound`
   // when the search ran out of states; with last = all scenes, no plan is shorter.
   PlanResult search(const State& start, size_t first, size_t last, bool prune_dead_ends,
                     const std::vector<State>& excluded, size_t budget, unsigned bound) const;
@@ -201,6 +220,9 @@ class OfflinePlanner {
   // and nothing held stands in a region): so every pour out of a container after the object went
   // in needs its own pick of that container.
   bool pour_needs_pick_ = true;
+  // Every motion's effects are on one variable (or its contents): then an action pours out of one
+  // container at most, and a pour is no stir of other things.
+  bool one_variable_a_motion_ = true;
   // A hand holds one thing: every motion that puts a thing into a hand needs it empty, and only a
   // motion of the held thing itself takes it out. So the puts are at least the picks less the
   // hands empty now.
