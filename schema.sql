@@ -1,48 +1,55 @@
 -- foonkb knowledge base schema. The whole schema is this file; PRAGMA user_version is its version.
 -- Identity: the `key` columns of state and object_node hold the canonical keys computed in
 -- src/model/identity.cpp; functional_unit.key spells the same unit identity in row ids (see there).
--- The unique indexes on them make de-duplication exact. Kept close to standard SQL so that the same
+-- The unique indexes on them make de-duplication exact. Every index that is not a primary key is a
+-- named CREATE INDEX, so that a bulk merge into an empty database can build them after the rows
+-- (src/store/store.cpp, "deferred indexes"); only source keeps its inline UNIQUE, which every
+-- merge needs. Kept close to standard SQL so that the same
 -- tables and named queries can move to PostgreSQL (INSERT ... ON CONFLICT works in both).
 
 -- Vocabularies. Object labels also name ingredients and related objects.
 -- foon_id: the dataset's numeric O/S/M id, first one seen (an attribute, never identity).
 CREATE TABLE object_label (
   id      INTEGER PRIMARY KEY,
-  label   TEXT NOT NULL UNIQUE,
+  label   TEXT NOT NULL,
   foon_id INTEGER
 );
+CREATE UNIQUE INDEX object_label_by_label ON object_label(label);
 CREATE TABLE state_label (
   id      INTEGER PRIMARY KEY,
-  label   TEXT NOT NULL UNIQUE,
+  label   TEXT NOT NULL,
   foon_id INTEGER
 );
+CREATE UNIQUE INDEX state_label_by_label ON state_label(label);
 CREATE TABLE motion_label (
   id      INTEGER PRIMARY KEY,
-  label   TEXT NOT NULL UNIQUE,
+  label   TEXT NOT NULL,
   foon_id INTEGER
 );
+CREATE UNIQUE INDEX motion_label_by_label ON motion_label(label);
 
 -- A full state: label, optional ingredient set, optional related object.
 CREATE TABLE state (
   id             INTEGER PRIMARY KEY,
   state_label_id INTEGER NOT NULL REFERENCES state_label(id),
   related_id     INTEGER REFERENCES object_label(id),
-  key            TEXT NOT NULL UNIQUE
+  key            TEXT NOT NULL
 );
+CREATE UNIQUE INDEX state_by_key ON state(key);
 CREATE TABLE state_ingredient (
   state_id        INTEGER NOT NULL REFERENCES state(id),
   object_label_id INTEGER NOT NULL REFERENCES object_label(id),
   PRIMARY KEY (state_id, object_label_id)
 ) WITHOUT ROWID;
 
--- Object node = object label + set of states. level2_key: label + state labels (reference level 2;
--- not indexed: goal matching runs on the loaded universe, and every index slows bulk merges).
+-- Object node = object label + set of states. (No reference-level-2 key: goal matching runs on the
+-- loaded universe, which derives it from the states.)
 CREATE TABLE object_node (
   id              INTEGER PRIMARY KEY,
   object_label_id INTEGER NOT NULL REFERENCES object_label(id),
-  key             TEXT NOT NULL UNIQUE,
-  level2_key      TEXT NOT NULL
+  key             TEXT NOT NULL
 );
+CREATE UNIQUE INDEX object_node_by_key ON object_node(key);
 CREATE INDEX object_node_by_label ON object_node(object_label_id);
 CREATE TABLE object_node_state (
   object_node_id INTEGER NOT NULL REFERENCES object_node(id),
@@ -57,8 +64,9 @@ CREATE TABLE object_node_state (
 CREATE TABLE functional_unit (
   id              INTEGER PRIMARY KEY,
   motion_label_id INTEGER NOT NULL REFERENCES motion_label(id),
-  key             TEXT NOT NULL UNIQUE
+  key             TEXT NOT NULL
 );
+CREATE UNIQUE INDEX functional_unit_by_key ON functional_unit(key);
 CREATE TABLE unit_object (
   unit_id        INTEGER NOT NULL REFERENCES functional_unit(id),
   role           TEXT NOT NULL CHECK (role IN ('input', 'output')),
@@ -106,4 +114,4 @@ CREATE TABLE occurrence (
 ) WITHOUT ROWID;
 CREATE INDEX occurrence_by_unit ON occurrence(unit_id);
 
-PRAGMA user_version = 1;
+PRAGMA user_version = 2;

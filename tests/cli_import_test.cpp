@@ -155,6 +155,6 @@ TEST_CASE("a database of another schema version is refused with exit 2") {
   sqlite3_close(db);
   auto result = run_foonkb(folder, "--db kb.db stats");
   CHECK(result.exit_code == 2);
-  CHECK(contains(result.output, "kb.db: database schema version 7, but this foonkb reads version 1"));
+  CHECK(contains(result.output, "kb.db: database schema version 7, but this foonkb reads version 2"));
   CHECK(run_foonkb(folder, "--db kb.db import '" + testing::project_recipe("gyudon").string() + "'").exit_code == 2);
 }

@@ -1,10 +1,14 @@
 // Opening, transactions and merge. Merging is the hot path of import: every lookup goes through
 // a key->id cache first, and a database that was empty when the transaction began needs no
-// lookups at all (caches_complete), which is what makes bulk imports fast.
+// lookups at all (caches_complete). Such a bulk merge also builds the secondary and key indexes
+// only before commit, from the finished tables (deferred indexes): one sort per index instead of
+// a random B-tree insert per row. Uniqueness is kept by the caches meanwhile and checked again by
+// the unique indexes when they are built; a failure there rolls the whole transaction back.
 #include "src/store/store.h"
 
 #include <algorithm>
 #include <charconv>
+#include <map>
 
 #include "src/model/error.h"
 #include "src/model/identity.h"
@@ -58,6 +62,28 @@ void check_or_create_schema(Store::Impl& impl) {
                 {file});
 }
 
+// The explicit indexes by name, with their CREATE statements.
+std::map<std::string, std::string> index_definitions(Store::Impl& impl) {
+  std::map<std::string, std::string> definitions;
+  impl.statement("index_definitions").rows([&](sqlite::Statement& row) { definitions.emplace(row.text(0), row.text(1)); });
+  return definitions;
+}
+
+void defer_indexes(Store::Impl& impl) {
+  const auto before = index_definitions(impl);
+  impl.execute("bulk_indexes_drop");
+  const auto after = index_definitions(impl);
+  for (const auto& [name, definition] : before)
+    if (!after.count(name)) impl.deferred_indexes.push_back(definition);
+}
+
+// Database lookups need the indexes, so this runs before commit and whenever the caches are dropped.
+void build_deferred_indexes(Store::Impl& impl) {
+  std::vector<std::string> definitions;
+  definitions.swap(impl.deferred_indexes);
+  for (const std::string& definition : definitions) impl.database.execute(definition, "deferred index build");
+}
+
 }  // namespace
 
 Store::Store(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -82,7 +108,10 @@ void Store::transaction(const std::function<void()>& work) {
     const int64_t version = impl.statement("data_version").find_integer().value_or(0);
     if (version != impl.data_version) impl.drop_caches();
     impl.data_version = version;
-    if (impl.objects.empty()) impl.caches_complete = impl.statement("object_node_count").find_integer() == 0;
+    if (impl.objects.empty()) {
+      impl.caches_complete = impl.statement("object_node_count").find_integer() == 0;
+      if (impl.caches_complete) defer_indexes(impl);  // rebuilding them costs only this transaction's rows
+    }
   } else {
     impl.execute("savepoint_begin");
   }
@@ -96,6 +125,10 @@ void Store::transaction(const std::function<void()>& work) {
       impl.execute(outermost ? "transaction_rollback" : "savepoint_rollback");
     } catch (...) {  // SQLite may have rolled back already; the first error is the one to report
     }
+    if (outermost)
+      impl.deferred_indexes.clear();  // the rollback restored them
+    else
+      build_deferred_indexes(impl);  // the rest of the transaction looks keys up in the database
     throw;
   }
   --impl.depth;
@@ -104,9 +137,11 @@ void Store::transaction(const std::function<void()>& work) {
     return;
   }
   try {
+    build_deferred_indexes(impl);
     impl.execute("transaction_commit");
   } catch (...) {
     impl.drop_caches();
+    impl.deferred_indexes.clear();
     try {
       impl.execute("transaction_rollback");
     } catch (...) {
@@ -152,11 +187,12 @@ class Merger {
   }
 
   int64_t state_id(const State& state) {
-    return find_or_insert(impl_, impl_.states, state_key(state), "state_find", [&] {
+    const std::string key = state_key(state);
+    return find_or_insert(impl_, impl_.states, key, "state_find", [&] {
       const int64_t label = label_id(kStateLabels, state.label, state.foon_id);
       auto& insert = impl_.statement("state_insert").start().bind(1, label);
       if (!state.related.empty()) insert.bind(2, label_id(kObjectLabels, state.related, -1));
-      insert.bind(3, state_key(state)).run();
+      insert.bind(3, key).run();
       const int64_t id = impl_.database.last_insert_id();
       for (const std::string& ingredient : state.ingredients)  // a set: canonicalize made it unique
         impl_.statement("state_ingredient_insert").start().bind(1, id).bind(2, label_id(kObjectLabels, ingredient, -1)).run();
@@ -165,7 +201,8 @@ class Merger {
   }
 
   int64_t object_id(const ObjectNode& node) {
-    return find_or_insert(impl_, impl_.objects, object_key(node), "object_node_find", [&] {
+    const std::string key = object_key(node);
+    return find_or_insert(impl_, impl_.objects, key, "object_node_find", [&] {
       const int64_t label = label_id(kObjectLabels, node.label, node.foon_id);
       std::vector<int64_t> states;
       states.reserve(node.states.size());
@@ -173,8 +210,7 @@ class Merger {
       impl_.statement("object_node_insert")
           .start()
           .bind(1, label)
-          .bind(2, object_key(node))
-          .bind(3, object_key(node, ReferenceLevel::States))
+          .bind(2, key)
           .run();
       const int64_t id = impl_.database.last_insert_id();
       for (int64_t state : states) impl_.statement("object_node_state_insert").start().bind(1, id).bind(2, state).run();

@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <vector>
 
 #include "src/store/queries.h"
 #include "src/store/sqlite.h"
@@ -53,6 +54,9 @@ struct Store::Impl {
   std::map<std::string, sqlite::Statement, std::less<>> statements;
   Cache object_labels, state_labels, motion_labels, states, objects, units;
   bool caches_complete = false;  // the caches hold every row: a miss means "not in the database"
+  // CREATE statements of the indexes dropped for a bulk merge into an empty database (store.cpp):
+  // built again before the transaction commits, or at once when the caches stop being complete.
+  std::vector<std::string> deferred_indexes;
   int64_t data_version = -1;     // PRAGMA data_version when the caches were last known valid
   int depth = 0;                 // transaction nesting: 0 none, 1 transaction, >1 savepoints
 };
