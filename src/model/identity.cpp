@@ -1,6 +1,7 @@
 #include "src/model/identity.h"
 
 #include <algorithm>
+#include <array>
 
 namespace foonkb {
 namespace {
@@ -8,11 +9,22 @@ namespace {
 // Characters that separate parts of a key; inside labels they are escaped with '\'.
 constexpr std::string_view kSeparators = "\\|;{}[],&#:";
 
+// A table, not a search of kSeparators per character: keys are made for every object of every merge.
+constexpr std::array<bool, 256> kIsSeparator = [] {
+  std::array<bool, 256> table{};
+  for (char c : kSeparators) table[static_cast<unsigned char>(c)] = true;
+  return table;
+}();
+
 void append_escaped(std::string& out, std::string_view label) {
-  for (char c : label) {
-    if (kSeparators.find(c) != std::string_view::npos) out += '\\';
-    out += c;
+  size_t plain = 0;  // label[plain..at) has no separator
+  for (size_t at = 0; at < label.size(); ++at) {
+    if (!kIsSeparator[static_cast<unsigned char>(label[at])]) continue;
+    out.append(label, plain, at - plain);
+    out += '\\';
+    plain = at;
   }
+  out.append(label, plain);
 }
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
@@ -66,11 +78,16 @@ void canonicalize(State& state) {
 void canonicalize(ObjectNode& node) {
   node.label = normalize_label(node.label);
   for (State& state : node.states) canonicalize(state);
-  std::sort(node.states.begin(), node.states.end(),
-            [](const State& a, const State& b) { return state_key(a) < state_key(b); });
-  node.states.erase(std::unique(node.states.begin(), node.states.end(),
-                                [](const State& a, const State& b) { return state_key(a) == state_key(b); }),
-                    node.states.end());
+  if (node.states.size() < 2) return;
+  // Each key made once, not once per comparison: canonicalize runs for every object of every merge.
+  std::vector<std::pair<std::string, State>> keyed;
+  keyed.reserve(node.states.size());
+  for (State& state : node.states) keyed.emplace_back(state_key(state), std::move(state));
+  std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  keyed.erase(std::unique(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first == b.first; }),
+              keyed.end());
+  node.states.clear();
+  for (auto& [key, state] : keyed) node.states.push_back(std::move(state));
 }
 
 void canonicalize(FunctionalUnit& unit) {
@@ -79,10 +96,11 @@ void canonicalize(FunctionalUnit& unit) {
   for (UnitObject& object : unit.outputs) canonicalize(object.node);
 }
 
-std::string state_key(const State& state, ReferenceLevel level) {
-  std::string key;
+namespace {
+
+void append_state_key(std::string& key, const State& state, ReferenceLevel level) {
   append_escaped(key, state.label);
-  if (level != ReferenceLevel::Full) return key;
+  if (level != ReferenceLevel::Full) return;
   if (!state.ingredients.empty()) {
     key += '{';
     for (size_t i = 0; i < state.ingredients.size(); ++i) {
@@ -96,6 +114,13 @@ std::string state_key(const State& state, ReferenceLevel level) {
     append_escaped(key, state.related);
     key += ']';
   }
+}
+
+}  // namespace
+
+std::string state_key(const State& state, ReferenceLevel level) {
+  std::string key;
+  append_state_key(key, state, level);
   return key;
 }
 
@@ -103,10 +128,17 @@ std::string object_key(const ObjectNode& node, ReferenceLevel level) {
   std::string key;
   append_escaped(key, node.label);
   if (level == ReferenceLevel::Label) return key;
+  if (level == ReferenceLevel::Full) {  // the states are already sorted and unique: no copies to sort
+    for (const State& state : node.states) {
+      key += '|';
+      append_state_key(key, state, level);
+    }
+    return key;
+  }
   std::vector<std::string> states;
   states.reserve(node.states.size());
   for (const State& state : node.states) states.push_back(state_key(state, level));
-  if (level == ReferenceLevel::States) sort_unique(states);  // at level 3 already sorted and unique
+  sort_unique(states);
   for (const std::string& state : states) {
     key += '|';
     key += state;
