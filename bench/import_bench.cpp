@@ -1,7 +1,8 @@
 // Import+merge speed: the FOON corpus ($FOON_CORPUS_DIR, else ./data/foon) read and merged into a
 // fresh database, then synthetic universes x10, x100, x1000 the corpus (bench/synthetic_corpus.h)
 // merged in one transaction each. Usage: import_bench [largest multiple, default 1000].
-// One line per figure; peak memory from getrusage.
+// One line per figure; peak memory from getrusage. The synthetic figures time reading the copies
+// and merging them, commit included; making each copy (before it is merged) is timed apart.
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -91,15 +92,24 @@ int main(int argc, char** argv) {
     auto store = Store::open(fresh_database(work, std::to_string(copies) + "x"));
     const auto start = Clock::now();
     const double cpu_start = cpu_seconds();
+    double generation = 0, generation_cpu = 0;  // making the copies, not part of the merge figures
     size_t units = 0;
     store.transaction([&] {
-      for (size_t k = 0; k < copies; ++k)  // copy by copy, so that memory holds one copy only
-        for (const Recipe& recipe : bench::synthetic_copy(recipes, shared, k)) units += store.merge(recipe).units_seen;
-    });
-    const double elapsed = seconds_since(start), cpu = cpu_seconds() - cpu_start;
+      for (size_t k = 0; k < copies; ++k) {  // copy by copy, so that memory holds one copy only
+        const auto generation_start = Clock::now();
+        const double generation_cpu_start = cpu_seconds();
+        const std::vector<Recipe> copy = bench::synthetic_copy(recipes, shared, k);
+        generation += seconds_since(generation_start);
+        generation_cpu += cpu_seconds() - generation_cpu_start;
+        for (const Recipe& recipe : copy) units += store.merge(recipe).units_seen;
+      }
+    });  // the commit, with its index builds, is part of the merge
+    const double elapsed = seconds_since(start) - generation, cpu = cpu_seconds() - cpu_start - generation_cpu;
     const StoreStats stats = store.stats(0);
-    std::printf("x%zu merge: %zu units (%zu distinct, %zu object nodes) in %.3f s wall, %.3f s cpu (%.0f units/s wall, %.0f units/s cpu)\n",
-                copies, units, stats.units, stats.object_nodes, elapsed, cpu, units / elapsed, units / cpu);
+    std::printf("x%zu merge: %zu units (%zu distinct, %zu object nodes) in %.3f s wall, %.3f s cpu (%.0f units/s wall, %.0f units/s cpu); "
+                "making the copies took another %.3f s wall, %.3f s cpu\n",
+                copies, units, stats.units, stats.object_nodes, elapsed, cpu, units / elapsed, units / cpu, generation,
+                generation_cpu);
   }
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
