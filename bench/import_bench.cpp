@@ -94,11 +94,12 @@ int main(int argc, char** argv) {
     const double cpu_start = cpu_seconds();
     double generation = 0, generation_cpu = 0;  // making the copies, not part of the merge figures
     size_t units = 0;
+    std::vector<Recipe> copy;
     store.transaction([&] {
       for (size_t k = 0; k < copies; ++k) {  // copy by copy, so that memory holds one copy only
         const auto generation_start = Clock::now();
         const double generation_cpu_start = cpu_seconds();
-        const std::vector<Recipe> copy = bench::synthetic_copy(recipes, shared, k);
+        copy = bench::synthetic_copy(recipes, shared, k);  // freeing the previous copy is timed here too
         generation += seconds_since(generation_start);
         generation_cpu += cpu_seconds() - generation_cpu_start;
         for (const Recipe& recipe : copy) units += store.merge(recipe).units_seen;
