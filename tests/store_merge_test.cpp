@@ -33,7 +33,74 @@ void set_user_version(const std::filesystem::path& path, int version) {
   sqlite3_close(db);
 }
 
+// "name: CREATE ..." of every index of the file, by name.
+std::string index_definitions(const std::filesystem::path& path) {
+  sqlite3* db = nullptr;
+  sqlite3_open_v2(path.string().c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
+  std::string text;
+  auto append = [](void* out, int, char** values, char**) {
+    *static_cast<std::string*>(out) += std::string(values[0]) + ": " + (values[1] ? values[1] : "(implicit)") + "\n";
+    return 0;
+  };
+  sqlite3_exec(db, "SELECT name, sql FROM sqlite_schema WHERE type = 'index' ORDER BY name", append, &text, nullptr);
+  sqlite3_close(db);
+  return text;
+}
+
+// The first value `sql` gives, or "error" when it fails.
+std::string first_value(const std::filesystem::path& path, const std::string& sql) {
+  sqlite3* db = nullptr;
+  sqlite3_open(path.string().c_str(), &db);
+  std::string value;
+  auto keep = [](void* out, int, char** values, char**) {
+    *static_cast<std::string*>(out) = values[0] ? values[0] : "NULL";
+    return 1;  // one row is enough
+  };
+  const int code = sqlite3_exec(db, sql.c_str(), keep, &value, nullptr);
+  sqlite3_close(db);
+  return code == SQLITE_OK || code == SQLITE_ABORT ? value : "error";
+}
+
 }  // namespace
+
+TEST_CASE("a merge into an empty database builds its indexes before commit and still finds rows after a failed savepoint") {
+  const auto folder = testing::scratch_folder("store_deferred_indexes");
+  { Store::open(folder / "schema.db"); }
+  const std::string schema_indexes = index_definitions(folder / "schema.db");
+  CHECK(schema_indexes.find("object_node_by_key: CREATE UNIQUE INDEX") != std::string::npos);
+
+  const auto path = folder / "kb.db";
+  auto store = Store::open(path);
+  store.transaction([&] {
+    store.merge(recipe_from_text("a", kCut));
+    CHECK_THROWS(store.transaction([&] {  // drops the caches: later merges look keys up in the database
+      store.merge(recipe_from_text("d", "O20\tegg\t0\nM21\tcrack\nO20\tegg\t0\nS22\tcracked\n//\n"));
+      throw Error(ErrorKind::BadInput, "bad");
+    }));
+    const MergeReport b = store.merge(recipe_from_text("b", kFry));
+    CHECK(b.objects_new == 2);  // pan, fried onion in pan; sliced onion was found in the database
+    CHECK(b.units_new == 1);
+  });
+  CHECK(index_definitions(path) == schema_indexes);
+  CHECK(store.stats().units == 2);
+  CHECK(store.stats().object_nodes == 5);  // whole onion, knife, sliced onion, pan, fried onion
+  // The rebuilt unique indexes hold: a second row with a unit's key is refused.
+  CHECK(first_value(path, "INSERT INTO functional_unit (motion_label_id, key) SELECT motion_label_id, key FROM functional_unit LIMIT 1") == "error");
+  CHECK(first_value(path, "PRAGMA integrity_check") == "ok");
+
+  // A failed bulk merge leaves the empty database as it was, indexes included.
+  const auto failed = folder / "failed.db";
+  auto failing = Store::open(failed);
+  const std::string before = testing::database_dump(failed);
+  CHECK_THROWS(failing.transaction([&] {
+    failing.merge(recipe_from_text("a", kCut));
+    throw Error(ErrorKind::BadInput, "the next file is bad");
+  }));
+  CHECK(testing::database_dump(failed) == before);
+  CHECK(index_definitions(failed) == schema_indexes);
+  CHECK(failing.merge(recipe_from_text("a", kCut)).units_new == 1);
+  CHECK(index_definitions(failed) == schema_indexes);
+}
 
 TEST_CASE("a new file gets the schema, another schema version is refused naming file and versions") {
   const auto folder = testing::scratch_folder("store_version");
