@@ -84,6 +84,18 @@ void build_deferred_indexes(Store::Impl& impl) {
   for (const std::string& definition : definitions) impl.database.execute(definition, "deferred index build");
 }
 
+// At the start of a write transaction: are the caches still valid, are they complete, is this a bulk merge?
+void begin_caches(Store::Impl& impl) {
+  // Another connection's commit makes cached ids stale (its rows are unknown to the caches).
+  const int64_t version = impl.statement("data_version").find_integer().value_or(0);
+  if (version != impl.data_version) impl.drop_caches();
+  impl.data_version = version;
+  if (impl.objects.empty()) {
+    impl.caches_complete = impl.statement("object_node_count").find_integer() == 0;
+    if (impl.caches_complete) defer_indexes(impl);  // rebuilding them costs only this transaction's rows
+  }
+}
+
 }  // namespace
 
 Store::Store(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -102,21 +114,10 @@ Store Store::open(const std::filesystem::path& path) {
 void Store::transaction(const std::function<void()>& work) {
   Impl& impl = *impl_;
   const bool outermost = impl.depth == 0;
-  if (outermost) {
-    impl.execute("transaction_begin");
-    // Another connection's commit makes cached ids stale (its rows are unknown to the caches).
-    const int64_t version = impl.statement("data_version").find_integer().value_or(0);
-    if (version != impl.data_version) impl.drop_caches();
-    impl.data_version = version;
-    if (impl.objects.empty()) {
-      impl.caches_complete = impl.statement("object_node_count").find_integer() == 0;
-      if (impl.caches_complete) defer_indexes(impl);  // rebuilding them costs only this transaction's rows
-    }
-  } else {
-    impl.execute("savepoint_begin");
-  }
+  impl.execute(outermost ? "transaction_begin" : "savepoint_begin");
   ++impl.depth;
   try {
+    if (outermost) begin_caches(impl);
     work();
   } catch (...) {
     --impl.depth;
