@@ -3,8 +3,9 @@
 // database, loaded once (timed: store load, graph build, default kitchen), and then retrieval is
 // timed alone for every recipe's tagged goal with the default kitchen, both strategies: p50, p99
 // and max per goal. Universes with more goals than --sample are timed on an evenly spread sample.
-// One line per figure; peak memory (getrusage) after each universe.
-//   retrieval_bench [--largest 1000] [--sample 2000] [--work DIR]
+// One line per figure; peak memory (getrusage) after each universe. With --keep the databases stay
+// in the work folder and later runs reuse them (a database is renamed into place only when complete).
+//   retrieval_bench [--largest 1000] [--sample 2000] [--work DIR] [--keep]
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -53,17 +54,27 @@ std::vector<Recipe> read_corpus(const std::filesystem::path& folder) {
   return recipes;
 }
 
-void bench_universe(const std::vector<Recipe>& corpus, size_t copies, size_t sample, const std::filesystem::path& work) {
+void remove_database(const std::filesystem::path& database) {
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(database.string() + suffix);
+}
+
+void bench_universe(const std::vector<Recipe>& corpus, size_t copies, size_t sample, const std::filesystem::path& work,
+                    bool keep) {
   const std::string name = "x" + std::to_string(copies);
   const std::filesystem::path database = work / ("retrieval-" + name + ".db");
-  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(database.string() + suffix);
-  {
-    Store store = Store::open(database);
-    const std::set<std::string> shared = bench::shared_labels(corpus, 10);
-    store.transaction([&] {
-      for (size_t k = 0; k < copies; ++k)
-        for (const Recipe& recipe : bench::synthetic_copy(corpus, shared, k)) store.merge(recipe);
-    });
+  if (!keep || !std::filesystem::exists(database)) {
+    const std::filesystem::path partial = database.string() + ".partial";
+    remove_database(database);
+    remove_database(partial);
+    {
+      Store store = Store::open(partial);
+      const std::set<std::string> shared = bench::shared_labels(corpus, 10);
+      store.transaction([&] {
+        for (size_t k = 0; k < copies; ++k)
+          for (const Recipe& recipe : bench::synthetic_copy(corpus, shared, k)) store.merge(recipe);
+      });
+    }
+    std::filesystem::rename(partial, database);
   }
 
   auto start = Clock::now();
@@ -110,18 +121,20 @@ void bench_universe(const std::vector<Recipe>& corpus, size_t copies, size_t sam
                 percentile(milliseconds, 1.0), goals.size(), all_goals, units, no_tree);
   }
   std::printf("%s peak memory so far: %.1f MiB\n", name.c_str(), peak_mebibytes());
-  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(database.string() + suffix);
+  if (!keep) remove_database(database);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   size_t largest = 1000, sample = 2000;
+  bool keep = false;
   std::filesystem::path work = std::filesystem::temp_directory_path();
   CLI::App app("Task-tree retrieval speed on the corpus and synthetic universes");
   app.add_option("--largest", largest, "largest synthetic multiple of the corpus (1, 10, 100, 1000)");
   app.add_option("--sample", sample, "goals timed per universe at most");
   app.add_option("--work", work, "folder for the benchmark databases");
+  app.add_flag("--keep", keep, "keep the databases and reuse those already in the work folder");
   CLI11_PARSE(app, argc, argv);
   std::filesystem::create_directories(work);
   std::filesystem::path corpus = "data/foon";
@@ -135,7 +148,7 @@ int main(int argc, char** argv) {
     const std::vector<Recipe> recipes = read_corpus(corpus);
     std::printf("corpus: %zu recipes from %s\n", recipes.size(), corpus.c_str());
     for (size_t copies : {size_t{1}, size_t{10}, size_t{100}, size_t{1000}})
-      if (copies <= largest) bench_universe(recipes, copies, sample, work);
+      if (copies <= largest) bench_universe(recipes, copies, sample, work, keep);
   } catch (const Error& error) {
     std::fprintf(stderr, "retrieval_bench: %s\n", error.what());
     return 1;

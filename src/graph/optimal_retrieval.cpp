@@ -7,11 +7,14 @@
 #include "src/graph/optimal_retrieval.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <queue>
-#include <unordered_map>
+#include <utility>
 
+#include "src/graph/flat_lists.h"
 #include "src/graph/greedy_retrieval.h"
 
 namespace foonkb {
@@ -21,57 +24,102 @@ constexpr double kUnreached = std::numeric_limits<double>::infinity();
 constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
 constexpr int kSharingRounds = 4;
 
+// Universe index -> dense local id (0, 1, 2... in the order keys arrive), by open addressing: a
+// cone is small next to the universe, and a node-based hash map costs cache misses per lookup.
+class LocalIds {
+ public:
+  // The id of `key` and whether it was new: a new key gets the next id.
+  std::pair<uint32_t, bool> emplace(size_t key) {
+    if (2 * (size_ + 1) > slots_.size()) grow();
+    Slot& slot = slots_[position(key)];
+    if (slot.key != kEmpty) return {slot.id, false};
+    slot = {static_cast<uint32_t>(key), size_};
+    return {size_++, true};
+  }
+  std::optional<uint32_t> find(size_t key) const {
+    if (slots_.empty()) return std::nullopt;
+    const Slot& slot = slots_[position(key)];
+    if (slot.key == kEmpty) return std::nullopt;
+    return slot.id;
+  }
+
+ private:
+  static constexpr uint32_t kEmpty = kNone;  // universe indices are below it (UniverseGraph checks)
+  struct Slot {
+    uint32_t key = kEmpty, id = 0;
+  };
+  // Where `key` is, or the empty slot where it would go (Fibonacci hashing, linear probing).
+  size_t position(size_t key) const {
+    const size_t mask = slots_.size() - 1;
+    size_t at = (key * 0x9E3779B97F4A7C15ull) >> shift_;
+    while (slots_[at].key != kEmpty && slots_[at].key != key) at = (at + 1) & mask;
+    return at;
+  }
+  void grow() {
+    std::vector<Slot> old = std::move(slots_);
+    slots_.assign(old.empty() ? 64 : 2 * old.size(), Slot{});
+    shift_ = 64 - std::countr_zero(slots_.size());
+    for (const Slot& slot : old)
+      if (slot.key != kEmpty) slots_[position(slot.key)] = slot;
+  }
+
+  std::vector<Slot> slots_;
+  int shift_ = 64;
+  uint32_t size_ = 0;
+};
+
 // The backward cone with dense local ids (objects and units numbered in breadth-first order).
 struct Cone {
-  std::vector<size_t> objects, units;                 // local id -> universe index
-  std::unordered_map<size_t, uint32_t> object_local;  // universe index -> local id
-  std::vector<std::vector<uint32_t>> consumers;       // local object -> local units using it
-  std::vector<std::vector<uint32_t>> inputs, outputs;  // local unit -> local objects
+  std::vector<size_t> objects, units;  // local id -> universe index
+  LocalIds object_local, unit_local;   // universe index -> local id
+  FlatLists inputs, outputs;           // local unit -> local objects
+  FlatLists consumers;                 // local object -> local units using it, ascending
 
   uint32_t object(size_t index) {
-    auto [found, inserted] = object_local.emplace(index, static_cast<uint32_t>(objects.size()));
-    if (inserted) {
-      objects.push_back(index);
-      consumers.emplace_back();
-    }
-    return found->second;
+    auto [local, inserted] = object_local.emplace(index);
+    if (inserted) objects.push_back(index);
+    return local;
   }
 };
 
 // Units more than `max_depth` units below the goal are left out: breadth-first order gives each
 // object its least depth, and a unit at depth d is in no tree cheaper than d times the least unit cost.
 Cone backward_cone(const RetrievalProblem& problem, size_t max_depth) {
-  const Universe& universe = problem.graph.universe();
+  const UniverseGraph& graph = problem.graph;
   Cone cone;
   for (size_t goal : problem.goals) cone.object(goal);
   std::vector<uint32_t> depth(cone.objects.size(), 0);  // per cone object: units between it and the goal
-  std::unordered_map<size_t, uint32_t> unit_local;
   for (size_t next = 0; next < cone.objects.size(); ++next) {
     const size_t object = cone.objects[next];
     if (problem.kitchen.has(object) || depth[next] >= max_depth) continue;
     const uint32_t unit_depth = depth[next] + 1;
-    problem.graph.for_each_producer(object, [&](size_t unit) {
-      auto [found, inserted] = unit_local.emplace(unit, static_cast<uint32_t>(cone.units.size()));
-      if (!inserted) return;
-      const uint32_t local = found->second;
+    for (uint32_t unit : graph.producers(object)) {
+      if (!cone.unit_local.emplace(unit).second) continue;
       cone.units.push_back(unit);
-      cone.inputs.emplace_back();
-      cone.outputs.emplace_back();
-      for (const UnitEdge& input : universe.units[unit].inputs) {
-        const uint32_t input_local = cone.object(input.object);
+      for (uint32_t input : graph.inputs(unit)) {
+        const uint32_t input_local = cone.object(input);
         if (input_local == depth.size()) depth.push_back(unit_depth);
-        cone.inputs[local].push_back(input_local);
-        cone.consumers[input_local].push_back(local);
+        cone.inputs.items.push_back(input_local);
       }
-    });
+      cone.inputs.close_list();
+    }
   }
   // Outputs outside the cone lead nowhere the goal needs and are not tracked; the cone is complete
   // only now, since an output can join it after its unit was seen.
-  for (uint32_t local = 0; local < cone.units.size(); ++local) {
-    for (const UnitEdge& output : universe.units[cone.units[local]].outputs)
-      if (auto found = cone.object_local.find(output.object); found != cone.object_local.end())
-        cone.outputs[local].push_back(found->second);
+  for (size_t unit : cone.units) {
+    for (uint32_t output : graph.outputs(unit))
+      if (auto found = cone.object_local.find(output)) cone.outputs.items.push_back(*found);
+    cone.outputs.close_list();
   }
+  // Consumers by counting: each object's units in ascending local id.
+  std::vector<uint32_t>& offsets = cone.consumers.offsets;
+  offsets.assign(cone.objects.size() + 1, 0);
+  for (uint32_t input : cone.inputs.items) ++offsets[input + 1];
+  for (size_t object = 0; object < cone.objects.size(); ++object) offsets[object + 1] += offsets[object];
+  cone.consumers.items.resize(cone.inputs.items.size());
+  std::vector<uint32_t> filled(offsets.begin(), offsets.end() - 1);
+  for (uint32_t unit = 0; unit < cone.units.size(); ++unit)
+    for (uint32_t input : cone.inputs.of(unit)) cone.consumers.items[filled[input]++] = unit;
   return cone;
 }
 
@@ -147,14 +195,14 @@ Search<Valuation> best_first(const RetrievalProblem& problem, const Cone& cone, 
   auto fire = [&](uint32_t unit) {
     search.fired_at[unit] = fired++;
     std::vector<const Value*> inputs;
-    for (uint32_t input : cone.inputs[unit]) inputs.push_back(&*search.value[input]);
+    for (uint32_t input : cone.inputs.of(unit)) inputs.push_back(&*search.value[input]);
     const Value value = valuation.combine(unit, problem.costs.of(universe.units[cone.units[unit]].motion), inputs);
-    for (uint32_t output : cone.outputs[unit]) offer(output, value);
+    for (uint32_t output : cone.outputs.of(unit)) offer(output, value);
   };
   for (uint32_t object = 0; object < object_count; ++object)
     if (problem.kitchen.has(cone.objects[object])) offer(object, Value{});
   for (uint32_t unit = 0; unit < unit_count; ++unit) {
-    waiting[unit] = static_cast<uint32_t>(cone.inputs[unit].size());
+    waiting[unit] = static_cast<uint32_t>(cone.inputs.of(unit).size());
     if (waiting[unit] == 0) fire(unit);
   }
   const size_t goal_count = problem.goals.size();  // the goals are cone objects 0 .. goal_count-1
@@ -167,7 +215,7 @@ Search<Valuation> best_first(const RetrievalProblem& problem, const Cone& cone, 
       search.reached = object;
       break;
     }
-    for (uint32_t unit : cone.consumers[object])
+    for (uint32_t unit : cone.consumers.of(object))
       if (--waiting[unit] == 0) fire(unit);
   }
   return search;
@@ -193,7 +241,7 @@ Found least_tree_cost(const RetrievalProblem& problem, const Cone& cone) {
     if (unit == kNone || chosen[unit]) continue;
     chosen[unit] = 1;
     units.push_back(unit);
-    pending.insert(pending.end(), cone.inputs[unit].begin(), cone.inputs[unit].end());
+    pending.insert(pending.end(), cone.inputs.of(unit).begin(), cone.inputs.of(unit).end());
   }
   return in_firing_order(cone, *search.reached, std::move(units), search.fired_at);
 }
@@ -229,8 +277,6 @@ std::optional<TaskTree> OptimalRetrieval::solve(const RetrievalProblem& problem)
   };
   // Set-additive costs, then again with the units of the best tree so far free, which steers every
   // object towards the units the tree already runs; a few rounds settle it.
-  std::unordered_map<size_t, uint32_t> unit_local;
-  for (uint32_t local = 0; local < cone.units.size(); ++local) unit_local.emplace(cone.units[local], local);
   std::vector<char> committed(cone.units.size(), 0);
   for (int round = 0; round < kSharingRounds; ++round) {
     Found shared = least_shared_cost(problem, cone, committed);
@@ -239,7 +285,7 @@ std::optional<TaskTree> OptimalRetrieval::solve(const RetrievalProblem& problem)
     keep_cheaper(tree(shared));
     if (round > 0 && best.cost >= before) break;
     std::fill(committed.begin(), committed.end(), 0);
-    for (size_t unit : best.units) committed[unit_local.at(unit)] = 1;
+    for (size_t unit : best.units) committed[*cone.unit_local.find(unit)] = 1;
   }
   if (greedy_tree) keep_cheaper(std::move(*greedy_tree));
   return best;

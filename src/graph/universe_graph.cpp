@@ -22,6 +22,19 @@ UniverseGraph::UniverseGraph(const Universe& universe)
     for (const UnitEdge& output : universe.units[unit].outputs)
       boost::add_edge(unit_vertex(unit), object_vertex(output.object), GraphEdge{output.in_motion}, graph_);
   }
+  if (boost::num_edges(graph_) > std::numeric_limits<uint32_t>::max())
+    throw Error(ErrorKind::Failed, "the universe has too many edges for the graph view");
+  for (size_t object = 0; object < universe.objects.size(); ++object) {
+    for (auto [edge, end] = boost::in_edges(object_vertex(object), graph_); edge != end; ++edge)
+      producers_.items.push_back(graph_[boost::source(*edge, graph_)].index);
+    producers_.close_list();
+  }
+  for (const UniverseUnit& unit : universe.units) {
+    for (const UnitEdge& input : unit.inputs) inputs_.items.push_back(static_cast<uint32_t>(input.object));
+    inputs_.close_list();
+    for (const UnitEdge& output : unit.outputs) outputs_.items.push_back(static_cast<uint32_t>(output.object));
+    outputs_.close_list();
+  }
 }
 
 std::span<const uint32_t> UniverseGraph::objects_labelled(const std::string& label) const {

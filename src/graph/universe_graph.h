@@ -2,7 +2,8 @@
 // functional units (a kind tells which); edges run object -> unit for a unit's inputs (with the
 // in-motion flag) and unit -> object for its outputs. Built once per Universe, with the indexes
 // retrieval needs ("units that make this node" are the in-edges of an object vertex), so that a
-// query touches only the part of the graph around its goal.
+// query touches only the part of the graph around its goal. Retrieval walks the same adjacency
+// through FlatLists: a walk over a large universe is bound by cache misses.
 #pragma once
 
 #include <boost/graph/adjacency_list.hpp>
@@ -12,6 +13,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "src/graph/flat_lists.h"
 #include "src/model/identity.h"
 #include "src/model/universe.h"
 
@@ -48,11 +50,14 @@ class UniverseGraph {
   GraphVertexId unit_vertex(size_t unit) const { return object_count() + unit; }
 
   // Units that have `object` among their outputs (the in-edges of its vertex), in ascending index.
+  std::span<const uint32_t> producers(size_t object) const { return producers_.of(object); }
   template <class Visit>
   void for_each_producer(size_t object, Visit visit) const {
-    for (auto [edge, end] = boost::in_edges(object_vertex(object), graph_); edge != end; ++edge)
-      visit(size_t{graph_[boost::source(*edge, graph_)].index});
+    for (uint32_t unit : producers(object)) visit(size_t{unit});
   }
+  // A unit's input and output object nodes, in the order of Universe::units[unit].
+  std::span<const uint32_t> inputs(size_t unit) const { return inputs_.of(unit); }
+  std::span<const uint32_t> outputs(size_t unit) const { return outputs_.of(unit); }
   // Units that have `object` among their inputs (the out-edges of its vertex), in ascending index.
   template <class Visit>
   void for_each_consumer(size_t object, Visit visit) const {
@@ -68,6 +73,7 @@ class UniverseGraph {
  private:
   const Universe& universe_;
   FoonGraph graph_;
+  FlatLists producers_, inputs_, outputs_;
   std::unordered_map<std::string, std::vector<uint32_t>> by_label_;
 };
 
