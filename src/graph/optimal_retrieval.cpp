@@ -74,6 +74,7 @@ struct Cone {
   LocalIds object_local, unit_local;   // universe index -> local id
   FlatLists inputs, outputs;           // local unit -> local objects
   FlatLists consumers;                 // local object -> local units using it, ascending
+  std::vector<double> unit_costs;      // local unit -> its cost (looked up once per query, not per use)
 
   uint32_t object(size_t index) {
     auto [local, inserted] = object_local.emplace(index);
@@ -96,6 +97,7 @@ Cone backward_cone(const RetrievalProblem& problem, size_t max_depth) {
     for (uint32_t unit : graph.producers(object)) {
       if (!cone.unit_local.emplace(unit).second) continue;
       cone.units.push_back(unit);
+      cone.unit_costs.push_back(problem.costs.of(graph.universe().units[unit].motion));
       for (uint32_t input : graph.inputs(unit)) {
         const uint32_t input_local = cone.object(input);
         if (input_local == depth.size()) depth.push_back(unit_depth);
@@ -132,8 +134,9 @@ struct TreeCost {
     double cost = 0;
     uint32_t via = kNone;  // the unit that makes the object; kNone for a kitchen item
   };
-  Value combine(uint32_t unit, double unit_cost, const std::vector<const Value*>& inputs) const {
-    Value value{unit_cost, unit};
+  const Cone& cone;
+  Value combine(uint32_t unit, const std::vector<const Value*>& inputs) const {
+    Value value{cone.unit_costs[unit], unit};
     for (const Value* input : inputs) value.cost += input->cost;
     return value;
   }
@@ -148,9 +151,8 @@ struct SharedCost {
     std::vector<uint32_t> units;  // cone units, sorted, no repeats
   };
   const Cone& cone;
-  const RetrievalProblem& problem;
   const std::vector<char>& committed;  // per cone unit: already in the tree being improved, so free
-  Value combine(uint32_t unit, double, const std::vector<const Value*>& inputs) const {
+  Value combine(uint32_t unit, const std::vector<const Value*>& inputs) const {
     Value value;
     value.units.push_back(unit);
     for (const Value* input : inputs) {
@@ -160,7 +162,7 @@ struct SharedCost {
       value.units.erase(std::unique(value.units.begin(), value.units.end()), value.units.end());
     }
     for (uint32_t member : value.units)
-      if (!committed[member]) value.cost += problem.costs.of(problem.graph.universe().units[cone.units[member]].motion);
+      if (!committed[member]) value.cost += cone.unit_costs[member];
     return value;
   }
 };
@@ -178,7 +180,6 @@ struct Search {
 template <class Valuation>
 Search<Valuation> best_first(const RetrievalProblem& problem, const Cone& cone, const Valuation& valuation) {
   using Value = typename Valuation::Value;
-  const Universe& universe = problem.graph.universe();
   const size_t object_count = cone.objects.size(), unit_count = cone.units.size();
   Search<Valuation> search{std::vector<std::optional<Value>>(object_count), std::vector<uint32_t>(unit_count, kNone)};
   std::vector<std::optional<Value>> offered(object_count);
@@ -186,6 +187,7 @@ Search<Valuation> best_first(const RetrievalProblem& problem, const Cone& cone, 
   using Entry = std::pair<double, uint32_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> frontier;
   uint32_t fired = 0;
+  std::vector<const Value*> inputs;  // of the unit firing, kept to reuse its storage
 
   auto offer = [&](uint32_t object, Value value) {
     if (search.value[object] || (offered[object] && value.cost >= offered[object]->cost)) return;
@@ -194,9 +196,9 @@ Search<Valuation> best_first(const RetrievalProblem& problem, const Cone& cone, 
   };
   auto fire = [&](uint32_t unit) {
     search.fired_at[unit] = fired++;
-    std::vector<const Value*> inputs;
+    inputs.clear();
     for (uint32_t input : cone.inputs.of(unit)) inputs.push_back(&*search.value[input]);
-    const Value value = valuation.combine(unit, problem.costs.of(universe.units[cone.units[unit]].motion), inputs);
+    const Value value = valuation.combine(unit, inputs);
     for (uint32_t output : cone.outputs.of(unit)) offer(output, value);
   };
   for (uint32_t object = 0; object < object_count; ++object)
@@ -231,7 +233,7 @@ Found in_firing_order(const Cone& cone, uint32_t goal, std::vector<uint32_t> uni
 
 // Knuth's least tree cost; the tree follows the chosen producers from the goal back to the kitchen.
 Found least_tree_cost(const RetrievalProblem& problem, const Cone& cone) {
-  const Search<TreeCost> search = best_first(problem, cone, TreeCost{});
+  const Search<TreeCost> search = best_first(problem, cone, TreeCost{cone});
   if (!search.reached) return std::nullopt;
   std::vector<char> chosen(cone.units.size(), 0);
   std::vector<uint32_t> pending{*search.reached}, units;
@@ -247,7 +249,7 @@ Found least_tree_cost(const RetrievalProblem& problem, const Cone& cone) {
 }
 
 Found least_shared_cost(const RetrievalProblem& problem, const Cone& cone, const std::vector<char>& committed) {
-  const Search<SharedCost> search = best_first(problem, cone, SharedCost{cone, problem, committed});
+  const Search<SharedCost> search = best_first(problem, cone, SharedCost{cone, committed});
   if (!search.reached) return std::nullopt;
   return in_firing_order(cone, *search.reached, search.value[*search.reached]->units, search.fired_at);
 }
