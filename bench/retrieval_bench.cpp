@@ -2,7 +2,8 @@
 // universes x10, x100, x1000 (bench/synthetic_corpus.h), the universe is merged into a fresh
 // database, loaded once (timed: store load, graph build, default kitchen), and then retrieval is
 // timed alone for every recipe's tagged goal with the default kitchen, both strategies: p50, p99
-// and max per goal. Universes with more goals than --sample are timed on an evenly spread sample.
+// and max per goal. Universes with more goals than --sample are timed on an evenly spread sample
+// that also steps through the corpus recipes (see bench_universe).
 // One line per figure; peak memory (getrusage) after each universe. With --keep the databases stay
 // in the work folder and later runs reuse them (a database is renamed into place only when complete).
 //   retrieval_bench [--largest 1000] [--sample 2000] [--work DIR] [--keep]
@@ -99,7 +100,9 @@ void bench_universe(const std::vector<Recipe>& corpus, size_t copies, size_t sam
   const size_t all_goals = goals.size();
   if (goals.size() > sample) {
     std::vector<size_t> spread;
-    for (size_t i = 0; i < sample; ++i) spread.push_back(goals[i * goals.size() / sample]);
+    // The goals come copy by copy, so a stride that is a multiple of the corpus size would time one
+    // recipe in many copies; moving one goal further at each step goes through the recipes too.
+    for (size_t i = 0; i < sample; ++i) spread.push_back(goals[(i * goals.size() / sample + i) % goals.size()]);
     goals = std::move(spread);
   }
   const UnitCosts costs;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <vector>
 
 #include "importers/foon_text.h"
 #include "src/graph/retrieval.h"
@@ -52,6 +53,15 @@ TEST_CASE("the peanut butter and jelly recipe alone: its four units, in its orde
   }
 }
 
+// What the optimal trees of the corpus goals cost (units, in recipe and goal order; 0 for a goal the
+// kitchen has) before the cone walked flat adjacency lists: that rewrite changed speed only, and so
+// must any later one that claims to.
+const std::vector<double> kRecordedOptimalCosts = {
+    7, 29, 12, 3, 32, 18, 12, 14, 14, 20, 38, 20, 17, 0, 9, 13, 9, 7, 12, 28, 18, 8, 28, 4, 6,
+    31, 31, 23, 19, 11, 15, 11, 11, 11, 20, 7, 18, 19, 19, 20, 20, 17, 16, 5, 11, 13, 20, 17, 8, 6,
+    15, 11, 18, 23, 16, 16, 19, 36, 13, 17, 25, 4, 13, 14, 42, 18, 13, 29, 31, 20, 15, 6, 27, 27, 10,
+    6, 8, 7, 8, 6, 27, 16, 34, 28, 25, 24, 21, 10, 10, 19, 34, 0, 12, 13, 29, 13, 26, 6, 7, 12};
+
 TEST_CASE("every tagged final product of the corpus: both strategies give an executable tree, optimal no larger") {
   const auto folder = corpus_folder();
   if (folder.empty()) {
@@ -63,6 +73,7 @@ TEST_CASE("every tagged final product of the corpus: both strategies give an exe
   const Kitchen kitchen = Kitchen::recipe_starts(graph);
   const auto greedy = make_retrieval_strategy("greedy"), optimal = make_retrieval_strategy("optimal");
   size_t goals = 0, smaller = 0, recipe_shorter = 0, greedy_units = 0, optimal_units = 0;
+  std::vector<double> optimal_costs;
   for (const UniverseRecipe& recipe : universe.recipes) {
     for (const RecipeGoal& goal : recipe.goals) {
       INFO(recipe.name << ": " << object_text(universe.objects[goal.object]));
@@ -73,6 +84,7 @@ TEST_CASE("every tagged final product of the corpus: both strategies give an exe
       CHECK(distinct(by_greedy.units).size() == by_greedy.units.size());
       CHECK(distinct(by_optimal.units).size() == by_optimal.units.size());
       CHECK(by_optimal.units.size() <= by_greedy.units.size());
+      optimal_costs.push_back(by_optimal.cost);
       // The recipe's own units make its goal too; the least tree cost does not always find as few
       // (see optimal_retrieval.h), and the figure is reported rather than asserted.
       recipe_shorter += distinct(recipe.units).size() < by_optimal.units.size();
@@ -83,6 +95,7 @@ TEST_CASE("every tagged final product of the corpus: both strategies give an exe
     }
   }
   CHECK(goals == 100);
+  CHECK(optimal_costs == kRecordedOptimalCosts);
   std::cout << "corpus retrieval: " << goals << " goals, greedy " << greedy_units << " units, optimal "
             << optimal_units << " units, optimal smaller for " << smaller << ", the recipe's own units fewer than optimal for "
             << recipe_shorter << "\n";

@@ -201,16 +201,30 @@ Search<Valuation> best_first(const RetrievalProblem& problem, const Cone& cone, 
     const Value value = valuation.combine(unit, inputs);
     for (uint32_t output : cone.outputs.of(unit)) offer(output, value);
   };
+  // Kitchen items cost nothing and settle first, in ascending local id as if they were queued; most
+  // of a cone's objects are kitchen items, so they are kept out of the heap. No offer can undercut
+  // one (costs are not negative), so their entries are never stale.
+  std::vector<uint32_t> kitchen;
   for (uint32_t object = 0; object < object_count; ++object)
-    if (problem.kitchen.has(cone.objects[object])) offer(object, Value{});
+    if (problem.kitchen.has(cone.objects[object])) {
+      kitchen.push_back(object);
+      offered[object] = Value{};
+    }
   for (uint32_t unit = 0; unit < unit_count; ++unit) {
     waiting[unit] = static_cast<uint32_t>(cone.inputs.of(unit).size());
     if (waiting[unit] == 0) fire(unit);
   }
   const size_t goal_count = problem.goals.size();  // the goals are cone objects 0 .. goal_count-1
-  while (!frontier.empty()) {
-    const auto [cost, object] = frontier.top();
-    frontier.pop();
+  size_t next_kitchen = 0;
+  while (next_kitchen < kitchen.size() || !frontier.empty()) {
+    Entry next;
+    if (next_kitchen < kitchen.size() && (frontier.empty() || Entry{0, kitchen[next_kitchen]} < frontier.top())) {
+      next = {0, kitchen[next_kitchen++]};
+    } else {
+      next = frontier.top();
+      frontier.pop();
+    }
+    const auto [cost, object] = next;
     if (search.value[object] || cost > offered[object]->cost) continue;
     search.value[object] = std::move(offered[object]);
     if (object < goal_count) {
