@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <sys/wait.h>
+#include <vector>
 
 #include "planner/motion/kitchen.h"
 #include "planner/motion/trajectory.h"
@@ -75,6 +76,15 @@ json& object_named(json& environment, const std::string& name) {
   return *found;
 }
 
+// The shipped kitchen with its Left storage moved to `center` and resized to `size`.
+json kitchen_with_left_storage(const std::vector<double>& center, const std::vector<double>& size) {
+  json environment = read_json(kEnvironment);
+  json& left_storage = environment["regions"][0];
+  REQUIRE(left_storage["name"] == "Left storage");
+  left_storage["center"] = center;
+  left_storage["size"] = size;
+  return environment;
+}
 // The largest joint change between two trajectory points.
 double joint_step(const std::vector<double>& a, const std::vector<double>& b) {
   double largest = 0;
@@ -250,13 +260,9 @@ TEST_CASE("motion command: the salads get a motion for every step in the shipped
 }
 
 TEST_CASE("motion command: a step without a motion is named in robot terms, exit 4, nothing written, placement search fixes it") {
-  json environment = read_json(kEnvironment);
-  // The onion out in the far corner of the table, beyond the left arm's reach.
+  // The onion out in the far corner of an enlarged Left storage, beyond the left arm's reach.
+  json environment = kitchen_with_left_storage({-0.55, 0.4, 0.005}, {0.4, 0.8, 0.01});
   object_named(environment, "onion")["position"] = {-0.7, 0.75, 0.01};
-  json& left_storage = environment["regions"][0];
-  REQUIRE(left_storage["name"] == "Left storage");
-  left_storage["center"] = {-0.55, 0.4, 0.005};
-  left_storage["size"] = {0.4, 0.8, 0.01};
   const std::filesystem::path kitchen = scratch("far_onion.json"), plan = scratch("pick_onion.plan.txt"),
                               out = scratch("far_onion.traj.json");
   write_text(kitchen, environment.dump(1));
@@ -284,14 +290,10 @@ TEST_CASE("motion command: a step without a motion is named in robot terms, exit
 }
 
 TEST_CASE("motion command: --find-placement moves two objects together when both block the plan") {
-  json environment = read_json(kEnvironment);
   // Onion and tomato both out in the far corner of an enlarged Left storage, beyond the left arm.
+  json environment = kitchen_with_left_storage({-0.55, 0.4, 0.005}, {0.4, 0.8, 0.01});
   object_named(environment, "onion")["position"] = {-0.7, 0.75, 0.01};
   object_named(environment, "tomato")["position"] = {-0.7, 0.62, 0.01};
-  json& left_storage = environment["regions"][0];
-  REQUIRE(left_storage["name"] == "Left storage");
-  left_storage["center"] = {-0.55, 0.4, 0.005};
-  left_storage["size"] = {0.4, 0.8, 0.01};
   const std::filesystem::path kitchen = scratch("far_onion_and_tomato.json"), plan = scratch("onion_and_tomato.plan.txt"),
                               out = scratch("onion_and_tomato.traj.json"), again = scratch("onion_and_tomato.again.traj.json");
   write_text(kitchen, environment.dump(1));
@@ -321,13 +323,9 @@ TEST_CASE("motion command: --find-placement moves two objects together when both
 }
 
 TEST_CASE("motion command: --find-placement moves a body out of the way so the object can take its slot") {
-  json environment = read_json(kEnvironment);
   // The Left storage cut down to a strip: its part within the left arm's reach is taken by the meat
   // tray and the rice bowl; the onion stands at the far end, out of reach.
-  json& left_storage = environment["regions"][0];
-  REQUIRE(left_storage["name"] == "Left storage");
-  left_storage["center"] = {-0.45, 0.55, 0.005};
-  left_storage["size"] = {0.2, 0.5, 0.01};
+  json environment = kitchen_with_left_storage({-0.45, 0.55, 0.005}, {0.2, 0.5, 0.01});
   object_named(environment, "onion")["position"] = {-0.45, 0.74, 0.01};
   object_named(environment, "meat tray")["position"] = {-0.45, 0.37, 0.01};
   object_named(environment, "rice bowl")["position"] = {-0.45, 0.55, 0.01};
