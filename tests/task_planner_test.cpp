@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "planner/task/offline_planner.h"
 #include "planner/task/validator.h"
 #include "src/model/error.h"
@@ -135,11 +137,14 @@ TEST_CASE("the default planner's plans: valid, as short as joint search's, and p
       CHECK(shortest.fewest_possible < shortest.plan.steps.size());
     }
   }
-  // Where joint search alone is quick, both give plans of the same length, proven.
+  // Where joint search alone is quick, both give plans of the same length, proven (scrambled egg
+  // needs a larger proof budget: about 3,300 states).
+  PlannerSettings larger_proof;
+  larger_proof.proof_expansions = 5'000;
   for (const std::string name : {"beef_stir_fry", "scrambled_egg", "tomato_salad"}) {
     INFO(name);
     const Targets targets = k.recipe(name);
-    const PlanResult shortest = OfflinePlanner(k.world, targets).plan();
+    const PlanResult shortest = OfflinePlanner(k.world, targets, larger_proof).plan();
     const PlanResult joint = OfflinePlanner(k.world, targets, mode(PlannerSettings::Mode::Joint)).plan();
     REQUIRE(joint.solved);
     CHECK(joint.proven_shortest);
@@ -234,4 +239,26 @@ TEST_CASE("a search cut short by its budget says that no plan is not proven") {
   CHECK(result.limit_reached);
   CHECK(result.expansions <= 50 + targets.scenes.size());
   CHECK(result.reason.find("search limit of 50 states") != std::string::npos);
+}
+
+TEST_CASE("a container's own pick may also pour out what is in it: the heuristic counts that pick once") {
+  // The meat tray goes to the Workspace (scene 1), the beef into the rice bowl (scene 2). Picked
+  // once, the tray pours the beef out on its way: 3 steps, both scenes reached by the last.
+  Kitchen k;
+  const Targets targets = Targets::parse(nlohmann::json::parse(R"({
+    "recipe": "tray_and_beef", "title": "tray and beef",
+    "scenes": [
+      {"subtitle": "", "description": "the meat tray to the Workspace", "start": 0, "end": 1, "relevant": true,
+       "targets": [{"object": "meat tray", "place": "Workspace"}]},
+      {"subtitle": "", "description": "the beef into the rice bowl", "start": 1, "end": 2, "relevant": true,
+       "targets": [{"object": "beef", "place": "rice bowl"}]}]})"),
+                                         "tray_and_beef", k.library);
+  for (const PlannerSettings::Mode which : {PlannerSettings::Mode::Shortest, PlannerSettings::Mode::Joint}) {
+    const PlanResult result = OfflinePlanner(k.world, targets, mode(which)).plan();
+    REQUIRE(result.solved);
+    CHECK(result.proven_shortest);
+    CHECK(result.plan.steps.size() == 3);
+    CHECK(has_step(result.plan, "Pour | meat tray | Left hand | rice bowl", k.library));
+    CHECK(k.validator.validate(result.plan).ok());
+  }
 }

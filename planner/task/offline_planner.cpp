@@ -227,19 +227,25 @@ OfflinePlanner::OfflinePlanner(const World& world, const Targets& targets, Plann
     }
     scenes_.push_back(std::move(compiled));
   }
-  // Chains, from the last scene backwards: an object's distance through its targets of scene s and
-  // then of every later scene, in order (each later target must hold at its own scene's end).
-  std::vector<bool> chain_objects(world.entities().size(), false);
-  for (size_t s = scenes_.size(); s-- > 0;) {
-    std::vector<ObjectGoal> chain = s + 1 < scenes_.size() ? scenes_[s + 1].chain : std::vector<ObjectGoal>{};
-    for (const ObjectGoal& goal : scenes_[s].goals) chain_objects[world.first_object() + goal.object] = true;
-    for (const ObjectGoal& goal : scenes_[s].goals) {
-      auto later = std::find_if(chain.begin(), chain.end(), [&](const ObjectGoal& item) { return item.object == goal.object; });
-      ObjectGoal linked =
-          costs_to(goal.object, goal.goal, goal.may_end_in, later != chain.end() ? &*later : nullptr, chain_objects);
-      if (later != chain.end()) *later = std::move(linked);
-      else chain.push_back(std::move(linked));
-    }
+  // Chains: an object's distance through its targets of scene s and then of every later scene, in
+  // order (each later target must hold at its own scene's end), built from the last scene back to s.
+  // Each chain is built anew with the goal objects of all the scenes it spans: the pours out of a
+  // container and its picks are counted apart from the container's own way only when the container
+  // is no goal object of the chain, since its own way may already hold those picks (the meat tray
+  // picked to go to the Workspace pours the beef out on the way).
+  for (size_t s = 0; s < scenes_.size(); ++s) {
+    std::vector<bool> chain_objects(world.entities().size(), false);
+    for (size_t later = s; later < scenes_.size(); ++later)
+      for (const ObjectGoal& goal : scenes_[later].goals) chain_objects[world.first_object() + goal.object] = true;
+    std::vector<ObjectGoal> chain;
+    for (size_t from = scenes_.size(); from-- > s;)
+      for (const ObjectGoal& goal : scenes_[from].goals) {
+        auto later = std::find_if(chain.begin(), chain.end(), [&](const ObjectGoal& item) { return item.object == goal.object; });
+        ObjectGoal linked =
+            costs_to(goal.object, goal.goal, goal.may_end_in, later != chain.end() ? &*later : nullptr, chain_objects);
+        if (later != chain.end()) *later = std::move(linked);
+        else chain.push_back(std::move(linked));
+      }
     scenes_[s].chain = std::move(chain);
   }
 }
@@ -690,7 +696,7 @@ OfflinePlanner::ObjectGoal OfflinePlanner::costs_to(size_t object, std::vector<b
   for (size_t k = 0; k < pour_containers_.size(); ++k) {
     const EntityId container = pour_containers_[k];
     const uint16_t use = world_->entities()[container].use;
-    if (!goal_objects[container] && (use >= tool_use_.size() || !tool_use_[use])) costs.pick_bits |= pour_container_bit_[container];
+    if (use >= tool_use_.size() || !tool_use_[use]) costs.pick_bits |= pour_container_bit_[container];
     costs.without_pours[k] = distances_to(object, costs.goal, later ? later->without_pours[k] : zero, [&](const Edge& edge) {
       return edge.kind == Edge::Pour && edge.from / value_combinations_ == container ? kFar : uint8_t{1};
     });
@@ -799,7 +805,9 @@ unsigned OfflinePlanner::heuristic(const State& state, size_t first, size_t last
   // the object that needs the most of them. Hands: the picks of both kinds, the puts they force,
   // the other exclusive actions and the shared ones.
   unsigned largest = 0, exclusive_sum = 0, shared_largest = 0, pick_sum = 0, change_sum = 0, pour_picks = 0;
-  uint32_t forced_pours = 0, forced_picks = 0;
+  // own_picks: goal objects whose own way still counts a pick of them; a forced pick of one may be
+  // that same pick (the meat tray picked to go to the Workspace pours the beef out on the way).
+  uint32_t forced_pours = 0, forced_picks = 0, own_picks = 0;
   unsigned stirs_largest = 0;
   std::array<EntityId, 8> sealed_holders{};  // containers to be picked up, not goal objects themselves
   size_t sealed = 0;
@@ -811,6 +819,7 @@ unsigned OfflinePlanner::heuristic(const State& state, size_t first, size_t last
     const EntityId holder = world.place(state, self);
     exclusive_sum += goal.exclusive[node];
     pick_sum += goal.picks[node];
+    if (goal.picks[node] > 0) own_picks |= pour_container_bit_[self];
     change_sum += goal.changes[node];
     if (pour_needs_pick_) {
       // The first pour out of a container in a hand now needs no pick.
@@ -846,6 +855,7 @@ unsigned OfflinePlanner::heuristic(const State& state, size_t first, size_t last
     largest = std::max<unsigned>(largest, distance + extra);
   }
   // Containers to pick up: those sealing an object now, or the pours one object's way needs.
+  forced_picks &= ~own_picks;
   unsigned picks = std::max({static_cast<unsigned>(sealed), pour_picks, static_cast<unsigned>(std::popcount(forced_picks))});
   // A pour empties one container, a stir (Mix, Cook) moves nothing: they are different actions.
   if (one_variable_a_motion_)

@@ -8,7 +8,9 @@
 //   - one object's own actions, plus the tool picks and the pick of a container it can leave only
 //     with (and the hand to free for them) that no object's distance counts;
 //   - additive: the actions of every object that change it alone (Pick, Place, Cut: none changes
-//     two objects, so they add up), the picks of tools and containers no target names, and the
+//     two objects, so they add up), the picks of tools and of containers some object must be poured
+//     out of (one each; not a goal container whose own way still counts a pick, which may be the
+//     same pick: the meat tray picked to go to the Workspace pours the beef out on the way), and the
 //     shared actions (Pour, Mix, Cook), at least those of one object and at least one pour per
 //     container some object must be poured out of on every way (the board under the cut onion)
 //     plus one object's stirs;
@@ -28,8 +30,9 @@
 //     way proven_shortest is set. If it runs out of budget, the Lookahead plan is returned with
 //     proven_shortest false and fewest_possible the largest f it took from the open list: no
 //     plan is shorter than that.
-//     Sample recipes: beef stir fry 9, onion salad 17, scrambled egg 17 and tomato salad 9 (where
-//     Lookahead alone takes 12) are proven; gyudon's 31 is not (no plan has fewer than 26).
+//     Sample recipes: beef stir fry 9, onion salad 17 and tomato salad 9 (where Lookahead alone
+//     takes 12) are proven; scrambled egg's 17 needs about 3,300 states (no plan has fewer than 16
+//     within 1,000), gyudon's 31 is not (no plan has fewer than 24).
 //     When Lookahead gives up, the joint search decides with the budget left.
 //   Lookahead: each scene's steps are the fewest from the previous scene's end state among the end
 //     states that pass the dead-end test (backtracking to the scene's next end state when a later
@@ -118,8 +121,9 @@ class OfflinePlanner {
     // stirs: the shared ones that move nothing (Mix, Cook).
     std::vector<uint8_t> distance, exclusive, picks, changes, shared, stirs, pour_picks;
     // Per abstract node, bit k: every way pours the object out of pour_containers_[k] (a cut onion
-    // leaves the board only so); pick_bits: the containers whose pick up no other term counts,
-    // neither goal objects of the same goals nor tools.
+    // leaves the board only so); pick_bits: the containers that are no tools (a tool's pick is
+    // counted as a missing tool use); the heuristic also leaves out those goal objects whose own
+    // way still counts a pick of them.
     std::vector<uint32_t> forced_pours;
     uint32_t pick_bits = 0;
     std::vector<std::vector<uint8_t>> without_pours;  // per pour container: distance with its pours taken away
