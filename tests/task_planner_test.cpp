@@ -137,14 +137,11 @@ TEST_CASE("the default planner's plans: valid, as short as joint search's, and p
       CHECK(shortest.fewest_possible < shortest.plan.steps.size());
     }
   }
-  // Where joint search alone is quick, both give plans of the same length, proven (scrambled egg
-  // needs a larger proof budget: about 3,300 states).
-  PlannerSettings larger_proof;
-  larger_proof.proof_expansions = 5'000;
+  // Where joint search alone is quick, both give plans of the same length, proven.
   for (const std::string name : {"beef_stir_fry", "scrambled_egg", "tomato_salad"}) {
     INFO(name);
     const Targets targets = k.recipe(name);
-    const PlanResult shortest = OfflinePlanner(k.world, targets, larger_proof).plan();
+    const PlanResult shortest = OfflinePlanner(k.world, targets).plan();
     const PlanResult joint = OfflinePlanner(k.world, targets, mode(PlannerSettings::Mode::Joint)).plan();
     REQUIRE(joint.solved);
     CHECK(joint.proven_shortest);

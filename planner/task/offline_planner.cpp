@@ -248,6 +248,78 @@ OfflinePlanner::OfflinePlanner(const World& world, const Targets& targets, Plann
       }
     scenes_[s].chain = std::move(chain);
   }
+  mark_repicks();
+}
+
+// A container whose last target (scene k) puts it down (the pan on the stove, scene 2) and out of
+// which an object must be poured after a scene j >= k (the seasoning, in the pan at scene 7, goes
+// to the rice bowl). Admissible: for a state before scene k, the picks the container's own way
+// counts happen by scene k's end; at that end it is in no hand, and the pour after scene j's end
+// needs it in one, so there is one more pick after. The object's state at scene j's end is one
+// its scene-j targets allow and one reachable in its relaxed graph (a superset of its real ways)
+// from where it is now; every relaxed way from there on to its later targets pours it out.
+void OfflinePlanner::mark_repicks() {
+  const World& world = *world_;
+  std::vector<size_t> last_put_down(world.entities().size(), scenes_.size());  // scene, or none
+  for (EntityId container : pour_containers_)
+    for (size_t s = 0; s < scenes_.size(); ++s)
+      for (const Check& check : scenes_[s].checks)
+        if (check.entity == container)
+          last_put_down[container] =
+              check.attribute == AttributeCode::Place && world.entities()[check.value].kind != EntityKind::Hand ? s
+                                                                                                               : scenes_.size();
+  // Per object, reached_from[n][m]: node m is reachable from node n.
+  std::vector<std::vector<std::vector<bool>>> reachability(world.object_count());
+  auto reached_from = [&](size_t object) -> const std::vector<std::vector<bool>>& {
+    auto& reached = reachability[object];
+    if (!reached.empty()) return reached;
+    const auto& into = edges_into_[object];
+    std::vector<std::vector<uint16_t>> out_of(into.size());
+    for (size_t to = 0; to < into.size(); ++to)
+      for (const Edge& edge : into[to]) out_of[edge.from].push_back(static_cast<uint16_t>(to));
+    reached.assign(into.size(), std::vector<bool>(into.size(), false));
+    for (size_t start = 0; start < into.size(); ++start) {
+      std::vector<size_t> pending{start};
+      reached[start][start] = true;
+      while (!pending.empty()) {
+        const size_t at = pending.back();
+        pending.pop_back();
+        for (uint16_t to : out_of[at])
+          if (!reached[start][to]) {
+            reached[start][to] = true;
+            pending.push_back(to);
+          }
+      }
+    }
+    return reached;
+  };
+  for (size_t s = 0; s < scenes_.size(); ++s)
+    for (ObjectGoal& chained : scenes_[s].chain) {
+      const size_t nodes = edges_into_[chained.object].size();
+      chained.repick_bits.assign(nodes, 0);
+      for (EntityId container : pour_containers_) {
+        // A container of a tool's use: its pick may be the one counted for a missing tool.
+        const uint16_t use = world.entities()[container].use;
+        const size_t put_down = last_put_down[container];
+        if (put_down < s || put_down >= scenes_.size() || (use < tool_use_.size() && tool_use_[use])) continue;
+        for (size_t j = put_down; j + 1 < scenes_.size(); ++j) {
+          auto here = std::find_if(scenes_[j].goals.begin(), scenes_[j].goals.end(),
+                                   [&](const ObjectGoal& item) { return item.object == chained.object; });
+          auto after = std::find_if(scenes_[j + 1].chain.begin(), scenes_[j + 1].chain.end(),
+                                    [&](const ObjectGoal& item) { return item.object == chained.object; });
+          if (here == scenes_[j].goals.end() || after == scenes_[j + 1].chain.end()) continue;
+          std::vector<size_t> targets_held;
+          for (size_t node = 0; node < here->goal.size(); ++node)
+            if (here->goal[node] && after->distance[node] != kFar) targets_held.push_back(node);
+          const auto& reached = reached_from(chained.object);
+          for (size_t start = 0; start < nodes; ++start)
+            if (std::all_of(targets_held.begin(), targets_held.end(), [&](size_t node) {
+                  return !reached[start][node] || (after->forced_pours[node] & pour_container_bit_[container]) != 0;
+                }))
+              chained.repick_bits[start] |= pour_container_bit_[container];
+        }
+      }
+    }
 }
 
 void OfflinePlanner::plan_bindings() {
@@ -807,7 +879,8 @@ unsigned OfflinePlanner::heuristic(const State& state, size_t first, size_t last
   unsigned largest = 0, exclusive_sum = 0, shared_largest = 0, pick_sum = 0, change_sum = 0, pour_picks = 0;
   // own_picks: goal objects whose own way still counts a pick of them; a forced pick of one may be
   // that same pick (the meat tray picked to go to the Workspace pours the beef out on the way).
-  uint32_t forced_pours = 0, forced_picks = 0, own_picks = 0;
+  // repicks: containers to be picked again after their own way (mark_repicks).
+  uint32_t forced_pours = 0, forced_picks = 0, own_picks = 0, repicks = 0;
   unsigned stirs_largest = 0;
   std::array<EntityId, 8> sealed_holders{};  // containers to be picked up, not goal objects themselves
   size_t sealed = 0;
@@ -820,6 +893,7 @@ unsigned OfflinePlanner::heuristic(const State& state, size_t first, size_t last
     exclusive_sum += goal.exclusive[node];
     pick_sum += goal.picks[node];
     if (goal.picks[node] > 0) own_picks |= pour_container_bit_[self];
+    if (!goal.repick_bits.empty()) repicks |= goal.repick_bits[node];
     change_sum += goal.changes[node];
     if (pour_needs_pick_) {
       // The first pour out of a container in a hand now needs no pick.
@@ -855,7 +929,7 @@ unsigned OfflinePlanner::heuristic(const State& state, size_t first, size_t last
     largest = std::max<unsigned>(largest, distance + extra);
   }
   // Containers to pick up: those sealing an object now, or the pours one object's way needs.
-  forced_picks &= ~own_picks;
+  forced_picks = (forced_picks & ~own_picks) | (pour_needs_pick_ ? repicks : 0);
   unsigned picks = std::max({static_cast<unsigned>(sealed), pour_picks, static_cast<unsigned>(std::popcount(forced_picks))});
   // A pour empties one container, a stir (Mix, Cook) moves nothing: they are different actions.
   if (one_variable_a_motion_)

@@ -10,7 +10,9 @@
 //   - additive: the actions of every object that change it alone (Pick, Place, Cut: none changes
 //     two objects, so they add up), the picks of tools and of containers some object must be poured
 //     out of (one each; not a goal container whose own way still counts a pick, which may be the
-//     same pick: the meat tray picked to go to the Workspace pours the beef out on the way), and the
+//     same pick: the meat tray picked to go to the Workspace pours the beef out on the way, unless
+//     its last target puts it down before a scene after which something must still be poured out
+//     of it: the pan on the stove at scene 2, the seasoning poured out after scene 7), and the
 //     shared actions (Pour, Mix, Cook), at least those of one object and at least one pour per
 //     container some object must be poured out of on every way (the board under the cut onion)
 //     plus one object's stirs;
@@ -30,9 +32,8 @@
 //     way proven_shortest is set. If it runs out of budget, the Lookahead plan is returned with
 //     proven_shortest false and fewest_possible the largest f it took from the open list: no
 //     plan is shorter than that.
-//     Sample recipes: beef stir fry 9, onion salad 17 and tomato salad 9 (where Lookahead alone
-//     takes 12) are proven; scrambled egg's 17 needs about 3,300 states (no plan has fewer than 16
-//     within 1,000), gyudon's 31 is not (no plan has fewer than 24).
+//     Sample recipes: beef stir fry 9, onion salad 17, scrambled egg 17 and tomato salad 9 (where
+//     Lookahead alone takes 12) are proven; gyudon's 31 is not (no plan has fewer than 26).
 //     When Lookahead gives up, the joint search decides with the budget left.
 //   Lookahead: each scene's steps are the fewest from the previous scene's end state among the end
 //     states that pass the dead-end test (backtracking to the scene's next end state when a later
@@ -124,7 +125,9 @@ class OfflinePlanner {
     // leaves the board only so); pick_bits: the containers that are no tools (a tool's pick is
     // counted as a missing tool use); the heuristic also leaves out those goal objects whose own
     // way still counts a pick of them.
-    std::vector<uint32_t> forced_pours;
+    // repick_bits (chains only), per abstract node, bit k: pour_containers_[k] must be picked after
+    // the last pick its own way to its targets needs (mark_repicks).
+    std::vector<uint32_t> forced_pours, repick_bits;
     uint32_t pick_bits = 0;
     std::vector<std::vector<uint8_t>> without_pours;  // per pour container: distance with its pours taken away
     std::vector<bool> goal;         // abstract nodes where this scene's targets on it hold
@@ -172,6 +175,7 @@ class OfflinePlanner {
   ObjectGoal costs_to(size_t object, std::vector<bool> goal, std::vector<bool> may_end_in, const ObjectGoal* later,
                       const std::vector<bool>& goal_objects) const;
   void plan_bindings();
+  void mark_repicks();
   // Per entity: may a motion variable that is enumerated take it (relevance for scenes from
   // `first` on, in `state`)? Destination variables also skip all but the first free region.
   struct Relevance {
