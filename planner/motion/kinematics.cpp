@@ -27,6 +27,9 @@ bool unit_range(double& x) {
 }  // namespace
 
 double wrap_angle(double angle) {
+  // Most IK angles come from atan2 and are in range already; std::remainder is exact but slow, and
+  // for |angle| <= pi it returns the angle itself, so the shortcut changes no result.
+  if (angle > -kPi && angle <= kPi) return angle;
   angle = std::remainder(angle, 2 * kPi);  // [-pi, pi]
   return angle <= -kPi ? angle + 2 * kPi : angle;
 }
