@@ -19,11 +19,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <unistd.h>
-#include <cstdlib>
 #include <ctime>
 #include <random>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "planner/motion/motion_planner.h"
 #include "planner/task/plan.h"
@@ -163,13 +164,12 @@ int main(int argc, char** argv) try {
   int seeds = 20;
   std::vector<std::string> plan_files;
   std::string arena_file;
-  for (int i = 1; i < argc; ++i) {
-    std::string argument = argv[i];
-    if (argument == "--env" && i + 1 < argc) environment_file = argv[++i];
-    else if (argument == "--seeds" && i + 1 < argc) seeds = std::max(1, std::atoi(argv[++i]));
-    else if (argument == "--arena" && i + 1 < argc) arena_file = argv[++i];
-    else plan_files.push_back(argument);
-  }
+  CLI::App app("Motion planning speed: collision checks, IK calls, planning time per step, success rate, OMPL floor");
+  app.add_option("--env", environment_file, "environment file")->check(CLI::ExistingFile);
+  app.add_option("--seeds", seeds, "seeds per plan")->check(CLI::PositiveNumber);
+  app.add_option("--arena", arena_file, "write the runs in OMPL's benchmark database format (Planner Arena)");
+  app.add_option("plans", plan_files, "plan files (JSON or text) to motion-plan")->check(CLI::ExistingFile);
+  CLI11_PARSE(app, argc, argv);
   if (plan_files.empty()) plan_files.push_back("tests/support/motion_gyudon_plan.txt");
 
   auto library = task::MotionLibrary::load(task::default_motion_library_path());
