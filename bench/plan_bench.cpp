@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "planner/llm/chat_client.h"
 #include "planner/llm/llm_planner.h"
 #include "planner/task/environment.h"
@@ -48,29 +50,6 @@ double percentile(std::vector<double> values, double fraction) {
   std::sort(values.begin(), values.end());
   const size_t index = static_cast<size_t>(fraction * static_cast<double>(values.size() - 1) + 0.5);
   return values[std::min(index, values.size() - 1)];
-}
-
-BenchOptions parse_options(int argc, char** argv) {
-  BenchOptions options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw Error(ErrorKind::Usage, flag + " needs a value");
-      return argv[++i];
-    };
-    if (flag == "--runs") options.runs = std::max<size_t>(1, std::stoul(value()));
-    else if (flag == "--seconds") options.seconds = std::stod(value());
-    else if (flag == "--max-expansions") options.max_expansions = std::stoul(value());
-    else if (flag == "--proof-expansions") options.proof_expansions = std::stoul(value());
-    else if (flag == "--recipe") options.recipes.push_back(value());
-    else if (flag == "--llm-url") options.chat.base_url = value();
-    else if (flag == "--model") options.chat.model = value();
-    else if (flag == "--max-rounds") options.max_rounds = std::stoi(value());
-    else if (flag == "--timeout") options.chat.total_timeout = std::chrono::milliseconds(std::stol(value()) * 1000);
-    else throw Error(ErrorKind::Usage, "unknown argument " + flag);
-  }
-  options.chat.fill_from_environment();
-  return options;
 }
 
 struct Recipe {
@@ -196,8 +175,22 @@ TableRow bench_llm(const task::World& world, const std::vector<Recipe>& recipes,
 }  // namespace
 
 int main(int argc, char** argv) {
+  BenchOptions options;
+  CLI::App app("Offline planner speed per recipe, validator steps per second, the paper's table (offline, llm)");
+  app.add_option("--runs", options.runs, "offline plans per recipe at most")->check(CLI::PositiveNumber);
+  app.add_option("--seconds", options.seconds, "offline time per recipe at most");
+  app.add_option("--max-expansions", options.max_expansions, "planner expansion budget");
+  app.add_option("--proof-expansions", options.proof_expansions, "states the shortest-plan proof may take");
+  app.add_option("--recipe", options.recipes, "recipe folder under data/recipes (repeatable; default all)");
+  app.add_option("--llm-url", options.chat.base_url, "OpenAI-compatible base URL for the llm rows");
+  app.add_option("--model", options.chat.model, "model for the llm rows");
+  app.add_option("--max-rounds", options.max_rounds, "LLM re-planning rounds");
+  int timeout_seconds = 0;
+  app.add_option("--timeout", timeout_seconds, "LLM request timeout in seconds")->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+  if (timeout_seconds > 0) options.chat.total_timeout = std::chrono::milliseconds(timeout_seconds * 1000);
+  options.chat.fill_from_environment();
   try {
-    const BenchOptions options = parse_options(argc, argv);
     const std::filesystem::path data = "data";
     if (!std::filesystem::is_directory(data / "recipes")) {
       std::fprintf(stderr, "plan_bench: run from the project root (data/recipes not found)\n");

@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "importers/video/frames.h"
 #include "importers/video/subtitle_ocr.h"
 #include "importers/video/video_scenes.h"
@@ -151,7 +153,10 @@ int main(int argc, char** argv) {
     setenv("OMP_THREAD_LIMIT", "1", 1);
     execv("/proc/self/exe", argv);
   }
-  const std::filesystem::path folder = argc > 1 ? argv[1] : "/tmp/foonkb_video_bench";
+  std::filesystem::path folder = "/tmp/foonkb_video_bench";
+  CLI::App app("Video preprocessing speed, OCR accuracy and peak memory on rendered videos");
+  app.add_option("folder", folder, "where the rendered videos and grids go");
+  CLI11_PARSE(app, argc, argv);
   const std::filesystem::path grids = folder / "grids";
   std::filesystem::create_directories(grids);
   const video::Lexicon lexicon = video::Lexicon::load(video::default_lexicon_path());
