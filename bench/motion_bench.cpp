@@ -255,6 +255,7 @@ int main(int argc, char** argv) try {
       Scene empty(robot);
       TransferSettings floor;
       floor.check_collisions = false;
+      floor.direct_first = false;  // RRT-Connect itself, not the straight-motion shortcut
       for (const StepMotion& step : motions.steps)
         for (const MotionPhase& phase : step.phases) {
           if (phase.straight_line || phase.path.size() < 2) continue;

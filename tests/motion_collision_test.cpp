@@ -162,11 +162,20 @@ TEST_CASE("planning: a straight line blocked by a wall stops short, RRT-Connect 
   REQUIRE_FALSE(goals.empty());
   TransferSettings settings;
   settings.seed = 3;
+  // By default a free straight joint-space motion to one of the goal solutions comes first; here
+  // one exists (the Cartesian line is blocked, a joint-space line to another solution is not).
+  TransferResult direct = TransferPlanner(scene, kLeft, settings).plan(start, goals);
+  REQUIRE(direct.status == TransferStatus::Solved);
+  CHECK(direct.path.size() == 2);
+  CHECK(direct.path.back() == goals[direct.goal]);
+  CHECK(path_is_free(scene, kLeft, direct.path, settings.collision_resolution / 4));
+
+  settings.direct_first = false;
   TransferPlanner transfer(scene, kLeft, settings);
   TransferResult detour = transfer.plan(start, goals);
   REQUIRE(detour.status == TransferStatus::Solved);
   CHECK(detour.failure.empty());
-  CHECK(detour.path.size() >= 3);  // not the straight joint-space line either
+  CHECK(detour.path.size() >= 3);  // RRT-Connect's path, not the straight joint-space line
   CHECK(detour.path.front() == start);
   CHECK(detour.path.back() == goals[detour.goal]);
   CHECK((scene.arm(kLeft).tool_pose(detour.path.back()).translation() - to).norm() < 1e-9);

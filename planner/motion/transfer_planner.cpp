@@ -1,5 +1,6 @@
 #include "planner/motion/transfer_planner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ompl/base/goals/GoalStates.h>
@@ -121,9 +122,28 @@ TransferResult TransferPlanner::plan(const JointVector& start, const std::vector
   information->setStateValidityCheckingResolution(settings_.collision_resolution / space->getMaximumExtent());
   information->setup();
 
-  auto problem = std::make_shared<ob::ProblemDefinition>(information);
   ob::ScopedState<> start_state(space);
   to_state(start, start_state.get());
+  if (settings_.direct_first) {
+    // Nearest goal first: a free straight joint-space motion is what RRT-Connect and the
+    // simplifier would end with anyway, found without growing trees.
+    std::vector<std::size_t> order(free_goals.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return (free_goals[a] - start).norm() < (free_goals[b] - start).norm();
+    });
+    ob::ScopedState<> goal_state(space);
+    for (std::size_t i : order) {
+      to_state(free_goals[i], goal_state.get());
+      if (!information->checkMotion(start_state.get(), goal_state.get())) continue;
+      result.path = {start, goals[goal_index[i]]};
+      result.goal = goal_index[i];
+      result.status = TransferStatus::Solved;
+      return finish(result);
+    }
+  }
+
+  auto problem = std::make_shared<ob::ProblemDefinition>(information);
   problem->addStartState(start_state);
   auto goal = std::make_shared<ob::GoalStates>(information);
   for (const JointVector& joints : free_goals) {

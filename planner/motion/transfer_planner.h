@@ -1,6 +1,7 @@
 // TransferPlanner: a collision-free joint-space path for one arm from its current joints to any of
-// several goal joint vectors (all inverse-kinematics solutions of a goal pose), with OMPL's
-// RRT-Connect, then simplified (vertex reduction and shortcutting). The other arms and everything
+// several goal joint vectors (all inverse-kinematics solutions of a goal pose): the straight
+// joint-space motion to the nearest goal it can reach freely, else OMPL's RRT-Connect, then
+// simplified (vertex reduction and shortcutting). The other arms and everything
 // attached stay as the scene has them. Deterministic: the sampler and the simplifier are seeded from
 // the settings, the nearest-neighbour structure is linear (no hidden randomness), planning is
 // single-threaded, and the iteration budget normally ends a failing search before the time limit.
@@ -22,6 +23,7 @@ struct TransferSettings {
   double range = 0.0;                 // RRT-Connect extension step in radians; 0 = OMPL's default
   std::uint32_t seed = 1;
   bool check_collisions = true;       // false: every state is valid (the benchmark's planning floor)
+  bool direct_first = true;           // try the straight joint-space motion to each goal before RRT-Connect
 };
 
 enum class TransferStatus { Solved, StartInCollision, GoalInCollision, NoPath };
