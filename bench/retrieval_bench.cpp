@@ -1,8 +1,8 @@
 // Task-tree retrieval speed: for the corpus ($FOON_CORPUS_DIR, else ./data/foon) and the synthetic
 // universes x10, x100, x1000 (bench/synthetic_corpus.h), the universe is merged into a fresh
-// database, loaded once (timed: store load, graph build, default kitchen), and then retrieval is
-// timed alone for every recipe's tagged goal with the default kitchen, both strategies: p50, p99
-// and max per goal. Universes with more goals than --sample are timed on an evenly spread sample
+// database, loaded once (timed: store load, graph build, default kitchen, the least-cost table that
+// optimal reads), and then retrieval is timed alone for every recipe's tagged goal with the default
+// kitchen, both strategies: p50, p99 and max per goal. Universes with more goals than --sample are timed on an evenly spread sample
 // that also steps through the corpus recipes (see bench_universe).
 // One line per figure; peak memory (getrusage) after each universe. With --keep the databases stay
 // in the work folder and later runs reuse them (a database is renamed into place only when complete).
@@ -106,6 +106,9 @@ void bench_universe(const std::vector<Recipe>& corpus, size_t copies, size_t sam
     goals = std::move(spread);
   }
   const UnitCosts costs;
+  start = Clock::now();
+  const LeastCosts least_costs(graph, kitchen, costs);
+  std::printf("%s least-cost table (default kitchen, unit costs): %.3f s\n", name.c_str(), seconds_since(start));
   for (const char* strategy_name : {"greedy", "optimal"}) {
     const auto strategy = make_retrieval_strategy(strategy_name);
     std::vector<double> milliseconds;
@@ -113,7 +116,7 @@ void bench_universe(const std::vector<Recipe>& corpus, size_t copies, size_t sam
     for (size_t goal : goals) {
       const auto begin = Clock::now();
       try {
-        units += retrieve_task_tree(graph, kitchen, costs, {goal}, *strategy).units.size();
+        units += retrieve_task_tree(graph, kitchen, costs, {goal}, *strategy, &least_costs).units.size();
       } catch (const Error&) {
         ++no_tree;
       }

@@ -1,14 +1,14 @@
-// Knuth's algorithm on the goal's backward cone: the object nodes from which the goal can be reached
-// backwards through producers, cut at kitchen items and at the depth the greedy tree's cost allows,
-// and the units producing them. Objects settle in order of least cost as in Dijkstra; a unit fires
-// once its last input settles, offering (its cost + the sum of its input costs) to each of its
-// outputs. With non-negative costs these are superior functions, so an object's cost is final when it
-// settles. The first goal to settle wins.
+// The least-tree-cost tree comes from LeastCosts (one forward pass per kitchen). The search for
+// trees that share units then runs on the goal's backward cone pruned by an admissible bound: a
+// unit that makes an object d units below the goal is in no tree that runs cheaper than
+// d * (least unit cost) + its own cost + the largest lower bound of its inputs, and units whose bound
+// reaches the cheapest tree known are left out. Equal-cost alternatives (a shared intermediate with
+// a producer in every copy of a recipe) are cut too, so the cone grows with the trees that could
+// be cheaper, not with the universe.
 #include "src/graph/optimal_retrieval.h"
 
 #include <algorithm>
 #include <bit>
-#include <cmath>
 #include <limits>
 #include <optional>
 #include <queue>
@@ -16,11 +16,11 @@
 
 #include "src/graph/flat_lists.h"
 #include "src/graph/greedy_retrieval.h"
+#include "src/graph/least_costs.h"
 
 namespace foonkb {
 namespace {
 
-constexpr double kUnreached = std::numeric_limits<double>::infinity();
 constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
 constexpr int kSharingRounds = 4;
 
@@ -83,21 +83,24 @@ struct Cone {
   }
 };
 
-// Units more than `max_depth` units below the goal are left out: breadth-first order gives each
-// object its least depth, and a unit at depth d is in no tree cheaper than d times the least unit cost.
-Cone backward_cone(const RetrievalProblem& problem, size_t max_depth) {
+// Objects are numbered in breadth-first order, which gives each its least depth below the goal.
+Cone backward_cone(const RetrievalProblem& problem, const LeastCosts& least, double upper_bound) {
   const UniverseGraph& graph = problem.graph;
+  const double least_unit_cost = problem.costs.least();
   Cone cone;
   for (size_t goal : problem.goals) cone.object(goal);
   std::vector<uint32_t> depth(cone.objects.size(), 0);  // per cone object: units between it and the goal
   for (size_t next = 0; next < cone.objects.size(); ++next) {
     const size_t object = cone.objects[next];
-    if (problem.kitchen.has(object) || depth[next] >= max_depth) continue;
+    if (problem.kitchen.has(object)) continue;
     const uint32_t unit_depth = depth[next] + 1;
     for (uint32_t unit : graph.producers(object)) {
+      double inputs_bound = 0;
+      for (uint32_t input : graph.inputs(unit)) inputs_bound = std::max(inputs_bound, least.lower_bound(input));
+      if (depth[next] * least_unit_cost + least.unit_cost(unit) + inputs_bound + 1e-9 >= upper_bound) continue;
       if (!cone.unit_local.emplace(unit).second) continue;
       cone.units.push_back(unit);
-      cone.unit_costs.push_back(problem.costs.of(graph.universe().units[unit].motion));
+      cone.unit_costs.push_back(least.unit_cost(unit));
       for (uint32_t input : graph.inputs(unit)) {
         const uint32_t input_local = cone.object(input);
         if (input_local == depth.size()) depth.push_back(unit_depth);
@@ -127,20 +130,6 @@ Cone backward_cone(const RetrievalProblem& problem, size_t max_depth) {
 
 // What a retrieval found: the goal node reached and its units in executable order (universe indices).
 using Found = std::optional<std::pair<size_t, std::vector<size_t>>>;
-
-// Knuth's valuation: a unit offers its cost plus the sum of its inputs' costs (the tree cost).
-struct TreeCost {
-  struct Value {
-    double cost = 0;
-    uint32_t via = kNone;  // the unit that makes the object; kNone for a kitchen item
-  };
-  const Cone& cone;
-  Value combine(uint32_t unit, const std::vector<const Value*>& inputs) const {
-    Value value{cone.unit_costs[unit], unit};
-    for (const Value* input : inputs) value.cost += input->cost;
-    return value;
-  }
-};
 
 // The set-additive valuation (Keyder & Geffner 2008): a unit offers the set of units below it and
 // itself, each counted once, so that sharing is paid for once as when the tree is executed. The set
@@ -245,21 +234,21 @@ Found in_firing_order(const Cone& cone, uint32_t goal, std::vector<uint32_t> uni
   return std::pair{cone.objects[goal], std::move(result)};
 }
 
-// Knuth's least tree cost; the tree follows the chosen producers from the goal back to the kitchen.
-Found least_tree_cost(const RetrievalProblem& problem, const Cone& cone) {
-  const Search<TreeCost> search = best_first(problem, cone, TreeCost{cone});
-  if (!search.reached) return std::nullopt;
-  std::vector<char> chosen(cone.units.size(), 0);
-  std::vector<uint32_t> pending{*search.reached}, units;
+// The least-tree-cost tree: the producers LeastCosts chose, from the goal back to the kitchen, in
+// the order they fired there.
+std::vector<size_t> least_tree_cost(const LeastCosts& least, size_t goal, const UniverseGraph& graph) {
+  std::vector<char> chosen(graph.unit_count(), 0);
+  std::vector<size_t> pending{goal}, units;
   while (!pending.empty()) {
-    const uint32_t unit = search.value[pending.back()]->via;
+    const uint32_t unit = least.producer(pending.back());
     pending.pop_back();
-    if (unit == kNone || chosen[unit]) continue;
+    if (unit == LeastCosts::kNoUnit || chosen[unit]) continue;
     chosen[unit] = 1;
     units.push_back(unit);
-    pending.insert(pending.end(), cone.inputs.of(unit).begin(), cone.inputs.of(unit).end());
+    pending.insert(pending.end(), graph.inputs(unit).begin(), graph.inputs(unit).end());
   }
-  return in_firing_order(cone, *search.reached, std::move(units), search.fired_at);
+  std::sort(units.begin(), units.end(), [&](size_t a, size_t b) { return least.fired_at(a) < least.fired_at(b); });
+  return units;
 }
 
 Found least_shared_cost(const RetrievalProblem& problem, const Cone& cone, const std::vector<char>& committed) {
@@ -271,39 +260,37 @@ Found least_shared_cost(const RetrievalProblem& problem, const Cone& cone, const
 }  // namespace
 
 std::optional<TaskTree> OptimalRetrieval::solve(const RetrievalProblem& problem) const {
-  auto tree = [&](Found& found) {
-    return make_task_tree(problem.graph, problem.kitchen, problem.costs, name(), found->first, std::move(found->second));
-  };
-  // The greedy tree, when there is one, bounds the cost and so the depth of the search: the cone then
-  // grows with the trees, not with the universe.
-  std::optional<TaskTree> greedy_tree;
-  if (auto greedy = GreedyRetrieval().solve(problem))
-    greedy_tree = make_task_tree(problem.graph, problem.kitchen, problem.costs, name(), greedy->goal,
-                                 needed_units(problem.graph.universe(), problem.kitchen, greedy->goal, greedy->units));
-  size_t max_depth = std::numeric_limits<size_t>::max();
-  if (greedy_tree && problem.costs.least() > 0)
-    max_depth = static_cast<size_t>(std::floor(greedy_tree->cost / problem.costs.least() + 1e-9));
-  const Cone cone = backward_cone(problem, max_depth);
-  Found least = least_tree_cost(problem, cone);
-  if (!least) return greedy_tree;
-  TaskTree best = tree(least);
-  // Sharing can make a tree of higher tree cost cheaper to execute (see the header).
+  std::optional<LeastCosts> own;
+  const LeastCosts& least =
+      problem.least_costs ? *problem.least_costs : own.emplace(problem.graph, problem.kitchen, problem.costs);
+  std::optional<size_t> goal;  // the goal of least tree cost; ties to the lowest index
+  for (size_t candidate : problem.goals)
+    if (least.reachable(candidate) && (!goal || least.tree_cost(candidate) < least.tree_cost(*goal))) goal = candidate;
+  if (!goal) return std::nullopt;
+  TaskTree best =
+      make_task_tree(problem.graph, problem.kitchen, problem.costs, name(), *goal, least_tree_cost(least, *goal, problem.graph));
   auto keep_cheaper = [&](TaskTree candidate) {
     if (candidate.cost < best.cost) best = std::move(candidate);
   };
-  // Set-additive costs, then again with the units of the best tree so far free, which steers every
-  // object towards the units the tree already runs; a few rounds settle it.
+  if (auto greedy = GreedyRetrieval().solve(problem))
+    keep_cheaper(make_task_tree(problem.graph, problem.kitchen, problem.costs, name(), greedy->goal,
+                                needed_units(problem.graph.universe(), problem.kitchen, greedy->goal, greedy->units)));
+  // Sharing can make a tree of higher tree cost cheaper to execute (see the header): set-additive
+  // costs on the cone of what could beat the best tree so far, then again with that tree's units
+  // free, which steers every object towards the units the tree already runs; a few rounds settle it.
+  const Cone cone = backward_cone(problem, least, best.cost);
   std::vector<char> committed(cone.units.size(), 0);
   for (int round = 0; round < kSharingRounds; ++round) {
     Found shared = least_shared_cost(problem, cone, committed);
     if (!shared) break;
     const double before = best.cost;
-    keep_cheaper(tree(shared));
+    keep_cheaper(make_task_tree(problem.graph, problem.kitchen, problem.costs, name(), shared->first,
+                                std::move(shared->second)));
     if (round > 0 && best.cost >= before) break;
     std::fill(committed.begin(), committed.end(), 0);
-    for (size_t unit : best.units) committed[*cone.unit_local.find(unit)] = 1;
+    for (size_t unit : best.units)
+      if (auto local = cone.unit_local.find(unit)) committed[*local] = 1;
   }
-  if (greedy_tree) keep_cheaper(std::move(*greedy_tree));
   return best;
 }
 

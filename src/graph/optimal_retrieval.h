@@ -9,9 +9,10 @@
 // once, so what a tree costs to execute (TaskTree::cost, over its distinct units) is at most its
 // tree cost. Minimising that execution cost exactly is NP-hard (delete-free planning), so the
 // planner keeps, of three executable trees, the one cheapest to execute: Knuth's least-tree-cost
-// tree; the tree of the same search under set-additive costs (Keyder & Geffner 2008: a unit's cost
+// tree (from LeastCosts, the per-kitchen table); the tree of the same search under set-additive costs (Keyder & Geffner 2008: a unit's cost
 // counts every unit below it once), repeated a few rounds with the best tree's units made free so
-// that objects prefer units it already runs; and the greedy tree pruned to what its goal needs.
+// that objects prefer units it already runs, on the part of the goal's backward cone that could
+// beat the best tree so far; and the greedy tree pruned to what its goal needs.
 // Hence optimal is never more expensive than greedy, and exact whenever sharing does not matter.
 #pragma once
 

@@ -46,19 +46,20 @@ std::vector<size_t> missing_inputs(const UniverseGraph& graph, const Kitchen& ki
 }
 
 TaskTree retrieve_task_tree(const UniverseGraph& graph, const Kitchen& kitchen, const UnitCosts& costs,
-                            const Goal& goal, const RetrievalStrategy& strategy) {
+                            const Goal& goal, const RetrievalStrategy& strategy, const LeastCosts* least_costs) {
   std::vector<size_t> goals = graph.matching(goal.node, goal.level);
   if (goals.empty())
     throw Error(ErrorKind::NotFound, "no object node in the universe satisfies the goal \"" +
                                          object_text(goal.node) + "\" at " + level_text(goal.level));
-  return retrieve_task_tree(graph, kitchen, costs, goals, strategy);
+  return retrieve_task_tree(graph, kitchen, costs, goals, strategy, least_costs);
 }
 
 TaskTree retrieve_task_tree(const UniverseGraph& graph, const Kitchen& kitchen, const UnitCosts& costs,
-                            const std::vector<size_t>& goals, const RetrievalStrategy& strategy) {
+                            const std::vector<size_t>& goals, const RetrievalStrategy& strategy,
+                            const LeastCosts* least_costs) {
   for (size_t goal : goals)
     if (kitchen.has(goal)) return make_task_tree(graph, kitchen, costs, strategy.name(), goal, {});
-  if (auto tree = strategy.solve(RetrievalProblem{graph, kitchen, costs, goals})) return std::move(*tree);
+  if (auto tree = strategy.solve(RetrievalProblem{graph, kitchen, costs, goals, least_costs})) return std::move(*tree);
 
   const Universe& universe = graph.universe();
   const std::vector<size_t> missing = missing_inputs(graph, kitchen, goals);
