@@ -1,10 +1,13 @@
 // The least-tree-cost tree comes from LeastCosts (one forward pass per kitchen). The search for
-// trees that share units then runs on the goal's backward cone pruned by an admissible bound: a
-// unit that makes an object d units below the goal is in no tree that runs cheaper than
-// d * (least unit cost) + its own cost + the largest lower bound of its inputs, and units whose bound
-// reaches the cheapest tree known are left out. Equal-cost alternatives (a shared intermediate with
-// a producer in every copy of a recipe) are cut too, so the cone grows with the trees that could
-// be cheaper, not with the universe.
+// trees that share units then runs on a part of the goal's backward cone. Two cuts keep that part
+// growing with the trees rather than with the universe:
+//  - an admissible bound: a unit that makes an object d units below the goal is in no tree that runs
+//    cheaper than d * (least unit cost) + its own cost + the largest lower bound of its inputs, and
+//    units whose bound reaches the cheapest tree known are left out;
+//  - of the ways to make an object that pass it, the kSharingWays of least tree cost: a shared
+//    intermediate can have a producer in every one of a thousand recipes, all as cheap, and the
+//    sharing search gains nothing from weighing a thousand equal ways. This cut is a heuristic, like
+//    the sharing search itself; the least-tree-cost tree stays exact.
 #include "src/graph/optimal_retrieval.h"
 
 #include <algorithm>
@@ -23,6 +26,7 @@ namespace {
 
 constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
 constexpr int kSharingRounds = 4;
+constexpr size_t kSharingWays = 4;
 
 // Universe index -> dense local id (0, 1, 2... in the order keys arrive), by open addressing: a
 // cone is small next to the universe, and a node-based hash map costs cache misses per lookup.
@@ -90,14 +94,29 @@ Cone backward_cone(const RetrievalProblem& problem, const LeastCosts& least, dou
   Cone cone;
   for (size_t goal : problem.goals) cone.object(goal);
   std::vector<uint32_t> depth(cone.objects.size(), 0);  // per cone object: units between it and the goal
+  std::vector<std::pair<double, uint32_t>> ways;        // (tree cost, unit) of the object being expanded
   for (size_t next = 0; next < cone.objects.size(); ++next) {
     const size_t object = cone.objects[next];
     if (problem.kitchen.has(object)) continue;
     const uint32_t unit_depth = depth[next] + 1;
+    // The ways to make the object that could beat the bound, the kSharingWays of least tree cost.
+    ways.clear();
     for (uint32_t unit : graph.producers(object)) {
-      double inputs_bound = 0;
-      for (uint32_t input : graph.inputs(unit)) inputs_bound = std::max(inputs_bound, least.lower_bound(input));
+      double inputs_bound = 0, inputs_cost = 0;
+      for (uint32_t input : graph.inputs(unit)) {
+        inputs_bound = std::max(inputs_bound, least.lower_bound(input));
+        inputs_cost += least.tree_cost(input);
+      }
       if (depth[next] * least_unit_cost + least.unit_cost(unit) + inputs_bound + 1e-9 >= upper_bound) continue;
+      ways.emplace_back(least.unit_cost(unit) + inputs_cost, unit);
+    }
+    const size_t kept = std::min(ways.size(), kSharingWays);
+    const auto kept_end = ways.begin() + static_cast<std::ptrdiff_t>(kept);
+    std::partial_sort(ways.begin(), kept_end, ways.end());
+    // In producer order, as when every way was kept: the sharing search breaks ties by cone numbering.
+    std::sort(ways.begin(), kept_end, [](const auto& a, const auto& b) { return a.second < b.second; });
+    for (size_t way = 0; way < kept; ++way) {
+      const uint32_t unit = ways[way].second;
       if (!cone.unit_local.emplace(unit).second) continue;
       cone.units.push_back(unit);
       cone.unit_costs.push_back(least.unit_cost(unit));
