@@ -46,6 +46,8 @@ TEST_CASE("least costs: tree cost sums the inputs, the lower bound takes the lar
   CHECK_FALSE(least.reachable(dressed));
   CHECK(std::isinf(least.lower_bound(dressed)));
   CHECK(least.fired_at(2) == LeastCosts::kNoUnit);
+  CHECK(std::isinf(least.unit_tree_cost(2)));
+  CHECK(least.cheapest_ways(dressed).empty());
 }
 
 TEST_CASE("least costs follow the cost table: an expensive motion loses to a longer cheap way") {
@@ -66,6 +68,11 @@ TEST_CASE("least costs follow the cost table: an expensive motion loses to a lon
   CHECK(least.producer(goal) == 2);
   CHECK(least.tree_cost(goal) == 2);
   CHECK(least.unit_cost(0) == 5);
+  CHECK(least.unit_tree_cost(0) == 5);
+  CHECK(least.unit_tree_cost(2) == 2);
+  CHECK(least.unit_lower_bound(2) == 2);
+  const auto ways = least.cheapest_ways(goal);
+  CHECK(std::vector<uint32_t>(ways.begin(), ways.end()) == std::vector<uint32_t>{2, 0});
 }
 
 TEST_CASE("optimal retrieval gives the same tree with a shared table as with its own") {

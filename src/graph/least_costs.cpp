@@ -15,6 +15,7 @@ namespace {
 struct Pass {
   std::vector<double> value;                // per object
   std::vector<uint32_t> producer, fired_at;  // per object, per unit
+  std::vector<double> offered;              // per unit: what it offered its outputs (infinite if it never fired)
 };
 
 template <class Combine>
@@ -23,7 +24,8 @@ Pass settle_forward(const UniverseGraph& graph, const Kitchen& kitchen, const st
   const size_t object_count = graph.object_count(), unit_count = graph.unit_count();
   Pass pass{std::vector<double>(object_count, std::numeric_limits<double>::infinity()),
             std::vector<uint32_t>(object_count, LeastCosts::kNoUnit),
-            std::vector<uint32_t>(unit_count, LeastCosts::kNoUnit)};
+            std::vector<uint32_t>(unit_count, LeastCosts::kNoUnit),
+            std::vector<double>(unit_count, std::numeric_limits<double>::infinity())};
   std::vector<char> settled(object_count, 0);
   std::vector<uint32_t> waiting(unit_count);
   using Entry = std::pair<double, uint32_t>;
@@ -35,6 +37,7 @@ Pass settle_forward(const UniverseGraph& graph, const Kitchen& kitchen, const st
     double inputs = 0;
     for (uint32_t input : graph.inputs(unit)) inputs = combine(inputs, pass.value[input]);
     const double value = unit_cost[unit] + inputs;
+    pass.offered[unit] = value;
     for (uint32_t output : graph.outputs(unit)) {
       if (settled[output] || value >= pass.value[output]) continue;
       pass.value[output] = value;
@@ -72,7 +75,22 @@ LeastCosts::LeastCosts(const UniverseGraph& graph, const Kitchen& kitchen, const
   tree_cost_ = std::move(tree.value);
   producer_ = std::move(tree.producer);
   fired_at_ = std::move(tree.fired_at);
-  lower_bound_ = settle_forward(graph, kitchen, unit_cost_, [](double a, double b) { return std::max(a, b); }).value;
+  unit_tree_cost_ = std::move(tree.offered);
+  Pass bound = settle_forward(graph, kitchen, unit_cost_, [](double a, double b) { return std::max(a, b); });
+  lower_bound_ = std::move(bound.value);
+  unit_lower_bound_ = std::move(bound.offered);
+
+  std::vector<uint32_t> ways;
+  for (size_t object = 0; object < graph.object_count(); ++object) {
+    ways.clear();
+    for (uint32_t unit : graph.producers(object))
+      if (fired_at_[unit] != kNoUnit) ways.push_back(unit);
+    // Producers come in ascending index, so a stable sort keeps that order among equal costs.
+    std::stable_sort(ways.begin(), ways.end(),
+                     [&](uint32_t a, uint32_t b) { return unit_tree_cost_[a] < unit_tree_cost_[b]; });
+    ways_.items.insert(ways_.items.end(), ways.begin(), ways.end());
+    ways_.close_list();
+  }
 }
 
 }  // namespace foonkb

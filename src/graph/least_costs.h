@@ -14,8 +14,10 @@
 
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <vector>
 
+#include "src/graph/flat_lists.h"
 #include "src/graph/kitchen.h"
 #include "src/graph/unit_costs.h"
 #include "src/graph/universe_graph.h"
@@ -39,12 +41,20 @@ class LeastCosts {
   uint32_t fired_at(size_t unit) const { return fired_at_[unit]; }
   // The unit's cost from the cost table, looked up once here rather than per query.
   double unit_cost(size_t unit) const { return unit_cost_[unit]; }
+  // What the unit offers its outputs: its cost plus the sum (tree cost) or the largest (lower bound)
+  // of its inputs' values; infinite for a unit that never fires.
+  double unit_tree_cost(size_t unit) const { return unit_tree_cost_[unit]; }
+  double unit_lower_bound(size_t unit) const { return unit_lower_bound_[unit]; }
+  // The units that make the object and fire, by ascending tree cost, ties in ascending unit index:
+  // a query that wants an object's few cheapest ways reads the front of this list only.
+  std::span<const uint32_t> cheapest_ways(size_t object) const { return ways_.of(object); }
 
  private:
   static constexpr double kUnreachable = std::numeric_limits<double>::infinity();
 
-  std::vector<double> unit_cost_, tree_cost_, lower_bound_;
+  std::vector<double> unit_cost_, tree_cost_, lower_bound_, unit_tree_cost_, unit_lower_bound_;
   std::vector<uint32_t> producer_, fired_at_;
+  FlatLists ways_;
 };
 
 }  // namespace foonkb

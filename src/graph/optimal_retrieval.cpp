@@ -94,29 +94,20 @@ Cone backward_cone(const RetrievalProblem& problem, const LeastCosts& least, dou
   Cone cone;
   for (size_t goal : problem.goals) cone.object(goal);
   std::vector<uint32_t> depth(cone.objects.size(), 0);  // per cone object: units between it and the goal
-  std::vector<std::pair<double, uint32_t>> ways;        // (tree cost, unit) of the object being expanded
+  std::vector<uint32_t> ways;                           // the units kept for the object being expanded
   for (size_t next = 0; next < cone.objects.size(); ++next) {
     const size_t object = cone.objects[next];
     if (problem.kitchen.has(object)) continue;
     const uint32_t unit_depth = depth[next] + 1;
-    // The ways to make the object that could beat the bound, the kSharingWays of least tree cost.
+    // The ways to make the object that could beat the bound, the kSharingWays of least tree cost, in
+    // producer order as when every way was kept: the sharing search breaks ties by cone numbering.
     ways.clear();
-    for (uint32_t unit : graph.producers(object)) {
-      double inputs_bound = 0, inputs_cost = 0;
-      for (uint32_t input : graph.inputs(unit)) {
-        inputs_bound = std::max(inputs_bound, least.lower_bound(input));
-        inputs_cost += least.tree_cost(input);
-      }
-      if (depth[next] * least_unit_cost + least.unit_cost(unit) + inputs_bound + 1e-9 >= upper_bound) continue;
-      ways.emplace_back(least.unit_cost(unit) + inputs_cost, unit);
+    for (uint32_t unit : least.cheapest_ways(object)) {
+      if (ways.size() == kSharingWays) break;
+      if (depth[next] * least_unit_cost + least.unit_lower_bound(unit) + 1e-9 < upper_bound) ways.push_back(unit);
     }
-    const size_t kept = std::min(ways.size(), kSharingWays);
-    const auto kept_end = ways.begin() + static_cast<std::ptrdiff_t>(kept);
-    std::partial_sort(ways.begin(), kept_end, ways.end());
-    // In producer order, as when every way was kept: the sharing search breaks ties by cone numbering.
-    std::sort(ways.begin(), kept_end, [](const auto& a, const auto& b) { return a.second < b.second; });
-    for (size_t way = 0; way < kept; ++way) {
-      const uint32_t unit = ways[way].second;
+    std::sort(ways.begin(), ways.end());
+    for (uint32_t unit : ways) {
       if (!cone.unit_local.emplace(unit).second) continue;
       cone.units.push_back(unit);
       cone.unit_costs.push_back(least.unit_cost(unit));
