@@ -259,3 +259,51 @@ TEST_CASE("a container's own pick may also pour out what is in it: the heuristic
     CHECK(k.validator.validate(result.plan).ok());
   }
 }
+
+TEST_CASE("stirs counted by windows of scenes: one Cook serves windows that overlap, not those that do not") {
+  Kitchen k;
+  struct Case {
+    const char* json;
+    size_t fewest, cooks;
+  };
+  // Overlapping: the beef and the seasoning may both be cooked by one Cook at scene 2: pan 2, tray 3
+  // (pick, pour, put down for the sauce cup), sauce cup 2, spatula 1, Cook 1 = 9 steps.
+  // Apart: the beef is cooked by scene 1, the seasoning mixed by scene 2 and cooked in scene 3, so
+  // a Mix and two Cooks. The bowl must come to the Workspace for the left hand's sauce cup and is
+  // picked again to pour: picks bowl twice, sauce cup, chopsticks, pan, tray, spatula (7), puts 5
+  // (both hands hold something at the end), pours 3, stirs 3 = 18 steps.
+  const Case cases[] = {
+      {R"({"recipe": "cook_once", "title": "cook once", "scenes": [
+        {"subtitle": "", "description": "the beef into the pan on the stove", "start": 0, "end": 1, "relevant": true,
+         "targets": [{"object": "frying pan", "place": "stove"}, {"object": "beef", "place": "frying pan"}]},
+        {"subtitle": "", "description": "the seasoning in, both cooked", "start": 1, "end": 2, "relevant": true,
+         "targets": [{"object": "beef", "status": "cooked"},
+                     {"object": "seasoning", "place": "frying pan", "status": "cooked"}]}]})",
+       9, 1},
+      {R"({"recipe": "cook_twice", "title": "cook twice", "scenes": [
+        {"subtitle": "", "description": "the beef cooked in the pan", "start": 0, "end": 1, "relevant": true,
+         "targets": [{"object": "frying pan", "place": "stove"},
+                     {"object": "beef", "place": "frying pan", "status": "cooked"}]},
+        {"subtitle": "", "description": "the seasoning mixed in the bowl", "start": 1, "end": 2, "relevant": true,
+         "targets": [{"object": "seasoning", "place": "bowl", "status": "mixed"}]},
+        {"subtitle": "", "description": "the seasoning cooked in the pan", "start": 2, "end": 3, "relevant": true,
+         "targets": [{"object": "seasoning", "place": "frying pan", "status": "cooked"}]}]})",
+       18, 2},
+  };
+  for (const Case& item : cases) {
+    const Targets targets = Targets::parse(nlohmann::json::parse(item.json), "stirs", k.library);
+    INFO(targets.recipe);
+    for (const PlannerSettings::Mode which : {PlannerSettings::Mode::Shortest, PlannerSettings::Mode::Joint}) {
+      PlannerSettings settings = mode(which);
+      settings.proof_expansions = 10'000;  // lookahead takes 20 steps apart; the proof needs about 3,000
+      const PlanResult result = OfflinePlanner(k.world, targets, settings).plan();
+      REQUIRE(result.solved);
+      CHECK(result.proven_shortest);
+      CHECK(result.plan.steps.size() == item.fewest);
+      CHECK(k.validator.validate(result.plan).ok());
+      size_t cooks = 0;
+      for (const PlanStep& step : result.plan.steps) cooks += step.motion == "Cook" ? 1 : 0;
+      CHECK(cooks == item.cooks);
+    }
+  }
+}

@@ -102,6 +102,17 @@ OfflinePlanner::OfflinePlanner(const World& world, const Targets& targets, Plann
                                    empty.operands[0].literal == kNoEntity;
                           });
     }
+  stir_value_.resize(attributes.size());
+  for (size_t a = 0; a < attributes.size(); ++a) stir_value_[a].assign(attributes[a].values.size(), true);
+  for (const CompiledMotion& motion : world.motions()) {
+    const bool stir = motion.effects.size() == 1 && motion.effects.front().on_contents &&
+                      motion.effects.front().attribute == AttributeCode::Declared;
+    for (const CompiledEffect& effect : motion.effects) {
+      if (effect.attribute != AttributeCode::Declared) continue;
+      if (effect.value.variable >= 0) stir_value_[effect.declared].assign(stir_value_[effect.declared].size(), false);
+      else if (!stir) stir_value_[effect.declared][effect.value.literal] = false;
+    }
+  }
   plan_bindings();
   for (EntityId id = 0; id < world.entities().size(); ++id)
     if (world.entities()[id].kind == EntityKind::Hand) hands_.push_back(id);
@@ -932,8 +943,9 @@ unsigned OfflinePlanner::heuristic(const State& state, size_t first, size_t last
   forced_picks = (forced_picks & ~own_picks) | (pour_needs_pick_ ? repicks : 0);
   unsigned picks = std::max({static_cast<unsigned>(sealed), pour_picks, static_cast<unsigned>(std::popcount(forced_picks))});
   // A pour empties one container, a stir (Mix, Cook) moves nothing: they are different actions.
-  if (one_variable_a_motion_)
-    shared_largest = std::max(shared_largest, static_cast<unsigned>(std::popcount(forced_pours)) + stirs_largest);
+  const unsigned stirs = std::max(stirs_largest, stir_windows(state, first, last));
+  shared_largest = std::max(shared_largest, one_variable_a_motion_ ? static_cast<unsigned>(std::popcount(forced_pours)) + stirs
+                                                                    : stirs);
   for (size_t m = 0; m < missing; ++m)
     if (std::none_of(goals.begin(), goals.end(), [&](const ObjectGoal& goal) {
           return world.entities()[goal.object + world.first_object()].use == missing_uses[m];
@@ -955,6 +967,43 @@ unsigned OfflinePlanner::heuristic(const State& state, size_t first, size_t last
       }))
     ++picks;
   return std::max({largest, exclusive_sum + picks + shared_largest, hands_bound});
+}
+
+unsigned OfflinePlanner::stir_windows(const State& state, size_t first, size_t last) const {
+  struct Window {
+    size_t value, start, end;  // value: attribute * 256 + value; scenes start..end
+  };
+  // Leaving windows out keeps the count a lower bound.
+  std::array<Window, 32> windows;
+  size_t count = 0;
+  for (size_t s = first; s < last; ++s)
+    for (const Check& check : scenes_[s].checks) {
+      if (check.attribute != AttributeCode::Declared || !stir_value_[check.declared][check.value]) continue;
+      size_t start = first;
+      EntityId before = world_->value(state, check.entity, check.declared);
+      for (size_t p = s; p-- > first && start == first;) {
+        auto previous = std::find_if(scenes_[p].checks.begin(), scenes_[p].checks.end(), [&](const Check& other) {
+          return other.attribute == AttributeCode::Declared && other.entity == check.entity && other.declared == check.declared;
+        });
+        if (previous == scenes_[p].checks.end()) continue;
+        before = previous->value;
+        start = p + 1;
+      }
+      if (before != check.value && count < windows.size())
+        windows[count++] = Window{check.declared * size_t{256} + check.value, start, s};
+    }
+  // Per value, by earliest end: a stir at the end of the first window not yet served lies in every
+  // window that starts by then, and the next window that starts later needs one more.
+  std::sort(windows.begin(), windows.begin() + count, [](const Window& a, const Window& b) {
+    return a.value != b.value ? a.value < b.value : a.end < b.end;
+  });
+  unsigned stirs = 0;
+  for (size_t w = 0, served = 0; w < count; ++w)
+    if (w == 0 || windows[w].value != windows[w - 1].value || windows[w].start > served) {
+      ++stirs;
+      served = windows[w].end;
+    }
+  return stirs;
 }
 
 unsigned OfflinePlanner::future_cost(const State& state, size_t scene) const {

@@ -187,6 +187,13 @@ class OfflinePlanner {
   // Lower bound on the actions still needed for scenes [first, last) (last = first + 1 or all);
   // kUnreachable for a dead end.
   unsigned heuristic(const State& state, size_t first, size_t last) const;
+  // Lower bound on the stirs (Mix, Cook) scenes [first, last) still need, from the targets alone.
+  // Where a target wants a stir value (stir_value_) that the thing lacks at its previous target on
+  // that attribute (or now, for the first), a stir setting the value happens in that window of
+  // scenes. One stir serves every window of its value it lies in, so per value the count is the
+  // most windows that do not overlap (beef cooked by scene 5, seasoning cooked in scene 7: two
+  // Cooks); the values add up, since no stir sets two of them.
+  unsigned stir_windows(const State& state, size_t first, size_t last) const;
   // Sum over objects of their distances through every scene from `scene` on: the tie-break that
   // prefers, among equally short ways, end states closer to the later targets.
   unsigned future_cost(const State& state, size_t scene) const;
@@ -235,6 +242,10 @@ class OfflinePlanner {
   // motion of the held thing itself takes it out. So the puts are at least the picks less the
   // hands empty now.
   bool one_thing_a_hand_ = true;
+  // Per declared attribute, per value: every motion that sets it is a stir (its effects set one
+  // value of the contents of a container and move nothing), so an action setting it is no pour
+  // and changes no thing alone, and sets no other such value (stir_windows).
+  std::vector<std::vector<bool>> stir_value_;
   std::vector<EntityId> home_region_;  // per entity: the region the kitchen file puts it on, or kNoEntity
 };
 
