@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -76,6 +77,63 @@ TEST_CASE("gyudon: the plan adds the onion cutting the video never shows") {
   // The onion is cut before it goes into the pan (scene 4), not later.
   for (const PlanStep& step : result.plan.steps)
     if (step.motion == "Cut") CHECK(step.scene == 4);
+}
+
+TEST_CASE("gyudon: a 29-step plan exists, so no bound may prove the planner's longer plan shortest") {
+  // The seasoning is mixed first, while the hands are free, so the spatula stays in the right hand
+  // from the first Cook to the second: 29 steps, where lookahead's scene by scene plan takes 31.
+  Kitchen k;
+  const Targets targets = k.recipe("gyudon");
+  const Plan plan = parse_plan_text(
+      "Pick | bowl | Right hand | Right storage\n"
+      "Place | bowl | Right hand | Workspace\n"
+      "Pick | sauce cup | Left hand | Left storage\n"
+      "Pour | sauce cup | Left hand | bowl\n"
+      "Place | sauce cup | Left hand | Workspace\n"
+      "Pick | chopsticks | Right hand | Right storage\n"
+      "Mix | bowl | Right hand | chopsticks\n"
+      "Place | chopsticks | Right hand | Right storage\n"
+      "Pick | frying pan | Right hand | Right storage\n"
+      "Place | frying pan | Right hand | stove\n"
+      "Pick | meat tray | Left hand | Left storage\n"
+      "Pour | meat tray | Left hand | frying pan\n"
+      "Place | meat tray | Left hand | Left storage\n"
+      "Pick | onion | Left hand | Left storage\n"
+      "Place | onion | Left hand | cutting board\n"
+      "Pick | knife | Right hand | Right storage\n"
+      "Cut | onion | Right hand | knife | cutting board\n"
+      "Place | knife | Right hand | Right storage\n"
+      "Pick | cutting board | Left hand | Workspace\n"
+      "Pour | cutting board | Left hand | frying pan\n"
+      "Place | cutting board | Left hand | Workspace\n"
+      "Pick | spatula | Right hand | Right storage\n"
+      "Cook | frying pan | Right hand | spatula | stove\n"
+      "Pick | bowl | Left hand | Workspace\n"
+      "Pour | bowl | Left hand | frying pan\n"
+      "Cook | frying pan | Right hand | spatula | stove\n"
+      "Place | bowl | Left hand | Workspace\n"
+      "Pick | frying pan | Left hand | stove\n"
+      "Pour | frying pan | Left hand | rice bowl\n",
+      "gyudon_29", k.library);
+  REQUIRE(plan.steps.size() == 29);
+  const OfflinePlanner planner(k.world, targets);
+  State state = k.world.initial_state();
+  size_t scene = 0;
+  auto advance = [&] {
+    while (scene < targets.scenes.size() && planner.satisfied(state, scene)) ++scene;
+  };
+  advance();
+  for (size_t s = 0; s < plan.steps.size(); ++s) {
+    const auto resolved = k.validator.resolve(plan.steps[s], s);
+    REQUIRE(std::holds_alternative<Action>(resolved));
+    REQUIRE_FALSE(k.validator.step(state, std::get<Action>(resolved), s));
+    advance();
+  }
+  CHECK(scene == targets.scenes.size());  // every scene's targets held in order
+  const PlanResult result = planner.plan();
+  REQUIRE(result.solved);
+  CHECK(result.fewest_possible <= plan.steps.size());
+  if (result.plan.steps.size() > plan.steps.size()) CHECK_FALSE(result.proven_shortest);
 }
 
 TEST_CASE("the greedy trap: greedy parks the onion in the sauce cup and fails, lookahead solves it") {
