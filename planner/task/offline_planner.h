@@ -15,11 +15,12 @@
 //     of it: the pan on the stove at scene 2, the seasoning poured out after scene 7), and the
 //     shared actions (Pour, Mix, Cook), at least those of one object and at least one pour per
 //     container some object must be poured out of on every way (the board under the cut onion)
-//     plus one object's stirs;
+//     plus the stirs: one object's, or those the targets' windows of scenes force (stir_windows:
+//     the beef cooked by scene 5 and the seasoning cooked in scene 7 take two Cooks);
 //   - hands: a hand holds one thing, so the puts are at least the picks less the hands empty now.
 // Each bound is checked against the library at load (one thing a hand, pours from a hand, nothing
-// put into a held container, a motion's effects on one thing or its contents) and left out where
-// the library breaks its premise. The heuristic is
+// put into a held container, a motion's effects on one thing or its contents, values that only
+// stirs set) and left out where the library breaks its premise. The heuristic is
 // not always consistent, so a state is opened again when a shorter way to it turns up. Ties among
 // equally short ways prefer end states closer to the later targets. The same relaxation through
 // the targets of ALL remaining scenes is the dead-end test: a state in which some object can no
@@ -33,7 +34,8 @@
 //     proven_shortest false and fewest_possible the largest f it took from the open list: no
 //     plan is shorter than that.
 //     Sample recipes: beef stir fry 9, onion salad 17, scrambled egg 17 and tomato salad 9 (where
-//     Lookahead alone takes 12) are proven; gyudon's 31 is not (no plan has fewer than 26).
+//     Lookahead alone takes 12) are proven; gyudon's 31 is not (no plan has fewer than 27; one of
+//     29 exists, mixing the seasoning first so that the spatula stays in hand between the Cooks).
 //     When Lookahead gives up, the joint search decides with the budget left.
 //   Lookahead: each scene's steps are the fewest from the previous scene's end state among the end
 //     states that pass the dead-end test (backtracking to the scene's next end state when a later
