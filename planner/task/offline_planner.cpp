@@ -259,6 +259,14 @@ OfflinePlanner::OfflinePlanner(const World& world, const Targets& targets, Plann
       }
     scenes_[s].chain = std::move(chain);
   }
+  for (size_t s = 0; s < scenes_.size(); ++s)
+    for (Check& check : scenes_[s].checks)
+      for (size_t p = s; check.attribute == AttributeCode::Declared && check.previous_scene == kNoScene && p-- > 0;)
+        for (const Check& earlier : scenes_[p].checks)
+          if (earlier.attribute == AttributeCode::Declared && earlier.entity == check.entity && earlier.declared == check.declared) {
+            check.previous_scene = p;
+            check.previous_value = earlier.value;
+          }
   mark_repicks();
 }
 
@@ -979,16 +987,10 @@ unsigned OfflinePlanner::stir_windows(const State& state, size_t first, size_t l
   for (size_t s = first; s < last; ++s)
     for (const Check& check : scenes_[s].checks) {
       if (check.attribute != AttributeCode::Declared || !stir_value_[check.declared][check.value]) continue;
-      size_t start = first;
-      EntityId before = world_->value(state, check.entity, check.declared);
-      for (size_t p = s; p-- > first && start == first;) {
-        auto previous = std::find_if(scenes_[p].checks.begin(), scenes_[p].checks.end(), [&](const Check& other) {
-          return other.attribute == AttributeCode::Declared && other.entity == check.entity && other.declared == check.declared;
-        });
-        if (previous == scenes_[p].checks.end()) continue;
-        before = previous->value;
-        start = p + 1;
-      }
+      // The value at the previous target on this attribute, or now when that scene is done.
+      const bool from_now = check.previous_scene == kNoScene || check.previous_scene < first;
+      const size_t start = from_now ? first : check.previous_scene + 1;
+      const EntityId before = from_now ? world_->value(state, check.entity, check.declared) : check.previous_value;
       if (before != check.value && count < windows.size())
         windows[count++] = Window{check.declared * size_t{256} + check.value, start, s};
     }

@@ -112,7 +112,12 @@ class OfflinePlanner {
     EntityId value = 0;                 // entity id or value index
     std::vector<EntityId> members;      // Contents: exactly these objects
     std::string text;                   // "onion status cut"
+    // Declared: the latest earlier scene (index into scenes_) with a target on the same thing's
+    // same attribute, and the value it wants there; kNoScene when none.
+    size_t previous_scene = kNoScene;
+    EntityId previous_value = 0;
   };
+  static constexpr size_t kNoScene = static_cast<size_t>(-1);
   struct ObjectGoal {
     size_t object = 0;              // object index
     // Per abstract node, lower bounds on the actions changing the object on its way (255 =
