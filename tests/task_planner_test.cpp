@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <fstream>
 #include <string>
 #include <variant>
 #include <vector>
@@ -31,6 +32,14 @@ PlannerSettings mode(PlannerSettings::Mode mode) {
   PlannerSettings settings;
   settings.mode = mode;
   return settings;
+}
+
+// The heuristic's bound at the start: a joint search allowed no expansion still takes the start
+// from the open list, so its fewest_possible is the start's f, which is its heuristic value.
+size_t start_bound(const World& world, const Targets& targets) {
+  PlannerSettings settings = mode(PlannerSettings::Mode::Joint);
+  settings.max_expansions = 0;
+  return OfflinePlanner(world, targets, settings).plan().fewest_possible;
 }
 
 bool has_step(const Plan& plan, const std::string& text, const MotionLibrary& library) {
@@ -133,6 +142,7 @@ TEST_CASE("gyudon: a 29-step plan exists, so no bound may prove the planner's lo
   const PlanResult result = planner.plan();
   REQUIRE(result.solved);
   CHECK(result.fewest_possible <= plan.steps.size());
+  CHECK(start_bound(k.world, targets) <= plan.steps.size());
   if (result.plan.steps.size() > plan.steps.size()) CHECK_FALSE(result.proven_shortest);
 }
 
@@ -351,6 +361,7 @@ TEST_CASE("stirs counted by windows of scenes: one Cook serves windows that over
   for (const Case& item : cases) {
     const Targets targets = Targets::parse(nlohmann::json::parse(item.json), "stirs", k.library);
     INFO(targets.recipe);
+    CHECK(start_bound(k.world, targets) <= item.fewest);
     for (const PlannerSettings::Mode which : {PlannerSettings::Mode::Shortest, PlannerSettings::Mode::Joint}) {
       PlannerSettings settings = mode(which);
       settings.proof_expansions = 10'000;  // lookahead takes 20 steps apart; the proof needs about 3,000
@@ -363,5 +374,39 @@ TEST_CASE("stirs counted by windows of scenes: one Cook serves windows that over
       for (const PlanStep& step : result.plan.steps) cooks += step.motion == "Cook" ? 1 : 0;
       CHECK(cooks == item.cooks);
     }
+  }
+}
+
+TEST_CASE("a value that a pour also sets is no stir value: a pour that cooks counts once") {
+  // A library with PourCook: tip the held container into one on a machine, its contents cooked on
+  // the way. Then "cooked" is set by an action that is also a pour, so the stir windows leave it
+  // out. Pan to the stove (2), meat tray picked and poured in cooking (2): 4 steps, not 5.
+  std::ifstream file(kData + "/motion_library.json");
+  nlohmann::json document = nlohmann::json::parse(file);
+  document["motions"].push_back(nlohmann::json::parse(R"({
+    "name": "PourCook", "description": "pour the held container into one on a machine, cooking what goes in",
+    "variables": [{"name": "?object", "type": "container"}, {"name": "?hand", "type": "hand"},
+                  {"name": "?to", "type": "container"}, {"name": "?machine", "type": "machine"}],
+    "inputs": [{"node": "?hand", "require": {"holding": "?object", "reaches": "?to"}},
+               {"node": "?object", "require": {"contents": {"not": "empty"}}},
+               {"node": "?to", "require": {"place": "?machine"}}],
+    "outputs": [{"contents_of": "?object", "set": {"place": "?to", "status": "cooked"}}]})"));
+  const MotionLibrary library = MotionLibrary::parse(document, "motion_library_pour_cook.json");
+  const Environment environment = Environment::load(kData + "/environments/dual_ur3e.json", library);
+  const World world(library, environment);
+  const Targets targets = Targets::parse(nlohmann::json::parse(R"({
+    "recipe": "pour_cook", "title": "pour and cook", "scenes": [
+      {"subtitle": "", "description": "the beef cooked in the pan on the stove", "start": 0, "end": 1, "relevant": true,
+       "targets": [{"object": "frying pan", "place": "stove"},
+                   {"object": "beef", "place": "frying pan", "status": "cooked"}]}]})"),
+                                         "pour_cook", library);
+  CHECK(start_bound(world, targets) <= 4);
+  for (const PlannerSettings::Mode which : {PlannerSettings::Mode::Shortest, PlannerSettings::Mode::Joint}) {
+    const PlanResult result = OfflinePlanner(world, targets, mode(which)).plan();
+    REQUIRE(result.solved);
+    CHECK(result.proven_shortest);
+    CHECK(result.plan.steps.size() == 4);
+    CHECK(has_step(result.plan, "PourCook | meat tray | Left hand | frying pan | stove", library));
+    CHECK(Validator(world).validate(result.plan).ok());
   }
 }
