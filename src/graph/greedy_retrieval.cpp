@@ -8,59 +8,84 @@
 
 #include <algorithm>
 #include <deque>
-#include <unordered_map>
-#include <unordered_set>
+
+#include "src/graph/local_ids.h"
 
 namespace foonkb {
 namespace {
 
-std::optional<std::vector<size_t>> search(const RetrievalProblem& problem, size_t goal) {
-  const Universe& universe = problem.graph.universe();
-  std::unordered_set<size_t> made;
-  auto available = [&](size_t object) { return problem.kitchen.has(object) || made.contains(object); };
+// What the search knows of each object node it meets, by dense local id.
+struct Objects {
+  LocalIds ids;
+  std::vector<size_t> index;                    // local id -> universe index
+  std::vector<char> made, queued, dropping;     // dropping: a subgoal being dropped from the queue
+  std::vector<std::vector<uint32_t>> subgoals;  // the subgoals each object queued
 
-  std::deque<size_t> queue{goal};
-  std::unordered_set<size_t> queued{goal};
-  std::unordered_map<size_t, std::vector<size_t>> subgoals;
+  uint32_t local(size_t object) {
+    const auto [id, inserted] = ids.emplace(object);
+    if (inserted) {
+      index.push_back(object);
+      made.push_back(0);
+      queued.push_back(0);
+      dropping.push_back(0);
+      subgoals.emplace_back();
+    }
+    return id;
+  }
+};
+
+std::optional<std::vector<size_t>> search(const RetrievalProblem& problem, size_t goal_index) {
+  const UniverseGraph& graph = problem.graph;
+  Objects objects;
+  auto available = [&](uint32_t object) { return objects.made[object] || problem.kitchen.has(objects.index[object]); };
+
+  const uint32_t goal = objects.local(goal_index);
+  std::deque<uint32_t> queue{goal};
+  objects.queued[goal] = 1;
   std::vector<size_t> taken;
   size_t stalled = 0;  // objects examined since the last progress
 
   while (!queue.empty() && !available(goal)) {
-    const size_t object = queue.front();
+    const uint32_t object = queue.front();
     queue.pop_front();
     if (available(object)) {
-      queued.erase(object);
+      objects.queued[object] = 0;
       continue;
     }
 
     std::optional<size_t> chosen;
     bool queued_new = false;
-    problem.graph.for_each_producer(object, [&](size_t unit) {
-      if (chosen) return;
+    for (uint32_t unit : graph.producers(objects.index[object])) {
       bool ready = true;
-      for (const UnitEdge& input : universe.units[unit].inputs) {
-        if (available(input.object)) continue;
+      for (uint32_t input_index : graph.inputs(unit)) {
+        const uint32_t input = objects.local(input_index);
+        if (available(input)) continue;
         ready = false;
-        if (queued.insert(input.object).second) {
-          queue.push_back(input.object);
-          subgoals[object].push_back(input.object);
+        if (!objects.queued[input]) {
+          objects.queued[input] = 1;
+          queue.push_back(input);
+          objects.subgoals[object].push_back(input);
           queued_new = true;
         }
       }
-      if (ready) chosen = unit;
-    });
+      if (ready) {
+        chosen = unit;
+        break;
+      }
+    }
 
     if (chosen) {
-      queued.erase(object);
+      objects.queued[object] = 0;
       taken.push_back(*chosen);
-      for (const UnitEdge& output : universe.units[*chosen].outputs) made.insert(output.object);
+      for (uint32_t output : graph.outputs(*chosen)) objects.made[objects.local(output)] = 1;
       // The subgoals queued for this object are not needed for it any more; an object that still
       // needs one queues it again when it is examined next.
-      if (auto found = subgoals.find(object); found != subgoals.end()) {
-        std::unordered_set<size_t> dropped(found->second.begin(), found->second.end());
-        std::erase_if(queue, [&](size_t queued_object) { return dropped.contains(queued_object); });
-        for (size_t dropped_object : dropped) queued.erase(dropped_object);
-        subgoals.erase(found);
+      std::vector<uint32_t> dropped = std::move(objects.subgoals[object]);
+      objects.subgoals[object].clear();
+      if (!dropped.empty()) {
+        for (uint32_t subgoal : dropped) objects.dropping[subgoal] = 1;
+        std::erase_if(queue, [&](uint32_t queued_object) { return objects.dropping[queued_object] != 0; });
+        for (uint32_t subgoal : dropped) objects.dropping[subgoal] = objects.queued[subgoal] = 0;
       }
       stalled = 0;
       continue;
