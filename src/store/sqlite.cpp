@@ -57,8 +57,7 @@ Statement& Statement::bind(int index, int64_t value) {
 }
 
 Statement& Statement::bind(int index, std::string_view value) {
-  check_bind(sqlite3_bind_text(handle_.get(), index, value.data(), static_cast<int>(value.size()),
-                               SQLITE_TRANSIENT));
+  check_bind(sqlite3_bind_text(handle_.get(), index, value.data(), static_cast<int>(value.size()), SQLITE_STATIC));
   return *this;
 }
 

@@ -41,8 +41,10 @@ class Statement {
 
   // Resets the statement and clears its bindings, ready for new parameters.
   Statement& start();
-  Statement& bind(int index, int64_t value);
+  // Text is bound without a copy (merge binds millions of keys): it must stay alive until the
+  // statement has run (run, find_*, rows), as it does in the usual start().bind(...).run() chain.
   Statement& bind(int index, std::string_view value);
+  Statement& bind(int index, int64_t value);
   Statement& bind(int index, const std::optional<double>& value);
   Statement& bind_null(int index);
 

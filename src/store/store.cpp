@@ -158,11 +158,11 @@ namespace {
 template <class Insert>
 int64_t find_or_insert(Store::Impl& impl, Store::Impl::Cache& cache, const std::string& key,
                        std::string_view find_query, Insert&& insert) {
-  if (auto found = cache.find(key); found != cache.end()) return found->second;
-  std::optional<int64_t> id;
+  std::optional<int64_t> id = cache.find(key);
+  if (id) return *id;
   if (!impl.caches_complete) id = impl.statement(find_query).start().bind(1, key).find_integer();
   if (!id) id = insert();
-  cache.emplace(key, *id);
+  cache.insert(key, *id);
   return *id;
 }
 

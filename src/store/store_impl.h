@@ -5,9 +5,9 @@
 #include <map>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
+#include "src/store/key_ids.h"
 #include "src/store/queries.h"
 #include "src/store/sqlite.h"
 #include "src/store/store.h"
@@ -48,7 +48,7 @@ struct Store::Impl {
     caches_complete = false;
   }
 
-  using Cache = std::unordered_map<std::string, int64_t>;
+  using Cache = KeyIds;
 
   sqlite::Database database;  // declared first: destroyed after the statements
   std::map<std::string, sqlite::Statement, std::less<>> statements;
