@@ -63,7 +63,7 @@ std::string first_value(const std::filesystem::path& path, const std::string& sq
 
 }  // namespace
 
-TEST_CASE("a merge into an empty database builds its indexes before commit and still finds rows after a failed savepoint") {
+TEST_CASE("a merge into an empty database builds its indexes and checks its references before commit, and still finds rows after a failed savepoint") {
   const auto folder = testing::scratch_folder("store_deferred_indexes");
   { Store::open(folder / "schema.db"); }
   const std::string schema_indexes = index_definitions(folder / "schema.db");
@@ -87,6 +87,7 @@ TEST_CASE("a merge into an empty database builds its indexes before commit and s
   // The rebuilt unique indexes hold: a second row with a unit's key is refused.
   CHECK(first_value(path, "INSERT INTO functional_unit (motion_label_id, key) SELECT motion_label_id, key FROM functional_unit LIMIT 1") == "error");
   CHECK(first_value(path, "PRAGMA integrity_check") == "ok");
+  CHECK(first_value(path, "PRAGMA foreign_key_check").empty());  // checked once before commit, not per row
 
   // A failed bulk merge leaves the empty database as it was, indexes included.
   const auto failed = folder / "failed.db";

@@ -4,6 +4,7 @@
 // only before commit, from the finished tables (deferred indexes): one sort per index instead of
 // a random B-tree insert per row. Uniqueness is kept by the caches meanwhile and checked again by
 // the unique indexes when they are built; a failure there rolls the whole transaction back.
+// Foreign keys are handled the same way: off for a bulk merge, checked all at once before commit.
 #include "src/store/store.h"
 
 #include <algorithm>
@@ -84,15 +85,55 @@ void build_deferred_indexes(Store::Impl& impl) {
   for (const std::string& definition : definitions) impl.database.execute(definition, "deferred index build");
 }
 
-// At the start of a write transaction: are the caches still valid, are they complete, is this a bulk merge?
-void begin_caches(Store::Impl& impl) {
+// At the start of a write transaction: are the caches still valid, are they complete? Returns
+// whether this is a bulk merge (the database has no object node yet).
+bool begin_caches(Store::Impl& impl) {
   // Another connection's commit makes cached ids stale (its rows are unknown to the caches).
   const int64_t version = impl.statement("data_version").find_integer().value_or(0);
   if (version != impl.data_version) impl.drop_caches();
   impl.data_version = version;
-  if (impl.objects.empty()) {
-    impl.caches_complete = impl.statement("object_node_count").find_integer() == 0;
-    if (impl.caches_complete) defer_indexes(impl);  // rebuilding them costs only this transaction's rows
+  if (!impl.objects.empty()) return false;
+  impl.caches_complete = impl.statement("object_node_count").find_integer() == 0;
+  if (impl.caches_complete) defer_indexes(impl);  // rebuilding them costs only this transaction's rows
+  return impl.caches_complete;
+}
+
+// Begins the outermost write transaction. A bulk merge checks foreign keys once, before commit
+// (check_foreign_keys), instead of at every insert: a parent lookup per reference was a fifth of
+// a bulk merge's time. PRAGMA foreign_keys changes only outside a transaction, so it is switched
+// off before BEGIN when the transaction may be a bulk one (the caches are empty), and when it
+// turns out not to be, the empty transaction is ended and begun again with them on.
+void begin_write(Store::Impl& impl) {
+  const bool may_be_bulk = impl.objects.empty();
+  impl.execute(may_be_bulk ? "foreign_keys_off" : "foreign_keys_on");
+  impl.execute("transaction_begin");
+  impl.foreign_keys_deferred = begin_caches(impl);
+  if (may_be_bulk && !impl.foreign_keys_deferred) {
+    impl.execute("transaction_rollback");  // nothing was written yet
+    impl.execute("foreign_keys_on");
+    impl.execute("transaction_begin");
+    begin_caches(impl);
+  }
+}
+
+// Before a bulk merge commits: the references it did not check row by row.
+void check_foreign_keys(Store::Impl& impl) {
+  if (!impl.foreign_keys_deferred) return;
+  std::string violation;
+  impl.statement("foreign_key_check").rows([&](sqlite::Statement& row) {
+    if (violation.empty())
+      violation = "a row of " + row.text(0) + " (rowid " + row.text(1) + ") refers to a missing row of " + row.text(2);
+  });
+  if (!violation.empty()) throw Error(ErrorKind::Failed, "foreign key violation: " + violation, {impl.database.path().string()});
+}
+
+// After the outermost transaction, committed or not: foreign keys back on for whatever comes next.
+void end_write(Store::Impl& impl) {
+  if (!impl.foreign_keys_deferred) return;
+  impl.foreign_keys_deferred = false;
+  try {
+    impl.execute("foreign_keys_on");
+  } catch (...) {  // begin_write sets them again before every write transaction
   }
 }
 
@@ -114,22 +155,24 @@ Store Store::open(const std::filesystem::path& path) {
 void Store::transaction(const std::function<void()>& work) {
   Impl& impl = *impl_;
   const bool outermost = impl.depth == 0;
-  impl.execute(outermost ? "transaction_begin" : "savepoint_begin");
+  if (!outermost) impl.execute("savepoint_begin");
   ++impl.depth;
   try {
-    if (outermost) begin_caches(impl);
+    if (outermost) begin_write(impl);
     work();
   } catch (...) {
     --impl.depth;
     impl.drop_caches();  // they may hold ids of rows that are now gone
     try {
       impl.execute(outermost ? "transaction_rollback" : "savepoint_rollback");
-    } catch (...) {  // SQLite may have rolled back already; the first error is the one to report
+    } catch (...) {  // SQLite may have rolled back already (or BEGIN failed); the first error is the one to report
     }
-    if (outermost)
+    if (outermost) {
       impl.deferred_indexes.clear();  // the rollback restored them
-    else
+      end_write(impl);
+    } else {
       build_deferred_indexes(impl);  // the rest of the transaction looks keys up in the database
+    }
     throw;
   }
   --impl.depth;
@@ -139,6 +182,7 @@ void Store::transaction(const std::function<void()>& work) {
   }
   try {
     build_deferred_indexes(impl);
+    check_foreign_keys(impl);
     impl.execute("transaction_commit");
   } catch (...) {
     impl.drop_caches();
@@ -147,8 +191,10 @@ void Store::transaction(const std::function<void()>& work) {
       impl.execute("transaction_rollback");
     } catch (...) {
     }
+    end_write(impl);
     throw;
   }
+  end_write(impl);
 }
 
 namespace {

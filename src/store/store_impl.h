@@ -57,6 +57,8 @@ struct Store::Impl {
   // CREATE statements of the indexes dropped for a bulk merge into an empty database (store.cpp):
   // built again before the transaction commits, or at once when the caches stop being complete.
   std::vector<std::string> deferred_indexes;
+  // This transaction is a bulk merge with PRAGMA foreign_keys off: check_foreign_keys before commit.
+  bool foreign_keys_deferred = false;
   int64_t data_version = -1;     // PRAGMA data_version when the caches were last known valid
   int depth = 0;                 // transaction nesting: 0 none, 1 transaction, >1 savepoints
 };
