@@ -49,6 +49,21 @@ void append_side(std::string& key, const std::vector<UnitObject>& side) {
   }
 }
 
+// Already what normalize_label makes of it: no capital, no whitespace but single inner spaces.
+// Most labels are (canonicalize runs on every object of every merge), so they are kept as they are.
+bool is_normal_label(std::string_view text) {
+  for (size_t at = 0; at < text.size(); ++at) {
+    const char c = text[at];
+    if (c >= 'A' && c <= 'Z') return false;
+    if (is_space(c) && (c != ' ' || at == 0 || at + 1 == text.size() || text[at - 1] == ' ')) return false;
+  }
+  return true;
+}
+
+void normalize_in_place(std::string& label) {
+  if (!is_normal_label(label)) label = normalize_label(label);
+}
+
 }  // namespace
 
 std::string normalize_label(std::string_view text) {
@@ -68,15 +83,15 @@ std::string normalize_label(std::string_view text) {
 }
 
 void canonicalize(State& state) {
-  state.label = normalize_label(state.label);
-  state.related = normalize_label(state.related);
-  for (std::string& ingredient : state.ingredients) ingredient = normalize_label(ingredient);
+  normalize_in_place(state.label);
+  normalize_in_place(state.related);
+  for (std::string& ingredient : state.ingredients) normalize_in_place(ingredient);
   std::erase(state.ingredients, std::string());
   sort_unique(state.ingredients);
 }
 
 void canonicalize(ObjectNode& node) {
-  node.label = normalize_label(node.label);
+  normalize_in_place(node.label);
   for (State& state : node.states) canonicalize(state);
   if (node.states.size() < 2) return;
   // Each key made once, not once per comparison: canonicalize runs for every object of every merge.
@@ -91,7 +106,7 @@ void canonicalize(ObjectNode& node) {
 }
 
 void canonicalize(FunctionalUnit& unit) {
-  unit.motion = normalize_label(unit.motion);
+  normalize_in_place(unit.motion);
   for (UnitObject& object : unit.inputs) canonicalize(object.node);
   for (UnitObject& object : unit.outputs) canonicalize(object.node);
 }
