@@ -139,6 +139,9 @@ TEST_CASE("ingest refuses broken videos, non-videos and videos without subtitles
     INFO(refused.arguments << ":\n" << result.output);
     CHECK(result.exit_code == refused.exit_code);
     for (const std::string& part : refused.message) CHECK(contains(result.output, part));
+    // FFmpeg's own log lines stay quiet: "[mov,mp4,... @ 0x...] ...", or "[OPENCV:FFMPEG:16] ..." through OpenCV.
+    CHECK_FALSE(contains(result.output, " @ 0x"));
+    CHECK_FALSE(contains(result.output, "[OPENCV:FFMPEG"));
     CHECK(testing::database_dump(folder / "kb.db") == before);
   }
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "src/model/error.h"
 
@@ -14,6 +15,10 @@ FrameSampler::FrameSampler(const std::filesystem::path& file, double samples_per
     throw Error(ErrorKind::Usage, "the sampling rate must be positive", {name, 0, "fps"});
   std::error_code ignored;
   if (!std::filesystem::is_regular_file(file, ignored)) throw Error(ErrorKind::NotFound, "no such video file", {name});
+  // FFmpeg logs its own reading errors to stderr ("error reading header"); the error below says what
+  // failed and where, so FFmpeg stays quiet (AV_LOG_QUIET) unless the user set a level.
+  // OpenCV reads the variable when it first sets FFmpeg up, at the first open.
+  setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", /*overwrite=*/0);
   if (!capture_.open(name, cv::CAP_FFMPEG) || !capture_.isOpened())
     throw Error(ErrorKind::BadInput, "not a video FFmpeg can read (unknown container or no video stream)", {name});
   info_.path = name;
