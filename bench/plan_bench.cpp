@@ -6,7 +6,8 @@
 // endpoint is given, for the LLM with validation feedback (`llm`: at most --max-rounds replies, no
 // offline repair, so a success is the LLM's own) and without (`llm --no-validate`: its first reply,
 // judged by the validator afterwards). Run from the project root. One line per figure.
-// Usage: plan_bench [--runs N] [--seconds S] [--max-expansions N] [--proof-expansions N] [--recipe NAME]...
+// Usage: plan_bench [--runs N] [--seconds S] [--max-expansions N] [--proof-expansions N]
+//                   [--suffix-expansions N] [--recipe NAME]...
 //                   [--llm-url URL] [--model M] [--max-rounds N] [--timeout S]
 // The endpoint also comes from FOONKB_LLM_URL / FOONKB_LLM_MODEL, the key from FOONKB_LLM_API_KEY.
 #include <algorithm>
@@ -39,6 +40,7 @@ struct BenchOptions {
   double seconds = 2.0;         // offline time per recipe at most (at least 3 runs when a plan is fast)
   size_t max_expansions = task::PlannerSettings{}.max_expansions;
   size_t proof_expansions = task::PlannerSettings{}.proof_expansions;
+  size_t suffix_expansions = task::PlannerSettings{}.suffix_expansions;
   std::vector<std::string> recipes;  // empty: every folder in data/recipes
   llm::ChatSettings chat;
   int max_rounds = llm::LlmPlannerSettings{}.max_rounds;
@@ -78,6 +80,7 @@ TableRow bench_offline(const task::World& world, std::vector<Recipe>& recipes, c
   task::PlannerSettings settings;
   settings.max_expansions = options.max_expansions;
   settings.proof_expansions = options.proof_expansions;
+  settings.suffix_expansions = options.suffix_expansions;
   TableRow row{"offline", recipes.size(), 0, 0, 0};
   for (Recipe& recipe : recipes) {
     std::vector<double> times;
@@ -181,6 +184,7 @@ int main(int argc, char** argv) {
   app.add_option("--seconds", options.seconds, "offline time per recipe at most");
   app.add_option("--max-expansions", options.max_expansions, "planner expansion budget");
   app.add_option("--proof-expansions", options.proof_expansions, "states the shortest-plan proof may take");
+  app.add_option("--suffix-expansions", options.suffix_expansions, "states the shortening of plan rests may take");
   app.add_option("--recipe", options.recipes, "recipe folder under data/recipes (repeatable; default all)");
   app.add_option("--llm-url", options.chat.base_url, "OpenAI-compatible base URL for the llm rows");
   app.add_option("--model", options.chat.model, "model for the llm rows");

@@ -146,6 +146,42 @@ TEST_CASE("gyudon: a 29-step plan exists, so no bound may prove the planner's lo
   if (result.plan.steps.size() > plan.steps.size()) CHECK_FALSE(result.proven_shortest);
 }
 
+TEST_CASE("gyudon: the default planner shortens lookahead's 31 steps to 29 from the spatula's first pick") {
+  Kitchen k;
+  const Targets targets = k.recipe("gyudon");
+  const PlanResult lookahead = OfflinePlanner(k.world, targets, mode(PlannerSettings::Mode::Lookahead)).plan();
+  REQUIRE(lookahead.solved);
+  CHECK(lookahead.plan.steps.size() == 31);
+  // Lookahead puts the spatula back between the Cooks, unused, to mix the seasoning.
+  CHECK(has_step(lookahead.plan, "Place | spatula |", k.library));
+
+  const OfflinePlanner planner(k.world, targets);
+  const PlanResult shortest = planner.plan();
+  REQUIRE(shortest.solved);
+  CHECK(shortest.plan.steps.size() == 29);
+  const ValidationResult check = k.validator.validate(shortest.plan);
+  REQUIRE(check.ok());
+  CHECK(check.steps_checked == 29);
+  CHECK(planner.satisfied(check.final_state, targets.scenes.size() - 1));
+  CHECK_FALSE(has_step(shortest.plan, "Place | spatula |", k.library));
+  // The steps before the spatula's first pick are lookahead's.
+  for (size_t s = 0; s < 12; ++s) CHECK(shortest.actions[s] == lookahead.actions[s]);
+  CHECK_FALSE(shortest.proven_shortest);
+  CHECK(shortest.fewest_possible > 0);
+  CHECK(shortest.fewest_possible < 29);
+
+  Kitchen again;
+  CHECK(plan_to_json(OfflinePlanner(again.world, again.recipe("gyudon")).plan().plan, again.library) ==
+        plan_to_json(shortest.plan, k.library));
+
+  // With no states for the rests, the 31 steps stay, as the proof alone cannot shorten them.
+  PlannerSettings no_suffixes;
+  no_suffixes.suffix_expansions = 0;
+  const PlanResult unshortened = OfflinePlanner(k.world, targets, no_suffixes).plan();
+  REQUIRE(unshortened.solved);
+  CHECK(unshortened.plan.steps.size() == 31);
+}
+
 TEST_CASE("the greedy trap: greedy parks the onion in the sauce cup and fails, lookahead solves it") {
   Kitchen k;
   const Targets targets = k.recipe("onion_salad");

@@ -1050,10 +1050,11 @@ PlanResult OfflinePlanner::plan(const State& start, size_t first_scene) const {
     decided.generated += result.generated;
     return decided;
   }
-  // The Lookahead plan is an upper bound: a joint search for a plan with fewer steps that runs out
-  // of states without finding one proves it shortest.
+  shorten_suffixes(start, result, budget);
+  // The plan is an upper bound: a joint search for a plan with fewer steps that runs out of states
+  // without finding one proves it shortest.
   PlanResult shorter = joint(std::min(budget, settings_.proof_expansions), static_cast<unsigned>(result.plan.steps.size()));
-  shorter.expansions += spent;
+  shorter.expansions += result.expansions;
   shorter.generated += result.generated;
   if (shorter.solved) return shorter;
   result.proven_shortest = !shorter.limit_reached;
@@ -1061,6 +1062,78 @@ PlanResult OfflinePlanner::plan(const State& start, size_t first_scene) const {
   result.expansions = shorter.expansions;
   result.generated = shorter.generated;
   return result;
+}
+
+std::vector<size_t> OfflinePlanner::parked_holds(const State& start, const std::vector<Action>& actions) const {
+  const World& world = *world_;
+  std::vector<State> states{start};
+  for (const Action& action : actions) {
+    State next = states.back();
+    world.apply(states.back(), action, next);
+    states.push_back(std::move(next));
+  }
+  auto held = [&](size_t step, EntityId thing) {
+    return world.entities()[world.place(states[step], thing)].kind == EntityKind::Hand;
+  };
+  auto uses = [&](size_t step, EntityId thing) {
+    const Action& action = actions[step];
+    const auto bound = action.binding.begin() + world.motions()[action.motion].variable_count;
+    return std::find(action.binding.begin(), bound, thing) != bound;
+  };
+  std::vector<size_t> positions;
+  for (EntityId thing = world.first_object(); thing < world.entities().size(); ++thing) {
+    size_t picked = 0;         // the step that last put the thing into a hand
+    bool down_unused = false;  // put down, and no step since has used it
+    for (size_t step = 0; step < actions.size(); ++step) {
+      const bool before = held(step, thing), after = held(step + 1, thing);
+      if (!before && after) {
+        if (down_unused) positions.push_back(picked);
+        picked = step;
+      } else if (before && !after) {
+        down_unused = true;
+        continue;
+      }
+      if (uses(step, thing)) down_unused = false;
+    }
+  }
+  std::sort(positions.begin(), positions.end(), std::greater<>());
+  positions.erase(std::unique(positions.begin(), positions.end()), positions.end());
+  return positions;
+}
+
+void OfflinePlanner::shorten_suffixes(const State& start, PlanResult& result, size_t& budget) const {
+  size_t suffix_budget = std::min(budget, settings_.suffix_expansions);
+  std::vector<size_t> tried;  // positions searched from since the steps before them last changed
+  while (suffix_budget > 0) {
+    const std::vector<size_t> positions = parked_holds(start, result.actions);
+    const auto untried = std::find_if(positions.begin(), positions.end(), [&](size_t position) {
+      return position > 0 && std::find(tried.begin(), tried.end(), position) == tried.end();
+    });
+    if (untried == positions.end()) return;
+    const size_t position = *untried;
+    tried.push_back(position);
+    State from = start;
+    for (size_t step = 0; step < position; ++step) {
+      State next = from;
+      world_->apply(from, result.actions[step], next);
+      from = std::move(next);
+    }
+    size_t scene = 0;
+    while (static_cast<int>(scenes_[scene].index + 1) != result.plan.steps[position].scene) ++scene;
+    const PlanResult rest = search(from, scene, scenes_.size(), true, {}, suffix_budget,
+                                   static_cast<unsigned>(result.actions.size() - position));
+    suffix_budget -= std::min(suffix_budget, rest.expansions);
+    budget -= std::min(budget, rest.expansions);
+    result.expansions += rest.expansions;
+    result.generated += rest.generated;
+    if (!rest.solved) continue;
+    result.plan.steps.resize(position);
+    result.actions.resize(position);
+    result.plan.steps.insert(result.plan.steps.end(), rest.plan.steps.begin(), rest.plan.steps.end());
+    result.actions.insert(result.actions.end(), rest.actions.begin(), rest.actions.end());
+    // The steps after `position` changed, and with them the states a later search would start from.
+    std::erase_if(tried, [&](size_t earlier) { return earlier > position; });
+  }
 }
 
 PlanResult OfflinePlanner::scene_by_scene(const State& start, size_t scene, bool lookahead, size_t& budget,

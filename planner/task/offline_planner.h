@@ -26,16 +26,23 @@
 // the targets of ALL remaining scenes is the dead-end test: a state in which some object can no
 // longer reach a later target (onion mixed with the sauce although the last scene wants it cut) is
 // cut, so an early choice that makes a later scene impossible is never kept. Modes:
-//   Shortest (default): the Lookahead plan, then one A* over (state, scenes reached) for a plan of
-//     fewer steps, with the Lookahead plan's length as the bound (f >= bound is cut) and
-//     proof_expansions states at most. If it finds one, that plan is returned; if it runs out of
-//     states below the bound, the Lookahead plan is the fewest actions for the whole recipe. Either
-//     way proven_shortest is set. If it runs out of budget, the Lookahead plan is returned with
-//     proven_shortest false and fewest_possible the largest f it took from the open list: no
-//     plan is shorter than that.
+//   Shortest (default): the Lookahead plan, its rests shortened, then one A* over (state, scenes
+//     reached) for a plan of fewer steps. Scene by scene, Lookahead cannot see that a thing it
+//     puts down and picks up again, unused in between, could have stayed in hand had a later
+//     scene's steps come earlier: gyudon's spatula, put back between the Cooks so that the same
+//     hand can mix the seasoning. So from the step that picked such a thing (latest first), a joint
+//     search through the remaining scenes looks for a shorter rest, the rest's length as its bound
+//     (f >= bound cut), suffix_expansions states in all; a rest it finds replaces the plan's and
+//     the parked things are found again. Then the proof: the joint search from the start with the
+//     plan's length as the bound and proof_expansions states at most. If it finds a plan, that
+//     plan is returned; if it runs out of states below the bound, the plan is the fewest actions
+//     for the whole recipe. Either way proven_shortest is set. If it runs out of budget, the plan
+//     is returned with proven_shortest false and fewest_possible the largest f it took from the
+//     open list: no plan is shorter than that.
 //     Sample recipes: beef stir fry 9, onion salad 17, scrambled egg 17 and tomato salad 9 (where
-//     Lookahead alone takes 12) are proven; gyudon's 31 is not (no plan has fewer than 27; one of
-//     29 exists, mixing the seasoning first so that the spatula stays in hand between the Cooks).
+//     Lookahead alone takes 12) are proven; gyudon's Lookahead 31 is shortened to 29 from the
+//     spatula's first pick (1,199 states; the seasoning is mixed before the first Cook, so the
+//     spatula stays in hand between the Cooks), which is not proven (no plan has fewer than 27).
 //     When Lookahead gives up, the joint search decides with the budget left.
 //   Lookahead: each scene's steps are the fewest from the previous scene's end state among the end
 //     states that pass the dead-end test (backtracking to the scene's next end state when a later
@@ -72,6 +79,7 @@ struct PlannerSettings {
   enum class Mode { Shortest, Lookahead, Joint, Greedy } mode = Mode::Shortest;
   size_t max_backtracks = 16;          // Lookahead, Shortest: other end states tried per scene
   size_t proof_expansions = 1'000;   // Shortest: states for proving the Lookahead plan shortest, at most
+  size_t suffix_expansions = 2'000;  // Shortest: states for shortening the Lookahead plan's rests, in all
 };
 
 struct PlanResult {
@@ -215,6 +223,15 @@ class OfflinePlanner {
   // `budget`: expansions left for the whole plan() call, shared by every search it runs.
   // after_end_state: `start` is one of the previous scene's end states, which may be exchanged; a
   // search from one gets budget / (max_backtracks + 1) / share_divisor expansions at most.
+  // Where a search for a shorter rest of the plan `actions` (from `start`) may pay, latest first:
+  // before each pick that starts a hold of a thing the plan parks later, putting it down and
+  // picking it up again with no step using it in between (gyudon's spatula, put back between the
+  // Cooks so that the same hand can take the chopsticks). Step indices, position 0 left out.
+  std::vector<size_t> parked_holds(const State& start, const std::vector<Action>& actions) const;
+  // Shortest: from each of parked_holds, latest first, a joint search through the remaining
+  // scenes for a rest shorter than the plan's (f >= its length cut), suffix_expansions states in
+  // all; a rest it finds replaces the plan's, and the positions are found again.
+  void shorten_suffixes(const State& start, PlanResult& result, size_t& budget) const;
   PlanResult scene_by_scene(const State& start, size_t scene, bool lookahead, size_t& budget,
                             bool after_end_state, size_t share_divisor) const;
 
