@@ -38,6 +38,17 @@ uint64_t hash_values(const uint16_t* values, size_t count, uint32_t scene) {
   return hash ^ (hash >> 33);
 }
 
+// The states a plan passes through: `start`, then the state after each action.
+std::vector<State> states_along(const World& world, const State& start, const std::vector<Action>& actions) {
+  std::vector<State> states{start};
+  for (const Action& action : actions) {
+    State next = states.back();
+    world.apply(states.back(), action, next);
+    states.push_back(std::move(next));
+  }
+  return states;
+}
+
 }  // namespace
 
 OfflinePlanner::OfflinePlanner(const World& world, const Targets& targets, PlannerSettings settings)
@@ -1065,16 +1076,11 @@ PlanResult OfflinePlanner::plan(const State& start, size_t first_scene) const {
   return result;
 }
 
-std::vector<size_t> OfflinePlanner::parked_holds(const State& start, const std::vector<Action>& actions) const {
+std::vector<size_t> OfflinePlanner::parked_holds(const std::vector<State>& states, const std::vector<Action>& actions) const {
   const World& world = *world_;
-  std::vector<State> states{start};
-  for (const Action& action : actions) {
-    State next = states.back();
-    world.apply(states.back(), action, next);
-    states.push_back(std::move(next));
-  }
   auto held = [&](size_t step, EntityId thing) {
-    return world.entities()[world.place(states[step], thing)].kind == EntityKind::Hand;
+    const EntityId place = world.place(states[step], thing);
+    return place != kNoEntity && world.entities()[place].kind == EntityKind::Hand;
   };
   auto uses = [&](size_t step, EntityId thing) {
     const Action& action = actions[step];
@@ -1106,22 +1112,17 @@ void OfflinePlanner::shorten_suffixes(const State& start, PlanResult& result, si
   size_t suffix_budget = std::min(budget, settings_.suffix_expansions);
   std::vector<size_t> tried;  // positions searched from since the steps before them last changed
   while (suffix_budget > 0) {
-    const std::vector<size_t> positions = parked_holds(start, result.actions);
+    const std::vector<State> states = states_along(*world_, start, result.actions);
+    const std::vector<size_t> positions = parked_holds(states, result.actions);
     const auto untried = std::find_if(positions.begin(), positions.end(), [&](size_t position) {
       return position > 0 && std::find(tried.begin(), tried.end(), position) == tried.end();
     });
     if (untried == positions.end()) return;
     const size_t position = *untried;
     tried.push_back(position);
-    State from = start;
-    for (size_t step = 0; step < position; ++step) {
-      State next = from;
-      world_->apply(from, result.actions[step], next);
-      from = std::move(next);
-    }
     size_t scene = 0;
     while (static_cast<int>(scenes_[scene].index + 1) != result.plan.steps[position].scene) ++scene;
-    const PlanResult rest = search(from, scene, scenes_.size(), true, {}, suffix_budget,
+    const PlanResult rest = search(states[position], scene, scenes_.size(), true, {}, suffix_budget,
                                    static_cast<unsigned>(result.actions.size() - position));
     suffix_budget -= std::min(suffix_budget, rest.expansions);
     budget -= std::min(budget, rest.expansions);
@@ -1165,12 +1166,7 @@ PlanResult OfflinePlanner::scene_by_scene(const State& start, size_t scene, bool
       gave_up = false;
       break;
     }
-    State end = start;
-    for (const Action& action : part.actions) {
-      State next = end;
-      world_->apply(end, action, next);
-      end = std::move(next);
-    }
+    State end = states_along(*world_, start, part.actions).back();
     PlanResult rest = scene_by_scene(end, scene + 1, lookahead, budget, true, share_divisor);
     total.expansions += rest.expansions;
     total.generated += rest.generated;

@@ -220,18 +220,19 @@ class OfflinePlanner {
                     const std::vector<State>& excluded, size_t budget, unsigned bound) const;
   bool explain_unreachable(const State& start, size_t first, PlanResult& result) const;
   std::string scene_name(size_t compiled) const;
+  // Where a search for a shorter rest of the plan `actions` (through `states`) may pay, latest first:
+  // before each pick that starts a hold of a thing the plan parks later, putting it down and
+  // picking it up again with no step using it in between (gyudon's spatula, put back between the
+  // Cooks so that the same hand can take the chopsticks). Step indices into `actions`.
+  std::vector<size_t> parked_holds(const std::vector<State>& states, const std::vector<Action>& actions) const;
+  // Shortest: from each of parked_holds but the start (the proof searches from there), latest
+  // first, a joint search through the remaining scenes for a rest shorter than the plan's
+  // (f >= its length cut), suffix_expansions states in all, taken off `budget` too; a rest it
+  // finds replaces the plan's, and the positions are found again.
+  void shorten_suffixes(const State& start, PlanResult& result, size_t& budget) const;
   // `budget`: expansions left for the whole plan() call, shared by every search it runs.
   // after_end_state: `start` is one of the previous scene's end states, which may be exchanged; a
   // search from one gets budget / (max_backtracks + 1) / share_divisor expansions at most.
-  // Where a search for a shorter rest of the plan `actions` (from `start`) may pay, latest first:
-  // before each pick that starts a hold of a thing the plan parks later, putting it down and
-  // picking it up again with no step using it in between (gyudon's spatula, put back between the
-  // Cooks so that the same hand can take the chopsticks). Step indices, position 0 left out.
-  std::vector<size_t> parked_holds(const State& start, const std::vector<Action>& actions) const;
-  // Shortest: from each of parked_holds, latest first, a joint search through the remaining
-  // scenes for a rest shorter than the plan's (f >= its length cut), suffix_expansions states in
-  // all; a rest it finds replaces the plan's, and the positions are found again.
-  void shorten_suffixes(const State& start, PlanResult& result, size_t& budget) const;
   PlanResult scene_by_scene(const State& start, size_t scene, bool lookahead, size_t& budget,
                             bool after_end_state, size_t share_divisor) const;
 
