@@ -30,10 +30,10 @@
 //     reached) for a plan of fewer steps. Scene by scene, Lookahead cannot see that a thing it
 //     puts down and picks up again, unused in between, could have stayed in hand had a later
 //     scene's steps come earlier: gyudon's spatula, put back between the Cooks so that the same
-//     hand can mix the seasoning. So from the step that picked such a thing (latest first), a joint
-//     search through the remaining scenes looks for a shorter rest, the rest's length as its bound
-//     (f >= bound cut), suffix_expansions states in all; a rest it finds replaces the plan's and
-//     the parked things are found again. Then the proof: the joint search from the start with the
+//     hand can mix the seasoning. So from the step that picked such a thing (latest first; not the
+//     first step, the proof's start), a joint search through the remaining scenes looks for a
+//     shorter rest, the rest's length as its bound (f >= bound cut), suffix_expansions states in
+//     all; a rest it finds replaces the plan's and the parked things are found again. Then the proof: the joint search from the start with the
 //     plan's length as the bound and proof_expansions states at most. If it finds a plan, that
 //     plan is returned; if it runs out of states below the bound, the plan is the fewest actions
 //     for the whole recipe. Either way proven_shortest is set. If it runs out of budget, the plan
