@@ -33,12 +33,12 @@
 //     hand can mix the seasoning. So from the step that picked such a thing (latest first; not the
 //     first step, the proof's start), a joint search through the remaining scenes looks for a
 //     shorter rest, the rest's length as its bound (f >= bound cut), suffix_expansions states in
-//     all; a rest it finds replaces the plan's and the parked things are found again. Then the proof: the joint search from the start with the
-//     plan's length as the bound and proof_expansions states at most. If it finds a plan, that
-//     plan is returned; if it runs out of states below the bound, the plan is the fewest actions
-//     for the whole recipe. Either way proven_shortest is set. If it runs out of budget, the plan
-//     is returned with proven_shortest false and fewest_possible the largest f it took from the
-//     open list: no plan is shorter than that.
+//     all; a rest it finds replaces the plan's and the parked things are found again. Then the
+//     proof: the joint search from the start with the plan's length as the bound and
+//     proof_expansions states at most. If it finds a plan, that plan is returned; if it runs out
+//     of states below the bound, the plan is the fewest actions for the whole recipe. Either way
+//     proven_shortest is set. If it runs out of budget, the plan is returned with proven_shortest
+//     false and fewest_possible the largest f it took from the open list: no plan is shorter.
 //     Sample recipes: beef stir fry 9, onion salad 17, scrambled egg 17 and tomato salad 9 (where
 //     Lookahead alone takes 12) are proven; gyudon's Lookahead 31 is shortened to 29 from the
 //     spatula's first pick (1,199 states; the seasoning is mixed before the first Cook, so the
