@@ -1121,7 +1121,9 @@ void OfflinePlanner::shorten_suffixes(const State& start, PlanResult& result, si
     const size_t position = *untried;
     tried.push_back(position);
     size_t scene = 0;
-    while (static_cast<int>(scenes_[scene].index + 1) != result.plan.steps[position].scene) ++scene;
+    while (scene < scenes_.size() && static_cast<int>(scenes_[scene].index + 1) != result.plan.steps[position].scene)
+      ++scene;
+    if (scene == scenes_.size()) continue;  // a step of no searched scene: nothing to search from there
     const PlanResult rest = search(states[position], scene, scenes_.size(), true, {}, suffix_budget,
                                    static_cast<unsigned>(result.actions.size() - position));
     suffix_budget -= std::min(suffix_budget, rest.expansions);
