@@ -3,8 +3,6 @@
 // merged in one transaction each. Usage: import_bench [largest multiple, default 1000].
 // One line per figure; peak memory from getrusage. The synthetic figures time reading the copies
 // and merging them, commit included; making each copy (before it is merged) is timed apart.
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -16,32 +14,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bench/measure.h"
 #include "bench/synthetic_corpus.h"
 #include "importers/recipe_reader.h"
 #include "src/store/store.h"
 
 using namespace foonkb;
-using Clock = std::chrono::steady_clock;
+using namespace foonkb::bench;
 
 namespace {
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-std::filesystem::path fresh_database(const std::filesystem::path& folder, const std::string& name) {
-  std::filesystem::path path = folder / (name + ".db");
-  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path.string() + suffix);
-  return path;
-}
-
-// User + system time of this process: the figure that does not depend on other load.
-double cpu_seconds() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  auto seconds = [](const timeval& t) { return t.tv_sec + t.tv_usec / 1e6; };
-  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
-}
 
 size_t occurrences(const std::vector<Recipe>& recipes) {
   size_t count = 0;
@@ -86,7 +67,7 @@ int main(int argc, char** argv) {
     std::printf("corpus import+merge: %zu files, %zu units in %.3f s wall, %.3f s cpu (%.0f units/s wall)\n", files.size(),
                 occurrences(recipes), elapsed, cpu, occurrences(recipes) / elapsed);
   }
-  const std::set<std::string> shared = bench::shared_labels(recipes, 10);
+  const std::set<std::string> shared = shared_labels(recipes, 10);
   for (size_t copies : {size_t{10}, size_t{100}, size_t{1000}}) {
     if (copies > largest) break;
     auto store = Store::open(fresh_database(work, std::to_string(copies) + "x"));
@@ -99,7 +80,7 @@ int main(int argc, char** argv) {
       for (size_t k = 0; k < copies; ++k) {  // copy by copy, so that memory holds one copy only
         const auto generation_start = Clock::now();
         const double generation_cpu_start = cpu_seconds();
-        copy = bench::synthetic_copy(recipes, shared, k);  // freeing the previous copy is timed here too
+        copy = synthetic_copy(recipes, shared, k);  // freeing the previous copy is timed here too
         generation += seconds_since(generation_start);
         generation_cpu += cpu_seconds() - generation_cpu_start;
         for (const Recipe& recipe : copy) units += store.merge(recipe).units_seen;
@@ -112,8 +93,6 @@ int main(int argc, char** argv) {
                 copies, units, stats.units, stats.object_nodes, elapsed, cpu, units / elapsed, units / cpu, generation,
                 generation_cpu);
   }
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  std::printf("peak memory: %.1f MiB\n", usage.ru_maxrss / 1024.0);
+  std::printf("peak memory: %.1f MiB\n", peak_mebibytes());
   return 0;
 }

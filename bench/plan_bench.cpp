@@ -22,6 +22,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bench/measure.h"
 #include "planner/llm/chat_client.h"
 #include "planner/llm/llm_planner.h"
 #include "planner/task/environment.h"
@@ -31,7 +32,7 @@
 #include "src/model/error.h"
 
 using namespace foonkb;
-using Clock = std::chrono::steady_clock;
+using namespace foonkb::bench;
 
 namespace {
 
@@ -45,8 +46,6 @@ struct BenchOptions {
   llm::ChatSettings chat;
   int max_rounds = llm::LlmPlannerSettings{}.max_rounds;
 };
-
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 double percentile(std::vector<double> values, double fraction) {
   std::sort(values.begin(), values.end());

@@ -7,7 +7,6 @@
 // One line per figure; peak memory (getrusage) after each universe. With --keep the databases stay
 // in the work folder and later runs reuse them (a database is renamed into place only when complete).
 //   retrieval_bench [--largest 1000] [--sample 2000] [--work DIR] [--keep]
-#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -19,6 +18,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bench/measure.h"
 #include "bench/synthetic_corpus.h"
 #include "importers/recipe_reader.h"
 #include "src/graph/retrieval.h"
@@ -26,23 +26,15 @@
 #include "src/store/store.h"
 
 using namespace foonkb;
-using Clock = std::chrono::steady_clock;
+using namespace foonkb::bench;
 
 namespace {
-
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 double percentile(std::vector<double> values, double fraction) {
   if (values.empty()) return 0;
   std::sort(values.begin(), values.end());
   const size_t index = std::min(values.size() - 1, static_cast<size_t>(fraction * static_cast<double>(values.size())));
   return values[index];
-}
-
-double peak_mebibytes() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024.0;
 }
 
 std::vector<Recipe> read_corpus(const std::filesystem::path& folder) {
@@ -53,10 +45,6 @@ std::vector<Recipe> read_corpus(const std::filesystem::path& folder) {
   std::vector<Recipe> recipes;
   for (const auto& file : files) recipes.push_back(read_recipe_file(file, ReadOptions{.skip_bad_units = true}).recipe);
   return recipes;
-}
-
-void remove_database(const std::filesystem::path& database) {
-  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(database.string() + suffix);
 }
 
 void bench_universe(const std::vector<Recipe>& corpus, size_t copies, size_t sample, const std::filesystem::path& work,

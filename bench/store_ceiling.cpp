@@ -9,8 +9,6 @@
 //            row; only the four key indexes (no reverse edge index, no occurrence table).
 // Each prints its seconds and the ceiling it sets on import speed: unit occurrences / seconds.
 // Usage: store_ceiling [database made by import_bench, default <tmp>/foonkb_import_bench/1000x.db]
-#include <sys/resource.h>
-
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -19,27 +17,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bench/measure.h"
 #include "src/model/error.h"
 #include "src/store/queries.h"
 #include "src/store/sqlite.h"
 
 using namespace foonkb;
-using Clock = std::chrono::steady_clock;
+using namespace foonkb::bench;
 
 namespace {
-
-double cpu_seconds() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  auto seconds = [](const timeval& t) { return t.tv_sec + t.tv_usec / 1e6; };
-  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
-}
-
-std::filesystem::path fresh_database(const std::filesystem::path& folder, const std::string& name) {
-  std::filesystem::path path = folder / (name + ".db");
-  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path.string() + suffix);
-  return path;
-}
 
 std::string quoted(const std::filesystem::path& path) {
   std::string text = "'";
@@ -118,7 +104,7 @@ void timed_copy(const char* layout, sqlite::Database& into, const std::vector<st
   const double foreign_keys = lap();
   into.execute("COMMIT", "commit");
   const double commit = lap();
-  const double total = std::chrono::duration<double>(Clock::now() - start).count(), cpu = cpu_seconds() - cpu_start;
+  const double total = seconds_since(start), cpu = cpu_seconds() - cpu_start;
   std::printf("%s layout: %zu tables, rows %.2f s, index builds %.2f s, foreign key check %.2f s, commit %.2f s; "
               "total %.2f s wall, %.2f s cpu -> ceiling %.0f units/s wall (%.0f cpu) for %zu unit occurrences\n",
               layout, tables.size(), rows, index_builds, foreign_keys, commit, total, cpu, occurrences / total,
@@ -182,8 +168,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "store_ceiling: %s\n", error.what());
     return 1;
   }
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  std::printf("peak memory: %.1f MiB\n", usage.ru_maxrss / 1024.0);
+  std::printf("peak memory: %.1f MiB\n", peak_mebibytes());
   return 0;
 }

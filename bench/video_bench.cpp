@@ -20,27 +20,17 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bench/measure.h"
 #include "importers/video/frames.h"
 #include "importers/video/subtitle_ocr.h"
 #include "importers/video/video_scenes.h"
 
 using namespace foonkb;
-using Clock = std::chrono::steady_clock;
+using namespace foonkb::bench;
 
 namespace {
 
 constexpr double kSampleRate = 2;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-double cpu_seconds() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-         static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) / 1e6;
-}
 
 // A cooking video of `seconds` (a multiple of 5): a title card, then cycles of cutting, cooking,
 // a scene without subtitle, pouring and talk, on noisy backgrounds with moving shapes.
@@ -163,9 +153,7 @@ int main(int argc, char** argv) {
   std::vector<std::pair<int, std::filesystem::path>> videos;
   for (int seconds : {30, 60, 120}) videos.emplace_back(seconds, render_video(folder, seconds));
 
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  std::printf("memory: bench process before the runs: peak %.1f MiB\n", static_cast<double>(usage.ru_maxrss) / 1024.0);
+  std::printf("memory: bench process before the runs: peak %.1f MiB\n", peak_mebibytes());
   for (const auto& [seconds, video] : videos) bench_memory(video, seconds, grids, lexicon);
 
   const std::filesystem::path& main_video = videos[1].second;  // 60 s, 30 fps, 1280x720
