@@ -6,7 +6,8 @@
 //   schema   schema.sql as it is;
 //   packed   the fewest rows the same content fits in: one row per label, state, object node, unit
 //            and source; ingredients, states, unit sides and occurrences packed as text in their
-//            row; only the four key indexes (no reverse edge index, no occurrence table).
+//            row; only the four key indexes (no reverse edge index, no occurrence table);
+//   packed, no journal   the same without WAL or any journal (not crash-safe: for comparison only).
 // Each prints its seconds and the ceiling it sets on import speed: unit occurrences / seconds.
 // Usage: store_ceiling [database made by import_bench, default <tmp>/foonkb_import_bench/1000x.db]
 #include <chrono>
@@ -150,19 +151,19 @@ int main(int argc, char** argv) {
       database.execute("ATTACH " + quoted(original) + " AS original", "attach");
       database.execute(std::string("BEGIN;") + kPackedFill + "COMMIT;", "packed fill");
     }
-    {
-      auto into = sqlite::Database::open(fresh_database(work, "ceiling_packed"));
+    std::vector<std::string> packed_indexes;
+    for (std::string_view rest = kPackedIndexes; rest.find(';') != std::string_view::npos;) {
+      packed_indexes.emplace_back(rest.substr(0, rest.find(';')));
+      rest.remove_prefix(rest.find(';') + 1);
+    }
+    // With the project's settings (WAL), then with no journal at all: what crash safety costs.
+    for (const bool journal : {true, false}) {
+      auto into = sqlite::Database::open(fresh_database(work, journal ? "ceiling_packed" : "ceiling_packed_no_journal"));
       into.execute(sql::query("connection_setup"), "connection_setup");
+      if (!journal) into.execute("PRAGMA journal_mode = OFF", "journal off");
       into.execute(kPackedTables, "packed tables");
       into.execute("ATTACH " + quoted(packed) + " AS source", "attach");
-      std::vector<std::string> indexes;
-      for (std::string_view rest = kPackedIndexes; !rest.empty();) {
-        const size_t end = rest.find(';');
-        if (end == std::string_view::npos) break;
-        indexes.emplace_back(rest.substr(0, end));
-        rest.remove_prefix(end + 1);
-      }
-      timed_copy("packed", into, indexes, occurrences);
+      timed_copy(journal ? "packed" : "packed, no journal", into, packed_indexes, occurrences);
     }
   } catch (const Error& error) {
     std::fprintf(stderr, "store_ceiling: %s\n", error.what());
