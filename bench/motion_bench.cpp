@@ -26,6 +26,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bench/measure.h"
 #include "planner/motion/motion_planner.h"
 #include "planner/task/plan.h"
 #include "src/model/error.h"
@@ -33,14 +34,9 @@
 
 using namespace foonkb;
 using namespace foonkb::motion;
+using foonkb::bench::percentile;
 
 namespace {
-
-double percentile(std::vector<double> values, double fraction) {
-  if (values.empty()) return 0;
-  std::sort(values.begin(), values.end());
-  return values[static_cast<std::size_t>(fraction * static_cast<double>(values.size() - 1) + 0.5)];
-}
 
 JointVector random_joints(const ArmModel& arm, std::mt19937_64& random) {
   JointVector joints;

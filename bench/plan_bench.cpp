@@ -47,12 +47,6 @@ struct BenchOptions {
   int max_rounds = llm::LlmPlannerSettings{}.max_rounds;
 };
 
-double percentile(std::vector<double> values, double fraction) {
-  std::sort(values.begin(), values.end());
-  const size_t index = static_cast<size_t>(fraction * static_cast<double>(values.size() - 1) + 0.5);
-  return values[std::min(index, values.size() - 1)];
-}
-
 struct Recipe {
   std::string name;
   task::Targets targets;
