@@ -8,7 +8,8 @@
 //            and source; ingredients, states, unit sides and occurrences packed as text in their
 //            row; only the four key indexes (no reverse edge index, no occurrence table);
 //   packed, no journal   the same without WAL or any journal (not crash-safe: for comparison only).
-// Each prints its seconds and the ceiling it sets on import speed: unit occurrences / seconds.
+// Each prints its phases and the ceiling it sets on import speed: unit occurrences / seconds of
+// writing (the copy's time less the time to read the source rows).
 // Usage: store_ceiling [database made by import_bench, default <tmp>/foonkb_import_bench/1000x.db]
 #include <chrono>
 #include <cstdio>
@@ -80,11 +81,21 @@ INSERT INTO source SELECT s.id, s.kind, s.name, s.path, s.content_hash, s.detail
   FROM original.source s;
 )";
 
-// Copies every table of the database attached as `from` into `into` (same layout, no indexes yet)
+// Copies every table of the database attached as `source` into `into` (same layout, no indexes yet)
 // in one transaction, then builds `indexes`, checks foreign keys and commits; prints the phases.
+// The copy's rows phase includes reading the source, which is timed alone first (reading every row
+// of every table, warm) so that it can be told apart.
 void timed_copy(const char* layout, sqlite::Database& into, const std::vector<std::string>& indexes, size_t occurrences) {
   const std::vector<std::string> tables =
       texts(into, "SELECT name FROM source.sqlite_schema WHERE type = 'table' ORDER BY rowid");
+  auto read_all = [&] {
+    for (const std::string& table : tables)
+      sqlite::Statement(into, "SELECT * FROM source.\"" + table + "\"", table).rows([](sqlite::Statement&) {});
+  };
+  read_all();  // warms the file cache
+  const auto read_start = Clock::now();
+  read_all();
+  const double reading = seconds_since(read_start);
   const auto start = Clock::now();
   const double cpu_start = cpu_seconds();
   auto lap = [last = start]() mutable {
@@ -106,10 +117,11 @@ void timed_copy(const char* layout, sqlite::Database& into, const std::vector<st
   into.execute("COMMIT", "commit");
   const double commit = lap();
   const double total = seconds_since(start), cpu = cpu_seconds() - cpu_start;
-  std::printf("%s layout: %zu tables, rows %.2f s, index builds %.2f s, foreign key check %.2f s, commit %.2f s; "
-              "total %.2f s wall, %.2f s cpu -> ceiling %.0f units/s wall (%.0f cpu) for %zu unit occurrences\n",
-              layout, tables.size(), rows, index_builds, foreign_keys, commit, total, cpu, occurrences / total,
-              occurrences / cpu, occurrences);
+  const double writing = total - reading;  // the ceiling leaves the reading out
+  std::printf("%s layout: %zu tables, rows %.2f s (of which reading the source %.2f s), index builds %.2f s, foreign key check %.2f s, commit %.2f s; "
+              "total %.2f s wall, %.2f s cpu -> writing alone %.2f s, ceiling %.0f units/s wall for %zu unit occurrences\n",
+              layout, tables.size(), rows, reading, index_builds, foreign_keys, commit, total, cpu, writing, occurrences / writing,
+              occurrences);
 }
 
 }  // namespace
