@@ -20,8 +20,12 @@ bool contains(const std::string& text, const std::string& part) { return text.fi
 
 std::string project_recipes() {
   std::string files;
-  for (const char* name : {"gyudon", "miso_soup", "peanut_butter_sandwich", "scrambled_eggs"})
-    files += "'" + testing::project_recipe(name).string() + "' ";
+  // Appended piece by piece: GCC 12 at -O3 reports a false -Wstringop-overflow on "'" + std::string&&.
+  for (const char* name : {"gyudon", "miso_soup", "peanut_butter_sandwich", "scrambled_eggs"}) {
+    files += '\'';
+    files += testing::project_recipe(name).string();
+    files += "' ";
+  }
   return files;
 }
 
