@@ -23,6 +23,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS graph filesystem system)
 
 # Every header is included from the project root: "src/model/foon.h", "importers/foon_text.h", ...
 include_directories(${PROJECT_SOURCE_DIR})
+include(cmake/FoonkbPrecompiledHeaders.cmake)
 include(cmake/FoonkbLayer.cmake)
 include(cmake/FoonkbEmbed.cmake)
 

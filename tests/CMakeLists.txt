@@ -14,6 +14,8 @@ target_compile_definitions(foonkb_test_paths INTERFACE
 file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(foonkb_test_support STATIC ${support_sources})
 target_link_libraries(foonkb_test_support PUBLIC foonkb_layers foonkb_test_paths Catch2::Catch2 PRIVATE foonkb_warnings)
+# Catch2 and nlohmann/json, precompiled once for every test area.
+foonkb_precompile_headers(foonkb_test_support <catch2/catch.hpp>)
 
 # The knowledge-base areas link only the core and its readers and writers, not the planner layers.
 set(core_areas core store import graph export cli)
@@ -30,6 +32,7 @@ foreach(area IN LISTS areas)
     target_link_libraries(foonkb_${area}_tests PRIVATE foonkb_test_support)
   endif()
   target_link_libraries(foonkb_${area}_tests PRIVATE Catch2::Catch2WithMain foonkb_warnings)
+  foonkb_reuse_precompiled_headers(foonkb_${area}_tests FROM foonkb_test_support)
   add_dependencies(foonkb_${area}_tests foonkb)
   catch_discover_tests(foonkb_${area}_tests
     TEST_PREFIX "${area}: "
