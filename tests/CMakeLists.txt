@@ -10,10 +10,16 @@ target_compile_definitions(foonkb_test_paths INTERFACE
   FOONKB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FOONKB_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
 
+# Test sources are fixtures and assertions: -O1 compiles them in about half the time of Release's
+# -O3 and runs them as fast. The libraries under test keep the build's own flags. The support
+# library and every area use the same level, since they share one precompiled header.
+set(test_optimization $<$<CONFIG:Release>:-O1>)
+
 # Shared test support (loopback OpenAI server, video fixtures), compiled once for the planner areas.
 file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(foonkb_test_support STATIC ${support_sources})
 target_link_libraries(foonkb_test_support PUBLIC foonkb_layers foonkb_test_paths Catch2::Catch2 PRIVATE foonkb_warnings)
+target_compile_options(foonkb_test_support PRIVATE ${test_optimization})
 # Catch2 and nlohmann/json, precompiled once for every test area.
 foonkb_precompile_headers(foonkb_test_support <catch2/catch.hpp>)
 
@@ -32,6 +38,7 @@ foreach(area IN LISTS areas)
     target_link_libraries(foonkb_${area}_tests PRIVATE foonkb_test_support)
   endif()
   target_link_libraries(foonkb_${area}_tests PRIVATE Catch2::Catch2WithMain foonkb_warnings)
+  target_compile_options(foonkb_${area}_tests PRIVATE ${test_optimization})
   foonkb_reuse_precompiled_headers(foonkb_${area}_tests FROM foonkb_test_support)
   add_dependencies(foonkb_${area}_tests foonkb)
   catch_discover_tests(foonkb_${area}_tests

@@ -2,6 +2,7 @@
 // RRT-Connect finds where the straight line is blocked, and the failures named in robot terms.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
 
 #include "planner/motion/straight_line_planner.h"
 #include "planner/motion/transfer_planner.h"
@@ -10,8 +11,10 @@ using namespace foonkb::motion;
 
 namespace {
 
+const std::filesystem::path kSource = FOONKB_SOURCE_DIR;
+
 const RobotModel& robot() {
-  static const RobotModel model = load_robot_model(std::string(FOONKB_SOURCE_DIR) + "/data/robot/dual_ur3e.json");
+  static const RobotModel model = load_robot_model(kSource / "data/robot/dual_ur3e.json");
   return model;
 }
 
