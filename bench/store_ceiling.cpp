@@ -55,12 +55,12 @@ CREATE TABLE source (id INTEGER PRIMARY KEY, kind TEXT NOT NULL, name TEXT NOT N
                      content_hash TEXT NOT NULL, details TEXT NOT NULL, imported_at TEXT NOT NULL, goals TEXT,
                      occurrences TEXT, UNIQUE (kind, content_hash));
 )";
-constexpr const char* kPackedIndexes = R"(
-CREATE UNIQUE INDEX object_label_by_label ON object_label(label);
-CREATE UNIQUE INDEX state_by_key ON state(key);
-CREATE UNIQUE INDEX object_node_by_key ON object_node(key);
-CREATE UNIQUE INDEX functional_unit_by_key ON functional_unit(key);
-)";
+const std::vector<std::string> kPackedIndexes = {
+    "CREATE UNIQUE INDEX object_label_by_label ON object_label(label)",
+    "CREATE UNIQUE INDEX state_by_key ON state(key)",
+    "CREATE UNIQUE INDEX object_node_by_key ON object_node(key)",
+    "CREATE UNIQUE INDEX functional_unit_by_key ON functional_unit(key)",
+};
 // From a schema.sql database attached as `original`.
 constexpr const char* kPackedFill = R"(
 INSERT INTO object_label SELECT * FROM original.object_label;
@@ -163,11 +163,6 @@ int main(int argc, char** argv) {
       database.execute("ATTACH " + quoted(original) + " AS original", "attach");
       database.execute(std::string("BEGIN;") + kPackedFill + "COMMIT;", "packed fill");
     }
-    std::vector<std::string> packed_indexes;
-    for (std::string_view rest = kPackedIndexes; rest.find(';') != std::string_view::npos;) {
-      packed_indexes.emplace_back(rest.substr(0, rest.find(';')));
-      rest.remove_prefix(rest.find(';') + 1);
-    }
     // With the project's settings (WAL), then with no journal at all: what crash safety costs.
     for (const bool journal : {true, false}) {
       auto into = sqlite::Database::open(fresh_database(work, journal ? "ceiling_packed" : "ceiling_packed_no_journal"));
@@ -175,7 +170,7 @@ int main(int argc, char** argv) {
       if (!journal) into.execute("PRAGMA journal_mode = OFF", "journal off");
       into.execute(kPackedTables, "packed tables");
       into.execute("ATTACH " + quoted(packed) + " AS source", "attach");
-      timed_copy(journal ? "packed" : "packed, no journal", into, packed_indexes, occurrences);
+      timed_copy(journal ? "packed" : "packed, no journal", into, kPackedIndexes, occurrences);
     }
   } catch (const Error& error) {
     std::fprintf(stderr, "store_ceiling: %s\n", error.what());
