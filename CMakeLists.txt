@@ -31,7 +31,7 @@ add_subdirectory(src)          # core: model, store, graph (knows no layer above
 add_subdirectory(importers)
 add_subdirectory(exporters)
 add_subdirectory(planner)
-add_subdirectory(src/cli)      # the foonkb executable: the only place all layers meet
+add_subdirectory(app)          # the application: pipeline library and the foonkb executable
 
 include(CTest)
 if(BUILD_TESTING)

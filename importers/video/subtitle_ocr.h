@@ -4,7 +4,7 @@
 // mask as one text block. A band whose mask has not changed since the previous call reuses the
 // previous text instead of running Tesseract again.
 // Tesseract runs several times faster single-threaded: OMP_THREAD_LIMIT=1 must be in the
-// environment before the process starts (see src/cli/ingest_command.cpp).
+// environment before the process starts (see app/cli/ingest_command.cpp).
 #pragma once
 
 #include <memory>

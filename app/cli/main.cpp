@@ -2,7 +2,7 @@
 #include <cstdlib>
 #include <iostream>
 
-#include "src/cli/command.h"
+#include "app/cli/command.h"
 #include "src/model/error.h"
 
 namespace foonkb::cli {

@@ -11,8 +11,8 @@
 #include "planner/motion/placement_search.h"
 #include "planner/motion/trajectory.h"
 #include "planner/task/plan.h"
-#include "src/cli/command.h"
-#include "src/cli/command_files.h"
+#include "app/cli/command.h"
+#include "app/cli/command_files.h"
 #include "src/model/error.h"
 
 namespace foonkb::cli {

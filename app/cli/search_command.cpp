@@ -2,7 +2,7 @@
 // (case-insensitive), with the number of units using each.
 #include <iostream>
 
-#include "src/cli/command.h"
+#include "app/cli/command.h"
 #include "src/model/error.h"
 #include "src/store/store.h"
 

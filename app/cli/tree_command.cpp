@@ -4,7 +4,7 @@
 
 #include "exporters/foon_json_exporter.h"
 #include "exporters/output_file.h"
-#include "src/cli/command.h"
+#include "app/cli/command.h"
 #include "src/graph/retrieval.h"
 #include "src/graph/state_syntax.h"
 #include "src/graph/unit_values.h"

@@ -2,7 +2,7 @@
 #include <iomanip>
 #include <iostream>
 
-#include "src/cli/command.h"
+#include "app/cli/command.h"
 #include "src/store/store.h"
 
 namespace foonkb::cli {

@@ -1,7 +1,7 @@
 // foonkb recipes: one line per recipe (source): name, kind, units, goal object nodes.
 #include <iostream>
 
-#include "src/cli/command.h"
+#include "app/cli/command.h"
 #include "src/store/store.h"
 
 namespace foonkb::cli {

@@ -1,4 +1,4 @@
-#include "src/cli/command_files.h"
+#include "app/cli/command_files.h"
 
 #include <array>
 #include <chrono>

@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "importers/recipe_reader.h"
-#include "src/cli/command.h"
+#include "app/cli/command.h"
 #include "src/model/error.h"
 #include "src/store/store.h"
 

@@ -11,8 +11,8 @@
 #include "planner/task/offline_planner.h"
 #include "planner/task/robot_foon.h"
 #include "planner/task/validator.h"
-#include "src/cli/command.h"
-#include "src/cli/command_files.h"
+#include "app/cli/command.h"
+#include "app/cli/command_files.h"
 #include "src/model/error.h"
 #include "src/store/store.h"
 

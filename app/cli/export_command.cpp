@@ -8,7 +8,7 @@
 #include "exporters/graphml_exporter.h"
 #include "exporters/output_file.h"
 #include "importers/recipe_reader.h"
-#include "src/cli/command.h"
+#include "app/cli/command.h"
 #include "src/graph/unit_values.h"
 #include "src/model/error.h"
 #include "src/store/store.h"

@@ -5,7 +5,7 @@
 //     out    bread: contains{peanut butter}, sliced, on[plate]
 #include <iostream>
 
-#include "src/cli/command.h"
+#include "app/cli/command.h"
 #include "src/graph/state_syntax.h"
 #include "src/model/error.h"
 #include "src/store/store.h"

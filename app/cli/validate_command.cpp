@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "planner/task/validator.h"
-#include "src/cli/command.h"
+#include "app/cli/command.h"
 #include "src/model/error.h"
 
 namespace foonkb::cli {
