@@ -2,7 +2,7 @@
 # instead of once per source file: nlohmann/json (in over half of the sources) everywhere, plus
 # CLI11 for the executable and the benchmarks, Catch2 for the tests. The set is kept lean on
 # purpose: with GCC, loading a large precompiled header costs more than it saves in files that
-# do not use most of it (measured; see the README's build notes).
+# do not use most of it (measured; see docs/tests.md).
 # Only third-party headers go in, never the project's own: editing a project header rebuilds no
 # precompiled header, and a source still has to include the project headers it uses.
 # Configure with -DCMAKE_DISABLE_PRECOMPILE_HEADERS=ON to check that every file includes what it uses.

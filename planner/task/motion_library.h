@@ -1,5 +1,6 @@
 // MotionLibrary: the robot's motions as FOON functional units with variables, read from
-// data/motion_library.json (schema data/schemas/motion_library.schema.json, format in README).
+// data/motion_library.json (schema data/schemas/motion_library.schema.json, format in
+// docs/formats.md).
 // A motion has typed variables (?object, ?hand, ?location ...), input nodes (conditions on the
 // attributes of the bound things: the preconditions) and output nodes (effects). The validator and
 // the planners know motions only through this file, so a new motion (Stir, Turn on) is a data edit.

@@ -1,5 +1,5 @@
 // Kitchen: the object nodes a robot has at hand before it starts, as a set over one UniverseGraph.
-// A kitchen file is JSON (format in README.md; example data/kitchens/sandwich_kitchen.json):
+// A kitchen file is JSON (format in docs/formats.md; example data/kitchens/sandwich_kitchen.json):
 //   {"objects": [{"label": "bread", "states": ["sliced", "on[plate]"]},
 //                {"label": "jar", "states": [{"state": "contains", "ingredients": ["jelly"]}]}]}
 // (a bare list of objects is accepted too). A state is a string in the state syntax of the CLI,

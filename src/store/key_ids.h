@@ -1,7 +1,7 @@
 // KeyIds: canonical key -> row id, the merge's cache of one table. An open-addressing table of
 // (hash, id, key) slots whose keys live in one growing arena: a lookup is one probe sequence over
 // a flat array plus one comparison, and adding a key allocates nothing per key. (A node-based
-// std::unordered_map<std::string, int64_t> spent most of its time on cache misses and malloc
+// std::unordered_map<std::string, int64_t> spends most of its time on cache misses and malloc
 // at x1000: 2.8 M object keys, 1.6 M unit keys.)
 #pragma once
 

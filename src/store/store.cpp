@@ -99,7 +99,7 @@ bool begin_caches(Store::Impl& impl) {
 }
 
 // Begins the outermost write transaction. A bulk merge checks foreign keys once, before commit
-// (check_foreign_keys), instead of at every insert: a parent lookup per reference was a fifth of
+// (check_foreign_keys), instead of at every insert: a parent lookup per reference costs a fifth of
 // a bulk merge's time. PRAGMA foreign_keys changes only outside a transaction, so it is switched
 // off before BEGIN when the transaction may be a bulk one (the caches are empty), and when it
 // turns out not to be, the empty transaction is ended and begun again with them on.
