@@ -1,5 +1,6 @@
 #include "planner/task/json_input.h"
 
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -61,6 +62,11 @@ std::string json_path(std::string_view base, std::string_view key) {
 
 std::string json_path(std::string_view base, size_t index) {
   return std::string(base) + "/" + std::to_string(index);
+}
+
+std::filesystem::path default_data_file(std::string_view name) {
+  if (const char* data = std::getenv("FOONKB_DATA_DIR"); data && *data) return std::filesystem::path(data) / name;
+  return std::filesystem::path(FOONKB_DATA_DIR_DEFAULT) / name;
 }
 
 void fail(const std::string& file, const std::string& path, const std::string& message) {

@@ -12,8 +12,11 @@ namespace foonkb::task {
 
 std::string read_text_file(const std::filesystem::path& file);  // Error(NotFound) when missing
 nlohmann::json parse_json(std::string_view text, const std::string& file);
-// schema: "motion_library", "environment", "targets" or "plan".
+// schema: "motion_library", "environment", "targets", "plan", "grounding" or "forms".
 void check_schema(const nlohmann::json& document, std::string_view schema, const std::string& file);
+
+// A file of the data folder: $FOONKB_DATA_DIR/name, else the source tree's data/name.
+std::filesystem::path default_data_file(std::string_view name);
 
 // Throws Error(BadInput) with `message` at `file` and JSON `path`.
 [[noreturn]] void fail(const std::string& file, const std::string& path, const std::string& message);
