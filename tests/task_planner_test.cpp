@@ -426,7 +426,8 @@ TEST_CASE("a value that a pour also sets is no stir value: a pour that cooks cou
     "inputs": [{"node": "?hand", "require": {"holding": "?object", "reaches": "?to"}},
                {"node": "?object", "require": {"contents": {"not": "empty"}}},
                {"node": "?to", "require": {"place": "?machine"}}],
-    "outputs": [{"contents_of": "?object", "set": {"place": "?to", "status": "cooked"}}]})"));
+    "outputs": [{"contents_of": "?object", "set": {"place": "?to", "status": "cooked"}}],
+    "manipulation": {"kind": "pour", "hand": "?hand", "object": "?object", "location": "?to"}})"));
   const MotionLibrary library = MotionLibrary::parse(document, "motion_library_pour_cook.json");
   const Environment environment = Environment::load(kData + "/environments/dual_ur3e.json", library);
   const World world(library, environment);

@@ -1,6 +1,7 @@
 #include "planner/task/motion_library.h"
 
 #include <cstdlib>
+#include <iterator>
 
 #include "planner/task/json_input.h"
 #include "src/model/error.h"
@@ -30,6 +31,16 @@ constexpr BuiltIn kBuiltIns[] = {
     {"use", kObjectKinds, false, "is fixed by the environment"},
     {"reaches", kind_bit(EntityKind::Hand), false, "is fixed by the environment"},
 };
+
+constexpr std::string_view kManipulationNames[] = {"grasp", "release", "pour", "cut", "stir"};
+
+ManipulationKind parse_manipulation_kind(const std::string& name, const std::string& file, const std::string& path) {
+  for (size_t kind = 0; kind < std::size(kManipulationNames); ++kind)
+    if (kManipulationNames[kind] == name) return static_cast<ManipulationKind>(kind);
+  std::string known;
+  for (std::string_view kind : kManipulationNames) known += (known.empty() ? "" : ", ") + std::string(kind);
+  fail(file, path, "unknown manipulation kind '" + name + "' (known: " + known + ")");
+}
 
 const BuiltIn* find_built_in(std::string_view name) {
   for (const BuiltIn& built_in : kBuiltIns)
@@ -136,6 +147,30 @@ struct MotionParser {
     }
   }
 
+  // The variable playing `role`, which must be bound to things of `allowed` kinds only.
+  int role(const json& manipulation, const char* name, KindMask allowed, const std::string& base) const {
+    const std::string path = json_path(base, name);
+    Operand variable = operand(manipulation[name].get<std::string>(), path);
+    if (variable.variable < 0) fail(file, path, std::string("the ") + name + " of a manipulation must be a variable");
+    if ((motion.variables[variable.variable].kinds & ~allowed) != 0)
+      fail(file, path, motion.variables[variable.variable].name + " may be bound to things that cannot be the " + name +
+                           " of a manipulation");
+    return variable.variable;
+  }
+
+  void parse_manipulation(const json& manipulation, const std::string& base) {
+    Manipulation& parsed = motion.manipulation;
+    parsed.kind = parse_manipulation_kind(manipulation["kind"].get<std::string>(), file, json_path(base, "kind"));
+    parsed.hand = role(manipulation, "hand", kind_bit(EntityKind::Hand), base);
+    parsed.object = role(manipulation, "object", kObjectKinds, base);
+    const bool has_location = manipulation.contains("location");
+    if (has_location != takes_location(parsed.kind))
+      fail(file, json_path(base, has_location ? "location" : "kind"),
+           "a " + std::string(manipulation_name(parsed.kind)) + " manipulation " +
+               (has_location ? "takes no location" : "needs a location"));
+    if (has_location) parsed.location = role(manipulation, "location", kObjectKinds | kind_bit(EntityKind::Region), base);
+  }
+
   void parse_outputs(const json& outputs, const std::string& base) {
     for (size_t i = 0; i < outputs.size(); ++i) {
       const std::string node_path = json_path(base, i);
@@ -162,6 +197,10 @@ struct MotionParser {
 }  // namespace
 
 std::string_view kind_name(EntityKind kind) { return kKindNames[static_cast<int>(kind)]; }
+
+std::string_view manipulation_name(ManipulationKind kind) { return kManipulationNames[static_cast<int>(kind)]; }
+
+bool takes_location(ManipulationKind kind) { return kind != ManipulationKind::Stir; }
 
 int Motion::variable_index(std::string_view name) const {
   if (name.starts_with("?")) name.remove_prefix(1);
@@ -197,7 +236,7 @@ MotionLibrary MotionLibrary::parse(const json& document, const std::string& file
   for (size_t i = 0; i < motions.size(); ++i) {
     const std::string base = json_path("/motions", i);
     const json& entry = motions[i];
-    Motion motion{entry["name"].get<std::string>(), entry.value("description", ""), {}, {}, {}};
+    Motion motion{entry["name"].get<std::string>(), entry.value("description", ""), {}, {}, {}, {}};
     if (int first = library.motion_index(motion.name); first >= 0)
       fail(file, json_path(base, "name"),
            "duplicate motion '" + motion.name + "' (first defined at /motions/" + std::to_string(first) + ")");
@@ -217,6 +256,7 @@ MotionLibrary MotionLibrary::parse(const json& document, const std::string& file
     MotionParser parser{library, file, motion};
     parser.parse_inputs(entry["inputs"], json_path(base, "inputs"));
     parser.parse_outputs(entry["outputs"], json_path(base, "outputs"));
+    parser.parse_manipulation(entry["manipulation"], json_path(base, "manipulation"));
     library.motions_.push_back(std::move(motion));
   }
   return library;

@@ -2,8 +2,9 @@
 // data/motion_library.json (schema data/schemas/motion_library.schema.json, format in
 // docs/formats.md).
 // A motion has typed variables (?object, ?hand, ?location ...), input nodes (conditions on the
-// attributes of the bound things: the preconditions) and output nodes (effects). The validator and
-// the planners know motions only through this file, so a new motion (Stir, Turn on) is a data edit.
+// attributes of the bound things: the preconditions), output nodes (effects) and a manipulation:
+// what the arm does, which the motion planner dispatches on. The validator and the planners know
+// motions only through this file, so a new motion (Chop, Stir) is a data edit.
 // Loading checks every entry (unknown variable or attribute, an effect on an attribute nobody
 // declares, a duplicate motion) and throws Error(BadInput) naming the file and the JSON path.
 #pragma once
@@ -75,11 +76,30 @@ struct Effect {
   std::string path;
 };
 
+// What the arm does in a motion. Every kind acts with `hand` on `object`:
+//   Grasp    closes the empty gripper on `object`, which stands at `location`, and lifts it
+//   Release  puts the held `object` down on or into `location`
+//   Pour     tips the held container `object` over the container `location`, which receives its contents
+//   Cut      strokes the held tool down through `object` to just above `location`, the support it lies on
+//   Stir     dips the held tool into the container `object` and draws it back out
+enum class ManipulationKind : uint8_t { Grasp, Release, Pour, Cut, Stir };
+std::string_view manipulation_name(ManipulationKind kind);  // "grasp", "release", ...
+// Does the kind act on a `location` besides its object?
+bool takes_location(ManipulationKind kind);
+
+// The manipulation of a motion: its kind, and the variables (indexes into Motion::variables) that
+// play its roles; location is -1 for a kind that takes none.
+struct Manipulation {
+  ManipulationKind kind = ManipulationKind::Grasp;
+  int hand = -1, object = -1, location = -1;
+};
+
 struct Motion {
   std::string name, description;
   std::vector<Variable> variables;  // declared order = argument order of the text plan form
   std::vector<Condition> conditions;
   std::vector<Effect> effects;
+  Manipulation manipulation;
   int variable_index(std::string_view name) const;  // name with or without '?', -1 when absent
 };
 
