@@ -175,8 +175,8 @@ int main(int argc, char** argv) try {
 
   // Collision checks: random in-limit states of the left arm against the whole kitchen.
   {
-    Kitchen kitchen = Kitchen::from_environment(environment, robot);
-    Scene scene(robot);
+    KitchenLayout kitchen = KitchenLayout::from_environment(environment, robot);
+    CollisionScene scene(robot);
     kitchen.fill_scene(scene, robot);
     std::mt19937_64 random(1);
     std::vector<JointVector> states;
@@ -248,7 +248,7 @@ int main(int argc, char** argv) try {
       }
       // The floor: each transfer of the solved steps again, every state valid.
       if (seed != 1) continue;
-      Scene empty(robot);
+      CollisionScene empty(robot);
       TransferSettings floor;
       floor.check_collisions = false;
       floor.direct_first = false;  // RRT-Connect itself, not the straight-motion shortcut

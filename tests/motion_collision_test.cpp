@@ -34,16 +34,16 @@ Eigen::Isometry3d at(const Eigen::Vector3d& position) {
 }
 
 // The left arm's joints for a top-down TCP at `position`, nearest its home.
-JointVector left_reaching(const Scene& scene, const Eigen::Vector3d& position) {
+JointVector left_reaching(const CollisionScene& scene, const Eigen::Vector3d& position) {
   std::vector<JointVector> solutions = scene.arm(kLeft).inverse(top_down_at(position), robot().arms[kLeft].home);
   REQUIRE_FALSE(solutions.empty());
   return solutions.front();
 }
 
-void add_table(Scene& scene) { scene.add_fixed("table", Shape::box({1.5, 0.8, 0.04}), at({0, 0.4, -0.02})); }
+void add_table(CollisionScene& scene) { scene.add_fixed("table", Shape::box({1.5, 0.8, 0.04}), at({0, 0.4, -0.02})); }
 
 // Every state along `path`, every `resolution` radians, is collision-free.
-bool path_is_free(Scene& scene, int arm, const std::vector<JointVector>& path, double resolution) {
+bool path_is_free(CollisionScene& scene, int arm, const std::vector<JointVector>& path, double resolution) {
   if (scene.collision(arm, path.front())) return false;
   for (std::size_t i = 1; i < path.size(); ++i)
     if (segment_collision(scene, arm, path[i - 1], path[i], resolution)) return false;
@@ -53,7 +53,7 @@ bool path_is_free(Scene& scene, int arm, const std::vector<JointVector>& path, d
 }  // namespace
 
 TEST_CASE("collision: the home pose is free, a TCP below the table top and a gripper inside a box are not") {
-  Scene scene(robot());
+  CollisionScene scene(robot());
   add_table(scene);
   CHECK_FALSE(scene.collision(kLeft, robot().arms[kLeft].home));
   CHECK(scene.all_contacts().empty());
@@ -77,7 +77,7 @@ TEST_CASE("collision: the home pose is free, a TCP below the table top and a gri
 }
 
 TEST_CASE("collision: the two arms reaching the same spot collide with each other") {
-  Scene scene(robot());
+  CollisionScene scene(robot());
   const Eigen::Vector3d middle(0, 0.3, 0.15);
   JointVector left = left_reaching(scene, middle);
   CHECK_FALSE(scene.collision(kLeft, left));  // the right arm is at home
@@ -90,7 +90,7 @@ TEST_CASE("collision: the two arms reaching the same spot collide with each othe
 }
 
 TEST_CASE("collision: a folded arm hits itself, the bodies of one arm's chain that always touch are not reported") {
-  Scene scene(robot());
+  CollisionScene scene(robot());
   // Elbow folded right back: the wrist comes down onto the shoulder and upper arm.
   JointVector folded = robot().arms[kLeft].home;
   folded[2] = 3.0;
@@ -115,7 +115,7 @@ TEST_CASE("collision: a folded arm hits itself, the bodies of one arm's chain th
 }
 
 TEST_CASE("collision: an attached object moves with the gripper and hits the table when lowered into it") {
-  Scene scene(robot());
+  CollisionScene scene(robot());
   add_table(scene);
   const Eigen::Vector3d front = robot().arms[kLeft].base.translation() + Eigen::Vector3d(0, 0.3, 0);
   // A 10 cm box grasped 2 cm below its top (TCP z points down, so +z is below the TCP).
@@ -144,7 +144,7 @@ TEST_CASE("collision: an attached object moves with the gripper and hits the tab
 }
 
 TEST_CASE("planning: a straight line blocked by a wall stops short, RRT-Connect finds a detour") {
-  Scene scene(robot());
+  CollisionScene scene(robot());
   add_table(scene);
   const Eigen::Vector3d base = robot().arms[kLeft].base.translation();
   const Eigen::Vector3d from = base + Eigen::Vector3d(-0.15, 0.25, 0.10), to = base + Eigen::Vector3d(0.15, 0.25, 0.10);
@@ -191,7 +191,7 @@ TEST_CASE("planning: a straight line blocked by a wall stops short, RRT-Connect 
 }
 
 TEST_CASE("planning: an unreachable pose has no IK solution, a goal inside an obstacle names both bodies") {
-  Scene scene(robot());
+  CollisionScene scene(robot());
   add_table(scene);
   const Eigen::Vector3d base = robot().arms[kLeft].base.translation();
   // 90 cm away: beyond the UR3e's 500 mm reach.

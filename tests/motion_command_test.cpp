@@ -13,7 +13,7 @@
 #include <sys/wait.h>
 #include <vector>
 
-#include "planner/motion/kitchen.h"
+#include "planner/motion/kitchen_layout.h"
 #include "planner/motion/trajectory.h"
 #include "planner/task/motion_library.h"
 
@@ -101,8 +101,8 @@ std::vector<std::string> replay_contacts(const std::string& environment_file, co
   RobotModel robot = load_robot_model(kRobot);
   task::MotionLibrary library = task::MotionLibrary::load(task::default_motion_library_path());
   task::Environment environment = task::Environment::load(environment_file, library);
-  Kitchen kitchen = Kitchen::from_environment(environment, robot);
-  Scene scene(robot);
+  KitchenLayout kitchen = KitchenLayout::from_environment(environment, robot);
+  CollisionScene scene(robot);
   kitchen.fill_scene(scene, robot);
 
   auto set_point = [&](const std::vector<double>& positions) {

@@ -52,7 +52,7 @@ void run(const MotionOptions& options) {
   settings.transfer.time_limit_seconds = options.time_limit;
   motion::MotionPlanner planner(robot, library, environment, settings);
 
-  motion::Kitchen kitchen = planner.initial_kitchen();
+  motion::KitchenLayout kitchen = planner.initial_kitchen();
   if (options.find_placement) {
     motion::PlacementSearch search(planner, motion::PlacementSettings{});
     motion::PlacementResult placement = search.find(plan);

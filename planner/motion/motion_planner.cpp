@@ -14,12 +14,12 @@ MotionPlanner::MotionPlanner(const RobotModel& robot, const task::MotionLibrary&
       library_(library),
       environment_(environment),
       settings_(settings),
-      initial_(Kitchen::from_environment(environment, robot)) {
+      initial_(KitchenLayout::from_environment(environment, robot)) {
   // Every hand of the kitchen needs an arm.
   for (const task::Hand& hand : environment.hands) robot.arm_for_hand(hand.name);
 }
 
-PlanMotions MotionPlanner::plan(const task::Plan& plan, const Kitchen& start) const {
+PlanMotions MotionPlanner::plan(const task::Plan& plan, const KitchenLayout& start) const {
   task::World logic(library_, environment_);
   task::Validator validator(logic);
   task::State state = logic.initial_state();
@@ -29,7 +29,7 @@ PlanMotions MotionPlanner::plan(const task::Plan& plan, const Kitchen& start) co
   std::vector<JointVector> joints;
   for (const ArmModel& arm : robot_.arms) joints.push_back(arm.home);
   result.initial_joints = joints;
-  Kitchen kitchen = start;
+  KitchenLayout kitchen = start;
   StepPlanner planner(robot_, settings_);
 
   for (std::size_t i = 0; i < plan.steps.size(); ++i) {
@@ -44,7 +44,7 @@ PlanMotions MotionPlanner::plan(const task::Plan& plan, const Kitchen& start) co
     // The validator's spelling of every name, so the solid kitchen finds them.
     task::PlanStep step = validator.to_step(action);
     step.line = plan.steps[i].line;
-    StepMotion motion = planner.plan(step, static_cast<int>(i), kitchen, joints, start);
+    StepMotion motion = planner.plan(library_.motions()[action.motion], step, static_cast<int>(i), kitchen, joints, start);
     result.steps.push_back(motion);
     if (!motion.solved) break;
     // The logical state is the authority on where things are; the solid kitchen must agree.

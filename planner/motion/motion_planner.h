@@ -27,20 +27,21 @@ class MotionPlanner {
                 StepPlannerSettings settings);
 
   // The solid kitchen before the plan, from the environment's geometry.
-  const Kitchen& initial_kitchen() const { return initial_; }
+  const KitchenLayout& initial_kitchen() const { return initial_; }
   // Plans from `kitchen` (the initial one, or a rearranged one from the placement search). A step the
   // validator rejects is Error(BadInput) with its feedback: motion planning takes valid plans only.
-  PlanMotions plan(const task::Plan& plan, const Kitchen& kitchen) const;
+  PlanMotions plan(const task::Plan& plan, const KitchenLayout& kitchen) const;
   PlanMotions plan(const task::Plan& task_plan) const { return plan(task_plan, initial_); }
 
   const RobotModel& robot() const { return robot_; }
+  const task::MotionLibrary& library() const { return library_; }
 
  private:
   const RobotModel& robot_;
   const task::MotionLibrary& library_;
   const task::Environment& environment_;
   StepPlannerSettings settings_;
-  Kitchen initial_;
+  KitchenLayout initial_;
 };
 
 }  // namespace foonkb::motion

@@ -1,30 +1,30 @@
-// Motion poses: where the TCP goes for each motion, derived from the objects' poses. The TCP's z axis
-// points down (a top grasp) for every motion except while pouring; candidates differ in yaw (and for
-// placing, in the spot), nearest-to-the-arm first, and the step planner takes the first that works.
+// Motion poses: where the TCP goes for each manipulation kind (task::ManipulationKind), derived from
+// the objects' poses. The TCP's z axis points down (a top grasp) for every kind except while
+// pouring; candidates differ in yaw (and for releasing, in the spot), nearest-to-the-arm first, and
+// the step planner takes the first that works.
 //
-//   Pick    grasp from above. Narrow objects (footprint within the gripper's 85 mm stroke) are grasped
-//           at their centre, wide ones (pan, tray, board) at the rim or edge nearest the arm; the TCP
-//           sits 20 mm (at most half the height) below the top. Approach and retreat: straight down
-//           and up by the approach distance. The gripper may touch the object; then it is attached.
-//   Place   the held object keeps its grasp; its bottom goes 5 mm above the support: the top of a
-//           region (its original spot first, then free spots of the region nearest the arm) or of a
-//           machine, or the floor of a container (it becomes the container's content). Straight down,
-//           release, straight up.
-//   Pour    the held container is brought upright above the receiving one (its bottom 100 mm above the
-//           receiver's top, offset towards the arm by its own radius), tilted 90 degrees (either way)
-//           about a horizontal axis through the TCP, across or along that offset, as a straight-line rotation
-//           of the TCP, and turned back.
-//   Cut     the held knife, upright above the ingredient (its bottom 40 mm above the ingredient's top),
-//           strokes straight down until it is 5 mm above the board, and back up; the knife may touch
-//           the board.
-//   Mix     the held tool goes straight down into the container until its bottom is 10 mm above the
-//   Cook    container's floor and back up; it may touch the container. Cook does this in the
-//           container standing on the machine.
+//   Grasp    from above. Narrow objects (footprint within the gripper's 85 mm stroke) are grasped
+//            at their centre, wide ones (pan, tray, board) at the rim or edge nearest the arm; the TCP
+//            sits 20 mm (at most half the height) below the top. Approach and retreat: straight down
+//            and up by the approach distance. The gripper may touch the object; then it is attached.
+//   Release  the held object keeps its grasp; its bottom goes 5 mm above the support: the top of a
+//            region (its original spot first, then free spots of the region nearest the arm) or of a
+//            machine, or the floor of a container (it becomes the container's content). Straight down,
+//            release, straight up.
+//   Pour     the held container is brought upright above the receiving one (its bottom 100 mm above
+//            the receiver's top, offset towards the arm by its own radius), tilted 90 degrees (either
+//            way) about a horizontal axis through the TCP, across or along that offset, as a
+//            straight-line rotation of the TCP, and turned back.
+//   Cut      the held tool, upright above the object (its bottom 40 mm above the object's top),
+//            strokes straight down until it is 5 mm above the support, and back up; the tool may
+//            touch the support.
+//   Stir     the held tool, from the same height, goes straight down until its bottom is 10 mm below
+//            the container's top, and back up; it may touch the container.
 #pragma once
 
 #include <vector>
 
-#include "planner/motion/kitchen.h"
+#include "planner/motion/kitchen_layout.h"
 
 namespace foonkb::motion {
 
@@ -35,9 +35,9 @@ struct MotionPoseSettings {
   double grasp_depth = 0.02;        // TCP below the object's top
   double pour_height = 0.10;        // poured container's bottom above the receiver's top
   double pour_angle = 1.5707963267948966;  // 90 degrees
-  double cut_start_height = 0.04;   // knife bottom above the ingredient before the stroke
-  double stroke_floor = 0.005;      // knife bottom above the board at the end of a cut
-  double mix_floor = 0.01;          // tool bottom above the container's floor
+  double cut_start_height = 0.04;   // tool bottom above the object before a cut or stir stroke
+  double stroke_floor = 0.005;      // tool bottom above the support at the end of a cut
+  double mix_floor = 0.01;          // tool bottom below the container's top at the end of a stir
 };
 
 // A straight-line move to do after the transfer: from `start` (the transfer's goal) to `end`.

@@ -5,13 +5,16 @@
 #include <map>
 #include <set>
 
+#include "planner/motion/region_grid.h"
+
 namespace foonkb::motion {
 
 namespace {
 
-Eigen::Vector2d half_footprint(const Shape& shape) {
-  if (shape.kind == Shape::Kind::Box) return shape.size.head<2>() / 2;
-  return {shape.radius, shape.radius};
+// The step's thing for a role of its motion's manipulation; nullptr for a role the kind does not
+// take (variable -1) or a step without it.
+const std::string* role_value(const task::Motion& motion, const task::PlanStep& step, int variable) {
+  return variable < 0 ? nullptr : step.argument(motion.variables[variable].name.substr(1));
 }
 
 std::string point_text(const Eigen::Vector3d& point) {
@@ -27,24 +30,27 @@ PlacementSearch::PlacementSearch(const MotionPlanner& planner, PlacementSettings
 
 PlacementResult PlacementSearch::find(const task::Plan& plan) const {
   const RobotModel& robot = planner_.robot();
-  const Kitchen& initial = planner_.initial_kitchen();
+  const KitchenLayout& initial = planner_.initial_kitchen();
   PlacementResult result;
   result.kitchen = initial;
 
-  // The arms that act on each object where it starts, before it is first picked up: they pick it,
-  // pour into it, place on it or cut on it there, so its slots must be within their reach.
+  // The arms that act on each object where it starts, before it is first picked up: they grasp it,
+  // pour into it, release onto it or cut on it there (the object and the location of a step's
+  // manipulation), so its slots must be within their reach.
   std::map<std::string, std::set<int>> arms_of;
   std::set<std::string> picked;
   for (const task::PlanStep& step : plan.steps) {
-    const std::string* hand = step.argument("hand");
+    const task::Motion* motion = planner_.library().find_motion(step.motion);
+    if (!motion) continue;  // the motion planner refuses the plan
+    const std::string* hand = role_value(*motion, step, motion->manipulation.hand);
     if (!hand) continue;
-    for (const char* argument : {"object", "to", "location"}) {
-      const std::string* object = step.argument(argument);
-      if (!object || picked.count(*object)) continue;
+    const std::string* object = role_value(*motion, step, motion->manipulation.object);
+    for (const std::string* thing : {object, role_value(*motion, step, motion->manipulation.location)}) {
+      if (!thing || picked.count(*thing)) continue;
       for (std::size_t a = 0; a < robot.arms.size(); ++a)
-        if (robot.arms[a].hand == *hand) arms_of[*object].insert(static_cast<int>(a));
+        if (robot.arms[a].hand == *hand) arms_of[*thing].insert(static_cast<int>(a));
     }
-    if (const std::string* object = step.argument("object"); object && step.motion == "Pick") picked.insert(*object);
+    if (object && motion->manipulation.kind == task::ManipulationKind::Grasp) picked.insert(*object);
   }
 
   // Slots of an object: grid points of its region where it fits and every arm handling it can grasp it.
@@ -52,44 +58,40 @@ PlacementResult PlacementSearch::find(const task::Plan& plan) const {
     std::vector<Eigen::Vector3d> found;
     const KitchenRegion* region = initial.find_region(object.place);
     if (!region || !region->has_geometry) return found;
-    Eigen::Vector2d half = half_footprint(object.shape);
-    Eigen::Vector2d low = region->center.head<2>() - region->size.head<2>() / 2 + half;
-    Eigen::Vector2d high = region->center.head<2>() + region->size.head<2>() / 2 - half;
     std::vector<std::pair<double, Eigen::Vector3d>> ranked;
     const std::set<int>& arms = arms_of[object.name];
-    for (double y = low.y(); y <= high.y() + 1e-9; y += settings_.grid)
-      for (double x = low.x(); x <= high.x() + 1e-9; x += settings_.grid) {
-        KitchenObject moved = object;
-        moved.pose.translation().head<2>() = Eigen::Vector2d(x, y);
-        bool reachable = true;
-        double distance = 0;
-        for (int a : arms) {
-          Arm arm(robot.arms[a]);
-          bool any = false;
-          for (const LineTarget& target : grasp_targets(moved, robot.arms[a].base.translation(), MotionPoseSettings{}))
-            any = any || (!arm.inverse(target.start, robot.arms[a].home).empty() && !arm.inverse(target.end, robot.arms[a].home).empty());
-          reachable = reachable && any;
-          distance += (Eigen::Vector2d(x, y) - robot.arms[a].base.translation().head<2>()).norm();
-        }
-        if (reachable) ranked.push_back({distance, Eigen::Vector3d(x, y, object.bottom().z())});
+    for (const Eigen::Vector2d& centre : region_grid(*region, half_footprint(object.shape, object.pose), settings_.slot_spacing)) {
+      KitchenObject moved = object;
+      moved.pose.translation().head<2>() = centre;
+      bool reachable = true;
+      double distance = 0;
+      for (int a : arms) {
+        Arm arm(robot.arms[a]);
+        bool any = false;
+        for (const LineTarget& target : grasp_targets(moved, robot.arms[a].base.translation(), MotionPoseSettings{}))
+          any = any || (!arm.inverse(target.start, robot.arms[a].home).empty() && !arm.inverse(target.end, robot.arms[a].home).empty());
+        reachable = reachable && any;
+        distance += (centre - robot.arms[a].base.translation().head<2>()).norm();
       }
+      if (reachable) ranked.push_back({distance, Eigen::Vector3d(centre.x(), centre.y(), object.bottom().z())});
+    }
     std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     for (const auto& entry : ranked) found.push_back(entry.second);
     return found;
   };
 
-  auto movable = [&](const Kitchen& kitchen, const std::string& name) {
+  auto movable = [&](const KitchenLayout& kitchen, const std::string& name) {
     const KitchenObject* object = kitchen.find(name);
     return object && object->has_geometry && initial.find_region(object->place);
   };
-  // Objects the failed step may be blamed on, in this order: the one it handles, the receiver or
-  // support it names (a pour's "to", a place's or cut's "location"), the bodies the failure names as
-  // touching. Only objects standing on a region can move.
-  auto blamed = [&](const Kitchen& kitchen, const StepMotion& failed) {
+  // Objects the failed step may be blamed on, in this order: the one it handles, the location of its
+  // manipulation (where a grasped object stands, a pour's receiver, a release's or cut's support),
+  // the bodies the failure names as touching. Only objects standing on a region can move.
+  auto blamed = [&](const KitchenLayout& kitchen, const StepMotion& failed) {
     std::vector<std::string> names{failed.object};
     const task::PlanStep& step = plan.steps[static_cast<std::size_t>(failed.step)];
-    for (const char* argument : {"to", "location"})
-      if (const std::string* value = step.argument(argument)) names.push_back(*value);
+    if (const task::Motion* motion = planner_.library().find_motion(step.motion))
+      if (const std::string* location = role_value(*motion, step, motion->manipulation.location)) names.push_back(*location);
     if (failed.contact) names.insert(names.end(), {failed.contact->first, failed.contact->second});
     std::vector<std::string> result;
     for (const std::string& name : names)
@@ -97,13 +99,13 @@ PlacementResult PlacementSearch::find(const task::Plan& plan) const {
     return result;
   };
   std::map<std::string, std::vector<Eigen::Vector3d>> slot_cache;
-  auto slots_of = [&](const Kitchen& kitchen, const std::string& name) -> const std::vector<Eigen::Vector3d>& {
+  auto slots_of = [&](const KitchenLayout& kitchen, const std::string& name) -> const std::vector<Eigen::Vector3d>& {
     if (!slot_cache.count(name)) slot_cache[name] = slots(*kitchen.find(name));
     return slot_cache[name];
   };
   // A relocation moves one object and the bodies that were in its way (bottom centres), together.
   using Relocation = std::vector<std::pair<std::string, Eigen::Vector3d>>;
-  auto relocated = [](Kitchen kitchen, const Relocation& relocation) {
+  auto relocated = [](KitchenLayout kitchen, const Relocation& relocation) {
     for (const auto& [name, bottom] : relocation) {
       const KitchenObject& object = *kitchen.find(name);
       Eigen::Isometry3d pose = object.pose;
@@ -115,7 +117,7 @@ PlacementResult PlacementSearch::find(const task::Plan& plan) const {
   // Up to `slots_per_object` relocations of `name`: into a free slot, or into a slot that at most
   // `max_blockers` movable bodies block, each of them moved in turn to its first slot where it then
   // fits (so a packed region is re-laid several objects at a time).
-  auto relocations = [&](const Kitchen& kitchen, const std::string& name) {
+  auto relocations = [&](const KitchenLayout& kitchen, const std::string& name) {
     std::vector<Relocation> found;
     const KitchenObject& object = *kitchen.find(name);
     for (const Eigen::Vector3d& slot : slots_of(kitchen, name)) {
@@ -124,7 +126,7 @@ PlacementResult PlacementSearch::find(const task::Plan& plan) const {
       const std::vector<std::string> blockers = kitchen.footprint_blockers(object, slot.head<2>());
       if (static_cast<int>(blockers.size()) > settings_.max_blockers) continue;
       Relocation relocation{{name, slot}};
-      Kitchen cleared = relocated(kitchen, relocation);
+      KitchenLayout cleared = relocated(kitchen, relocation);
       bool cleared_all = true;
       for (const std::string& blocker : blockers) {
         if (!movable(kitchen, blocker)) {
@@ -151,7 +153,7 @@ PlacementResult PlacementSearch::find(const task::Plan& plan) const {
     return static_cast<long>(motions.steps.size()) - (motions.solved() ? 0 : 1);
   };
 
-  Kitchen& kitchen = result.kitchen;
+  KitchenLayout& kitchen = result.kitchen;
   PlanMotions motions = planner_.plan(plan, kitchen);
   result.rounds = 1;
   long best = progress(motions);
@@ -164,7 +166,7 @@ PlacementResult PlacementSearch::find(const task::Plan& plan) const {
     for (const std::string& name : blamed(kitchen, failed)) {
       for (const Relocation& relocation : relocations(kitchen, name)) {
         if (result.rounds >= settings_.max_rounds) break;
-        Kitchen trial = relocated(kitchen, relocation);
+        KitchenLayout trial = relocated(kitchen, relocation);
         PlanMotions trial_motions = planner_.plan(plan, trial);
         ++result.rounds;
         if (progress(trial_motions) > best) {

@@ -1,6 +1,6 @@
 // PlacementSearch: initial object placements for which every step of a plan has a collision-free
 // motion (the paper's method). The reachable table is discretised: for each object the plan uses,
-// the slots of a grid over its region where the arms that act on it there (pick it, pour into it,
+// the slots of the region grid (region_grid.h) over its region where the arms that act on it there (pick it, pour into it,
 // place or cut on it before it is first picked up) can grasp it from above. Starting from the environment's placement, the plan is motion-planned; at the
 // first step without a motion the objects to blame (the one the step handles, the receiver or support
 // it names, the bodies the failure names as touching) are tried in their slots, nearest their arms
@@ -18,7 +18,7 @@
 namespace foonkb::motion {
 
 struct PlacementSettings {
-  double grid = 0.04;   // slot spacing, metres
+  double slot_spacing = 0.04;  // of the region grid an object's slots are taken from, metres
   int max_rounds = 60;  // full motion-planning runs
   int slots_per_object = 8;  // relocations of one blamed object tried per failing step
   int max_blockers = 2;      // bodies in the way of a slot that are moved along with the object
@@ -31,7 +31,7 @@ struct PlacementMove {
 
 struct PlacementResult {
   bool found = false;
-  Kitchen kitchen;                  // the placement found (or the last one tried)
+  KitchenLayout kitchen;                  // the placement found (or the last one tried)
   std::vector<PlacementMove> moves;  // objects moved from where the environment had them
   int rounds = 0;
   std::string failure;  // when not found: the step that no placement could make feasible

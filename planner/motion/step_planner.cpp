@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "planner/motion/region_grid.h"
 #include "src/model/error.h"
 
 namespace foonkb::motion {
@@ -18,8 +19,8 @@ double StepMotion::path_length() const {
 
 namespace {
 
-// A manipulation: candidate line targets and what happens between the line in and the line out.
-struct Manipulation {
+// What the attempt plans: candidate line targets and what happens between the line in and the line out.
+struct ManipulationGoal {
   std::vector<LineTarget> targets;
   std::string target_description;  // "the grasp pose of knife", for "no IK solution for ..."
   std::string in_name, out_name;
@@ -34,7 +35,7 @@ struct Candidate {
   StraightLineResult in, out;
 };
 
-std::string required(const task::PlanStep& step, const char* name, int index) {
+std::string required(const task::PlanStep& step, const std::string& name, int index) {
   const std::string* value = step.argument(name);
   if (!value || value->empty())
     throw Error(ErrorKind::BadInput, step.motion + " step has no \"" + name + "\"", Location{"", step.line, name, index});
@@ -50,25 +51,24 @@ std::string where(const KitchenObject& object, const Eigen::Vector3d& base) {
   return text;
 }
 
-void set_allowed(Scene& scene, const AllowedContacts& allowed) {
+void set_allowed(CollisionScene& scene, const AllowedContacts& allowed) {
   scene.clear_allowed_contacts();
   for (const auto& [a, b] : allowed) scene.allow_contact(a, b);
 }
 
 // Bottom centres on a region for a placed object: its spot before the plan when that is in the
-// region, then free spots on a 3 cm grid within reach of the placing arm (`base`): first those that
-// more arms reach (a thing put down on a shared region is usually handed over), then nearest `base`.
-std::vector<Eigen::Vector3d> region_spots(const Kitchen& kitchen, const Kitchen& initial, const KitchenRegion& region,
+// region, then free spots of the region grid (`spacing` apart) within reach of the placing arm
+// (`base`): first those that more arms reach (a thing put down on a shared region is usually handed
+// over), then nearest `base`.
+std::vector<Eigen::Vector3d> region_spots(const KitchenLayout& kitchen, const KitchenLayout& initial, const KitchenRegion& region,
                                           const KitchenObject& held, const Eigen::Vector3d& base,
-                                          const std::vector<Eigen::Vector3d>& all_bases) {
+                                          const std::vector<Eigen::Vector3d>& all_bases, double spacing) {
   constexpr double kNearest = 0.2, kFarthest = 0.45;  // comfortable placing distances from an arm's base
   auto within_reach = [&](const Eigen::Vector2d& centre, const Eigen::Vector3d& arm_base) {
     const double distance = (centre - arm_base.head<2>()).norm();
     return distance >= kNearest && distance <= kFarthest;
   };
   const double z = region.center.z() + region.size.z() / 2;
-  Eigen::Vector2d half = held.shape.kind == Shape::Kind::Box ? Eigen::Vector2d(held.shape.size.head<2>() / 2)
-                                                               : Eigen::Vector2d(held.shape.radius, held.shape.radius);
   auto free = [&](const Eigen::Vector2d& centre) { return kitchen.footprint_free(held, centre); };
   std::vector<Eigen::Vector3d> spots;
   const KitchenObject* before = initial.find(held.name);
@@ -80,16 +80,12 @@ std::vector<Eigen::Vector3d> region_spots(const Kitchen& kitchen, const Kitchen&
     Eigen::Vector3d bottom;
   };
   std::vector<Candidate> grid;
-  Eigen::Vector2d low = region.center.head<2>() - region.size.head<2>() / 2 + half;
-  Eigen::Vector2d high = region.center.head<2>() + region.size.head<2>() / 2 - half;
-  for (double y = low.y(); y <= high.y() + 1e-9; y += 0.03)
-    for (double x = low.x(); x <= high.x() + 1e-9; x += 0.03) {
-      Eigen::Vector2d centre(x, y);
-      if (!within_reach(centre, base) || !free(centre)) continue;
-      const long arms = std::count_if(all_bases.begin(), all_bases.end(),
-                                      [&](const Eigen::Vector3d& other) { return within_reach(centre, other); });
-      grid.push_back({arms, (centre - base.head<2>()).norm(), Eigen::Vector3d(x, y, z)});
-    }
+  for (const Eigen::Vector2d& centre : region_grid(region, half_footprint(held.shape, held.pose), spacing)) {
+    if (!within_reach(centre, base) || !free(centre)) continue;
+    const long arms = std::count_if(all_bases.begin(), all_bases.end(),
+                                    [&](const Eigen::Vector3d& other) { return within_reach(centre, other); });
+    grid.push_back({arms, (centre - base.head<2>()).norm(), Eigen::Vector3d(centre.x(), centre.y(), z)});
+  }
   std::stable_sort(grid.begin(), grid.end(), [](const Candidate& a, const Candidate& b) {
     return a.arms_reaching != b.arms_reaching ? a.arms_reaching > b.arms_reaching : a.distance < b.distance;
   });
@@ -99,18 +95,18 @@ std::vector<Eigen::Vector3d> region_spots(const Kitchen& kitchen, const Kitchen&
 
 class StepAttempt {
  public:
-  StepAttempt(const RobotModel& robot, const StepPlannerSettings& settings, Kitchen& kitchen,
+  StepAttempt(const RobotModel& robot, const StepPlannerSettings& settings, KitchenLayout& kitchen,
               std::vector<JointVector>& joints, int arm)
       : robot_(robot), settings_(settings), kitchen_(kitchen), joints_(joints), arm_(arm), scene_(robot) {
     kitchen.fill_scene(scene_, robot);
     for (int a = 0; a < scene_.arm_count(); ++a) scene_.set_joints(a, joints[a]);
   }
 
-  Scene& scene() { return scene_; }
+  CollisionScene& scene() { return scene_; }
   const Eigen::Vector3d base() const { return robot_.arms[arm_].base.translation(); }
 
   // Plans the manipulation into `motion`; returns false with motion.failure set.
-  bool run(const Manipulation& manipulation, StepMotion& motion) {
+  bool run(const ManipulationGoal& manipulation, StepMotion& motion) {
     const Arm& arm = scene_.arm(arm_);
     const JointVector start = joints_[arm_];
     std::vector<Candidate> viable;
@@ -193,7 +189,7 @@ class StepAttempt {
 
  private:
   // The scene side of a grasp or release, at the arm's joints `at`.
-  void apply_event(const Manipulation& manipulation, const JointVector& at) {
+  void apply_event(const ManipulationGoal& manipulation, const JointVector& at) {
     scene_.set_joints(arm_, at);
     if (!manipulation.attach.empty()) {
       const KitchenObject& object = kitchen_.solid(manipulation.attach);
@@ -206,7 +202,7 @@ class StepAttempt {
     }
   }
 
-  void undo_event(const Manipulation& manipulation) {
+  void undo_event(const ManipulationGoal& manipulation) {
     if (!manipulation.attach.empty()) {
       scene_.detach_to_fixed(arm_);
       scene_.remove_fixed(manipulation.attach);
@@ -221,7 +217,7 @@ class StepAttempt {
   }
 
   // The kitchen side: the object now hangs from the TCP, or stands where it was let go.
-  void commit_event(const Manipulation& manipulation, const JointVector& at) {
+  void commit_event(const ManipulationGoal& manipulation, const JointVector& at) {
     Eigen::Isometry3d tool = scene_.arm(arm_).tool_pose(at);
     if (!manipulation.attach.empty()) {
       KitchenObject* object = kitchen_.find(manipulation.attach);
@@ -246,115 +242,128 @@ class StepAttempt {
  private:
   const RobotModel& robot_;
   const StepPlannerSettings& settings_;
-  Kitchen& kitchen_;
+  KitchenLayout& kitchen_;
   std::vector<JointVector>& joints_;
   int arm_;
-  Scene scene_;
+  CollisionScene scene_;
 };
 
 }  // namespace
 
 StepPlanner::StepPlanner(const RobotModel& robot, StepPlannerSettings settings) : robot_(robot), settings_(settings) {}
 
-StepMotion StepPlanner::plan(const task::PlanStep& step, int index, Kitchen& kitchen, std::vector<JointVector>& joints,
-                             const Kitchen& initial) {
+StepMotion StepPlanner::plan(const task::Motion& library_motion, const task::PlanStep& step, int index,
+                             KitchenLayout& kitchen, std::vector<JointVector>& joints, const KitchenLayout& initial) {
   auto began = std::chrono::steady_clock::now();
+  const task::Manipulation& roles = library_motion.manipulation;
+  // The plan step names a role's thing by the variable's name without '?'.
+  auto field = [&](int variable) { return library_motion.variables[variable].name.substr(1); };
+  auto role = [&](int variable) { return required(step, field(variable), index); };
   StepMotion motion;
   motion.step = index;
   motion.motion = step.motion;
-  motion.hand = required(step, "hand", index);
-  motion.object = required(step, "object", index);
+  motion.hand = role(roles.hand);
+  motion.object = role(roles.object);
   motion.arm = robot_.arm_for_hand(motion.hand);
   motion.name = step.motion + " " + motion.object + " (" + motion.hand + ")";
 
-  Kitchen before = kitchen;
+  KitchenLayout before = kitchen;
   StepAttempt attempt(robot_, settings_, kitchen, joints, motion.arm);
   const std::string gripper = robot_.arms[motion.arm].joint_prefix + "gripper";
   const MotionPoseSettings& poses = settings_.poses;
-  Manipulation manipulation;
-  std::string motion_name = step.motion;
-  std::transform(motion_name.begin(), motion_name.end(), motion_name.begin(), ::tolower);
+  ManipulationGoal manipulation;
+  std::string lower_name = step.motion;  // "the cut pose of knife ..." in failure texts
+  std::transform(lower_name.begin(), lower_name.end(), lower_name.begin(), ::tolower);
 
   auto held = [&]() -> const KitchenObject& {
     const KitchenObject* object = attempt.held_object();
-    if (!object) throw Error(ErrorKind::BadInput, motion.hand + " holds nothing to " + step.motion + " with", Location{"", step.line, "hand", index});
+    if (!object)
+      throw Error(ErrorKind::BadInput, motion.hand + " holds nothing to " + step.motion + " with",
+                  Location{"", step.line, field(roles.hand), index});
     return *object;
   };
 
-  if (motion_name == "pick") {
-    const KitchenObject& object = kitchen.solid(motion.object);
-    manipulation.targets = grasp_targets(object, attempt.base(), poses);
-    manipulation.target_description = "the grasp pose of " + object.name + where(object, attempt.base());
-    manipulation.in_name = "approach";
-    manipulation.out_name = "retreat";
-    manipulation.allowed = {{gripper, object.name}};
-    // Lifted out of a container it rests in, it slides along the container's walls and floor.
-    const KitchenObject* container = kitchen.find(object.place);
-    if (container && container->type == "container") manipulation.allowed.push_back({object.name, container->name});
-    manipulation.attach = object.name;
-  } else if (motion_name == "place") {
-    const KitchenObject& object = held();
-    std::string location = required(step, "location", index);
-    std::vector<Eigen::Vector3d> bottoms;
-    if (const KitchenRegion* region = kitchen.find_region(location)) {
-      if (!region->has_geometry)
-        throw Error(ErrorKind::BadInput, "region \"" + location + "\" has no geometry (center, size)", Location{kitchen.file, 0, "/regions"});
-      std::vector<Eigen::Vector3d> bases;
-      for (const auto& arm : robot_.arms) bases.push_back(arm.base.translation());
-      bottoms = region_spots(kitchen, initial, *region, object, attempt.base(), bases);
-    } else {
-      const KitchenObject& support = kitchen.solid(location);
-      Eigen::Vector3d spot = support.pose.translation();
-      spot.z() = kitchen.support_height(location);
-      bottoms.push_back(spot);
-      manipulation.release_into_container = support.type == "container";
-      if (manipulation.release_into_container) manipulation.allowed.push_back({object.name, support.name});
+  switch (roles.kind) {
+    case task::ManipulationKind::Grasp: {
+      const KitchenObject& object = kitchen.solid(motion.object);
+      manipulation.targets = grasp_targets(object, attempt.base(), poses);
+      manipulation.target_description = "the grasp pose of " + object.name + where(object, attempt.base());
+      manipulation.in_name = "approach";
+      manipulation.out_name = "retreat";
+      manipulation.allowed = {{gripper, object.name}};
+      // Lifted out of a container it rests in, it slides along the container's walls and floor.
+      const KitchenObject* container = kitchen.find(object.place);
+      if (container && container->type == "container") manipulation.allowed.push_back({object.name, container->name});
+      manipulation.attach = object.name;
+      break;
     }
-    manipulation.targets = place_targets(object, bottoms, poses);
-    manipulation.target_description = "the place pose of " + object.name + " on " + location;
-    manipulation.in_name = "approach";
-    manipulation.out_name = "retreat";
-    manipulation.allowed.push_back({gripper, object.name});
-    manipulation.release = true;
-    attempt.released_to_ = location;
-  } else if (motion_name == "pour") {
-    const KitchenObject& object = held();
-    const KitchenObject& receiver = kitchen.solid(required(step, "to", index));
-    manipulation.targets = pour_targets(object, receiver, attempt.base(), poses);
-    manipulation.target_description = "the pour pose of " + object.name + " over " + receiver.name + where(receiver, attempt.base());
-    manipulation.in_name = "tilt";
-    manipulation.out_name = "untilt";
-  } else if (motion_name == "cut" || motion_name == "mix" || motion_name == "cook") {
-    const KitchenObject& tool = held();
-    const KitchenObject& target = kitchen.solid(motion.object);
-    double top = target.top() + poses.cut_start_height, bottom;
-    if (motion_name == "cut") {
-      std::string location = required(step, "location", index);
-      const KitchenObject& board = kitchen.solid(location);
-      bottom = board.top() + poses.stroke_floor;
-      manipulation.allowed = {{tool.name, board.name}};
-    } else {
-      bottom = target.top() - poses.mix_floor;
-      manipulation.allowed = {{tool.name, target.name}};
+    case task::ManipulationKind::Release: {
+      const KitchenObject& object = held();
+      std::string location = role(roles.location);
+      std::vector<Eigen::Vector3d> bottoms;
+      if (const KitchenRegion* region = kitchen.find_region(location)) {
+        if (!region->has_geometry)
+          throw Error(ErrorKind::BadInput, "region \"" + location + "\" has no geometry (center, size)", Location{kitchen.file, 0, "/regions"});
+        std::vector<Eigen::Vector3d> bases;
+        for (const auto& arm : robot_.arms) bases.push_back(arm.base.translation());
+        bottoms = region_spots(kitchen, initial, *region, object, attempt.base(), bases, settings_.place_spot_spacing);
+      } else {
+        const KitchenObject& support = kitchen.solid(location);
+        Eigen::Vector3d spot = support.pose.translation();
+        spot.z() = kitchen.support_height(location);
+        bottoms.push_back(spot);
+        manipulation.release_into_container = support.type == "container";
+        if (manipulation.release_into_container) manipulation.allowed.push_back({object.name, support.name});
+      }
+      manipulation.targets = place_targets(object, bottoms, poses);
+      manipulation.target_description = "the place pose of " + object.name + " on " + location;
+      manipulation.in_name = "approach";
+      manipulation.out_name = "retreat";
+      manipulation.allowed.push_back({gripper, object.name});
+      manipulation.release = true;
+      attempt.released_to_ = location;
+      break;
     }
-    manipulation.targets = stroke_targets(tool, target.pose.translation(), top, bottom);
-    manipulation.target_description = "the " + motion_name + " pose of " + tool.name + " over " + target.name + where(target, attempt.base());
-    manipulation.in_name = "stroke down";
-    manipulation.out_name = "stroke up";
-  } else {
-    throw Error(ErrorKind::BadInput, "the motion planner has no poses for motion \"" + step.motion + "\"",
-                Location{"", step.line, "motion", index});
+    case task::ManipulationKind::Pour: {
+      const KitchenObject& object = held();
+      const KitchenObject& receiver = kitchen.solid(role(roles.location));
+      manipulation.targets = pour_targets(object, receiver, attempt.base(), poses);
+      manipulation.target_description = "the pour pose of " + object.name + " over " + receiver.name + where(receiver, attempt.base());
+      manipulation.in_name = "tilt";
+      manipulation.out_name = "untilt";
+      break;
+    }
+    case task::ManipulationKind::Cut:
+    case task::ManipulationKind::Stir: {
+      const KitchenObject& tool = held();
+      const KitchenObject& target = kitchen.solid(motion.object);
+      double top = target.top() + poses.cut_start_height, bottom;
+      if (roles.kind == task::ManipulationKind::Cut) {
+        const KitchenObject& support = kitchen.solid(role(roles.location));
+        bottom = support.top() + poses.stroke_floor;
+        manipulation.allowed = {{tool.name, support.name}};
+      } else {
+        bottom = target.top() - poses.mix_floor;
+        manipulation.allowed = {{tool.name, target.name}};
+      }
+      manipulation.targets = stroke_targets(tool, target.pose.translation(), top, bottom);
+      manipulation.target_description = "the " + lower_name + " pose of " + tool.name + " over " + target.name + where(target, attempt.base());
+      manipulation.in_name = "stroke down";
+      manipulation.out_name = "stroke up";
+      break;
+    }
   }
 
   std::vector<JointVector> joints_before = joints;
-  std::string poured_from = motion_name == "pour" ? held().name : "";
+  const bool pours = roles.kind == task::ManipulationKind::Pour;
+  std::string poured_from = pours ? held().name : "";
   motion.solved = attempt.run(manipulation, motion);
   if (!motion.solved) {
     kitchen = before;
     joints = joints_before;
-  } else if (motion_name == "pour") {
+  } else if (pours) {
     // The poured contents now lie in the receiving container.
-    std::string to = required(step, "to", index);
+    std::string to = role(roles.location);
     std::vector<std::string> contents;
     for (const KitchenObject& object : kitchen.objects)
       if (object.place == poured_from) contents.push_back(object.name);

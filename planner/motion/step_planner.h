@@ -15,6 +15,7 @@
 #include "planner/motion/motion_poses.h"
 #include "planner/motion/straight_line_planner.h"
 #include "planner/motion/transfer_planner.h"
+#include "planner/task/motion_library.h"
 #include "planner/task/plan.h"
 
 namespace foonkb::motion {
@@ -24,6 +25,7 @@ struct StepPlannerSettings {
   StraightLineSettings line;
   MotionPoseSettings poses;
   int max_goal_configurations = 4;   // viable goal joint vectors handed to RRT-Connect
+  double place_spot_spacing = 0.03;  // of the region grid a released object's spots are taken from, metres
   bool return_home = true;
 };
 
@@ -56,11 +58,12 @@ class StepPlanner {
  public:
   StepPlanner(const RobotModel& robot, StepPlannerSettings settings);
 
-  // `kitchen` is the state before the step, `joints` every arm's joints; both move on when solved.
-  // `initial` is the kitchen before the plan (an object is put back on its original spot first).
-  // Steps the planner does not know, or that name an object without a pose, throw Error(BadInput).
-  StepMotion plan(const task::PlanStep& step, int index, Kitchen& kitchen, std::vector<JointVector>& joints,
-                  const Kitchen& initial);
+  // Plans `step`, an instance of `motion`, by the manipulation the motion declares. `kitchen` is the
+  // state before the step, `joints` every arm's joints; both move on when solved. `initial` is the
+  // kitchen before the plan (an object is put back on its original spot first). A step without the
+  // thing of a role, or naming an object without a pose, throws Error(BadInput).
+  StepMotion plan(const task::Motion& motion, const task::PlanStep& step, int index, KitchenLayout& kitchen,
+                  std::vector<JointVector>& joints, const KitchenLayout& initial);
 
   const StepPlannerSettings& settings() const { return settings_; }
 

@@ -13,7 +13,7 @@ Eigen::Isometry3d interpolate_pose(const Eigen::Isometry3d& a, const Eigen::Isom
   return pose;
 }
 
-std::optional<Contact> segment_collision(Scene& scene, int arm, const JointVector& a, const JointVector& b,
+std::optional<Contact> segment_collision(CollisionScene& scene, int arm, const JointVector& a, const JointVector& b,
                                          double resolution) {
   int steps = std::max(1, static_cast<int>(std::ceil(joint_distance(a, b) / resolution)));
   for (int k = 1; k <= steps; ++k) {
@@ -23,7 +23,7 @@ std::optional<Contact> segment_collision(Scene& scene, int arm, const JointVecto
   return std::nullopt;
 }
 
-StraightLinePlanner::StraightLinePlanner(Scene& scene, int arm, StraightLineSettings settings)
+StraightLinePlanner::StraightLinePlanner(CollisionScene& scene, int arm, StraightLineSettings settings)
     : scene_(scene), arm_(arm), settings_(settings) {}
 
 StraightLineResult StraightLinePlanner::plan(const JointVector& start, const Eigen::Isometry3d& goal_tool_pose) {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/motion/scene.h"
+#include "planner/motion/collision_scene.h"
 
 namespace foonkb::motion {
 
@@ -31,11 +31,11 @@ struct StraightLineResult {
 
 class StraightLinePlanner {
  public:
-  StraightLinePlanner(Scene& scene, int arm, StraightLineSettings settings);
+  StraightLinePlanner(CollisionScene& scene, int arm, StraightLineSettings settings);
   StraightLineResult plan(const JointVector& start, const Eigen::Isometry3d& goal_tool_pose);
 
  private:
-  Scene& scene_;
+  CollisionScene& scene_;
   int arm_;
   StraightLineSettings settings_;
 };
@@ -45,7 +45,7 @@ Eigen::Isometry3d interpolate_pose(const Eigen::Isometry3d& a, const Eigen::Isom
 
 // The first contact on the joint-space segment a..b checked every `resolution` radians (b included,
 // a not); nullopt when free. Leaves the arm's joints at b or at the colliding state.
-std::optional<Contact> segment_collision(Scene& scene, int arm, const JointVector& a, const JointVector& b,
+std::optional<Contact> segment_collision(CollisionScene& scene, int arm, const JointVector& a, const JointVector& b,
                                          double resolution);
 
 }  // namespace foonkb::motion

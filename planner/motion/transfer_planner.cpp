@@ -56,7 +56,7 @@ JointVector from_state(const ob::State* state) {
 
 }  // namespace
 
-TransferPlanner::TransferPlanner(Scene& scene, int arm, TransferSettings settings)
+TransferPlanner::TransferPlanner(CollisionScene& scene, int arm, TransferSettings settings)
     : scene_(scene), arm_(arm), settings_(settings) {}
 
 TransferResult TransferPlanner::plan(const JointVector& start, const std::vector<JointVector>& goals) {
@@ -112,7 +112,7 @@ TransferResult TransferPlanner::plan(const JointVector& start, const std::vector
       [seed](const ob::StateSpace* owner) { return std::make_shared<SeededSampler>(owner, seed); });
 
   auto information = std::make_shared<ob::SpaceInformation>(space);
-  Scene& scene = scene_;
+  CollisionScene& scene = scene_;
   const int arm = arm_;
   const bool check = settings_.check_collisions;
   information->setStateValidityChecker([&scene, arm, check](const ob::State* state) {

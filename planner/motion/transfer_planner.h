@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/motion/scene.h"
+#include "planner/motion/collision_scene.h"
 
 namespace foonkb::motion {
 
@@ -39,11 +39,11 @@ struct TransferResult {
 
 class TransferPlanner {
  public:
-  TransferPlanner(Scene& scene, int arm, TransferSettings settings);
+  TransferPlanner(CollisionScene& scene, int arm, TransferSettings settings);
   TransferResult plan(const JointVector& start, const std::vector<JointVector>& goals);
 
  private:
-  Scene& scene_;
+  CollisionScene& scene_;
   int arm_;
   TransferSettings settings_;
 };

@@ -1,4 +1,4 @@
-// Scene: the collision world of one moment of a plan, checked with FCL. Fixed bodies are the table
+// CollisionScene: the collision world of one moment of a plan, checked with FCL. Fixed bodies are the table
 // and every object that is not held (box or cylinder). Each arm is a capsule per link plus its
 // gripper box, and the object it holds, attached to the gripper so it moves with it; a detached
 // object becomes a fixed body again. A query sets one arm's joints and names the first two bodies in
@@ -33,12 +33,12 @@ struct Contact {
   std::string describe() const { return first + " and " + second; }
 };
 
-class Scene {
+class CollisionScene {
  public:
-  explicit Scene(const RobotModel& robot);
-  ~Scene();
-  Scene(const Scene&) = delete;
-  Scene& operator=(const Scene&) = delete;
+  explicit CollisionScene(const RobotModel& robot);
+  ~CollisionScene();
+  CollisionScene(const CollisionScene&) = delete;
+  CollisionScene& operator=(const CollisionScene&) = delete;
 
   int arm_count() const { return static_cast<int>(arms_.size()); }
   const Arm& arm(int index) const;

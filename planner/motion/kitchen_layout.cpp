@@ -1,7 +1,8 @@
-#include "planner/motion/kitchen.h"
+#include "planner/motion/kitchen_layout.h"
 
 #include <cmath>
 
+#include "planner/motion/region_grid.h"
 #include "src/model/error.h"
 
 namespace foonkb::motion {
@@ -10,18 +11,12 @@ namespace {
 
 // Contents rest this far above a container's bottom face, inside it.
 constexpr double kContainerFloor = 0.005;
-// Default slots: candidate centres on this grid, objects kept this far apart.
-constexpr double kSlotGrid = 0.01;
+// Footprints of fixed bodies are kept this far apart.
 constexpr double kSlotMargin = 0.01;
 
 Eigen::Vector3d vector(const task::Vector3& value) { return {value[0], value[1], value[2]}; }
 
-// Half extents of an object's footprint on the table: the axis-aligned box around it as it is turned.
-Eigen::Vector2d half_footprint(const KitchenObject& object) {
-  if (object.shape.kind != Shape::Kind::Box) return {object.shape.radius, object.shape.radius};
-  Eigen::Matrix2d turn = object.pose.linear().topLeftCorner<2, 2>().cwiseAbs();
-  return turn * (object.shape.size.head<2>() / 2);
-}
+Eigen::Vector2d half_footprint(const KitchenObject& object) { return half_footprint(object.shape, object.pose); }
 
 bool overlaps(const Eigen::Vector2d& a, const Eigen::Vector2d& half_a, const Eigen::Vector2d& b,
               const Eigen::Vector2d& half_b) {
@@ -37,21 +32,21 @@ Eigen::Vector3d KitchenObject::bottom() const {
 
 double KitchenObject::top() const { return pose.translation().z() + shape.height() / 2; }
 
-KitchenObject* Kitchen::find(const std::string& name) {
+KitchenObject* KitchenLayout::find(const std::string& name) {
   for (auto& object : objects)
     if (object.name == name) return &object;
   return nullptr;
 }
 
-const KitchenObject* Kitchen::find(const std::string& name) const { return const_cast<Kitchen*>(this)->find(name); }
+const KitchenObject* KitchenLayout::find(const std::string& name) const { return const_cast<KitchenLayout*>(this)->find(name); }
 
-const KitchenRegion* Kitchen::find_region(const std::string& name) const {
+const KitchenRegion* KitchenLayout::find_region(const std::string& name) const {
   for (const auto& region : regions)
     if (region.name == name) return &region;
   return nullptr;
 }
 
-const KitchenObject& Kitchen::solid(const std::string& name) const {
+const KitchenObject& KitchenLayout::solid(const std::string& name) const {
   const KitchenObject* object = find(name);
   if (!object) throw Error(ErrorKind::BadInput, "the environment has no object \"" + name + "\"", Location{file});
   if (!object->has_geometry)
@@ -60,21 +55,21 @@ const KitchenObject& Kitchen::solid(const std::string& name) const {
   return *object;
 }
 
-double Kitchen::support_height(const std::string& place) const {
+double KitchenLayout::support_height(const std::string& place) const {
   if (const KitchenRegion* region = find_region(place)) return region->center.z() + region->size.z() / 2;
   const KitchenObject& object = solid(place);
   if (object.type == "container") return object.bottom().z() + kContainerFloor;
   return object.top();
 }
 
-bool Kitchen::is_fixed_body(const KitchenObject& object) const {
+bool KitchenLayout::is_fixed_body(const KitchenObject& object) const {
   if (!object.has_geometry) return false;
   if (find_region(object.place)) return true;
   const KitchenObject* support = find(object.place);
   return support && support->type == "machine";
 }
 
-void Kitchen::move(const std::string& name, const Eigen::Isometry3d& new_pose) {
+void KitchenLayout::move(const std::string& name, const Eigen::Isometry3d& new_pose) {
   KitchenObject* object = find(name);
   Eigen::Isometry3d change = new_pose * object->pose.inverse(Eigen::Isometry);
   object->pose = new_pose;
@@ -82,7 +77,7 @@ void Kitchen::move(const std::string& name, const Eigen::Isometry3d& new_pose) {
     if (inside.place == name) move(inside.name, change * inside.pose);
 }
 
-void Kitchen::put_inside(const std::string& name, const std::string& container) {
+void KitchenLayout::put_inside(const std::string& name, const std::string& container) {
   KitchenObject* object = find(name);
   const KitchenObject& holder = solid(container);
   object->place = container;
@@ -91,8 +86,9 @@ void Kitchen::put_inside(const std::string& name, const std::string& container) 
   move(name, pose);
 }
 
-Kitchen Kitchen::from_environment(const task::Environment& environment, const RobotModel& robot) {
-  Kitchen kitchen;
+KitchenLayout KitchenLayout::from_environment(const task::Environment& environment, const RobotModel& robot,
+                                              const KitchenLayoutSettings& settings) {
+  KitchenLayout kitchen;
   kitchen.file = environment.file;
   for (const task::Region& region : environment.regions) {
     KitchenRegion entry{region.name, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), false};
@@ -128,24 +124,20 @@ Kitchen Kitchen::from_environment(const task::Environment& environment, const Ro
       object.has_geometry = false;  // no pose: reported if a step needs it
       continue;
     }
-    Eigen::Vector2d half = half_footprint(object);
-    Eigen::Vector2d low = region->center.head<2>() - region->size.head<2>() / 2 + half;
-    Eigen::Vector2d high = region->center.head<2>() + region->size.head<2>() / 2 - half;
+    const Eigen::Vector2d half = half_footprint(object);
     bool placed = false;
-    for (double y = low.y(); y <= high.y() + 1e-9 && !placed; y += kSlotGrid) {
-      for (double x = low.x(); x <= high.x() + 1e-9 && !placed; x += kSlotGrid) {
-        Eigen::Vector2d centre(x, y);
-        bool free = true;
-        for (std::size_t j = 0; j < kitchen.objects.size() && free; ++j) {
-          const KitchenObject& other = kitchen.objects[j];
-          bool has_pose = environment.objects[j].position.has_value() || j < i;
-          if (j == i || !other.has_geometry || !has_pose || !kitchen.is_fixed_body(other)) continue;
-          free = !overlaps(centre, half, other.pose.translation().head<2>(), half_footprint(other));
-        }
-        if (free) {
-          object.pose.translation() << x, y, region->center.z() + region->size.z() / 2 + object.shape.height() / 2;
-          placed = true;
-        }
+    for (const Eigen::Vector2d& centre : region_grid(*region, half, settings.slot_spacing)) {
+      bool free = true;
+      for (std::size_t j = 0; j < kitchen.objects.size() && free; ++j) {
+        const KitchenObject& other = kitchen.objects[j];
+        bool has_pose = environment.objects[j].position.has_value() || j < i;
+        if (j == i || !other.has_geometry || !has_pose || !kitchen.is_fixed_body(other)) continue;
+        free = !overlaps(centre, half, other.pose.translation().head<2>(), half_footprint(other));
+      }
+      if (free) {
+        object.pose.translation() << centre.x(), centre.y(), region->center.z() + region->size.z() / 2 + object.shape.height() / 2;
+        placed = true;
+        break;
       }
     }
     if (!placed)
@@ -174,11 +166,11 @@ Kitchen Kitchen::from_environment(const task::Environment& environment, const Ro
   return kitchen;
 }
 
-bool Kitchen::footprint_free(const KitchenObject& object, const Eigen::Vector2d& centre) const {
+bool KitchenLayout::footprint_free(const KitchenObject& object, const Eigen::Vector2d& centre) const {
   return footprint_blockers(object, centre).empty();
 }
 
-std::vector<std::string> Kitchen::footprint_blockers(const KitchenObject& object, const Eigen::Vector2d& centre) const {
+std::vector<std::string> KitchenLayout::footprint_blockers(const KitchenObject& object, const Eigen::Vector2d& centre) const {
   std::vector<std::string> blockers;
   for (const KitchenObject& other : objects) {
     if (other.name == object.name || !is_fixed_body(other)) continue;
@@ -188,7 +180,7 @@ std::vector<std::string> Kitchen::footprint_blockers(const KitchenObject& object
   return blockers;
 }
 
-void Kitchen::fill_scene(Scene& scene, const RobotModel& robot) const {
+void KitchenLayout::fill_scene(CollisionScene& scene, const RobotModel& robot) const {
   Eigen::Isometry3d table = Eigen::Isometry3d::Identity();
   table.translation() = table_center;
   scene.add_fixed("table", Shape::box(table_size), table);

@@ -1,7 +1,7 @@
-// Kitchen: the solid kitchen for motion planning, from an environment's optional geometry (world frame,
+// KitchenLayout: the solid kitchen for motion planning, from an environment's optional geometry (world frame,
 // metres, table top z = 0; an object's position is the centre of its bottom face). Each object has
-// a shape and a pose; an object without a position gets a default slot in its region (a grid over the
-// region's area, filled from the corner nearest the robot, skipping space other objects take); an
+// a shape and a pose; an object without a position gets a default slot in its region (the first
+// point of the region grid, see region_grid.h, where no other object takes its footprint); an
 // object inside a container rests on the container's floor and is no collision body of its own; an
 // object in a hand is attached to that hand's gripper. Fixed bodies: the table and every object that
 // stands on a region or a machine.
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/motion/scene.h"
+#include "planner/motion/collision_scene.h"
 #include "planner/task/environment.h"
 
 namespace foonkb::motion {
@@ -33,10 +33,15 @@ struct KitchenRegion {
   bool has_geometry = false;
 };
 
-class Kitchen {
+struct KitchenLayoutSettings {
+  double slot_spacing = 0.01;  // of the grid default slots are taken from, metres
+};
+
+class KitchenLayout {
  public:
   // `file` names the environment in errors (an object without a pose, a region without geometry).
-  static Kitchen from_environment(const task::Environment& environment, const RobotModel& robot);
+  static KitchenLayout from_environment(const task::Environment& environment, const RobotModel& robot,
+                                        const KitchenLayoutSettings& settings = {});
 
   std::vector<KitchenObject> objects;
   std::vector<KitchenRegion> regions;
@@ -58,14 +63,14 @@ class Kitchen {
   // Puts `name` into `container`: it now rests on the container's floor, centred.
   void put_inside(const std::string& name, const std::string& container);
 
-  // Whether `object` (as it is turned now) fits with its footprint centred at `centre` without
-  // overlapping the footprint of another fixed body (1 cm apart).
+  // Whether `object` (as it is turned now) fits with its footprint (region_grid.h) centred at
+  // `centre` without overlapping the footprint of another fixed body (1 cm apart).
   bool footprint_free(const KitchenObject& object, const Eigen::Vector2d& centre) const;
   // The fixed bodies in the way of that footprint, in kitchen order.
   std::vector<std::string> footprint_blockers(const KitchenObject& object, const Eigen::Vector2d& centre) const;
 
   // The table and the fixed bodies into the scene; held objects attached to their arms.
-  void fill_scene(Scene& scene, const RobotModel& robot) const;
+  void fill_scene(CollisionScene& scene, const RobotModel& robot) const;
 };
 
 }  // namespace foonkb::motion

@@ -1,4 +1,4 @@
-#include "planner/motion/scene.h"
+#include "planner/motion/collision_scene.h"
 
 #include <algorithm>
 #include <fcl/geometry/shape/box.h>
@@ -49,7 +49,7 @@ Eigen::Isometry3d segment_pose(const Eigen::Vector3d& from, const Eigen::Vector3
 
 }  // namespace
 
-struct Scene::Body {
+struct CollisionScene::Body {
   int id = 0;
   int chain = -1;  // position in an arm's chain (links, gripper, held object); -1 for fixed bodies
   int arm = -1;
@@ -66,7 +66,7 @@ struct Scene::Body {
   Eigen::Isometry3d pose() const { return object->getTransform(); }
 };
 
-struct Scene::ArmBodies {
+struct CollisionScene::ArmBodies {
   Arm arm;
   JointVector joints;
   std::vector<std::unique_ptr<Body>> chain;  // links, gripper, then the held object if any
@@ -75,7 +75,7 @@ struct Scene::ArmBodies {
   explicit ArmBodies(const ArmModel& model) : arm(model), joints(model.home) {}
 };
 
-Scene::Scene(const RobotModel& robot) {
+CollisionScene::CollisionScene(const RobotModel& robot) {
   for (std::size_t a = 0; a < robot.arms.size(); ++a) {
     const ArmModel& model = robot.arms[a];
     auto bodies = std::make_unique<ArmBodies>(model);
@@ -102,33 +102,33 @@ Scene::Scene(const RobotModel& robot) {
   }
 }
 
-Scene::~Scene() = default;
+CollisionScene::~CollisionScene() = default;
 
-const Arm& Scene::arm(int index) const { return arms_.at(index)->arm; }
+const Arm& CollisionScene::arm(int index) const { return arms_.at(index)->arm; }
 
-int Scene::body_id(const std::string& name) {
+int CollisionScene::body_id(const std::string& name) {
   auto found = std::find(names_.begin(), names_.end(), name);
   if (found != names_.end()) return static_cast<int>(found - names_.begin());
   names_.push_back(name);
   return static_cast<int>(names_.size() - 1);
 }
 
-void Scene::add_fixed(const std::string& name, const Shape& shape, const Eigen::Isometry3d& pose) {
+void CollisionScene::add_fixed(const std::string& name, const Shape& shape, const Eigen::Isometry3d& pose) {
   if (has_fixed(name)) throw Error(ErrorKind::BadInput, "the scene already has a body named \"" + name + "\"");
   auto body = std::make_unique<Body>(body_id(name), shape);
   body->set_pose(pose);
   fixed_.push_back(std::move(body));
 }
 
-void Scene::remove_fixed(const std::string& name) {
+void CollisionScene::remove_fixed(const std::string& name) {
   std::erase_if(fixed_, [&](const auto& body) { return names_[body->id] == name; });
 }
 
-bool Scene::has_fixed(const std::string& name) const {
+bool CollisionScene::has_fixed(const std::string& name) const {
   return std::any_of(fixed_.begin(), fixed_.end(), [&](const auto& body) { return names_[body->id] == name; });
 }
 
-void Scene::place_arm(ArmBodies& bodies) {
+void CollisionScene::place_arm(ArmBodies& bodies) {
   bodies.arm.frames(bodies.joints, bodies.frames);
   const Eigen::Isometry3d tool = bodies.frames[kArmJoints] * bodies.arm.model().gripper.tool_center_point;
   for (std::size_t i = 0; i < bodies.chain.size(); ++i) {
@@ -138,15 +138,15 @@ void Scene::place_arm(ArmBodies& bodies) {
   }
 }
 
-void Scene::set_joints(int arm, const JointVector& joints) {
+void CollisionScene::set_joints(int arm, const JointVector& joints) {
   ArmBodies& bodies = *arms_.at(arm);
   bodies.joints = joints;
   place_arm(bodies);
 }
 
-const JointVector& Scene::joints(int arm) const { return arms_.at(arm)->joints; }
+const JointVector& CollisionScene::joints(int arm) const { return arms_.at(arm)->joints; }
 
-void Scene::attach(int arm, const std::string& name, const Shape& shape, const Eigen::Isometry3d& tool_to_object) {
+void CollisionScene::attach(int arm, const std::string& name, const Shape& shape, const Eigen::Isometry3d& tool_to_object) {
   ArmBodies& bodies = *arms_.at(arm);
   if (bodies.holding)
     throw Error(ErrorKind::BadInput, bodies.arm.model().hand + " already holds " + names_[bodies.chain.back()->id]);
@@ -161,7 +161,7 @@ void Scene::attach(int arm, const std::string& name, const Shape& shape, const E
   place_arm(bodies);
 }
 
-std::optional<std::string> Scene::detach_to_fixed(int arm) {
+std::optional<std::string> CollisionScene::detach_to_fixed(int arm) {
   ArmBodies& bodies = *arms_.at(arm);
   if (!bodies.holding) return std::nullopt;
   std::unique_ptr<Body> body = std::move(bodies.chain.back());
@@ -174,20 +174,20 @@ std::optional<std::string> Scene::detach_to_fixed(int arm) {
   return name;
 }
 
-std::optional<std::string> Scene::held(int arm) const {
+std::optional<std::string> CollisionScene::held(int arm) const {
   const ArmBodies& bodies = *arms_.at(arm);
   if (!bodies.holding) return std::nullopt;
   return names_[bodies.chain.back()->id];
 }
 
-void Scene::allow_contact(const std::string& first, const std::string& second) {
+void CollisionScene::allow_contact(const std::string& first, const std::string& second) {
   int a = body_id(first), b = body_id(second);
   allowed_.emplace_back(std::min(a, b), std::max(a, b));
 }
 
-void Scene::clear_allowed_contacts() { allowed_.clear(); }
+void CollisionScene::clear_allowed_contacts() { allowed_.clear(); }
 
-bool Scene::reportable(const Body& a, const Body& b) const {
+bool CollisionScene::reportable(const Body& a, const Body& b) const {
   if (a.arm >= 0 && a.arm == b.arm && std::abs(a.chain - b.chain) <= 1) return false;
   std::pair<int, int> key(std::min(a.id, b.id), std::max(a.id, b.id));
   return std::find(allowed_.begin(), allowed_.end(), key) == allowed_.end();
@@ -204,7 +204,7 @@ bool touch(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
 
 }  // namespace
 
-std::optional<Contact> Scene::collision(int arm, const JointVector& joints) {
+std::optional<Contact> CollisionScene::collision(int arm, const JointVector& joints) {
   set_joints(arm, joints);
   const ArmBodies& moving = *arms_[arm];
   auto contact = [&](const Body& a, const Body& b) -> std::optional<Contact> {
@@ -226,7 +226,7 @@ std::optional<Contact> Scene::collision(int arm, const JointVector& joints) {
   return std::nullopt;
 }
 
-std::vector<Contact> Scene::all_contacts() const {
+std::vector<Contact> CollisionScene::all_contacts() const {
   std::vector<const Body*> bodies;
   for (const auto& arm : arms_)
     for (const auto& body : arm->chain) bodies.push_back(body.get());
@@ -240,7 +240,7 @@ std::vector<Contact> Scene::all_contacts() const {
   return result;
 }
 
-const Scene::Body* Scene::find_body(const std::string& name) const {
+const CollisionScene::Body* CollisionScene::find_body(const std::string& name) const {
   for (const auto& arm : arms_)
     for (const auto& body : arm->chain)
       if (names_[body->id] == name) return body.get();
@@ -249,7 +249,7 @@ const Scene::Body* Scene::find_body(const std::string& name) const {
   return nullptr;
 }
 
-bool Scene::bodies_touch(const std::string& first, const std::string& second) const {
+bool CollisionScene::bodies_touch(const std::string& first, const std::string& second) const {
   const Body* a = find_body(first);
   const Body* b = find_body(second);
   if (!a || !b) throw Error(ErrorKind::NotFound, "no body named \"" + std::string(a ? second : first) + "\" in the scene");

@@ -1,0 +1,127 @@
+// Motions plan by the manipulation kind their library entry declares, not by their names: a motion
+// the shipped library lacks (Chop, Cut's conditions and effects under another name, declared as a
+// cut) is planned by the offline task planner and gets a motion for every step from the motion
+// planner; a library whose manipulation is missing or of an unknown kind is refused at its file and
+// JSON path.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "planner/motion/motion_planner.h"
+#include "planner/task/json_input.h"
+#include "planner/task/offline_planner.h"
+#include "src/model/error.h"
+
+using namespace foonkb;
+using nlohmann::json;
+
+namespace {
+
+const std::string kData = std::string(FOONKB_SOURCE_DIR) + "/data";
+
+json shipped_library() { return task::parse_json(task::read_text_file(kData + "/motion_library.json"), "motion_library.json"); }
+
+json& motion_named(json& library, const std::string& name) {
+  json& motions = library["motions"];
+  auto found = std::find_if(motions.begin(), motions.end(), [&](const json& motion) { return motion["name"] == name; });
+  INFO("motion " << name);
+  REQUIRE(found != motions.end());
+  return *found;
+}
+
+// Writes `library` to a scratch file and returns its path.
+std::string write_library(const json& library, const std::string& name) {
+  const std::filesystem::path folder = std::filesystem::path(FOONKB_TEST_SCRATCH) / "motion";
+  std::filesystem::create_directories(folder);
+  const std::filesystem::path file = folder / name;
+  std::ofstream(file, std::ios::binary) << library.dump(1);
+  return file.string();
+}
+
+// The error loading the library `file` raises.
+Error load_error(const std::string& file) {
+  try {
+    task::MotionLibrary::load(file);
+  } catch (const Error& error) {
+    return error;
+  }
+  FAIL("the library loaded: " << file);
+  return Error(ErrorKind::Failed, "the library loaded");
+}
+
+}  // namespace
+
+TEST_CASE("a motion the shipped library lacks, declared with Cut's kind, plans at the task and the motion level") {
+  json document = shipped_library();
+  motion_named(document, "Cut")["name"] = "Chop";
+  const task::MotionLibrary library = task::MotionLibrary::load(write_library(document, "chop_library.json"));
+  REQUIRE(library.find_motion("Cut") == nullptr);
+  REQUIRE(library.find_motion("Chop")->manipulation.kind == task::ManipulationKind::Cut);
+
+  const task::Environment environment = task::Environment::load(kData + "/environments/dual_ur3e.json", library);
+  const task::World world(library, environment);
+  const task::Targets targets = task::Targets::load(kData + "/recipes/onion_salad/targets.json", library);
+  const task::PlanResult planned = task::OfflinePlanner(world, targets).plan();
+  INFO(planned.reason);
+  REQUIRE(planned.solved);
+  const auto chops = std::count_if(planned.plan.steps.begin(), planned.plan.steps.end(),
+                                   [](const task::PlanStep& step) { return step.motion == "Chop"; });
+  CHECK(chops == 1);  // the onion, cut in the salad's first scene
+
+  const motion::RobotModel robot = motion::load_robot_model(motion::default_robot_model_path());
+  const motion::MotionPlanner planner(robot, library, environment, motion::StepPlannerSettings{});
+  const motion::PlanMotions motions = planner.plan(planned.plan);
+  REQUIRE(motions.steps.size() == planned.plan.steps.size());
+  for (const motion::StepMotion& step : motions.steps) {
+    INFO("step " << step.step + 1 << " " << step.name << ": " << step.failure);
+    CHECK(step.solved);
+    if (step.motion != "Chop") continue;
+    // Planned as a cut: the held knife strokes down to the board it may touch, and back up.
+    REQUIRE(step.phases.size() == 4);
+    CHECK(step.phases[1].name == "stroke down");
+    CHECK(step.phases[2].name == "stroke up");
+    CHECK(std::find(step.phases[1].allowed_contacts.begin(), step.phases[1].allowed_contacts.end(),
+                    std::pair<std::string, std::string>{"knife", "cutting board"}) != step.phases[1].allowed_contacts.end());
+  }
+  CHECK(motions.solved());
+}
+
+TEST_CASE("a motion library whose manipulation is missing, of an unknown kind or with a wrong role is refused at its file and path") {
+  json document = shipped_library();
+  SECTION("an unknown kind") {
+    motion_named(document, "Cut")["manipulation"]["kind"] = "chop";
+    const std::string file = write_library(document, "unknown_kind_library.json");
+    const Error error = load_error(file);
+    CHECK(error.kind() == ErrorKind::BadInput);
+    CHECK(error.where().file == file);
+    CHECK(error.where().field == "/motions/3/manipulation/kind");
+    CHECK_THAT(error.message(), Catch::Contains("\"chop\""));
+  }
+  SECTION("no manipulation") {
+    motion_named(document, "Mix").erase("manipulation");
+    const std::string file = write_library(document, "no_manipulation_library.json");
+    const Error error = load_error(file);
+    CHECK(error.kind() == ErrorKind::BadInput);
+    CHECK(error.where().file == file);
+    CHECK(error.where().field == "/motions/4/manipulation");
+    CHECK_THAT(error.message(), Catch::Contains("required property is missing"));
+  }
+  SECTION("a stir given a location") {
+    motion_named(document, "Cook")["manipulation"]["location"] = "?machine";
+    const std::string file = write_library(document, "stir_location_library.json");
+    const Error error = load_error(file);
+    CHECK(error.where().file == file);
+    CHECK(error.where().field == "/motions/5/manipulation/location");
+    CHECK(error.message() == "a stir manipulation takes no location");
+  }
+  SECTION("a role played by a variable of the wrong type") {
+    motion_named(document, "Pick")["manipulation"]["hand"] = "?object";
+    const std::string file = write_library(document, "wrong_role_library.json");
+    const Error error = load_error(file);
+    CHECK(error.where().file == file);
+    CHECK(error.where().field == "/motions/0/manipulation/hand");
+    CHECK_THAT(error.message(), Catch::Contains("?object may be bound to things that cannot be the hand"));
+  }
+}
