@@ -1,6 +1,6 @@
 # One Catch2 executable per area: tests/<area>_*_test.cpp -> foonkb_<area>_tests.
 # Tests find the binary, the source tree and a scratch folder through these definitions;
-# the FOON corpus comes at run time from $FOON_CORPUS_DIR (tests that need it skip without it).
+# the FOON corpus comes at run time from $FOON_CORPUS_DIR (tests that need it skip without it, and fail under CI=true).
 set(areas core store import graph export cli task llm perception motion video)
 
 # Where tests find the binary, the source tree and their scratch folder.
@@ -15,13 +15,26 @@ target_compile_definitions(foonkb_test_paths INTERFACE
 # library and every area use the same level, since they share one precompiled header.
 set(test_optimization $<$<CONFIG:Release>:-O1>)
 
-# Shared test support (loopback OpenAI server, video fixtures), compiled once for the planner areas.
-file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
-add_library(foonkb_test_support STATIC ${support_sources})
-target_link_libraries(foonkb_test_support PUBLIC foonkb_layers foonkb_test_paths Catch2::Catch2 PRIVATE foonkb_warnings)
-target_compile_options(foonkb_test_support PRIVATE ${test_optimization})
+# A test that cannot run (tests/support/skip.h) exits with this code, which CTest reports as skipped.
+set(test_skip_exit_code 77)
+
+# Test support every area uses (skipping, the FOON corpus), linked to the core only.
+set(core_support_sources skip.cpp corpus.cpp)
+list(TRANSFORM core_support_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/support/)
+add_library(foonkb_test_core_support STATIC ${core_support_sources})
+target_link_libraries(foonkb_test_core_support PUBLIC foonkb_core foonkb_test_paths Catch2::Catch2 PRIVATE foonkb_warnings)
+target_compile_definitions(foonkb_test_core_support PRIVATE FOONKB_TEST_SKIP_EXIT_CODE=${test_skip_exit_code})
+target_compile_options(foonkb_test_core_support PRIVATE ${test_optimization})
 # Catch2 and nlohmann/json, precompiled once for every test area.
-foonkb_precompile_headers(foonkb_test_support <catch2/catch.hpp>)
+foonkb_precompile_headers(foonkb_test_core_support <catch2/catch.hpp>)
+
+# Shared test support of the planner areas (loopback OpenAI server, video fixtures).
+file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+list(REMOVE_ITEM support_sources ${core_support_sources})
+add_library(foonkb_test_support STATIC ${support_sources})
+target_link_libraries(foonkb_test_support PUBLIC foonkb_layers foonkb_test_core_support PRIVATE foonkb_warnings)
+target_compile_options(foonkb_test_support PRIVATE ${test_optimization})
+foonkb_reuse_precompiled_headers(foonkb_test_support FROM foonkb_test_core_support)
 
 # The knowledge-base areas link only the core and its readers and writers, not the planner layers.
 set(core_areas core store import graph export cli)
@@ -33,16 +46,16 @@ foreach(area IN LISTS areas)
   endif()
   add_executable(foonkb_${area}_tests ${sources})
   if(area IN_LIST core_areas)
-    target_link_libraries(foonkb_${area}_tests PRIVATE foonkb_core foonkb_importers foonkb_exporters foonkb_test_paths)
+    target_link_libraries(foonkb_${area}_tests PRIVATE foonkb_core foonkb_importers foonkb_exporters foonkb_test_core_support)
   else()
     target_link_libraries(foonkb_${area}_tests PRIVATE foonkb_test_support)
   endif()
   target_link_libraries(foonkb_${area}_tests PRIVATE Catch2::Catch2WithMain foonkb_warnings)
   target_compile_options(foonkb_${area}_tests PRIVATE ${test_optimization})
-  foonkb_reuse_precompiled_headers(foonkb_${area}_tests FROM foonkb_test_support)
+  foonkb_reuse_precompiled_headers(foonkb_${area}_tests FROM foonkb_test_core_support)
   add_dependencies(foonkb_${area}_tests foonkb)
   catch_discover_tests(foonkb_${area}_tests
     TEST_PREFIX "${area}: "
     EXTRA_ARGS --warn NoTests  # a test whose name no longer matches fails instead of passing empty
-    PROPERTIES ENVIRONMENT "OMP_THREAD_LIMIT=1")
+    PROPERTIES ENVIRONMENT "OMP_THREAD_LIMIT=1" SKIP_RETURN_CODE ${test_skip_exit_code})
 endforeach()

@@ -7,6 +7,7 @@
 #include "src/model/identity.h"
 #include "src/store/store.h"
 #include "tests/store_scratch.h"
+#include "tests/support/corpus.h"
 
 using namespace foonkb;
 
@@ -36,18 +37,14 @@ UniverseKeys keys_of(const std::filesystem::path& database) {
 // The folder's FOON text files as quoted shell words.
 std::string quoted_files(const std::filesystem::path& folder) {
   std::string words;
-  for (const auto& file : testing::corpus_files(folder)) words += " '" + file.string() + "'";
+  for (const auto& file : test::corpus_files(folder)) words += " '" + file.string() + "'";
   return words;
 }
 
 }  // namespace
 
 TEST_CASE("corpus round trip: export each recipe as FOON text, import into a fresh database, same universe") {
-  const auto corpus = testing::corpus_folder();
-  if (corpus.empty()) {
-    WARN("FOON_CORPUS_DIR is not set to the FOON-111 folder: round trip skipped");
-    return;
-  }
+  const auto corpus = test::corpus_folder();
   const auto folder = testing::scratch_folder("export_round_trip");
   const auto first = folder / "first.db", second = folder / "second.db";
   const auto exported = folder / "exported";

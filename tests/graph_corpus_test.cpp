@@ -1,4 +1,4 @@
-// Retrieval over the FOON-111 corpus ($FOON_CORPUS_DIR; skipped with a message when unset).
+// Retrieval over the FOON-111 corpus ($FOON_CORPUS_DIR; skipped when unset, tests/support/skip.h).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -10,6 +10,7 @@
 #include "src/store/store.h"
 #include "tests/graph_fixture.h"
 #include "tests/store_scratch.h"
+#include "tests/support/corpus.h"
 
 using namespace foonkb;
 using namespace foonkb::testing;
@@ -27,11 +28,7 @@ Universe import_universe(const std::string& scratch, const std::vector<std::file
 }  // namespace
 
 TEST_CASE("the peanut butter and jelly recipe alone: its four units, in its order") {
-  const auto folder = corpus_folder();
-  if (folder.empty()) {
-    WARN("FOON_CORPUS_DIR is not set to the FOON-111 folder: corpus test skipped");
-    return;
-  }
+  const auto folder = test::corpus_folder();
   const Universe universe = import_universe("pbj", {folder / "0024-peanut_butter_and_jelly.txt"});
   REQUIRE(universe.recipes.size() == 1);
   REQUIRE(universe.recipes[0].units.size() == 4);
@@ -64,12 +61,8 @@ const std::vector<double> kRecordedOptimalCosts = {
     6, 8, 7, 8, 6, 27, 16, 34, 28, 25, 24, 21, 10, 10, 19, 34, 0, 12, 13, 29, 13, 26, 6, 7, 12};
 
 TEST_CASE("every tagged final product of the corpus: both strategies give an executable tree, optimal no larger") {
-  const auto folder = corpus_folder();
-  if (folder.empty()) {
-    WARN("FOON_CORPUS_DIR is not set to the FOON-111 folder: corpus test skipped");
-    return;
-  }
-  const Universe universe = import_universe("corpus-retrieval", corpus_files(folder));
+  const auto folder = test::corpus_folder();
+  const Universe universe = import_universe("corpus-retrieval", test::corpus_files(folder));
   const UniverseGraph graph(universe);
   const Kitchen kitchen = Kitchen::recipe_starts(graph);
   const auto greedy = make_retrieval_strategy("greedy"), optimal = make_retrieval_strategy("optimal");

@@ -9,16 +9,13 @@
 #include "src/model/identity.h"
 #include "src/store/store.h"
 #include "tests/store_scratch.h"
+#include "tests/support/corpus.h"
 
 using namespace foonkb;
 
 TEST_CASE("every corpus file imports with 1,954 occurrences and one unit skipped") {
-  const auto folder = testing::corpus_folder();
-  if (folder.empty()) {
-    WARN("FOON_CORPUS_DIR is not set to the FOON-111 folder: corpus test skipped");
-    return;
-  }
-  const auto files = testing::corpus_files(folder);
+  const auto folder = test::corpus_folder();
+  const auto files = test::corpus_files(folder);
   REQUIRE(files.size() == 100);
   size_t occurrences = 0, tagged = 0;
   std::vector<std::string> skipped, warnings;

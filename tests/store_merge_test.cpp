@@ -3,6 +3,8 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
+
 #include "importers/foon_text.h"
 #include "src/model/error.h"
 #include "src/model/identity.h"

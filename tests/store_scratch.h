@@ -1,10 +1,8 @@
 // Test helpers for the store, import and CLI tests: fresh scratch folders and database files
-// under FOONKB_TEST_SCRATCH, the project's own FOON recipes, and the optional FOON corpus.
+// under FOONKB_TEST_SCRATCH, and the project's own FOON recipes.
 #pragma once
 
 #include <sqlite3.h>
-
-#include <algorithm>
 
 #include <cstdlib>
 #include <filesystem>
@@ -35,22 +33,6 @@ inline std::filesystem::path write_file(const std::filesystem::path& path, const
 // data/foon/<name>.txt of the source tree.
 inline std::filesystem::path project_recipe(const std::string& name) {
   return std::filesystem::path(FOONKB_SOURCE_DIR) / "data" / "foon" / (name + ".txt");
-}
-
-// $FOON_CORPUS_DIR when it names a folder, else empty (the test then skips with a message).
-inline std::filesystem::path corpus_folder() {
-  const char* folder = std::getenv("FOON_CORPUS_DIR");
-  if (!folder || !*folder || !std::filesystem::is_directory(folder)) return {};
-  return folder;
-}
-
-// The FOON text files of a corpus folder, sorted by name.
-inline std::vector<std::filesystem::path> corpus_files(const std::filesystem::path& folder) {
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(folder))
-    if (entry.path().extension() == ".txt") files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
-  return files;
 }
 
 // The canonical key of each unit occurrence, in source order: two recipes with equal lists hold the
