@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <map>
 #include <string>
 #include <variant>
 #include <vector>
@@ -18,6 +19,9 @@ namespace {
 
 const std::string kData = std::string(FOONKB_SOURCE_DIR) + "/data";
 const std::vector<std::string> kRecipes = {"gyudon", "beef_stir_fry", "onion_salad", "scrambled_egg", "tomato_salad"};
+// The default planner's plan length for each sample recipe (README, "Task planning").
+const std::map<std::string, size_t> kPlanSteps = {
+    {"gyudon", 29}, {"beef_stir_fry", 9}, {"onion_salad", 17}, {"scrambled_egg", 17}, {"tomato_salad", 9}};
 
 struct Kitchen {
   MotionLibrary library = MotionLibrary::load(kData + "/motion_library.json");
@@ -143,7 +147,15 @@ TEST_CASE("gyudon: a 29-step plan exists, so no bound may prove the planner's lo
   REQUIRE(result.solved);
   CHECK(result.fewest_possible <= plan.steps.size());
   CHECK(start_bound(k.world, targets) <= plan.steps.size());
-  if (result.plan.steps.size() > plan.steps.size()) CHECK_FALSE(result.proven_shortest);
+  // Without the states for the rests the planner keeps lookahead's longer plan; its proof must not
+  // call that plan shortest.
+  PlannerSettings no_suffixes;
+  no_suffixes.suffix_expansions = 0;
+  const PlanResult longer = OfflinePlanner(k.world, targets, no_suffixes).plan();
+  REQUIRE(longer.solved);
+  REQUIRE(longer.plan.steps.size() > plan.steps.size());
+  CHECK_FALSE(longer.proven_shortest);
+  CHECK(longer.fewest_possible <= plan.steps.size());
 }
 
 TEST_CASE("gyudon: the default planner shortens lookahead's 31 steps to 29 from the spatula's first pick") {
@@ -151,14 +163,14 @@ TEST_CASE("gyudon: the default planner shortens lookahead's 31 steps to 29 from 
   const Targets targets = k.recipe("gyudon");
   const PlanResult lookahead = OfflinePlanner(k.world, targets, mode(PlannerSettings::Mode::Lookahead)).plan();
   REQUIRE(lookahead.solved);
-  CHECK(lookahead.plan.steps.size() == 31);
+  REQUIRE(lookahead.plan.steps.size() == 31);
   // Lookahead puts the spatula back between the Cooks, unused, to mix the seasoning.
   CHECK(has_step(lookahead.plan, "Place | spatula |", k.library));
 
   const OfflinePlanner planner(k.world, targets);
   const PlanResult shortest = planner.plan();
   REQUIRE(shortest.solved);
-  CHECK(shortest.plan.steps.size() == 29);
+  REQUIRE(shortest.plan.steps.size() == 29);
   const ValidationResult check = k.validator.validate(shortest.plan);
   REQUIRE(check.ok());
   CHECK(check.steps_checked == 29);
@@ -305,8 +317,12 @@ TEST_CASE("a target naming a thing the kitchen lacks is bad input with the JSON 
 TEST_CASE("same input gives a byte-identical plan") {
   Kitchen k;
   for (const std::string& name : kRecipes) {
+    INFO(name);
     const Targets targets = k.recipe(name);
-    const std::string first = plan_to_json(OfflinePlanner(k.world, targets).plan().plan, k.library);
+    const PlanResult result = OfflinePlanner(k.world, targets).plan();
+    REQUIRE(result.solved);
+    REQUIRE(result.plan.steps.size() == kPlanSteps.at(name));
+    const std::string first = plan_to_json(result.plan, k.library);
     Kitchen again;
     const std::string second = plan_to_json(OfflinePlanner(again.world, again.recipe(name)).plan().plan, again.library);
     CHECK(first == second);
@@ -323,8 +339,11 @@ TEST_CASE("re-planning from a mid-recipe state finishes the remaining scenes") {
   size_t s = 0;
   for (; s < whole.actions.size() && whole.plan.steps[s].scene <= 4; ++s)
     REQUIRE_FALSE(k.validator.step(state, whole.actions[s], s).has_value());
+  REQUIRE(s > 0);
+  REQUIRE(s < whole.actions.size());  // steps of scenes 5 on remain
   const PlanResult rest = planner.plan(state, 4);
   REQUIRE(rest.solved);
+  REQUIRE_FALSE(rest.plan.steps.empty());
   CHECK(rest.plan.steps.front().scene == 5);
   CHECK(k.validator.validate(rest.plan, state).ok());
   CHECK(planner.satisfied(k.validator.validate(rest.plan, state).final_state, targets.scenes.size() - 2));
