@@ -57,6 +57,7 @@ TEST_CASE("every case of the supported draft-07 keyword files passes") {
       }
     }
     std::cout << "json-schema-test-suite draft7 " << name << ": " << file_passed << "/" << file_total << "\n";
+    CHECK(file_total > 0);
     passed += file_passed;
     total += file_total;
   }

@@ -153,5 +153,6 @@ TEST_CASE("FOON JSON output writes states as objects and reads back to the same 
   CHECK(document[1]["output_nodes"][0]["category_tag"] == "4");
   const Recipe back = parse_foon_json(text.str(), "awkward.json").recipe;
   CHECK(unit_keys(back) == unit_keys(original));
+  REQUIRE(back.units.size() == 2);
   CHECK(back.units[1].unit.outputs[0].category_tag == std::optional<std::string>("4"));
 }

@@ -283,6 +283,7 @@ TEST_CASE("a reply that never recovers ends at the round limit, then the offline
     llm::LlmPlanResult result = run(server, settings, {}, stir_fry());
     CHECK(server.requests().size() == 4);
     CHECK(result.report.rounds == 4);
+    REQUIRE(result.report.per_round.size() == 4);
     for (const auto& round : result.report.per_round) CHECK(round.verdict == "step failed");
     CHECK(result.report.per_round[0].failures.at(0).find("unknown motion 'Teleport'") != std::string::npos);
     CHECK(result.report.llm_steps == 3);
@@ -290,6 +291,7 @@ TEST_CASE("a reply that never recovers ends at the round limit, then the offline
     CHECK(result.report.solved);
     CHECK(result.report.repaired_steps == result.plan.steps.size() - 3);
     CHECK(result.report.repaired_steps > 0);
+    REQUIRE(result.plan.steps.size() > 3);
     for (size_t i = 0; i < 3; ++i) CHECK(result.plan.steps[i].arguments == steps[i].arguments);
     CHECK(result.transcript["repair"]["from_step"] == 4);
     CHECK(result.transcript["repair"]["solved"] == true);

@@ -298,15 +298,17 @@ TEST_CASE("stats, recipes, search and object read what was merged") {
   hits = store.search("slic");
   CHECK(has("state", "sliced"));
   CHECK(has("motion", "slice"));
-  for (const SearchHit& hit : hits)
-    if (hit.kind == "motion" && hit.text == "slice") CHECK(hit.units == 1);
+  const auto slice = std::find_if(hits.begin(), hits.end(), [](const SearchHit& hit) { return hit.kind == "motion" && hit.text == "slice"; });
+  REQUIRE(slice != hits.end());
+  CHECK(slice->units == 1);
   CHECK(store.search("50%_off").empty());  // wildcards are taken literally
 
   Universe universe = store.universe();
-  size_t onion = 0;
-  for (size_t i = 0; i < universe.objects.size(); ++i)
-    if (object_key(universe.objects[i]) == "onion|on[cutting board]|sliced") onion = i;
-  auto object = store.object(universe.object_ids[onion]);
+  const auto onion = std::find_if(universe.objects.begin(), universe.objects.end(), [](const ObjectNode& node) {
+    return object_key(node) == "onion|on[cutting board]|sliced";
+  });
+  REQUIRE(onion != universe.objects.end());
+  auto object = store.object(universe.object_ids[static_cast<size_t>(onion - universe.objects.begin())]);
   REQUIRE(object);
   CHECK(object->node.label == "onion");
   CHECK(object->made_by.size() == 1);

@@ -136,6 +136,7 @@ TEST_CASE("every motion has a passing instance and every precondition an instanc
     CHECK(feedback_text(*result.failure).find(instance.mismatch) != std::string::npos);
     broken.insert(mismatch.condition);
   }
+  REQUIRE_FALSE(library.motions().empty());
   for (const Motion& motion : library.motions()) {
     INFO(motion.name);
     CHECK(passing.count(motion.name) == 1);

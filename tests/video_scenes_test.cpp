@@ -107,6 +107,7 @@ TEST_CASE("each scene gets a 3x3 key-frame grid with its long side at most 1024 
   settings.subtitle_file = video.srt;
   settings.grid_folder = folder;
   const VideoScenes scenes = read_video(video.video, settings);
+  REQUIRE(scenes.scenes.size() == video.truth["scenes"].size());
   for (const Scene& scene : scenes.scenes) {
     REQUIRE_FALSE(scene.grid.empty());
     const cv::Mat grid = cv::imread((folder / scene.grid).string());
@@ -143,6 +144,7 @@ TEST_CASE("scenes.json round-trips") {
   PreprocessSettings settings;
   settings.subtitle_file = video.srt;
   const VideoScenes scenes = read_video(video.video, settings);
+  REQUIRE_FALSE(scenes.scenes.empty());
   const nlohmann::json written = scenes;
   const VideoScenes back = written.get<VideoScenes>();
   CHECK(nlohmann::json(back) == written);
