@@ -18,17 +18,20 @@ set(test_optimization $<$<CONFIG:Release>:-O1>)
 # A test that cannot run (tests/support/skip.h) exits with this code, which CTest reports as skipped.
 set(test_skip_exit_code 77)
 
-# Test support every area uses (skipping, the FOON corpus), linked to the core only.
-set(core_support_sources skip.cpp corpus.cpp)
+# Test support every area uses (skipping, the FOON corpus, project files, scratch folders, files,
+# running commands, database dumps, small universes), linked to the core only.
+set(core_support_sources skip.cpp corpus.cpp project_files.cpp scratch.cpp files.cpp commands.cpp database_dump.cpp
+    universes.cpp)
 list(TRANSFORM core_support_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/support/)
 add_library(foonkb_test_core_support STATIC ${core_support_sources})
 target_link_libraries(foonkb_test_core_support PUBLIC foonkb_core foonkb_test_paths Catch2::Catch2 PRIVATE foonkb_warnings)
-target_compile_definitions(foonkb_test_core_support PRIVATE FOONKB_TEST_SKIP_EXIT_CODE=${test_skip_exit_code})
+# On skip.cpp alone: a definition of the whole target would be baked into the shared precompiled header.
+set_source_files_properties(support/skip.cpp PROPERTIES COMPILE_DEFINITIONS FOONKB_TEST_SKIP_EXIT_CODE=${test_skip_exit_code})
 target_compile_options(foonkb_test_core_support PRIVATE ${test_optimization})
 # Catch2 and nlohmann/json, precompiled once for every test area.
 foonkb_precompile_headers(foonkb_test_core_support <catch2/catch.hpp>)
 
-# Shared test support of the planner areas (loopback OpenAI server, video fixtures).
+# Test support of the planner areas (the sample kitchen, loopback OpenAI server, video fixtures).
 file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 list(REMOVE_ITEM support_sources ${core_support_sources})
 add_library(foonkb_test_support STATIC ${support_sources})

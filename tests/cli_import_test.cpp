@@ -4,10 +4,17 @@
 
 #include <sqlite3.h>
 
-#include "tests/store_scratch.h"
+#include <filesystem>
+
+#include "tests/support/commands.h"
+#include "tests/support/database_dump.h"
+#include "tests/support/files.h"
+#include "tests/support/project_files.h"
+#include "tests/support/scratch.h"
 
 using namespace foonkb;
-using testing::run_foonkb;
+using test::contains;
+using test::run_foonkb;
 
 namespace {
 
@@ -16,14 +23,12 @@ const std::string kGood =
 // Line 3: an unbalanced bracket; the second unit is fine.
 const std::string kBad = "O1\tbowl\t0\nS2\tcontains\t{egg\nM3\tmix\nO1\tbowl\t0\n//\n" + kGood;
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
 std::string project_recipes() {
   std::string files;
   // Appended piece by piece: GCC 12 at -O3 reports a false -Wstringop-overflow on "'" + std::string&&.
   for (const char* name : {"gyudon", "miso_soup", "peanut_butter_sandwich", "scrambled_eggs"}) {
     files += '\'';
-    files += testing::project_recipe(name).string();
+    files += test::project_recipe(name).string();
     files += "' ";
   }
   return files;
@@ -32,7 +37,7 @@ std::string project_recipes() {
 }  // namespace
 
 TEST_CASE("import prints per-file and total counts, a second import adds nothing") {
-  const auto folder = testing::scratch_folder("cli_import");
+  const auto folder = test::scratch_folder("cli_import");
   auto first = run_foonkb(folder, "import " + project_recipes());
   INFO(first.output);
   CHECK(first.exit_code == 0);
@@ -48,16 +53,16 @@ TEST_CASE("import prints per-file and total counts, a second import adds nothing
 }
 
 TEST_CASE("a bad file fails the whole import and leaves the database unchanged") {
-  const auto folder = testing::scratch_folder("cli_import_bad");
-  testing::write_file(folder / "good.txt", kGood);
-  testing::write_file(folder / "bad.txt", kBad);
+  const auto folder = test::scratch_folder("cli_import_bad");
+  test::write_file(folder / "good.txt", kGood);
+  test::write_file(folder / "bad.txt", kBad);
   REQUIRE(run_foonkb(folder, "--db kb.db import " + project_recipes()).exit_code == 0);
-  const std::string before = testing::database_dump(folder / "kb.db");
+  const std::string before = test::database_dump(folder / "kb.db");
   auto failed = run_foonkb(folder, "--db kb.db import good.txt bad.txt");
   INFO(failed.output);
   CHECK(failed.exit_code == 2);
   CHECK(contains(failed.output, "foonkb: bad.txt:2: unbalanced brackets: '{' without '}'; nothing was imported"));
-  CHECK(testing::database_dump(folder / "kb.db") == before);
+  CHECK(test::database_dump(folder / "kb.db") == before);
 
   // Every structural error: file:line in the message, exit 2, nothing written.
   const std::vector<std::pair<std::string, std::string>> cases = {
@@ -69,20 +74,20 @@ TEST_CASE("a bad file fails the whole import and leaves the database unchanged")
   };
   for (const auto& [text, message] : cases) {
     const std::string file = message.substr(0, message.find(':'));
-    testing::write_file(folder / file, text);
+    test::write_file(folder / file, text);
     auto result = run_foonkb(folder, "--db kb.db import good.txt " + file);
     INFO(result.output);
     CHECK(result.exit_code == 2);
     CHECK(contains(result.output, message));
-    CHECK(testing::database_dump(folder / "kb.db") == before);
+    CHECK(test::database_dump(folder / "kb.db") == before);
   }
 }
 
 TEST_CASE("import --keep-going commits the good files and reports each bad one, --skip-bad-units imports the rest") {
-  const auto folder = testing::scratch_folder("cli_import_keep_going");
-  testing::write_file(folder / "good.txt", kGood);
-  testing::write_file(folder / "bad.txt", kBad);
-  testing::write_file(folder / "worse.txt", "Z\n");
+  const auto folder = test::scratch_folder("cli_import_keep_going");
+  test::write_file(folder / "good.txt", kGood);
+  test::write_file(folder / "bad.txt", kBad);
+  test::write_file(folder / "worse.txt", "Z\n");
   auto result = run_foonkb(folder, "--db kb.db import --keep-going bad.txt good.txt worse.txt");
   INFO(result.output);
   CHECK(result.exit_code == 2);
@@ -101,8 +106,8 @@ TEST_CASE("import --keep-going commits the good files and reports each bad one, 
 }
 
 TEST_CASE("import --warnings prints each warning") {
-  const auto folder = testing::scratch_folder("cli_import_warnings");
-  testing::write_file(folder / "times.txt", "O1\ta\t0\nM2\tcut\t3:0s7\t3:17\nO1\ta\t0\nS3\tcut\n//\n");
+  const auto folder = test::scratch_folder("cli_import_warnings");
+  test::write_file(folder / "times.txt", "O1\ta\t0\nM2\tcut\t3:0s7\t3:17\nO1\ta\t0\nS3\tcut\n//\n");
   auto result = run_foonkb(folder, "--db kb.db import --warnings times.txt");
   CHECK(result.exit_code == 0);
   CHECK(contains(result.output, "times: 1 unit, 1 new unit, 2 new objects, 1 warning, 0 skipped"));
@@ -110,7 +115,7 @@ TEST_CASE("import --warnings prints each warning") {
 }
 
 TEST_CASE("stats, recipes, show and search, not found is exit 3") {
-  const auto folder = testing::scratch_folder("cli_kb_reads");
+  const auto folder = test::scratch_folder("cli_kb_reads");
   REQUIRE(run_foonkb(folder, "--db kb.db import " + project_recipes()).exit_code == 0);
   auto stats = run_foonkb(folder, "--db kb.db stats --top 2");
   CHECK(stats.exit_code == 0);
@@ -151,7 +156,7 @@ TEST_CASE("stats, recipes, show and search, not found is exit 3") {
 }
 
 TEST_CASE("a database of another schema version is refused with exit 2") {
-  const auto folder = testing::scratch_folder("cli_kb_version");
+  const auto folder = test::scratch_folder("cli_kb_version");
   REQUIRE(run_foonkb(folder, "--db kb.db stats").exit_code == 0);
   sqlite3* db = nullptr;
   sqlite3_open((folder / "kb.db").string().c_str(), &db);
@@ -160,5 +165,5 @@ TEST_CASE("a database of another schema version is refused with exit 2") {
   auto result = run_foonkb(folder, "--db kb.db stats");
   CHECK(result.exit_code == 2);
   CHECK(contains(result.output, "kb.db: database schema version 7, but this foonkb reads version 2"));
-  CHECK(run_foonkb(folder, "--db kb.db import '" + testing::project_recipe("gyudon").string() + "'").exit_code == 2);
+  CHECK(run_foonkb(folder, "--db kb.db import '" + test::project_recipe("gyudon").string() + "'").exit_code == 2);
 }

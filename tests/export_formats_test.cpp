@@ -1,6 +1,5 @@
 #include <catch2/catch.hpp>
 #include <boost/graph/graphml.hpp>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -12,11 +11,13 @@
 #include "exporters/graphml_exporter.h"
 #include "importers/foon_json.h"
 #include "importers/foon_text.h"
-#include "tests/graph_fixture.h"
-#include "tests/store_scratch.h"
+#include "tests/support/commands.h"
+#include "tests/support/files.h"
+#include "tests/support/scratch.h"
+#include "tests/support/universes.h"
 
 using namespace foonkb;
-using namespace foonkb::testing;
+using namespace foonkb::test;
 
 namespace {
 
@@ -33,37 +34,24 @@ Recipe awkward_recipe() {
   return result;
 }
 
-std::string run(const std::string& command) {
-  std::string output;
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  char buffer[4096];
-  while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
-  CHECK(pclose(pipe) == 0);
-  return output;
-}
-
-std::filesystem::path scratch(const std::string& name) {
-  std::filesystem::create_directories(FOONKB_TEST_SCRATCH);
-  return std::filesystem::path(FOONKB_TEST_SCRATCH) / name;
-}
-
 }  // namespace
 
 TEST_CASE("DOT output renders with dot -Tsvg") {
   const Universe universe = universe_of(awkward_recipe());
-  const std::filesystem::path path = scratch("awkward.dot");
+  const std::filesystem::path path = scratch_path("awkward.dot");
   {
     std::ofstream out(path);
     write_dot(out, universe, "a \"quoted\" title");
   }
-  std::stringstream text;
-  text << std::ifstream(path).rdbuf();
-  CHECK_THAT(text.str(), Catch::Contains("shape=ellipse") && Catch::Contains("shape=box"));
-  CHECK_THAT(text.str(), Catch::Contains(R"(sauce\\pan\nin[stove, left])"));
-  CHECK_THAT(text.str(), Catch::Contains(R"(label="pour \"quickly\"")"));
-  CHECK_THAT(text.str(), Catch::Contains("peripheries=2"));
-  const std::string svg = run("dot -Tsvg '" + path.string() + "'");
+  const std::string text = read_file(path);
+  CHECK_THAT(text, Catch::Contains("shape=ellipse") && Catch::Contains("shape=box"));
+  CHECK_THAT(text, Catch::Contains(R"(sauce\\pan\nin[stove, left])"));
+  CHECK_THAT(text, Catch::Contains(R"(label="pour \"quickly\"")"));
+  CHECK_THAT(text, Catch::Contains("peripheries=2"));
+  const CommandResult dot = run_shell("dot -Tsvg " + quoted(path.string()));
+  INFO(dot.output);
+  CHECK(dot.exit_code == 0);
+  const std::string& svg = dot.output;
   CHECK_THAT(svg, Catch::Contains("<svg"));
   CHECK_THAT(svg, Catch::Contains("pour &quot;quickly&quot;") || Catch::Contains("pour \"quickly\""));
 }

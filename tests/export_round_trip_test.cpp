@@ -6,8 +6,9 @@
 
 #include "src/model/identity.h"
 #include "src/store/store.h"
-#include "tests/store_scratch.h"
+#include "tests/support/commands.h"
 #include "tests/support/corpus.h"
+#include "tests/support/scratch.h"
 
 using namespace foonkb;
 
@@ -37,7 +38,7 @@ UniverseKeys keys_of(const std::filesystem::path& database) {
 // The folder's FOON text files as quoted shell words.
 std::string quoted_files(const std::filesystem::path& folder) {
   std::string words;
-  for (const auto& file : test::corpus_files(folder)) words += " '" + file.string() + "'";
+  for (const auto& file : test::corpus_files(folder)) words += " " + test::quoted(file.string());
   return words;
 }
 
@@ -45,25 +46,25 @@ std::string quoted_files(const std::filesystem::path& folder) {
 
 TEST_CASE("corpus round trip: export each recipe as FOON text, import into a fresh database, same universe") {
   const auto corpus = test::corpus_folder();
-  const auto folder = testing::scratch_folder("export_round_trip");
+  const auto folder = test::scratch_folder("export_round_trip");
   const auto first = folder / "first.db", second = folder / "second.db";
   const auto exported = folder / "exported";
   std::filesystem::create_directories(exported);
 
-  const auto imported = testing::run_foonkb(folder, "import --quiet --skip-bad-units" + quoted_files(corpus), first.string());
+  const auto imported = test::run_foonkb(folder, "import --quiet --skip-bad-units" + quoted_files(corpus), first.string());
   INFO(imported.output);
   REQUIRE(imported.exit_code == 0);
 
   const UniverseKeys original = keys_of(first);
   REQUIRE(original.recipes.size() == 100);
   for (const auto& [name, occurrences] : original.recipes) {
-    const auto written = testing::run_foonkb(
-        folder, "export --format foon --recipe '" + name + "' --out '" + (exported / (name + ".txt")).string() + "'",
+    const auto written = test::run_foonkb(
+        folder, "export --format foon --recipe " + test::quoted(name) + " --out " + test::quoted((exported / (name + ".txt")).string()),
         first.string());
     INFO(name << ": " << written.output);
     REQUIRE(written.exit_code == 0);
   }
-  const auto reimported = testing::run_foonkb(folder, "import --quiet" + quoted_files(exported), second.string());
+  const auto reimported = test::run_foonkb(folder, "import --quiet" + quoted_files(exported), second.string());
   INFO(reimported.output);
   REQUIRE(reimported.exit_code == 0);
 

@@ -7,13 +7,14 @@
 
 #include "importers/foon_text.h"
 #include "src/graph/retrieval.h"
+#include "src/graph/state_syntax.h"
 #include "src/store/store.h"
-#include "tests/graph_fixture.h"
-#include "tests/store_scratch.h"
 #include "tests/support/corpus.h"
+#include "tests/support/scratch.h"
+#include "tests/support/universes.h"
 
 using namespace foonkb;
-using namespace foonkb::testing;
+using namespace foonkb::test;
 
 namespace {
 

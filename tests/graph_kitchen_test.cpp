@@ -1,24 +1,18 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
-#include <fstream>
 
 #include "src/graph/kitchen.h"
 #include "src/graph/state_syntax.h"
 #include "src/graph/unit_costs.h"
 #include "src/model/error.h"
-#include "tests/graph_fixture.h"
+#include "src/model/identity.h"
+#include "tests/support/scratch.h"
+#include "tests/support/universes.h"
 
 using namespace foonkb;
-using namespace foonkb::testing;
+using namespace foonkb::test;
 
 namespace {
-
-std::filesystem::path write_file(const std::string& name, const std::string& text) {
-  std::filesystem::create_directories(FOONKB_TEST_SCRATCH);
-  const std::filesystem::path path = std::filesystem::path(FOONKB_TEST_SCRATCH) / name;
-  std::ofstream(path, std::ios::binary) << text;
-  return path;
-}
 
 // Runs `read` and returns the BadInput error it throws.
 template <class Read>
@@ -53,7 +47,7 @@ TEST_CASE("the state syntax of the command line") {
 }
 
 TEST_CASE("a kitchen file lists object nodes with states in either form") {
-  const auto path = write_file("kitchen.json", R"({"objects": [
+  const auto path = write_scratch_file("kitchen.json", R"({"objects": [
       {"label": "Bread", "states": ["sliced"]},
       {"label": "jar", "states": [{"state": "contains", "ingredients": ["jelly"]}]},
       {"label": "bowl", "states": [{"state": "in", "related": "cupboard"}]},
@@ -64,29 +58,29 @@ TEST_CASE("a kitchen file lists object nodes with states in either form") {
   CHECK(object_key(items[1]) == object_key(object("jar | contains{jelly}")));
   CHECK(object_key(items[2]) == object_key(object("bowl | in[cupboard]")));
   CHECK(items[3].states.empty());
-  CHECK(read_kitchen_file(write_file("list.json", R"([{"label": "spoon", "states": []}])")).size() == 1);
+  CHECK(read_kitchen_file(write_scratch_file("list.json", R"([{"label": "spoon", "states": []}])")).size() == 1);
 }
 
 TEST_CASE("a bad kitchen file names the file and the JSON path") {
-  Error error = bad_input([] { read_kitchen_file(write_file("bad1.json", R"({"objects": [{"label": "a"}, {"states": []}]})")); });
+  Error error = bad_input([] { read_kitchen_file(write_scratch_file("bad1.json", R"({"objects": [{"label": "a"}, {"states": []}]})")); });
   CHECK_THAT(error.where().file, Catch::EndsWith("bad1.json"));
   CHECK(error.where().field == "/objects/1");
-  error = bad_input([] { read_kitchen_file(write_file("bad2.json", R"({"objects": [{"label": "a", "states": ["on[x"]}]})")); });
+  error = bad_input([] { read_kitchen_file(write_scratch_file("bad2.json", R"({"objects": [{"label": "a", "states": ["on[x"]}]})")); });
   CHECK(error.where().field == "/objects/0/states/0");
-  error = bad_input([] { read_kitchen_file(write_file("bad3.json", R"([{"label": "a", "states": [{"state": "in", "related": 3}]}])")); });
+  error = bad_input([] { read_kitchen_file(write_scratch_file("bad3.json", R"([{"label": "a", "states": [{"state": "in", "related": 3}]}])")); });
   CHECK(error.where().field == "/0/states/0/related");
-  error = bad_input([] { read_kitchen_file(write_file("bad4.json", "{not json")); });
+  error = bad_input([] { read_kitchen_file(write_scratch_file("bad4.json", "{not json")); });
   CHECK_THAT(error.message(), Catch::Contains("not valid JSON"));
-  bad_input([] { read_kitchen_file(std::filesystem::path(FOONKB_TEST_SCRATCH) / "missing.json"); });
+  bad_input([] { read_kitchen_file(scratch_path("missing.json")); });
 }
 
 TEST_CASE("a costs file gives per-motion costs") {
-  const UnitCosts costs = UnitCosts::read_file(write_file("costs.json", R"({"default": 2, "motions": {"Pick-and-Place": 0.5}})"));
+  const UnitCosts costs = UnitCosts::read_file(write_scratch_file("costs.json", R"({"default": 2, "motions": {"Pick-and-Place": 0.5}})"));
   CHECK(costs.of("pick-and-place") == 0.5);
   CHECK(costs.of("spread") == 2);
-  CHECK(bad_input([] { UnitCosts::read_file(write_file("c1.json", R"({"motions": {"cut": -1}})")); }).where().field == "/motions/cut");
-  CHECK(bad_input([] { UnitCosts::read_file(write_file("c2.json", R"({"default": "x"})")); }).where().field == "/default");
-  CHECK(bad_input([] { UnitCosts::read_file(write_file("c3.json", R"({"speed": 1})")); }).where().field == "/speed");
+  CHECK(bad_input([] { UnitCosts::read_file(write_scratch_file("c1.json", R"({"motions": {"cut": -1}})")); }).where().field == "/motions/cut");
+  CHECK(bad_input([] { UnitCosts::read_file(write_scratch_file("c2.json", R"({"default": "x"})")); }).where().field == "/default");
+  CHECK(bad_input([] { UnitCosts::read_file(write_scratch_file("c3.json", R"({"speed": 1})")); }).where().field == "/speed");
 }
 
 TEST_CASE("the default kitchen is what each recipe uses before it makes it") {

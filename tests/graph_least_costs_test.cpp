@@ -3,14 +3,14 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
 #include "src/graph/least_costs.h"
 #include "src/graph/retrieval.h"
-#include "tests/graph_fixture.h"
+#include "tests/support/scratch.h"
+#include "tests/support/universes.h"
 
 using namespace foonkb;
-using namespace foonkb::testing;
+using namespace foonkb::test;
 
 namespace {
 
@@ -60,9 +60,7 @@ TEST_CASE("least costs follow the cost table: an expensive motion loses to a lon
   const Kitchen kitchen = kitchen_of(graph, {"x", "z"});
   const size_t goal = index_of(universe, "goal");
   CHECK(LeastCosts(graph, kitchen, UnitCosts()).producer(goal) == 0);
-  const std::filesystem::path path = std::filesystem::path(FOONKB_TEST_SCRATCH) / "least_costs.json";
-  std::filesystem::create_directories(path.parent_path());
-  std::ofstream(path) << R"({"default": 1, "motions": {"pour": 5}})";
+  const std::filesystem::path path = write_scratch_file("least_costs.json", R"({"default": 1, "motions": {"pour": 5}})");
   const UnitCosts costs = UnitCosts::read_file(path);
   const LeastCosts least(graph, kitchen, costs);
   CHECK(least.producer(goal) == 2);

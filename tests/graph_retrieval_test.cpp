@@ -1,13 +1,13 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
-#include <fstream>
 
 #include "src/graph/retrieval.h"
 #include "src/model/error.h"
-#include "tests/graph_fixture.h"
+#include "tests/support/scratch.h"
+#include "tests/support/universes.h"
 
 using namespace foonkb;
-using namespace foonkb::testing;
+using namespace foonkb::test;
 
 namespace {
 
@@ -104,9 +104,7 @@ TEST_CASE("greedy takes a detour that optimal avoids") {
 TEST_CASE("per-motion costs change the optimal tree") {
   const Universe universe = universe_of(greedy_detour_recipe());
   const std::vector<std::string> kitchen = {"kx", "ky", "kz"};
-  const std::filesystem::path path = std::filesystem::path(FOONKB_TEST_SCRATCH) / "graph_costs.json";
-  std::filesystem::create_directories(path.parent_path());
-  std::ofstream(path) << R"({"default": 1, "motions": {"Pour": 10}})";
+  const std::filesystem::path path = write_scratch_file("graph_costs.json", R"({"default": 1, "motions": {"Pour": 10}})");
   const TaskTree optimal = retrieve(universe, kitchen, "goal", "optimal", UnitCosts::read_file(path));
   CHECK(optimal.units == std::vector<size_t>{2, 3, 0});
   CHECK(optimal.cost == 3);

@@ -8,8 +8,8 @@
 #include "importers/foon_text.h"
 #include "src/model/identity.h"
 #include "src/store/store.h"
-#include "tests/store_scratch.h"
 #include "tests/support/corpus.h"
+#include "tests/support/scratch.h"
 
 using namespace foonkb;
 
@@ -42,7 +42,7 @@ TEST_CASE("every corpus file imports with 1,954 occurrences and one unit skipped
   CHECK(warned("'1:116'"));
   CHECK(warned("before start"));
 
-  auto store = Store::open(testing::scratch_folder("corpus") / "kb.db");
+  auto store = Store::open(test::scratch_folder("corpus") / "kb.db");
   size_t units_new = 0;
   store.transaction([&] {
     for (const Recipe& recipe : recipes) units_new += store.merge(recipe).units_new;

@@ -5,7 +5,8 @@
 #include "importers/recipe_reader.h"
 #include "src/model/error.h"
 #include "src/model/identity.h"
-#include "tests/store_scratch.h"
+#include "tests/support/files.h"
+#include "tests/support/scratch.h"
 
 using namespace foonkb;
 
@@ -83,13 +84,13 @@ TEST_CASE("a JSON unit without outputs is skipped, bad units can be skipped too"
 }
 
 TEST_CASE("read_recipe_file picks the reader by extension") {
-  const auto folder = testing::scratch_folder("import_json_files");
-  const auto json = testing::write_file(folder / "one.json", R"([{"input_nodes": [{"label": "a"}], "motion_node": "cut", "output_nodes": [{"label": "b"}]}])");
+  const auto folder = test::scratch_folder("import_json_files");
+  const auto json = test::write_file(folder / "one.json", R"([{"input_nodes": [{"label": "a"}], "motion_node": "cut", "output_nodes": [{"label": "b"}]}])");
   ReadResult result = read_recipe_file(json);
   CHECK(result.recipe.source.kind == "foon-json");
   CHECK(result.recipe.source.name == "one");
   CHECK(result.recipe.units.size() == 1);
-  const auto other = testing::write_file(folder / "one.csv", "a,b\n");
+  const auto other = test::write_file(folder / "one.csv", "a,b\n");
   try {
     read_recipe_file(other);
     FAIL("a .csv file was read");

@@ -5,7 +5,9 @@
 #include "importers/foon_time.h"
 #include "src/model/error.h"
 #include "src/model/identity.h"
-#include "tests/store_scratch.h"
+#include "tests/support/files.h"
+#include "tests/support/project_files.h"
+#include "tests/support/scratch.h"
 
 using namespace foonkb;
 
@@ -146,22 +148,22 @@ TEST_CASE("skipping bad units reads the rest of the file and lists each unit it 
 }
 
 TEST_CASE("a file is a source: kind foon-text, name = stem, hash of the bytes") {
-  const auto folder = testing::scratch_folder("import_text_source");
-  const auto path = testing::write_file(folder / "onion.txt", kSliceUnit);
+  const auto folder = test::scratch_folder("import_text_source");
+  const auto path = test::write_file(folder / "onion.txt", kSliceUnit);
   ReadResult result = read_foon_text(path);
   CHECK(result.recipe.source.kind == "foon-text");
   CHECK(result.recipe.source.name == "onion");
   CHECK(result.recipe.source.path == path.string());
   CHECK(result.recipe.source.content_hash.rfind("fnv1a64:", 0) == 0);
-  testing::write_file(folder / "other.txt", kSliceUnit + "\n");
+  test::write_file(folder / "other.txt", kSliceUnit + "\n");
   CHECK(read_foon_text(folder / "other.txt").recipe.source.content_hash != result.recipe.source.content_hash);
-  CHECK(read_foon_text(testing::write_file(folder / "same.txt", kSliceUnit)).recipe.source.content_hash ==
+  CHECK(read_foon_text(test::write_file(folder / "same.txt", kSliceUnit)).recipe.source.content_hash ==
         result.recipe.source.content_hash);
 }
 
 TEST_CASE("the project's own recipes import") {
   for (const char* name : {"gyudon", "peanut_butter_sandwich", "miso_soup", "scrambled_eggs"}) {
-    ReadResult result = read_foon_text(testing::project_recipe(name));
+    ReadResult result = read_foon_text(test::project_recipe(name));
     INFO(name);
     CHECK(result.recipe.units.size() >= 3);
     CHECK(result.skipped_units.empty());

@@ -13,17 +13,6 @@ using nlohmann::json;
 
 namespace {
 
-ChatSettings settings_for(const OpenAiTestServer& server) {
-  ChatSettings settings;
-  settings.base_url = server.base_url();
-  settings.model = "test-model";
-  settings.initial_backoff = std::chrono::milliseconds(20);
-  settings.max_backoff = std::chrono::milliseconds(200);
-  settings.connect_timeout = std::chrono::milliseconds(2000);
-  settings.total_timeout = std::chrono::milliseconds(5000);
-  return settings;
-}
-
 ChatRequest hello() {
   ChatRequest request;
   request.messages = {ChatMessage::system("You are a test."), ChatMessage::user("Say hi.")};
@@ -46,7 +35,7 @@ std::string failure_of(ChatClient& client, const ChatRequest& request) {
 TEST_CASE("a chat completion sends model, messages, schema and key, and returns the content") {
   OpenAiTestServer server;
   server.enqueue(OpenAiTestServer::assistant(R"({"answer": 42})"));
-  ChatSettings settings = settings_for(server);
+  ChatSettings settings = server.client_settings();
   settings.api_key = "sk-test-secret";
   settings.seed = 7;
   ChatClient client(settings);
@@ -79,7 +68,7 @@ TEST_CASE("a chat completion sends model, messages, schema and key, and returns 
 TEST_CASE("user content with an image is sent as text and image_url parts") {
   OpenAiTestServer server;
   server.enqueue(OpenAiTestServer::assistant("ok"));
-  ChatClient client(settings_for(server));
+  ChatClient client(server.client_settings());
   ChatRequest request;
   request.messages = {ChatMessage::user("What is cooking?")};
   request.messages[0].add_image(data_url("image/jpeg", "\xff\xd8\xff"));
@@ -98,7 +87,7 @@ TEST_CASE("HTTP 500 is retried and then succeeds") {
   server.enqueue(OpenAiTestServer::error(500, "model is loading"));
   server.enqueue(OpenAiTestServer::error(503, "still loading"));
   server.enqueue(OpenAiTestServer::assistant("done"));
-  ChatClient client(settings_for(server));
+  ChatClient client(server.client_settings());
   ChatReply reply = client.complete(hello());
   CHECK(reply.content == "done");
   CHECK(reply.attempts == 3);
@@ -111,7 +100,7 @@ TEST_CASE("429 backs off, honouring Retry-After up to the cap, and gives up afte
   limited.headers = {{"Retry-After", "1"}};
   server.enqueue(limited);
   server.enqueue(OpenAiTestServer::assistant("after the wait"));
-  ChatSettings settings = settings_for(server);
+  ChatSettings settings = server.client_settings();
   settings.max_backoff = std::chrono::milliseconds(300);
   ChatClient client(settings);
   auto started = std::chrono::steady_clock::now();
@@ -129,7 +118,7 @@ TEST_CASE("429 backs off, honouring Retry-After up to the cap, and gives up afte
 TEST_CASE("a client error is not retried") {
   OpenAiTestServer server;
   server.enqueue(OpenAiTestServer::error(400, "response_format is not supported"));
-  ChatClient client(settings_for(server));
+  ChatClient client(server.client_settings());
   CHECK(failure_of(client, hello()).find("HTTP 400: response_format is not supported") != std::string::npos);
   CHECK(server.requests().size() == 1);
 }
@@ -139,7 +128,7 @@ TEST_CASE("a stalled server ends in a timeout error, without retries") {
   auto stalled = OpenAiTestServer::assistant("too late");
   stalled.delay = std::chrono::milliseconds(10'000);
   server.enqueue(stalled);
-  ChatSettings settings = settings_for(server);
+  ChatSettings settings = server.client_settings();
   settings.total_timeout = std::chrono::milliseconds(300);
   ChatClient client(settings);
   std::string message = failure_of(client, hello());
@@ -167,7 +156,7 @@ TEST_CASE("a refused connection is retried, then reported") {
 TEST_CASE("a key echoed by the server never reaches the error message") {
   OpenAiTestServer server;
   server.enqueue(OpenAiTestServer::error(401, "Incorrect API key provided: sk-echoed-key"));
-  ChatSettings settings = settings_for(server);
+  ChatSettings settings = server.client_settings();
   settings.api_key = "sk-echoed-key";
   ChatClient client(settings);
   std::string message = failure_of(client, hello());
@@ -178,7 +167,7 @@ TEST_CASE("a key echoed by the server never reaches the error message") {
 TEST_CASE("a 200 answer that is not a chat completion is an error") {
   OpenAiTestServer server;
   server.enqueue({200, R"({"object": "list", "data": []})", {}, {}});
-  ChatClient client(settings_for(server));
+  ChatClient client(server.client_settings());
   CHECK(failure_of(client, hello()).find("not a chat completion") != std::string::npos);
 }
 

@@ -4,20 +4,25 @@
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
-#include "tests/store_scratch.h"
+#include "tests/support/commands.h"
+#include "tests/support/database_dump.h"
+#include "tests/support/files.h"
+#include "tests/support/project_files.h"
+#include "tests/support/scratch.h"
 #include "tests/support/openai_test_server.h"
 
 using foonkb::test::OpenAiTestServer;
+using foonkb::test::contains;
+using foonkb::test::read_file;
+namespace test = foonkb::test;
 using nlohmann::json;
-namespace testing = foonkb::testing;
 
 namespace {
 
-const std::string kData = std::string(FOONKB_SOURCE_DIR) + "/data";
+const std::string kKitchen = test::environment_file().string();
+const std::string kTargets = test::targets_file("beef_stir_fry").string();
 const std::string kApiKey = "sk-end-to-end-secret-7";
 
 // The correct plan in the reply format, from step `from` (0-based) on.
@@ -41,25 +46,15 @@ std::string stir_fry_reply(size_t from = 0, const std::string& second_hand = "Ri
   return reply.dump();
 }
 
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
 // The key is only ever taken from the environment; the URL and model are given as flags.
-testing::CommandResult plan_llm(const std::filesystem::path& folder, const OpenAiTestServer& server,
+test::CommandResult plan_llm(const std::filesystem::path& folder, const OpenAiTestServer& server,
                                 const std::string& extra = "", const std::string& timeout_seconds = "10") {
   setenv("FOONKB_LLM_API_KEY", kApiKey.c_str(), 1);
   unsetenv("FOONKB_LLM_URL");
   unsetenv("FOONKB_LLM_MODEL");
-  auto result = testing::run_foonkb(folder, "plan --planner llm --llm-url " + server.base_url() +
-                                                " --model test-model --timeout " + timeout_seconds + " --env '" + kData +
-                                                "/environments/dual_ur3e.json' --targets '" + kData +
-                                                "/recipes/beef_stir_fry/targets.json' --out plan.json " + extra);
+  auto result = test::run_foonkb(folder, "plan --planner llm --llm-url " + server.base_url() +
+                                                " --model test-model --timeout " + timeout_seconds + " --env '" + kKitchen + "' --targets '" + kTargets +
+                                                "' --out plan.json " + extra);
   unsetenv("FOONKB_LLM_API_KEY");
   return result;
 }
@@ -67,7 +62,7 @@ testing::CommandResult plan_llm(const std::filesystem::path& folder, const OpenA
 }  // namespace
 
 TEST_CASE("plan --planner llm writes plan, text and transcript, merges once, never shows the key") {
-  const auto folder = testing::scratch_folder("llm_plan_command");
+  const auto folder = test::scratch_folder("llm_plan_command");
   OpenAiTestServer server;
   // Step 2 with the wrong hand, then the rest from step 2 after the feedback.
   server.enqueue(OpenAiTestServer::assistant(stir_fry_reply(0, "Left hand")));
@@ -89,13 +84,13 @@ TEST_CASE("plan --planner llm writes plan, text and transcript, merges once, nev
   CHECK(requests[0].headers.at("authorization") == "Bearer " + kApiKey);
   CHECK_FALSE(contains(requests[0].body, kApiKey));
 
-  const json plan = json::parse(read_text(folder / "plan.json"));
+  const json plan = json::parse(read_file(folder / "plan.json"));
   REQUIRE(plan["steps"].size() == 10);
   CHECK(plan["recipe"] == "beef_stir_fry");
   CHECK(plan["steps"][1] ==
         json({{"motion", "Place"}, {"object", "frying pan"}, {"hand", "Right hand"}, {"location", "stove"}, {"scene", 1}}));
-  CHECK(contains(read_text(folder / "plan.txt"), "Cook | frying pan | Right hand | spatula | stove\n"));
-  const std::string transcript_text = read_text(folder / "plan.transcript.json");
+  CHECK(contains(read_file(folder / "plan.txt"), "Cook | frying pan | Right hand | spatula | stove\n"));
+  const std::string transcript_text = read_file(folder / "plan.transcript.json");
   CHECK_FALSE(contains(transcript_text, kApiKey));
   const json transcript = json::parse(transcript_text);
   CHECK(transcript["format"] == "foonkb-llm-transcript/1");
@@ -107,17 +102,17 @@ TEST_CASE("plan --planner llm writes plan, text and transcript, merges once, nev
   CHECK(transcript["result"]["solved"] == true);
 
   // The same plan again: nothing new in the knowledge base.
-  const std::string before = testing::database_dump(folder / "foonkb.db");
+  const std::string before = test::database_dump(folder / "foonkb.db");
   server.enqueue(OpenAiTestServer::assistant(stir_fry_reply()));
   auto second = plan_llm(folder, server);
   INFO(second.output);
   CHECK(second.exit_code == 0);
   CHECK(contains(second.output, "merged: already known, nothing added"));
-  CHECK(testing::database_dump(folder / "foonkb.db") == before);
+  CHECK(test::database_dump(folder / "foonkb.db") == before);
 }
 
 TEST_CASE("plan --planner llm --no-repair fails with exit 4 after the round limit, keeps only the transcript") {
-  const auto folder = testing::scratch_folder("llm_plan_command_no_repair");
+  const auto folder = test::scratch_folder("llm_plan_command_no_repair");
   OpenAiTestServer server;
   for (int i = 0; i < 2; ++i) server.enqueue(OpenAiTestServer::assistant("I would start with the pan."));
   auto result = plan_llm(folder, server, "--max-rounds 2 --no-repair");
@@ -126,11 +121,11 @@ TEST_CASE("plan --planner llm --no-repair fails with exit 4 after the round limi
   CHECK(server.requests().size() == 2);
   CHECK(server.pending() == 0);
   CHECK(contains(result.output, "round 2: malformed reply: the reply is not JSON"));
-  CHECK(contains(result.output, "foonkb: " + kData + "/recipes/beef_stir_fry/targets.json: no plan: no valid plan after 2 rounds (repair off)"));
+  CHECK(contains(result.output, "foonkb: " + kTargets + ": no plan: no valid plan after 2 rounds (repair off)"));
   CHECK_FALSE(std::filesystem::exists(folder / "plan.json"));
   CHECK_FALSE(std::filesystem::exists(folder / "plan.txt"));
   CHECK_FALSE(std::filesystem::exists(folder / "foonkb.db"));
-  const json transcript = json::parse(read_text(folder / "plan.transcript.json"));
+  const json transcript = json::parse(read_file(folder / "plan.transcript.json"));
   CHECK(transcript["rounds"].size() == 2);
   CHECK(transcript["result"]["solved"] == false);
 
@@ -146,7 +141,7 @@ TEST_CASE("plan --planner llm --no-repair fails with exit 4 after the round limi
 }
 
 TEST_CASE("plan --planner llm against a stalled endpoint fails with exit 4 and keeps the transcript") {
-  const auto folder = testing::scratch_folder("llm_plan_command_stalled");
+  const auto folder = test::scratch_folder("llm_plan_command_stalled");
   OpenAiTestServer server;
   auto stalled = OpenAiTestServer::assistant(stir_fry_reply());
   stalled.delay = std::chrono::milliseconds(10'000);
@@ -158,7 +153,7 @@ TEST_CASE("plan --planner llm against a stalled endpoint fails with exit 4 and k
   CHECK_FALSE(contains(result.output, kApiKey));
   CHECK_FALSE(std::filesystem::exists(folder / "plan.json"));
   CHECK_FALSE(std::filesystem::exists(folder / "foonkb.db"));
-  const std::string transcript_text = read_text(folder / "plan.transcript.json");
+  const std::string transcript_text = read_file(folder / "plan.transcript.json");
   CHECK_FALSE(contains(transcript_text, kApiKey));
   const json transcript = json::parse(transcript_text);
   REQUIRE(transcript["rounds"].size() == 1);
@@ -167,11 +162,11 @@ TEST_CASE("plan --planner llm against a stalled endpoint fails with exit 4 and k
 }
 
 TEST_CASE("plan --planner llm without an endpoint is a usage error naming what is missing") {
-  const auto folder = testing::scratch_folder("llm_plan_command_usage");
+  const auto folder = test::scratch_folder("llm_plan_command_usage");
   unsetenv("FOONKB_LLM_URL");
   unsetenv("FOONKB_LLM_MODEL");
-  auto result = testing::run_foonkb(folder, "plan --planner llm --env '" + kData + "/environments/dual_ur3e.json' --targets '" +
-                                                kData + "/recipes/beef_stir_fry/targets.json' --out plan.json");
+  auto result = test::run_foonkb(folder, "plan --planner llm --env '" + kKitchen + "' --targets '" + kTargets +
+                                             "' --out plan.json");
   INFO(result.output);
   CHECK(result.exit_code == 1);
   CHECK(contains(result.output, "FOONKB_LLM_URL"));

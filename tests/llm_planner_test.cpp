@@ -3,9 +3,6 @@
 // so no test waits on offline planning of the long recipe; the offline repair runs on beef stir-fry.
 #include <catch2/catch.hpp>
 
-#include <fstream>
-#include <sstream>
-
 #include "planner/llm/llm_planner.h"
 #include "planner/llm/reply_schemas.h"
 #include "planner/task/environment.h"
@@ -13,7 +10,10 @@
 #include "planner/task/offline_planner.h"
 #include "planner/task/validator.h"
 #include "src/model/error.h"
+#include "tests/support/files.h"
 #include "tests/support/openai_test_server.h"
+#include "tests/support/project_files.h"
+#include "tests/support/sample_kitchen.h"
 
 using namespace foonkb;
 using foonkb::test::OpenAiTestServer;
@@ -21,16 +21,10 @@ using nlohmann::json;
 
 namespace {
 
-const std::string kData = std::string(FOONKB_SOURCE_DIR) + "/data";
-
 // The paper's kitchen and one recipe, loaded from the project's data files.
-struct Kitchen {
-  explicit Kitchen(const std::string& recipe)
-      : targets(task::Targets::load(kData + "/recipes/" + recipe + "/targets.json", library)) {}
-  task::MotionLibrary library = task::MotionLibrary::load(kData + "/motion_library.json");
-  task::Environment environment = task::Environment::load(kData + "/environments/dual_ur3e.json", library);
+struct Kitchen : test::SampleKitchen {
+  explicit Kitchen(const std::string& name) : targets(recipe(name)) {}
   task::Targets targets;
-  task::World world{library, environment};
 };
 
 // A plan in the text form, its steps numbered with the scene each works towards: the first scene
@@ -54,10 +48,8 @@ task::Plan plan_from_text(const Kitchen& kitchen, const std::string& text, const
 
 struct Gyudon : Kitchen {
   Gyudon() : Kitchen("gyudon") {
-    std::ifstream file(std::string(FOONKB_SOURCE_DIR) + "/tests/support/gyudon_plan.txt");
-    std::stringstream text;
-    text << file.rdbuf();
-    correct = plan_from_text(*this, text.str(), "tests/support/gyudon_plan.txt");
+    correct = plan_from_text(*this, test::read_file(test::source_file("tests/support/gyudon_plan.txt")),
+                             "tests/support/gyudon_plan.txt");
   }
   task::Plan correct;  // what a perfect LLM would answer
 };
@@ -86,18 +78,9 @@ std::string reply_with(const std::vector<task::PlanStep>& steps, size_t from = 0
   return reply.dump();
 }
 
-llm::ChatSettings settings_for(const OpenAiTestServer& server) {
-  llm::ChatSettings settings;
-  settings.base_url = server.base_url();
-  settings.model = "test-model";
-  settings.initial_backoff = std::chrono::milliseconds(10);
-  settings.total_timeout = std::chrono::milliseconds(5000);
-  return settings;
-}
-
 llm::LlmPlanResult run(OpenAiTestServer& server, llm::LlmPlannerSettings planner_settings = {},
                        llm::ChatSettings chat_settings = {}, const Kitchen& in = kitchen()) {
-  if (chat_settings.base_url.empty()) chat_settings = settings_for(server);
+  if (chat_settings.base_url.empty()) chat_settings = server.client_settings();
   llm::ChatClient client(chat_settings);
   llm::LlmPlanner planner(client, in.world, in.targets, planner_settings);
   return planner.plan();
@@ -354,7 +337,7 @@ TEST_CASE("a 429 is retried after the server's Retry-After, inside the round") {
   // With the retries spent, the 429 is an error that names the status, not a failed round.
   server.enqueue(busy);
   server.enqueue(busy);
-  llm::ChatSettings settings = settings_for(server);
+  llm::ChatSettings settings = server.client_settings();
   settings.max_retries = 1;
   try {
     run(server, {}, settings);
@@ -382,7 +365,7 @@ TEST_CASE("an HTTP 500 is retried inside the round, and a stalled server is a cl
   auto stalled = OpenAiTestServer::assistant(reply_with(kitchen().correct.steps, bad_step));
   stalled.delay = std::chrono::milliseconds(10'000);
   server.enqueue(stalled);
-  llm::ChatSettings settings = settings_for(server);
+  llm::ChatSettings settings = server.client_settings();
   settings.total_timeout = std::chrono::milliseconds(300);
   llm::ChatClient client(settings);
   llm::LlmPlanner planner(client, kitchen().world, kitchen().targets);
@@ -408,7 +391,7 @@ TEST_CASE("the transcript has prompts, replies and verdicts, and never the API k
   OpenAiTestServer server;
   server.enqueue(OpenAiTestServer::assistant(reply_with(with_wrong_hand)));
   server.enqueue(OpenAiTestServer::assistant(reply_with(kitchen().correct.steps, bad_step)));
-  llm::ChatSettings settings = settings_for(server);
+  llm::ChatSettings settings = server.client_settings();
   settings.api_key = "sk-transcript-secret-42";
   llm::LlmPlanResult result = run(server, {}, settings);
   CHECK(server.requests().at(0).headers.at("authorization") == "Bearer sk-transcript-secret-42");

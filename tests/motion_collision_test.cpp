@@ -6,15 +6,15 @@
 
 #include "planner/motion/straight_line_planner.h"
 #include "planner/motion/transfer_planner.h"
+#include "tests/support/project_files.h"
 
 using namespace foonkb::motion;
 
 namespace {
 
-const std::filesystem::path kSource = FOONKB_SOURCE_DIR;
 
 const RobotModel& robot() {
-  static const RobotModel model = load_robot_model(kSource / "data/robot/dual_ur3e.json");
+  static const RobotModel model = load_robot_model(foonkb::test::robot_file());
   return model;
 }
 

@@ -6,67 +6,39 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
-#include <sys/wait.h>
 #include <vector>
 
 #include "planner/motion/kitchen.h"
 #include "planner/motion/trajectory.h"
 #include "planner/task/motion_library.h"
+#include "tests/support/commands.h"
+#include "tests/support/files.h"
+#include "tests/support/project_files.h"
+#include "tests/support/scratch.h"
 
 using namespace foonkb;
 using namespace foonkb::motion;
 using nlohmann::json;
+using test::quoted;
+using test::read_file;
+using test::read_json;
+using test::write_file;
 
 namespace {
 
-const std::string kSource = FOONKB_SOURCE_DIR;
-const std::string kEnvironment = kSource + "/data/environments/dual_ur3e.json";
-const std::string kRobot = kSource + "/data/robot/dual_ur3e.json";
-const std::string kGyudonPlan = kSource + "/tests/support/motion_gyudon_plan.txt";
+const std::string kEnvironment = test::environment_file().string();
+const std::string kRobot = test::robot_file().string();
+const std::string kGyudonPlan = test::source_file("tests/support/motion_gyudon_plan.txt").string();
 
-struct Run {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-std::string quoted(const std::string& text) { return "'" + text + "'"; }
+using Run = test::CommandResult;
 
 Run run_motion(const std::string& arguments) {
-  Run result;
-  std::string command = std::string(FOONKB_BINARY) + " motion " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  char buffer[4096];
-  while (std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) result.output.append(buffer, n);
-  int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+  return test::run_shell(quoted(test::foonkb_binary().string()) + " motion " + arguments);
 }
 
-std::filesystem::path scratch(const std::string& name) {
-  std::filesystem::path folder = std::filesystem::path(FOONKB_TEST_SCRATCH) / "motion";
-  std::filesystem::create_directories(folder);
-  return folder / name;
-}
-
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream input(file, std::ios::binary);
-  std::stringstream text;
-  text << input.rdbuf();
-  return text.str();
-}
-
-json read_json(const std::string& file) { return json::parse(read_text(file)); }
-
-void write_text(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream output(file, std::ios::binary);
-  output << text;
-  REQUIRE(output.good());
-}
+std::filesystem::path scratch(const std::string& name) { return test::scratch_path("motion/" + name); }
 
 json& object_named(json& environment, const std::string& name) {
   json& objects = environment["objects"];
@@ -233,7 +205,7 @@ TEST_CASE("motion command: every gyudon step gets a motion, the trajectory repla
   CHECK(contacts.empty());
 
   // CSV: a header and one row a point, the segment named in each.
-  std::string text = read_text(csv);
+  std::string text = read_file(csv);
   CHECK(text.rfind("segment,phase,time_from_start,left_shoulder_pan_joint", 0) == 0);
   CHECK(std::count(text.begin(), text.end(), '\n') == static_cast<long>(trajectory.points.size()) + 1);
   CHECK(count_lines_with(text, "\"step 11: Pour cutting board (Left hand)\",tilt") > 0);
@@ -243,15 +215,15 @@ TEST_CASE("motion command: every gyudon step gets a motion, the trajectory repla
     Run second = run_motion("--env " + quoted(kitchen) + " --plan " + quoted(kGyudonPlan) + " --out " +
                             quoted(again.string()) + " --csv " + quoted(again_csv.string()) + " --seed 1 --time-limit 2");
     REQUIRE(second.exit_code == 0);
-    CHECK(read_text(again) == read_text(out));
-    CHECK(read_text(again_csv) == read_text(csv));
+    CHECK(read_file(again) == read_file(out));
+    CHECK(read_file(again_csv) == read_file(csv));
   }
 }
 
 TEST_CASE("motion command: the salads get a motion for every step in the shipped kitchen") {
   // onion_salad as foonkb plan writes it; tomato_salad with the sauce cup handed over (see the plan file).
   for (const char* recipe : {"onion_salad", "tomato_salad"}) {
-    const std::string plan = kSource + "/tests/support/motion_" + recipe + "_plan.txt";
+    const std::string plan = test::source_file(std::string("tests/support/motion_") + recipe + "_plan.txt").string();
     Run run = run_motion("--env " + quoted(kEnvironment) + " --plan " + quoted(plan) + " --seed 1");
     INFO(recipe << "\n" << run.output);
     CHECK(run.exit_code == 0);
@@ -265,8 +237,8 @@ TEST_CASE("motion command: a step without a motion is named in robot terms, exit
   object_named(environment, "onion")["position"] = {-0.7, 0.75, 0.01};
   const std::filesystem::path kitchen = scratch("far_onion.json"), plan = scratch("pick_onion.plan.txt"),
                               out = scratch("far_onion.traj.json");
-  write_text(kitchen, environment.dump(1));
-  write_text(plan, "Pick | onion | Left hand | Left storage\nPlace | onion | Left hand | cutting board\n");
+  write_file(kitchen, environment.dump(1));
+  write_file(plan, "Pick | onion | Left hand | Left storage\nPlace | onion | Left hand | cutting board\n");
   std::filesystem::remove(out);
   Run run = run_motion("--env " + quoted(kitchen.string()) + " --plan " + quoted(plan.string()) + " --out " +
                        quoted(out.string()));
@@ -296,8 +268,8 @@ TEST_CASE("motion command: --find-placement moves two objects together when both
   object_named(environment, "tomato")["position"] = {-0.7, 0.62, 0.01};
   const std::filesystem::path kitchen = scratch("far_onion_and_tomato.json"), plan = scratch("onion_and_tomato.plan.txt"),
                               out = scratch("onion_and_tomato.traj.json"), again = scratch("onion_and_tomato.again.traj.json");
-  write_text(kitchen, environment.dump(1));
-  write_text(plan,
+  write_file(kitchen, environment.dump(1));
+  write_file(plan,
              "Pick | onion | Left hand | Left storage\nPlace | onion | Left hand | cutting board\n"
              "Pick | tomato | Left hand | Left storage\nPlace | tomato | Left hand | Workspace\n");
   std::filesystem::remove(out);
@@ -319,7 +291,7 @@ TEST_CASE("motion command: --find-placement moves two objects together when both
   Run second = run_motion("--env " + quoted(kitchen.string()) + " --plan " + quoted(plan.string()) + " --out " +
                           quoted(again.string()) + " --find-placement");
   REQUIRE(second.exit_code == 0);
-  CHECK(read_text(again) == read_text(out));
+  CHECK(read_file(again) == read_file(out));
 }
 
 TEST_CASE("motion command: --find-placement moves a body out of the way so the object can take its slot") {
@@ -334,8 +306,8 @@ TEST_CASE("motion command: --find-placement moves a body out of the way so the o
   object_named(environment, "sauce cup")["position"] = {-0.68, 0.45, 0.01};
   object_named(environment, "egg cup")["position"] = {-0.68, 0.6, 0.01};
   const std::filesystem::path kitchen = scratch("packed_left_storage.json"), plan = scratch("packed_onion.plan.txt");
-  write_text(kitchen, environment.dump(1));
-  write_text(plan, "Pick | onion | Left hand | Left storage\nPlace | onion | Left hand | cutting board\n");
+  write_file(kitchen, environment.dump(1));
+  write_file(plan, "Pick | onion | Left hand | Left storage\nPlace | onion | Left hand | cutting board\n");
 
   Run placed = run_motion("--env " + quoted(kitchen.string()) + " --plan " + quoted(plan.string()) + " --find-placement");
   INFO(placed.output);
@@ -350,14 +322,14 @@ TEST_CASE("motion command: bad input names the file and the field, exit 2, nothi
   const std::filesystem::path out = scratch("bad.traj.json");
   std::filesystem::remove(out);
   const std::filesystem::path plan = scratch("pick_onion_only.plan.txt");
-  write_text(plan, "Pick | onion | Left hand | Left storage\n");
+  write_file(plan, "Pick | onion | Left hand | Left storage\n");
 
   SECTION("a plan step whose object has no pose") {
     json environment = read_json(kEnvironment);
     object_named(environment, "onion").erase("geometry");
     object_named(environment, "onion").erase("position");
     const std::filesystem::path kitchen = scratch("onion_without_pose.json");
-    write_text(kitchen, environment.dump(1));
+    write_file(kitchen, environment.dump(1));
     Run run = run_motion("--env " + quoted(kitchen.string()) + " --plan " + quoted(plan.string()) + " --out " +
                          quoted(out.string()));
     INFO(run.output);
@@ -369,7 +341,7 @@ TEST_CASE("motion command: bad input names the file and the field, exit 2, nothi
     json& joints = robot["arm_model"]["joints"];
     joints.erase(joints.begin() + 2);  // no elbow
     const std::filesystem::path file = scratch("robot_without_elbow.json");
-    write_text(file, robot.dump(1));
+    write_file(file, robot.dump(1));
     Run run = run_motion("--env " + quoted(kEnvironment) + " --plan " + quoted(plan.string()) + " --robot " +
                          quoted(file.string()) + " --out " + quoted(out.string()));
     INFO(run.output);
@@ -383,7 +355,7 @@ TEST_CASE("motion command: bad input names the file and the field, exit 2, nothi
     const std::filesystem::path file = scratch("robot_nan_base.json");
     std::string text = robot.dump(1);
     text.replace(text.find("\"NaN-marker\""), 12, "NaN");
-    write_text(file, text);
+    write_file(file, text);
     Run run = run_motion("--env " + quoted(kEnvironment) + " --plan " + quoted(plan.string()) + " --robot " +
                          quoted(file.string()) + " --out " + quoted(out.string()));
     INFO(run.output);
@@ -399,7 +371,7 @@ TEST_CASE("motion command: bad input names the file and the field, exit 2, nothi
     const std::string finite = json(1e308).dump();
     text.replace(text.find(finite), finite.size(), "1e400");
     const std::filesystem::path file = scratch("robot_infinite_yaw.json");
-    write_text(file, text);
+    write_file(file, text);
     Run run = run_motion("--env " + quoted(kEnvironment) + " --plan " + quoted(plan.string()) + " --robot " +
                          quoted(file.string()) + " --out " + quoted(out.string()));
     INFO(run.output);

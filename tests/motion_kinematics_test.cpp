@@ -3,12 +3,13 @@
 #include <random>
 
 #include "planner/motion/kinematics.h"
+#include "tests/support/project_files.h"
 
 using namespace foonkb::motion;
 
 namespace {
 
-RobotModel robot() { return load_robot_model(std::string(FOONKB_SOURCE_DIR) + "/data/robot/dual_ur3e.json"); }
+RobotModel robot() { return load_robot_model(foonkb::test::robot_file()); }
 
 JointVector joints(double q1, double q2, double q3, double q4, double q5, double q6) {
   JointVector q;

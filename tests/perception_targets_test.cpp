@@ -1,25 +1,24 @@
 #include <catch2/catch.hpp>
 
-#include <fstream>
-
 #include "importers/video/video_scenes.h"
 #include "planner/perception/lexicon_targets.h"
 #include "planner/perception/llm_targets.h"
 #include "planner/task/offline_planner.h"
 #include "planner/task/validator.h"
 #include "src/model/error.h"
+#include "tests/support/files.h"
 #include "tests/support/openai_test_server.h"
+#include "tests/support/project_files.h"
+#include "tests/support/sample_kitchen.h"
+#include "tests/support/scratch.h"
 #include "tests/support/video_fixtures.h"
 
 using namespace foonkb;
+using test::read_json;
 
 namespace {
 
-const std::filesystem::path source = FOONKB_SOURCE_DIR;
-
-struct Kitchen {
-  task::MotionLibrary library = task::MotionLibrary::load(task::default_motion_library_path());
-  task::Environment environment = task::Environment::load(source / "data/environments/dual_ur3e.json", library);
+struct Kitchen : test::SampleKitchen {
   video::Lexicon lexicon = video::Lexicon::load(video::default_lexicon_path());
 };
 
@@ -28,23 +27,18 @@ const Kitchen& kitchen() {
   return loaded;
 }
 
-nlohmann::json read_json(const std::filesystem::path& file) {
-  std::ifstream input(file);
-  return nlohmann::json::parse(input);
-}
-
 video::VideoScenes sample_scenes(bool ocr, const std::filesystem::path& grids = {}) {
   video::PreprocessSettings settings;
-  if (!ocr) settings.subtitle_file = source / "data/samples/gyudon.srt";
+  if (!ocr) settings.subtitle_file = test::data_file("samples/gyudon.srt");
   settings.ocr.language = "jpn";
   settings.grid_folder = grids;
-  return video::preprocess_video(source / "data/samples/gyudon.mp4", settings, kitchen().lexicon);
+  return video::preprocess_video(test::data_file("samples/gyudon.mp4"), settings, kitchen().lexicon);
 }
 
 }  // namespace
 
 TEST_CASE("offline estimation grounds the sample's subtitles to the expected targets") {
-  const nlohmann::json truth = read_json(source / "data/samples/gyudon.truth.json");
+  const nlohmann::json truth = read_json(test::data_file("samples/gyudon.truth.json"));
   for (const bool ocr : {false, true}) {
     INFO((ocr ? "OCR" : "subtitle file"));
     const auto estimated = perception::LexiconTargetEstimator(kitchen().lexicon, kitchen().environment)
@@ -62,11 +56,10 @@ TEST_CASE("the offline targets of the sample are planned, and the plan validates
   const auto estimated = perception::LexiconTargetEstimator(kitchen().lexicon, kitchen().environment)
                              .estimate(sample_scenes(false), "gyudon");
   const task::Targets targets = task::Targets::parse(estimated.targets.to_json(), "estimated", kitchen().library);
-  const task::World world(kitchen().library, kitchen().environment);
-  const task::PlanResult result = task::OfflinePlanner(world, targets).plan();
+  const task::PlanResult result = task::OfflinePlanner(kitchen().world, targets).plan();
   INFO(result.reason);
   REQUIRE(result.solved);
-  CHECK(task::Validator(world).validate(result.plan).ok());
+  CHECK(kitchen().validator.validate(result.plan).ok());
   // The video never shows the onion being cut; the plan cuts it.
   bool cuts_onion = false;
   for (const auto& step : result.plan.steps)
@@ -91,7 +84,7 @@ TEST_CASE("English subtitles ground too: roles from prepositions") {
 
 TEST_CASE("LLM target estimation: grid image and subtitles in the request, malformed replies refused") {
   const auto& video = test::generated_video("english");
-  const auto folder = test::video_scratch_folder("llm_targets");
+  const auto folder = test::scratch_folder("video/llm_targets");
   video::PreprocessSettings settings;
   settings.subtitle_file = video.srt;
   settings.grid_folder = folder;

@@ -9,13 +9,17 @@
 #include "src/model/error.h"
 #include "src/model/identity.h"
 #include "src/store/store.h"
-#include "tests/store_scratch.h"
+#include "tests/support/database_dump.h"
+#include "tests/support/files.h"
+#include "tests/support/project_files.h"
+#include "tests/support/scratch.h"
+#include "tests/support/universes.h"
 
 using namespace foonkb;
 
 namespace {
 
-Recipe project_recipe(const std::string& name) { return read_foon_text(testing::project_recipe(name)).recipe; }
+Recipe project_recipe(const std::string& name) { return read_foon_text(test::project_recipe(name)).recipe; }
 
 Recipe recipe_from_text(const std::string& name, const std::string& text) {
   Recipe recipe = parse_foon_text(text, name + ".txt").recipe;
@@ -66,7 +70,7 @@ std::string first_value(const std::filesystem::path& path, const std::string& sq
 }  // namespace
 
 TEST_CASE("a merge into an empty database builds its indexes and checks its references before commit, and still finds rows after a failed savepoint") {
-  const auto folder = testing::scratch_folder("store_deferred_indexes");
+  const auto folder = test::scratch_folder("store_deferred_indexes");
   { Store::open(folder / "schema.db"); }
   const std::string schema_indexes = index_definitions(folder / "schema.db");
   CHECK(schema_indexes.find("object_node_by_key: CREATE UNIQUE INDEX") != std::string::npos);
@@ -94,19 +98,19 @@ TEST_CASE("a merge into an empty database builds its indexes and checks its refe
   // A failed bulk merge leaves the empty database as it was, indexes included.
   const auto failed = folder / "failed.db";
   auto failing = Store::open(failed);
-  const std::string before = testing::database_dump(failed);
+  const std::string before = test::database_dump(failed);
   CHECK_THROWS(failing.transaction([&] {
     failing.merge(recipe_from_text("a", kCut));
     throw Error(ErrorKind::BadInput, "the next file is bad");
   }));
-  CHECK(testing::database_dump(failed) == before);
+  CHECK(test::database_dump(failed) == before);
   CHECK(index_definitions(failed) == schema_indexes);
   CHECK(failing.merge(recipe_from_text("a", kCut)).units_new == 1);
   CHECK(index_definitions(failed) == schema_indexes);
 }
 
 TEST_CASE("a new file gets the schema, another schema version is refused naming file and versions") {
-  const auto folder = testing::scratch_folder("store_version");
+  const auto folder = test::scratch_folder("store_version");
   const auto path = folder / "kb.db";
   { Store::open(path); }
   CHECK(std::filesystem::exists(path));
@@ -124,7 +128,7 @@ TEST_CASE("a new file gets the schema, another schema version is refused naming 
     CHECK(text.find("reads version 2") != std::string::npos);
   }
   // Not a database at all, and a database of something else.
-  const auto junk = testing::write_file(folder / "junk.db", std::string(4096, 'x'));
+  const auto junk = test::write_file(folder / "junk.db", std::string(4096, 'x'));
   CHECK_THROWS_AS(Store::open(junk), Error);
   try {
     Store::open(junk);
@@ -145,7 +149,7 @@ TEST_CASE("a new file gets the schema, another schema version is refused naming 
 }
 
 TEST_CASE("merge is idempotent: re-importing adds nothing, its provenance is already there") {
-  const auto path = testing::scratch_folder("store_idempotent") / "kb.db";
+  const auto path = test::scratch_folder("store_idempotent") / "kb.db";
   auto store = Store::open(path);
   const Recipe gyudon = project_recipe("gyudon");
   MergeReport first = store.merge(gyudon);
@@ -153,17 +157,17 @@ TEST_CASE("merge is idempotent: re-importing adds nothing, its provenance is alr
   CHECK(first.units_seen == gyudon.units.size());
   CHECK(first.units_new == gyudon.units.size());
   CHECK(first.objects_new > 0);
-  const std::string before = testing::database_dump(path);
+  const std::string before = test::database_dump(path);
   MergeReport again = store.merge(project_recipe("gyudon"));
   CHECK(again.source_was_known);
   CHECK(again.source_id == first.source_id);
   CHECK(again.units_new == 0);
   CHECK(again.objects_new == 0);
-  CHECK(testing::database_dump(path) == before);
+  CHECK(test::database_dump(path) == before);
 }
 
 TEST_CASE("recipes sharing units add only the new ones and record their own occurrences") {
-  auto store = Store::open(testing::scratch_folder("store_shared") / "kb.db");
+  auto store = Store::open(test::scratch_folder("store_shared") / "kb.db");
   MergeReport a = store.merge(recipe_from_text("a", kCut + kFry));
   MergeReport b = store.merge(recipe_from_text("b", kCut + kFry + kServe));
   CHECK(a.units_new == 2);
@@ -189,7 +193,7 @@ TEST_CASE("recipes sharing units add only the new ones and record their own occu
 }
 
 TEST_CASE("identity: ingredient sets, order of objects and states, label case do not make new nodes") {
-  auto store = Store::open(testing::scratch_folder("store_identity") / "kb.db");
+  auto store = Store::open(test::scratch_folder("store_identity") / "kb.db");
   store.merge(recipe_from_text("a", "O1\tBowl\t0\nS2\tcontains\t{salt, pepper}\nO3\tspoon\t1\nM4\tmix\nO1\tbowl\t0\nS5\tmixed\nS2\tcontains\t{pepper,salt}\n//\n"));
   MergeReport b = store.merge(recipe_from_text(
       "b", "O3\tspoon\t1\nO1\tbowl\t0\nS2\tcontains\t{ Pepper ,salt,salt,}\nM4\tMix\nO1\tbowl\t0\nS2\tcontains\t[salt,pepper]\nS5\tmixed\n//\n"));
@@ -201,15 +205,15 @@ TEST_CASE("identity: ingredient sets, order of objects and states, label case do
 }
 
 TEST_CASE("a failing transaction leaves the database exactly as before") {
-  const auto path = testing::scratch_folder("store_rollback") / "kb.db";
+  const auto path = test::scratch_folder("store_rollback") / "kb.db";
   auto store = Store::open(path);
   store.merge(recipe_from_text("a", kCut));
-  const std::string before = testing::database_dump(path);
+  const std::string before = test::database_dump(path);
   CHECK_THROWS_WITH(store.transaction([&] {
     store.merge(recipe_from_text("b", kFry + kServe));
     throw Error(ErrorKind::BadInput, "the next file is bad");
   }), "the next file is bad");
-  CHECK(testing::database_dump(path) == before);
+  CHECK(test::database_dump(path) == before);
   // The caches were dropped with the rollback: merging again works and finds the old nodes.
   MergeReport again = store.merge(recipe_from_text("b", kFry + kServe));
   CHECK(again.units_new == 2);
@@ -227,7 +231,7 @@ TEST_CASE("a failing transaction leaves the database exactly as before") {
 }
 
 TEST_CASE("another connection's commit does not confuse the caches") {
-  const auto path = testing::scratch_folder("store_two_connections") / "kb.db";
+  const auto path = test::scratch_folder("store_two_connections") / "kb.db";
   auto first = Store::open(path);
   auto second = Store::open(path);
   first.merge(recipe_from_text("a", kCut));
@@ -238,7 +242,7 @@ TEST_CASE("another connection's commit does not confuse the caches") {
 }
 
 TEST_CASE("recipe() gives the units back in source order, canonical, with spans, tags and foon ids") {
-  const auto folder = testing::scratch_folder("store_recipe");
+  const auto folder = test::scratch_folder("store_recipe");
   auto store = Store::open(folder / "kb.db");
   const Recipe original = project_recipe("gyudon");
   store.merge(original);
@@ -246,7 +250,7 @@ TEST_CASE("recipe() gives the units back in source order, canonical, with spans,
   REQUIRE(stored);
   CHECK(stored->source.kind == "foon-text");
   CHECK(stored->source.content_hash == original.source.content_hash);
-  CHECK(testing::unit_keys(*stored) == testing::unit_keys(original));
+  CHECK(test::unit_keys(*stored) == test::unit_keys(original));
   REQUIRE(stored->units.size() == original.units.size());
   for (size_t i = 0; i < original.units.size(); ++i) {
     CHECK(stored->units[i].span.position == static_cast<int>(i));
@@ -268,14 +272,14 @@ TEST_CASE("recipe() gives the units back in source order, canonical, with spans,
   fresh.merge(copy);
   CHECK(fresh.stats().units == store.stats().units);
   CHECK(fresh.stats().object_nodes == store.stats().object_nodes);
-  CHECK(testing::unit_keys(*fresh.recipe("gyudon")) == testing::unit_keys(original));
+  CHECK(test::unit_keys(*fresh.recipe("gyudon")) == test::unit_keys(original));
   CHECK(!store.recipe("no such recipe"));
   CHECK(!store.unit(12345));
   CHECK(!store.object(12345));
 }
 
 TEST_CASE("stats, recipes, search and object read what was merged") {
-  auto store = Store::open(testing::scratch_folder("store_reads") / "kb.db");
+  auto store = Store::open(test::scratch_folder("store_reads") / "kb.db");
   for (const char* name : {"gyudon", "peanut_butter_sandwich", "miso_soup", "scrambled_eggs"}) store.merge(project_recipe(name));
   StoreStats stats = store.stats(3);
   CHECK(stats.recipes == 4);

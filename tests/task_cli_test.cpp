@@ -3,28 +3,22 @@
 // exit 2, the file and the JSON path, and the knowledge base left exactly as it was.
 #include <catch2/catch.hpp>
 
-#include <fstream>
-#include <sstream>
+#include <string>
 
-#include "tests/store_scratch.h"
+#include "tests/support/commands.h"
+#include "tests/support/database_dump.h"
+#include "tests/support/files.h"
+#include "tests/support/project_files.h"
+#include "tests/support/scratch.h"
 
 using namespace foonkb;
-using testing::run_foonkb;
+using test::contains;
+using test::run_foonkb;
 
 namespace {
 
-const std::string kData = std::string(FOONKB_SOURCE_DIR) + "/data";
-const std::string kKitchen = kData + "/environments/dual_ur3e.json";
-const std::string kTargets = kData + "/recipes/tomato_salad/targets.json";
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
-std::string read(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+const std::string kKitchen = test::environment_file().string();
+const std::string kTargets = test::targets_file("tomato_salad").string();
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const size_t at = text.find(from);
@@ -39,7 +33,7 @@ struct BadFile {
 }  // namespace
 
 TEST_CASE("validate exits 0 only when every step holds, else 2 naming the failing step") {
-  const auto folder = testing::scratch_folder("task_cli_validate");
+  const auto folder = test::scratch_folder("task_cli_validate");
   const auto planned = run_foonkb(folder, "plan --no-merge --env '" + kKitchen + "' --targets '" + kTargets + "' --out plan.json");
   INFO(planned.output);
   REQUIRE(planned.exit_code == 0);
@@ -49,7 +43,7 @@ TEST_CASE("validate exits 0 only when every step holds, else 2 naming the failin
   CHECK(run_foonkb(folder, "validate --env '" + kKitchen + "' --plan plan.txt").exit_code == 0);
 
   // The text form with the knife picked by the wrong hand: step 4 fails, with the mismatch.
-  testing::write_file(folder / "wrong_hand.txt", replaced(read(folder / "plan.txt"), "Pick | knife | Right hand", "Pick | knife | Left hand"));
+  test::write_file(folder / "wrong_hand.txt", replaced(test::read_file(folder / "plan.txt"), "Pick | knife | Right hand", "Pick | knife | Left hand"));
   const auto wrong = run_foonkb(folder, "validate --env '" + kKitchen + "' --plan wrong_hand.txt");
   INFO(wrong.output);
   CHECK(wrong.exit_code == 2);
@@ -59,11 +53,11 @@ TEST_CASE("validate exits 0 only when every step holds, else 2 naming the failin
 }
 
 TEST_CASE("bad environment, targets and plan files: exit 2 with the file and JSON path, nothing merged") {
-  const auto folder = testing::scratch_folder("task_cli_bad_input");
+  const auto folder = test::scratch_folder("task_cli_bad_input");
   const std::string kitchen = read(kKitchen), targets = read(kTargets);
   // A knowledge base with one plan in it, which no failing command may change.
   REQUIRE(run_foonkb(folder, "--db kb.db plan --env '" + kKitchen + "' --targets '" + kTargets + "' --out first.json").exit_code == 0);
-  const std::string before = testing::database_dump(folder / "kb.db");
+  const std::string before = test::database_dump(folder / "kb.db");
   REQUIRE(contains(before, "tomato_salad"));
 
   const std::vector<BadFile> environments = {
@@ -80,7 +74,7 @@ TEST_CASE("bad environment, targets and plan files: exit 2 with the file and JSO
        "targets_unknown.json: /scenes/0/targets/0/object"},
   };
   for (const BadFile& file : environments) {
-    testing::write_file(folder / file.name, file.text);
+    test::write_file(folder / file.name, file.text);
     for (const std::string& command : {"--db kb.db plan --env " + file.name + " --targets '" + kTargets + "' --out out.json",
                                        "--db kb.db plan --no-merge --env " + file.name + " --targets '" + kTargets + "' --out out.json",
                                        "validate --env " + file.name + " --plan first.json"}) {
@@ -91,7 +85,7 @@ TEST_CASE("bad environment, targets and plan files: exit 2 with the file and JSO
     }
   }
   for (const BadFile& file : target_files) {
-    testing::write_file(folder / file.name, file.text);
+    test::write_file(folder / file.name, file.text);
     for (const std::string& command : {"--db kb.db plan --env '" + kKitchen + "' --targets " + file.name + " --out out.json",
                                        "--db kb.db plan --no-merge --env '" + kKitchen + "' --targets " + file.name + " --out out.json"}) {
       const auto result = run_foonkb(folder, command);
@@ -107,12 +101,12 @@ TEST_CASE("bad environment, targets and plan files: exit 2 with the file and JSO
       {"plan_unknown.json", replaced(plan, R"("object": "knife")", R"("object": "saffron")"), "plan_unknown.json: /steps/3/object"},
   };
   for (const BadFile& file : plans) {
-    testing::write_file(folder / file.name, file.text);
+    test::write_file(folder / file.name, file.text);
     const auto result = run_foonkb(folder, "validate --env '" + kKitchen + "' --plan " + file.name);
     INFO(file.name << "\n" << result.output);
     CHECK(result.exit_code == 2);
     CHECK(contains(result.output, file.where));
   }
   CHECK_FALSE(std::filesystem::exists(folder / "out.json"));
-  CHECK(testing::database_dump(folder / "kb.db") == before);
+  CHECK(test::database_dump(folder / "kb.db") == before);
 }

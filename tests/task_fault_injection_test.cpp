@@ -14,13 +14,14 @@
 #include "planner/task/json_input.h"
 #include "planner/task/offline_planner.h"
 #include "planner/task/validator.h"
+#include "tests/support/project_files.h"
+#include "tests/support/sample_kitchen.h"
 
 using namespace foonkb;
 using namespace foonkb::task;
 
 namespace {
 
-const std::string kData = std::string(FOONKB_SOURCE_DIR) + "/data";
 
 // The kitchen as plain strings, read straight from the environment file.
 struct OracleKitchen {
@@ -175,24 +176,25 @@ Plan inject(Plan plan, Fault fault, std::mt19937& random, const std::vector<std:
 }  // namespace
 
 TEST_CASE("the oracle accepts every planned plan, so it can judge the faulted ones") {
-  const MotionLibrary library = MotionLibrary::load(kData + "/motion_library.json");
-  const std::string kitchen_file = kData + "/environments/dual_ur3e.json";
-  const Environment environment = Environment::load(kitchen_file, library);
-  const World world(library, environment);
+  const test::SampleKitchen kitchen;
+  const std::string kitchen_file = test::environment_file().string();
   for (const char* recipe : {"gyudon", "beef_stir_fry", "onion_salad", "scrambled_egg", "tomato_salad"}) {
-    const Targets targets = Targets::load(kData + "/recipes/" + recipe + "/targets.json", library);
-    const PlanResult result = OfflinePlanner(world, targets).plan();
+    INFO(recipe);
+    const Targets targets = kitchen.recipe(recipe);
+    const PlanResult result = OfflinePlanner(kitchen.world, targets).plan();
     REQUIRE(result.solved);
+    REQUIRE_FALSE(result.plan.steps.empty());
     CHECK_FALSE(oracle_first_failure(kitchen_file, result.plan).has_value());
   }
 }
 
 TEST_CASE("1250 seeded faults: the validator rejects every one that breaks a precondition, at the first broken step") {
-  const MotionLibrary library = MotionLibrary::load(kData + "/motion_library.json");
-  const std::string kitchen_file = kData + "/environments/dual_ur3e.json";
-  const Environment environment = Environment::load(kitchen_file, library);
-  const World world(library, environment);
-  const Validator validator(world);
+  const test::SampleKitchen kitchen;
+  const MotionLibrary& library = kitchen.library;
+  const Environment& environment = kitchen.environment;
+  const World& world = kitchen.world;
+  const Validator& validator = kitchen.validator;
+  const std::string kitchen_file = test::environment_file().string();
   std::vector<std::string> places;
   for (const Region& region : environment.regions) places.push_back(region.name);
   for (const EnvironmentObject& object : environment.objects)
@@ -202,7 +204,7 @@ TEST_CASE("1250 seeded faults: the validator rejects every one that breaks a pre
   size_t trials = 0, breaking = 0, rejected_at_first = 0, harmless_accepted = 0;
   std::map<Fault, size_t> breaking_by_fault;
   for (const char* recipe : {"gyudon", "beef_stir_fry", "onion_salad", "scrambled_egg", "tomato_salad"}) {
-    const Targets targets = Targets::load(kData + "/recipes/" + recipe + "/targets.json", library);
+    const Targets targets = kitchen.recipe(recipe);
     const Plan correct = OfflinePlanner(world, targets).plan().plan;
     REQUIRE(correct.steps.size() >= 2);
     for (Fault fault : kFaults)

@@ -10,12 +10,12 @@
 
 #include "planner/task/json_input.h"
 #include "planner/task/validator.h"
+#include "tests/support/project_files.h"
 
 using namespace foonkb::task;
 
 namespace {
 
-const std::string kData = std::string(FOONKB_SOURCE_DIR) + "/data";
 
 struct Instance {
   std::string prefix;    // steps that hold and set the scene up
@@ -105,8 +105,8 @@ const std::vector<Instance> kInstances = {
 }  // namespace
 
 TEST_CASE("every motion has a passing instance and every precondition an instance breaking exactly it") {
-  const MotionLibrary library = MotionLibrary::load(kData + "/motion_library.json");
-  const std::string kitchen_file = kData + "/environments/dual_ur3e.json";
+  const MotionLibrary library = MotionLibrary::load(test::motion_library_file());
+  const std::string kitchen_file = test::environment_file().string();
   const nlohmann::json kitchen = parse_json(read_text_file(kitchen_file), kitchen_file);
   std::set<std::string> passing, broken;
   for (const Instance& instance : kInstances) {

@@ -1,6 +1,5 @@
 #include <catch2/catch.hpp>
 
-#include <fstream>
 #include <map>
 #include <string>
 #include <variant>
@@ -11,26 +10,21 @@
 #include "planner/task/offline_planner.h"
 #include "planner/task/validator.h"
 #include "src/model/error.h"
+#include "tests/support/files.h"
+#include "tests/support/project_files.h"
+#include "tests/support/sample_kitchen.h"
 
 using namespace foonkb;
 using namespace foonkb::task;
 
 namespace {
 
-const std::string kData = std::string(FOONKB_SOURCE_DIR) + "/data";
 const std::vector<std::string> kRecipes = {"gyudon", "beef_stir_fry", "onion_salad", "scrambled_egg", "tomato_salad"};
 // The default planner's plan length for each sample recipe (README, "Task planning").
 const std::map<std::string, size_t> kPlanSteps = {
     {"gyudon", 29}, {"beef_stir_fry", 9}, {"onion_salad", 17}, {"scrambled_egg", 17}, {"tomato_salad", 9}};
 
-struct Kitchen {
-  MotionLibrary library = MotionLibrary::load(kData + "/motion_library.json");
-  Environment environment = Environment::load(kData + "/environments/dual_ur3e.json", library);
-  World world{library, environment};
-  Validator validator{world};
-
-  Targets recipe(const std::string& name) const { return Targets::load(kData + "/recipes/" + name + "/targets.json", library); }
-};
+using Kitchen = test::SampleKitchen;
 
 PlannerSettings mode(PlannerSettings::Mode mode) {
   PlannerSettings settings;
@@ -436,8 +430,7 @@ TEST_CASE("a value that a pour also sets is no stir value: a pour that cooks cou
   // A library with PourCook: tip the held container into one on a machine, its contents cooked on
   // the way. Then "cooked" is set by an action that is also a pour, so the stir windows leave it
   // out. Pan to the stove (2), meat tray picked and poured in cooking (2): 4 steps, not 5.
-  std::ifstream file(kData + "/motion_library.json");
-  nlohmann::json document = nlohmann::json::parse(file);
+  nlohmann::json document = test::read_json(test::motion_library_file());
   document["motions"].push_back(nlohmann::json::parse(R"({
     "name": "PourCook", "description": "pour the held container into one on a machine, cooking what goes in",
     "variables": [{"name": "?object", "type": "container"}, {"name": "?hand", "type": "hand"},
@@ -447,7 +440,7 @@ TEST_CASE("a value that a pour also sets is no stir value: a pour that cooks cou
                {"node": "?to", "require": {"place": "?machine"}}],
     "outputs": [{"contents_of": "?object", "set": {"place": "?to", "status": "cooked"}}]})"));
   const MotionLibrary library = MotionLibrary::parse(document, "motion_library_pour_cook.json");
-  const Environment environment = Environment::load(kData + "/environments/dual_ur3e.json", library);
+  const Environment environment = Environment::load(test::environment_file(), library);
   const World world(library, environment);
   const Targets targets = Targets::parse(nlohmann::json::parse(R"({
     "recipe": "pour_cook", "title": "pour and cook", "scenes": [

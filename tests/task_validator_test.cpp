@@ -1,25 +1,20 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
-#include <fstream>
 
 #include "planner/task/json_input.h"
 #include "planner/task/validator.h"
 #include "src/model/error.h"
+#include "tests/support/project_files.h"
+#include "tests/support/sample_kitchen.h"
+#include "tests/support/scratch.h"
 
 using namespace foonkb;
 using namespace foonkb::task;
 
 namespace {
 
-const std::string kData = std::string(FOONKB_SOURCE_DIR) + "/data";
-
-struct Kitchen {
-  MotionLibrary library = MotionLibrary::load(kData + "/motion_library.json");
-  Environment environment = Environment::load(kData + "/environments/dual_ur3e.json", library);
-  World world{library, environment};
-  Validator validator{world};
-};
+using Kitchen = test::SampleKitchen;
 
 }  // namespace
 
@@ -59,20 +54,13 @@ TEST_CASE("plans round-trip between the JSON and the text form") {
 
 namespace {
 
-std::string scratch_file(const std::string& name, const std::string& text) {
-  std::filesystem::create_directories(FOONKB_TEST_SCRATCH);
-  const std::string path = std::string(FOONKB_TEST_SCRATCH) + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
-
 std::string library_error(const std::string& edit_from, const std::string& edit_to) {
-  std::string text = read_text_file(kData + "/motion_library.json");
+  std::string text = read_text_file(test::motion_library_file());
   const size_t at = text.find(edit_from);
   REQUIRE(at != std::string::npos);
   text.replace(at, edit_from.size(), edit_to);
   try {
-    MotionLibrary::load(scratch_file("library_edit.json", text));
+    MotionLibrary::load(test::write_scratch_file("library_edit.json", text));
   } catch (const Error& error) {
     CHECK(error.kind() == ErrorKind::BadInput);
     return error.what();
@@ -105,8 +93,8 @@ TEST_CASE("library load checks name the entry") {
 }
 
 TEST_CASE("a hand's reach names regions of the kitchen, and absent reaches every region") {
-  const MotionLibrary library = MotionLibrary::load(kData + "/motion_library.json");
-  const std::string file = kData + "/environments/dual_ur3e.json";
+  const MotionLibrary library = MotionLibrary::load(test::motion_library_file());
+  const std::string file = test::environment_file().string();
   nlohmann::json kitchen = parse_json(read_text_file(file), file);
   kitchen["hands"][1]["reaches"] = {"Right storage", "Top shelf"};
   try {
@@ -143,7 +131,7 @@ TEST_CASE("a hand's reach names regions of the kitchen, and absent reaches every
 }
 
 TEST_CASE("a motion added to the library file is validated without code changes") {
-  std::string text = read_text_file(kData + "/motion_library.json");
+  std::string text = read_text_file(test::motion_library_file());
   const std::string stir = R"({"name": "Turn on", "variables": [{"name": "?object", "type": "machine"}, {"name": "?hand", "type": "hand"}],
       "inputs": [{"node": "?hand", "require": {"holding": "empty"}}, {"node": "?object", "require": {"power": "off"}}],
       "outputs": [{"node": "?object", "set": {"power": "on"}}]},
@@ -151,9 +139,9 @@ TEST_CASE("a motion added to the library file is validated without code changes"
   text.replace(text.find(R"({
       "name": "Pick")"), 0, stir);
   text.replace(text.find(R"("attributes": [)") + 15, 0, R"({"name": "power", "values": ["off", "on"]},)");
-  MotionLibrary library = MotionLibrary::load(scratch_file("library_turn_on.json", text));
+  MotionLibrary library = MotionLibrary::load(test::write_scratch_file("library_turn_on.json", text));
   REQUIRE(library.find_motion("turn on"));
-  Environment environment = Environment::load(kData + "/environments/dual_ur3e.json", library);
+  Environment environment = Environment::load(test::environment_file(), library);
   World world(library, environment);
   Validator validator(world);
   Plan plan = parse_plan_text("Turn on | stove | Left hand\n", "t", library);

@@ -2,9 +2,6 @@
 // video ingested offline, ingested again, and inputs it must refuse without touching the database.
 #include <catch2/catch.hpp>
 
-#include <fstream>
-#include <sstream>
-
 #include "planner/task/environment.h"
 #include "planner/task/motion_library.h"
 #include "planner/task/plan.h"
@@ -13,37 +10,32 @@
 #include "src/model/content_hash.h"
 #include "src/model/json_schema.h"
 #include "src/store/store.h"
-#include "tests/store_scratch.h"
+#include "tests/support/commands.h"
+#include "tests/support/database_dump.h"
+#include "tests/support/files.h"
 #include "tests/support/openai_test_server.h"
+#include "tests/support/project_files.h"
+#include "tests/support/scratch.h"
 #include "tests/support/video_fixtures.h"
 
 using namespace foonkb;
+using test::contains;
+using test::read_file;
+using test::read_json;
 
 namespace {
 
-const std::filesystem::path source = FOONKB_SOURCE_DIR;
-const std::string environment_option = "--env '" + (source / "data/environments/dual_ur3e.json").string() + "'";
-
-std::string read_bytes(const std::filesystem::path& file) {
-  std::ifstream input(file, std::ios::binary);
-  std::stringstream buffer;
-  buffer << input.rdbuf();
-  return buffer.str();
-}
-
-nlohmann::json read_json(const std::filesystem::path& file) { return nlohmann::json::parse(read_bytes(file)); }
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+const std::string environment_option = "--env " + test::quoted(test::environment_file().string());
 
 }  // namespace
 
 TEST_CASE("ingest of the sample video: expected targets, a valid plan, units with the video as source, once") {
-  const auto folder = testing::scratch_folder("video_ingest_sample");
-  std::filesystem::copy_file(source / "data/samples/gyudon.mp4", folder / "gyudon.mp4");
+  const auto folder = test::scratch_folder("video_ingest_sample");
+  std::filesystem::copy_file(test::data_file("samples/gyudon.mp4"), folder / "gyudon.mp4");
   CHECK(std::filesystem::file_size(folder / "gyudon.mp4") <= 2u * 1024 * 1024);
-  const nlohmann::json truth = read_json(source / "data/samples/gyudon.truth.json");
+  const nlohmann::json truth = read_json(test::data_file("samples/gyudon.truth.json"));
 
-  const auto first = testing::run_foonkb(folder, "--db kb.db ingest gyudon.mp4 --lang jpn " + environment_option);
+  const auto first = test::run_foonkb(folder, "--db kb.db ingest gyudon.mp4 --lang jpn " + environment_option);
   INFO(first.output);
   REQUIRE(first.exit_code == 0);
   CHECK(contains(first.output, "frames decoded 690"));
@@ -53,16 +45,16 @@ TEST_CASE("ingest of the sample video: expected targets, a valid plan, units wit
   // The work folder: every stage's value, readable on its own.
   const std::filesystem::path work = folder / "gyudon.mp4.foonkb";
   const nlohmann::json scenes = read_json(work / "scenes.json");
-  JsonSchema::load(source / "data/schemas/scenes.schema.json").require_valid(scenes, "scenes.json");
+  JsonSchema::load(test::data_file("schemas/scenes.schema.json")).require_valid(scenes, "scenes.json");
   REQUIRE(scenes["scenes"].size() == truth["scenes"].size());
   for (const auto& scene : scenes["scenes"]) CHECK(std::filesystem::exists(work / scene["grid"].get<std::string>()));
   CHECK(test::targets_by_scene(read_json(work / "targets.json")).dump(1) ==
         test::sorted_expected_targets(truth["expected_targets"]).dump(1));
 
   const auto library = task::MotionLibrary::load(task::default_motion_library_path());
-  const auto environment = task::Environment::load(source / "data/environments/dual_ur3e.json", library);
+  const auto environment = task::Environment::load(test::environment_file(), library);
   const task::World world(library, environment);
-  const task::Plan plan = task::parse_plan_json(read_bytes(work / "plan.json"), "plan.json", library);
+  const task::Plan plan = task::parse_plan_json(read_file(work / "plan.json"), "plan.json", library);
   REQUIRE_FALSE(plan.steps.empty());
   CHECK(task::Validator(world).validate(plan).ok());
   CHECK(std::filesystem::exists(work / "plan.txt"));
@@ -77,7 +69,7 @@ TEST_CASE("ingest of the sample video: expected targets, a valid plan, units wit
     CHECK(recipes[0].path == "gyudon.mp4");
     const auto recipe = store.recipe("gyudon");
     REQUIRE(recipe);
-    CHECK(recipe->source.content_hash == content_hash(read_bytes(folder / "gyudon.mp4")));
+    CHECK(recipe->source.content_hash == content_hash(read_file(folder / "gyudon.mp4")));
     const nlohmann::json details = nlohmann::json::parse(recipe->source.details_json);
     CHECK(details["duration"].get<double>() == Approx(23.0));
     CHECK(details["estimator"] == "lexicon");
@@ -97,29 +89,29 @@ TEST_CASE("ingest of the sample video: expected targets, a valid plan, units wit
     CHECK(store.stats().units > 0);
   }
 
-  const std::string before = testing::database_dump(folder / "kb.db");
-  const auto second = testing::run_foonkb(folder, "--db kb.db ingest gyudon.mp4 --lang jpn " + environment_option);
+  const std::string before = test::database_dump(folder / "kb.db");
+  const auto second = test::run_foonkb(folder, "--db kb.db ingest gyudon.mp4 --lang jpn " + environment_option);
   INFO(second.output);
   CHECK(second.exit_code == 0);
   CHECK(contains(second.output, "already known, nothing added"));
-  CHECK(testing::database_dump(folder / "kb.db") == before);
+  CHECK(test::database_dump(folder / "kb.db") == before);
 }
 
 TEST_CASE("ingest refuses broken videos, non-videos and videos without subtitles, leaving the database unchanged") {
-  const auto folder = testing::scratch_folder("video_ingest_refused");
-  REQUIRE(testing::run_foonkb(folder, "--db kb.db import '" + testing::project_recipe("gyudon").string() + "'")
+  const auto folder = test::scratch_folder("video_ingest_refused");
+  REQUIRE(test::run_foonkb(folder, "--db kb.db import '" + test::project_recipe("gyudon").string() + "'")
               .exit_code == 0);
-  const std::string before = testing::database_dump(folder / "kb.db");
+  const std::string before = test::database_dump(folder / "kb.db");
 
-  const std::string sample = read_bytes(source / "data/samples/gyudon.mp4");
-  testing::write_file(folder / "notes.mp4", "this is a text file, not a video\n");
-  testing::write_file(folder / "truncated.mp4", sample.substr(0, sample.size() * 2 / 5));
+  const std::string sample = read_file(test::data_file("samples/gyudon.mp4"));
+  test::write_file(folder / "notes.mp4", "this is a text file, not a video\n");
+  test::write_file(folder / "truncated.mp4", sample.substr(0, sample.size() * 2 / 5));
   std::string corrupt = sample;
   for (size_t i = 64; i < corrupt.size(); ++i) corrupt[i] = static_cast<char>((i * 7919) & 0xFF);
-  testing::write_file(folder / "corrupt.mp4", corrupt);
-  testing::write_file(folder / "bad.srt", "1\n00:00:01,000 --> 00:00:0x,500\n牛肉を入れる\n");
+  test::write_file(folder / "corrupt.mp4", corrupt);
+  test::write_file(folder / "bad.srt", "1\n00:00:01,000 --> 00:00:0x,500\n牛肉を入れる\n");
   std::filesystem::copy_file(test::generated_video("silent").video, folder / "silent.mp4");
-  std::filesystem::copy_file(source / "data/samples/gyudon.mp4", folder / "gyudon.mp4");
+  std::filesystem::copy_file(test::data_file("samples/gyudon.mp4"), folder / "gyudon.mp4");
 
   struct Case {
     std::string arguments;
@@ -135,19 +127,19 @@ TEST_CASE("ingest refuses broken videos, non-videos and videos without subtitles
       {"gyudon.mp4 --subtitles bad.srt", 2, {"bad.srt:2", "bad end timestamp"}},
   };
   for (const Case& refused : cases) {
-    const auto result = testing::run_foonkb(folder, "--db kb.db ingest " + refused.arguments + " " + environment_option);
+    const auto result = test::run_foonkb(folder, "--db kb.db ingest " + refused.arguments + " " + environment_option);
     INFO(refused.arguments << ":\n" << result.output);
     CHECK(result.exit_code == refused.exit_code);
     for (const std::string& part : refused.message) CHECK(contains(result.output, part));
     // FFmpeg's own log lines stay quiet: "[mov,mp4,... @ 0x...] ...", or "[OPENCV:FFMPEG:16] ..." through OpenCV.
     CHECK_FALSE(contains(result.output, " @ 0x"));
     CHECK_FALSE(contains(result.output, "[OPENCV:FFMPEG"));
-    CHECK(testing::database_dump(folder / "kb.db") == before);
+    CHECK(test::database_dump(folder / "kb.db") == before);
   }
 }
 
 TEST_CASE("ingest with an LLM: the loopback server's targets are planned and merged, the transcript kept") {
-  const auto folder = testing::scratch_folder("video_ingest_llm");
+  const auto folder = test::scratch_folder("video_ingest_llm");
   const auto& video = test::generated_video("english");
   std::filesystem::copy_file(video.video, folder / "english.mp4");
   // Relevant scenes: 3 (cut), 4 (cook), 5 (no subtitle), 6 (pour); the first reply is refused.
@@ -159,7 +151,7 @@ TEST_CASE("ingest with an LLM: the loopback server's targets are planned and mer
   server.enqueue(test::OpenAiTestServer::assistant(R"({"relevant":true,"targets":[{"object":"onion","place":"frying pan"}]})"));
   server.enqueue(test::OpenAiTestServer::assistant(R"({"relevant":false,"targets":[]})"));
 
-  const auto result = testing::run_foonkb(folder, "--db kb.db ingest english.mp4 --subtitles '" + video.srt.string() +
+  const auto result = test::run_foonkb(folder, "--db kb.db ingest english.mp4 --subtitles '" + video.srt.string() +
                                                       "' --llm-url " + server.base_url() + " --model vision-test " +
                                                       environment_option);
   INFO(result.output);

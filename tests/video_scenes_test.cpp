@@ -1,10 +1,11 @@
 #include <catch2/catch.hpp>
 
-#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
 #include "importers/video/video_scenes.h"
 #include "src/model/error.h"
+#include "tests/support/files.h"
+#include "tests/support/scratch.h"
 #include "tests/support/video_fixtures.h"
 
 using namespace foonkb;
@@ -102,7 +103,7 @@ TEST_CASE("a subtitle file gives the same scenes as OCR") {
 
 TEST_CASE("each scene gets a 3x3 key-frame grid with its long side at most 1024 pixels") {
   const auto& video = test::generated_video("english");
-  const auto folder = test::video_scratch_folder("grids");
+  const auto folder = test::scratch_folder("video/grids");
   PreprocessSettings settings;
   settings.subtitle_file = video.srt;
   settings.grid_folder = folder;
@@ -165,25 +166,24 @@ TEST_CASE("a video without subtitles gives scenes and says why there is no subti
 }
 
 TEST_CASE("missing, non-video, corrupt and truncated files") {
-  const auto folder = test::video_scratch_folder("bad_videos");
+  const auto folder = test::scratch_folder("video/bad_videos");
   CHECK(error_of(folder / "missing.mp4").kind() == ErrorKind::NotFound);
 
-  std::ofstream(folder / "notes.mp4") << "this is a text file, not a video\n";
+  test::write_file(folder / "notes.mp4", "this is a text file, not a video\n");
   const Error text = error_of(folder / "notes.mp4");
   CHECK(text.kind() == ErrorKind::BadInput);
   CHECK_THAT(text.what(), Catch::Contains("notes.mp4") && Catch::Contains("not a video"));
 
   // Random bytes after a valid header's first kilobyte: the container cannot be read.
   const auto& good = test::generated_video("english");
-  std::ifstream input(good.video, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(input)), std::istreambuf_iterator<char>());
+  const std::string bytes = test::read_file(good.video);
   std::string corrupt = bytes;
   for (size_t i = 64; i < corrupt.size(); ++i) corrupt[i] = static_cast<char>((i * 7919) & 0xFF);
-  std::ofstream(folder / "corrupt.mp4", std::ios::binary) << corrupt;
+  test::write_file(folder / "corrupt.mp4", corrupt);
   CHECK(error_of(folder / "corrupt.mp4").kind() == ErrorKind::BadInput);
 
   // The first 40% of a file: the frames that are there are read, and a warning says it ended early.
-  std::ofstream(folder / "truncated.mp4", std::ios::binary) << bytes.substr(0, bytes.size() * 2 / 5);
+  test::write_file(folder / "truncated.mp4", bytes.substr(0, bytes.size() * 2 / 5));
   PreprocessSettings settings;
   settings.subtitle_file = good.srt;
   try {

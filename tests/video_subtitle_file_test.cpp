@@ -1,9 +1,9 @@
 #include <catch2/catch.hpp>
 
-#include <fstream>
-
 #include "importers/video/subtitle.h"
 #include "src/model/error.h"
+#include "tests/support/files.h"
+#include "tests/support/scratch.h"
 #include "tests/support/video_fixtures.h"
 
 using namespace foonkb;
@@ -12,9 +12,7 @@ using namespace foonkb::video;
 namespace {
 
 std::filesystem::path write(const std::string& name, const std::string& content) {
-  const auto file = test::video_scratch_folder("subtitle_files_" + name) / name;
-  std::ofstream(file, std::ios::binary) << content;
-  return file;
+  return test::write_file(test::scratch_folder("video/subtitle_files_" + name) / name, content);
 }
 
 // The error a file gives, as "file:line: field: message" text and its line.

@@ -99,6 +99,17 @@ OpenAiTestServer::~OpenAiTestServer() {
   ::close(listener_);
 }
 
+llm::ChatSettings OpenAiTestServer::client_settings() const {
+  llm::ChatSettings settings;
+  settings.base_url = base_url();
+  settings.model = "test-model";
+  settings.initial_backoff = std::chrono::milliseconds(20);
+  settings.max_backoff = std::chrono::milliseconds(200);
+  settings.connect_timeout = std::chrono::milliseconds(2000);
+  settings.total_timeout = std::chrono::milliseconds(5000);
+  return settings;
+}
+
 std::string OpenAiTestServer::base_url() const { return "http://127.0.0.1:" + std::to_string(port_) + "/v1"; }
 
 void OpenAiTestServer::enqueue(Reply reply) {

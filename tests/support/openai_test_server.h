@@ -16,6 +16,8 @@
 #include <utility>
 #include <vector>
 
+#include "planner/llm/chat_client.h"
+
 namespace foonkb::test {
 
 class OpenAiTestServer {
@@ -45,6 +47,9 @@ class OpenAiTestServer {
 
   int port() const { return port_; }
   std::string base_url() const;  // "http://127.0.0.1:<port>/v1"
+  // Settings for a client of this server: model "test-model", retries after 20 ms doubling up to
+  // 200 ms, 2 s to connect and 5 s an attempt, so that a test that goes wrong fails quickly.
+  llm::ChatSettings client_settings() const;
 
   void enqueue(Reply reply);
   std::vector<Request> requests() const;

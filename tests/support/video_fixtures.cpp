@@ -4,22 +4,17 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <fstream>
 #include <functional>
 #include <map>
-#include <sstream>
 #include <stdexcept>
+
+#include "tests/support/files.h"
+#include "tests/support/project_files.h"
+#include "tests/support/scratch.h"
 
 namespace foonkb::test {
 
 namespace {
-
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream input(file, std::ios::binary);
-  std::stringstream buffer;
-  buffer << input.rdbuf();
-  return buffer.str();
-}
 
 void sort_by_object(nlohmann::json& targets) {
   std::sort(targets.begin(), targets.end(), [](const auto& a, const auto& b) { return a["object"] < b["object"]; });
@@ -45,26 +40,16 @@ nlohmann::json sorted_expected_targets(const nlohmann::json& expected_targets) {
   return result;
 }
 
-std::filesystem::path video_scratch_folder(const std::string& name) {
-  const std::filesystem::path folder = std::filesystem::path(FOONKB_TEST_SCRATCH) / "video" / name;
-  std::filesystem::remove_all(folder);
-  std::filesystem::create_directories(folder);
-  return folder;
-}
-
 const GeneratedVideo& generated_video(const std::string& name) {
   static std::map<std::string, GeneratedVideo> made;
   if (auto found = made.find(name); found != made.end()) return found->second;
-  const std::filesystem::path source = FOONKB_SOURCE_DIR;
-  const std::filesystem::path script = source / "scripts" / "make_test_video";
-  const std::filesystem::path spec = source / "tests" / "support" / ("video_" + name + ".spec.json");
+  const std::filesystem::path script = source_file("scripts/make_test_video");
+  const std::filesystem::path spec = source_file("tests/support/video_" + name + ".spec.json");
   // CTest runs every test case as its own process, several at once: the files are named after
   // the spec and script they come from, rendered under a private name and renamed into place, so
   // a video is rendered once per spec and a half-written one is never read.
-  const std::string version = std::to_string(std::hash<std::string>{}(read_text(spec) + read_text(script)) % 1000000007);
-  const std::filesystem::path folder = std::filesystem::path(FOONKB_TEST_SCRATCH) / "video" / "generated";
-  std::filesystem::create_directories(folder);
-  const std::string stem = (folder / (name + "-" + version)).string();
+  const std::string version = std::to_string(std::hash<std::string>{}(read_file(spec) + read_file(script)) % 1000000007);
+  const std::string stem = scratch_path("video/generated/" + name + "-" + version).string();
   GeneratedVideo video{stem + ".mp4", stem + ".srt", stem + ".vtt", {}};
   const std::filesystem::path truth = stem + ".truth.json";
   if (!std::filesystem::exists(truth)) {
@@ -75,7 +60,7 @@ const GeneratedVideo& generated_video(const std::string& name) {
     for (const char* extension : {".mp4", ".srt", ".vtt", ".truth.json"})  // the truth file last: it marks completion
       std::filesystem::rename(partial + extension, stem + extension);
   }
-  video.truth = nlohmann::json::parse(read_text(truth));
+  video.truth = nlohmann::json::parse(read_file(truth));
   return made.emplace(name, std::move(video)).first->second;
 }
 

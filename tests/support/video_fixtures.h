@@ -17,9 +17,6 @@ struct GeneratedVideo {
 // Renders (first call) and returns the video of tests/support/video_<name>.spec.json.
 const GeneratedVideo& generated_video(const std::string& name);
 
-// A fresh empty folder under the scratch folder, for one test.
-std::filesystem::path video_scratch_folder(const std::string& name);
-
 // Targets in the form the truth files' "expected_targets" have: {"scene": n (1-based), "targets":
 // [...]} for every scene with targets, each list sorted by object, so that two can be compared.
 nlohmann::json targets_by_scene(const nlohmann::json& targets_document);

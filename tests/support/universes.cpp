@@ -1,19 +1,13 @@
-// Small in-memory universes for the graph, export and CLI tests, written in the state syntax:
-// an object is "label | state | state", e.g. "bread | sliced | on[plate]"; a leading '*' marks it in motion.
-#pragma once
+#include "tests/support/universes.h"
 
-#include <set>
-#include <string>
-#include <vector>
+#include <stdexcept>
 
 #include "src/graph/state_syntax.h"
-#include "src/graph/task_tree.h"
-#include "src/graph/unit_values.h"
 #include "src/model/identity.h"
 
-namespace foonkb::testing {
+namespace foonkb::test {
 
-inline ObjectNode object(const std::string& text) {
+ObjectNode object(const std::string& text) {
   std::vector<std::string> parts;
   size_t start = 0;
   while (true) {
@@ -28,7 +22,7 @@ inline ObjectNode object(const std::string& text) {
   return node;
 }
 
-inline std::vector<UnitObject> side(const std::vector<std::string>& texts) {
+std::vector<UnitObject> side(const std::vector<std::string>& texts) {
   std::vector<UnitObject> objects;
   for (const std::string& text : texts) {
     const bool moving = !text.empty() && text[0] == '*';
@@ -37,27 +31,35 @@ inline std::vector<UnitObject> side(const std::vector<std::string>& texts) {
   return objects;
 }
 
-inline UnitOccurrence unit(const std::string& motion, const std::vector<std::string>& inputs,
-                           const std::vector<std::string>& outputs) {
+UnitOccurrence unit(const std::string& motion, const std::vector<std::string>& inputs,
+                    const std::vector<std::string>& outputs) {
   return {FunctionalUnit{side(inputs), motion, side(outputs)}};
 }
 
-inline Recipe recipe(const std::string& name, std::vector<UnitOccurrence> units) {
+Recipe recipe(const std::string& name, std::vector<UnitOccurrence> units) {
   Recipe result{Source{.kind = "test", .name = name}, std::move(units)};
   for (size_t i = 0; i < result.units.size(); ++i) result.units[i].span.position = static_cast<int>(i);
   return result;
 }
 
-inline size_t index_of(const Universe& universe, const std::string& text) {
+std::vector<std::string> unit_keys(const Recipe& recipe) {
+  std::vector<std::string> keys;
+  for (const UnitOccurrence& occurrence : recipe.units) {
+    FunctionalUnit unit = occurrence.unit;
+    canonicalize(unit);
+    keys.push_back(unit_key(unit));
+  }
+  return keys;
+}
+
+size_t index_of(const Universe& universe, const std::string& text) {
   const std::string key = object_key(object(text));
   for (size_t i = 0; i < universe.objects.size(); ++i)
     if (object_key(universe.objects[i]) == key) return i;
   throw std::runtime_error("no object " + text);
 }
 
-// An independent check of a tree: replays its units from the kitchen; true when every input is
-// available when its unit runs and the goal is made.
-inline bool executable(const Universe& universe, const std::vector<size_t>& kitchen, const TaskTree& tree) {
+bool executable(const Universe& universe, const std::vector<size_t>& kitchen, const TaskTree& tree) {
   std::set<size_t> available(kitchen.begin(), kitchen.end());
   for (size_t unit : tree.units) {
     for (const UnitEdge& input : universe.units[unit].inputs)
@@ -67,6 +69,6 @@ inline bool executable(const Universe& universe, const std::vector<size_t>& kitc
   return available.count(tree.goal) > 0;
 }
 
-inline std::set<size_t> distinct(const std::vector<size_t>& units) { return {units.begin(), units.end()}; }
+std::set<size_t> distinct(const std::vector<size_t>& units) { return {units.begin(), units.end()}; }
 
-}  // namespace foonkb::testing
+}  // namespace foonkb::test
