@@ -54,7 +54,7 @@ TEST_CASE("validate exits 0 only when every step holds, else 2 naming the failin
 
 TEST_CASE("bad environment, targets and plan files: exit 2 with the file and JSON path, nothing merged") {
   const auto folder = test::scratch_folder("task_cli_bad_input");
-  const std::string kitchen = read(kKitchen), targets = read(kTargets);
+  const std::string kitchen = test::read_file(kKitchen), targets = test::read_file(kTargets);
   // A knowledge base with one plan in it, which no failing command may change.
   REQUIRE(run_foonkb(folder, "--db kb.db plan --env '" + kKitchen + "' --targets '" + kTargets + "' --out first.json").exit_code == 0);
   const std::string before = test::database_dump(folder / "kb.db");
@@ -94,7 +94,7 @@ TEST_CASE("bad environment, targets and plan files: exit 2 with the file and JSO
       CHECK(contains(result.output, file.where));
     }
   }
-  const std::string plan = read(folder / "first.json");
+  const std::string plan = test::read_file(folder / "first.json");
   const std::vector<BadFile> plans = {
       {"plan_not_json.json", plan.substr(0, plan.size() / 2), "plan_not_json.json:"},
       {"plan_schema.json", replaced(plan, R"("motion": "Pick")", R"("motion": 7)"), "plan_schema.json: /steps/0/motion"},

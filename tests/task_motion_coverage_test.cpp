@@ -105,8 +105,8 @@ const std::vector<Instance> kInstances = {
 }  // namespace
 
 TEST_CASE("every motion has a passing instance and every precondition an instance breaking exactly it") {
-  const MotionLibrary library = MotionLibrary::load(test::motion_library_file());
-  const std::string kitchen_file = test::environment_file().string();
+  const MotionLibrary library = MotionLibrary::load(foonkb::test::motion_library_file());
+  const std::string kitchen_file = foonkb::test::environment_file().string();
   const nlohmann::json kitchen = parse_json(read_text_file(kitchen_file), kitchen_file);
   std::set<std::string> passing, broken;
   for (const Instance& instance : kInstances) {
