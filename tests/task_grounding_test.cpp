@@ -12,19 +12,19 @@
 #include "planner/task/json_input.h"
 #include "planner/task/physical_form.h"
 #include "src/model/error.h"
-#include "tests/store_scratch.h"
+#include "tests/support/corpus.h"
+#include "tests/support/project_files.h"
 
 using namespace foonkb;
 using namespace foonkb::task;
 
 namespace {
 
-const std::string kData = std::string(FOONKB_SOURCE_DIR) + "/data";
 
 struct Maps {
-  MotionLibrary library = MotionLibrary::load(kData + "/motion_library.json");
-  GroundingMap grounding = GroundingMap::load(kData + "/grounding.json", library);
-  FormTable forms = FormTable::load(kData + "/forms.json");
+  MotionLibrary library = MotionLibrary::load(test::motion_library_file());
+  GroundingMap grounding = GroundingMap::load(test::data_file("grounding.json"), library);
+  FormTable forms = FormTable::load(test::data_file("forms.json"));
 };
 
 State state(std::string label, std::string related = "", std::vector<std::string> ingredients = {}) {
@@ -41,7 +41,7 @@ struct CorpusLabels {
 
 CorpusLabels corpus_labels(const std::filesystem::path& folder) {
   CorpusLabels labels;
-  for (const auto& file : testing::corpus_files(folder)) {
+  for (const auto& file : test::corpus_files(folder)) {
     const Recipe recipe = read_foon_text(file).recipe;
     for (const UnitOccurrence& occurrence : recipe.units) {
       const std::string where = file.filename().string() + ":" + std::to_string(occurrence.span.line);
@@ -63,11 +63,7 @@ CorpusLabels corpus_labels(const std::filesystem::path& folder) {
 }  // namespace
 
 TEST_CASE("every motion and state label of the corpus has a grounding") {
-  const auto folder = testing::corpus_folder();
-  if (folder.empty()) {
-    WARN("FOON_CORPUS_DIR is not set to the FOON-111 folder: corpus test skipped");
-    return;
-  }
+  const auto folder = test::corpus_folder();
   Maps maps;
   const CorpusLabels labels = corpus_labels(folder);
   REQUIRE(labels.motions.size() > 100);
@@ -88,8 +84,7 @@ TEST_CASE("every motion and state label of the corpus has a grounding") {
 
 // How the corpus's labels are decided; run by name ("[.figures]") to print the figures.
 TEST_CASE("grounding figures over the corpus", "[.figures]") {
-  const auto folder = testing::corpus_folder();
-  REQUIRE_FALSE(folder.empty());
+  const auto folder = test::corpus_folder();
   Maps maps;
   const CorpusLabels labels = corpus_labels(folder);
   // Labels and units: the robot's with today's library, the human's until a planned motion exists, the human's.
@@ -165,7 +160,7 @@ TEST_CASE("motions ground to the library's motions or to the human with the reas
 }
 
 TEST_CASE("a planned motion the library lacks is the human's until the library has it") {
-  MotionLibrary library = MotionLibrary::load(kData + "/motion_library.json");
+  MotionLibrary library = MotionLibrary::load(test::motion_library_file());
   const std::string map = R"({"format": "foonkb-grounding/1",
     "planned_motions": [{"name": "Peel", "description": "peel with a held peeler"}],
     "motions": [{"labels": ["peel"], "robot": "Peel"}, {"labels": ["slice"], "robot": "cut"}],
@@ -185,7 +180,7 @@ TEST_CASE("a planned motion the library lacks is the human's until the library h
 }
 
 TEST_CASE("a map with an unknown robot motion is refused, naming it and its path") {
-  MotionLibrary library = MotionLibrary::load(kData + "/motion_library.json");
+  MotionLibrary library = MotionLibrary::load(test::motion_library_file());
   const std::string map = R"({"format": "foonkb-grounding/1",
     "motions": [{"labels": ["pour"], "robot": "Pour"}, {"labels": ["levitate"], "robot": ["Pick", "Levitate"]}],
     "states": [], "objects": []})";
@@ -201,7 +196,7 @@ TEST_CASE("a map with an unknown robot motion is refused, naming it and its path
 }
 
 TEST_CASE("a map is refused when a label has two decisions or a field is wrong") {
-  MotionLibrary library = MotionLibrary::load(kData + "/motion_library.json");
+  MotionLibrary library = MotionLibrary::load(test::motion_library_file());
   auto error_of = [&](const std::string& map) {
     try {
       GroundingMap::parse(nlohmann::json::parse(map), "g.json", library);
