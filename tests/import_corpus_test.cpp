@@ -8,17 +8,14 @@
 #include "importers/foon_text.h"
 #include "src/model/identity.h"
 #include "src/store/store.h"
-#include "tests/store_scratch.h"
+#include "tests/support/corpus.h"
+#include "tests/support/scratch.h"
 
 using namespace foonkb;
 
 TEST_CASE("every corpus file imports with 1,954 occurrences and one unit skipped") {
-  const auto folder = testing::corpus_folder();
-  if (folder.empty()) {
-    WARN("FOON_CORPUS_DIR is not set to the FOON-111 folder: corpus test skipped");
-    return;
-  }
-  const auto files = testing::corpus_files(folder);
+  const auto folder = test::corpus_folder();
+  const auto files = test::corpus_files(folder);
   REQUIRE(files.size() == 100);
   size_t occurrences = 0, tagged = 0;
   std::vector<std::string> skipped, warnings;
@@ -45,7 +42,7 @@ TEST_CASE("every corpus file imports with 1,954 occurrences and one unit skipped
   CHECK(warned("'1:116'"));
   CHECK(warned("before start"));
 
-  auto store = Store::open(testing::scratch_folder("corpus") / "kb.db");
+  auto store = Store::open(test::scratch_folder("corpus") / "kb.db");
   size_t units_new = 0;
   store.transaction([&] {
     for (const Recipe& recipe : recipes) units_new += store.merge(recipe).units_new;
