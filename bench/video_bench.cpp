@@ -105,7 +105,7 @@ void bench_ocr(const std::filesystem::path& video) {
               ocr.recognitions() ? 1000 * wall / static_cast<double>(ocr.recognitions()) : 0.0, ocr.reuses());
 }
 
-void bench_preprocess(const std::filesystem::path& video, const std::filesystem::path& grids, const video::Lexicon& lexicon) {
+void bench_preprocess(const std::filesystem::path& video, const std::filesystem::path& grids, const Lexicon& lexicon) {
   const double cpu_before = cpu_seconds();
   const auto start = Clock::now();
   const video::VideoScenes scenes = video::preprocess_video(video, preprocess_settings(grids), lexicon);
@@ -119,7 +119,7 @@ void bench_preprocess(const std::filesystem::path& video, const std::filesystem:
 // Peak resident memory of one preprocessing run, in a child process of its own. A forked child
 // starts with its parent's resident pages, so this runs before the other figures grow the parent.
 void bench_memory(const std::filesystem::path& video, int seconds, const std::filesystem::path& grids,
-                  const video::Lexicon& lexicon) {
+                  const Lexicon& lexicon) {
   std::fflush(stdout);
   const pid_t child = fork();
   if (child == 0) {
@@ -149,7 +149,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   const std::filesystem::path grids = folder / "grids";
   std::filesystem::create_directories(grids);
-  const video::Lexicon lexicon = video::Lexicon::load(video::default_lexicon_path());
+  const Lexicon lexicon = Lexicon::load(default_lexicon_path());
   std::vector<std::pair<int, std::filesystem::path>> videos;
   for (int seconds : {30, 60, 120}) videos.emplace_back(seconds, render_video(folder, seconds));
 

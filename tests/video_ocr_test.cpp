@@ -2,7 +2,7 @@
 
 #include <map>
 
-#include "importers/video/text.h"
+#include "src/model/text.h"
 #include "importers/video/video_scenes.h"
 #include "tests/support/video_fixtures.h"
 

@@ -1,9 +1,10 @@
 #include <catch2/catch.hpp>
 
-#include "importers/video/lexicon.h"
+#include "src/model/lexicon.h"
 #include "importers/video/subtitle_merger.h"
-#include "importers/video/text.h"
+#include "src/model/text.h"
 
+using namespace foonkb;
 using namespace foonkb::video;
 
 TEST_CASE("UTF-8 is validated and compared by code point") {

@@ -117,27 +117,14 @@ void classify_scene(Scene& scene, const Lexicon& lexicon, const SceneSettings& s
 }
 
 void to_json(nlohmann::json& json, const Scene& scene) {
-  const auto matches = [](const std::vector<TermMatch>& list) {
-    nlohmann::json array = nlohmann::json::array();
-    for (const TermMatch& match : list)
-      array.push_back({{"name", match.name}, {"synonym", match.synonym}, {"position", match.position}, {"score", match.score}});
-    return array;
-  };
   json = {{"index", scene.index},         {"start", scene.start},     {"end", scene.end},
           {"subtitle", scene.subtitle},   {"kind", scene_kind_name(scene.kind)},
-          {"relevant", scene.relevant},   {"reason", scene.reason},   {"actions", matches(scene.actions)},
-          {"objects", matches(scene.objects)}, {"activity", scene.activity}, {"grid", scene.grid}};
+          {"relevant", scene.relevant},   {"reason", scene.reason},   {"actions", scene.actions},
+          {"objects", scene.objects}, {"activity", scene.activity}, {"grid", scene.grid}};
   if (scene.subtitle_index >= 0) json["subtitle_index"] = scene.subtitle_index;
 }
 
 void from_json(const nlohmann::json& json, Scene& scene) {
-  const auto matches = [](const nlohmann::json& array) {
-    std::vector<TermMatch> list;
-    for (const auto& item : array)
-      list.push_back({item.at("name").get<std::string>(), item.at("synonym").get<std::string>(),
-                      item.at("position").get<size_t>(), item.at("score").get<double>()});
-    return list;
-  };
   scene.index = json.at("index").get<int>();
   scene.start = json.at("start").get<double>();
   scene.end = json.at("end").get<double>();
@@ -149,8 +136,8 @@ void from_json(const nlohmann::json& json, Scene& scene) {
   else throw Error(ErrorKind::BadInput, "unknown scene kind '" + kind + "'", {"", 0, "kind"});
   scene.relevant = json.at("relevant").get<bool>();
   scene.reason = json.value("reason", std::string());
-  scene.actions = matches(json.at("actions"));
-  scene.objects = matches(json.at("objects"));
+  scene.actions = json.at("actions").get<std::vector<TermMatch>>();
+  scene.objects = json.at("objects").get<std::vector<TermMatch>>();
   scene.activity = json.value("activity", 0.0);
   scene.grid = json.value("grid", std::string());
   scene.subtitle_index = json.value("subtitle_index", -1);

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "importers/video/key_frames.h"
-#include "importers/video/lexicon.h"
+#include "src/model/lexicon.h"
 
 namespace foonkb::video {
 

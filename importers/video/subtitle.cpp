@@ -5,7 +5,7 @@
 #include <regex>
 #include <sstream>
 
-#include "importers/video/text.h"
+#include "src/model/text.h"
 #include "src/model/error.h"
 
 namespace foonkb::video {

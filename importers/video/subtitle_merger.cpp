@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "importers/video/text.h"
+#include "src/model/text.h"
 
 namespace foonkb::video {
 

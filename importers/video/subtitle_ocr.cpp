@@ -5,7 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
-#include "importers/video/text.h"
+#include "src/model/text.h"
 #include "src/model/error.h"
 
 namespace foonkb::video {

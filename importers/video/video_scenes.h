@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "importers/video/frames.h"
-#include "importers/video/lexicon.h"
+#include "src/model/lexicon.h"
 #include "importers/video/scenes.h"
 #include "importers/video/subtitle.h"
 #include "importers/video/subtitle_merger.h"

@@ -1,10 +1,10 @@
-#include "importers/video/text.h"
+#include "src/model/text.h"
 
 #include <algorithm>
 #include <cctype>
 #include <numeric>
 
-namespace foonkb::video {
+namespace foonkb {
 
 namespace {
 
@@ -162,4 +162,4 @@ std::vector<std::u32string> tokens(std::string_view text) {
   return result;
 }
 
-}  // namespace foonkb::video
+}  // namespace foonkb

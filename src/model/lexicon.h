@@ -12,11 +12,12 @@
 #pragma once
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
 
-namespace foonkb::video {
+namespace foonkb {
 
 struct LexiconEntry {
   std::string name;    // the canonical action or object name
@@ -31,6 +32,10 @@ struct TermMatch {
   size_t position = 0;  // code-point offset of the match in the comparable subtitle
   double score = 0;     // similarity, 1 for an exact match
 };
+
+// {"name", "synonym", "position", "score"}, as scenes.json holds a scene's matches.
+void to_json(nlohmann::json& json, const TermMatch& match);
+void from_json(const nlohmann::json& json, TermMatch& match);
 
 class Lexicon {
  public:
@@ -53,4 +58,4 @@ class Lexicon {
 // tree's data/lexicon.json.
 std::filesystem::path default_lexicon_path();
 
-}  // namespace foonkb::video
+}  // namespace foonkb

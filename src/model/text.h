@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-namespace foonkb::video {
+namespace foonkb {
 
 // Byte offset of the first invalid UTF-8 sequence, or npos when `text` is valid UTF-8.
 size_t invalid_utf8_offset(std::string_view text);
@@ -35,4 +35,4 @@ double substring_similarity(std::u32string_view pattern, std::u32string_view tex
 // Scoring tokens: words of the comparable form, with every CJK character its own token.
 std::vector<std::u32string> tokens(std::string_view text);
 
-}  // namespace foonkb::video
+}  // namespace foonkb

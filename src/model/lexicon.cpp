@@ -1,4 +1,4 @@
-#include "importers/video/lexicon.h"
+#include "src/model/lexicon.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -6,10 +6,10 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "importers/video/text.h"
+#include "src/model/text.h"
 #include "src/model/error.h"
 
-namespace foonkb::video {
+namespace foonkb {
 
 namespace {
 
@@ -140,10 +140,19 @@ std::filesystem::path default_lexicon_path() {
   return std::filesystem::path(FOONKB_DATA_DIR_DEFAULT) / "lexicon.json";
 }
 
+void to_json(nlohmann::json& json, const TermMatch& match) {
+  json = {{"name", match.name}, {"synonym", match.synonym}, {"position", match.position}, {"score", match.score}};
+}
+
+void from_json(const nlohmann::json& json, TermMatch& match) {
+  match = {json.at("name").get<std::string>(), json.at("synonym").get<std::string>(),
+           json.at("position").get<size_t>(), json.at("score").get<double>()};
+}
+
 const LexiconEntry* Lexicon::find_action(std::string_view name) const {
   for (const LexiconEntry& entry : actions_)
     if (entry.name == name) return &entry;
   return nullptr;
 }
 
-}  // namespace foonkb::video
+}  // namespace foonkb
