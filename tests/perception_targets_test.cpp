@@ -20,7 +20,7 @@ const std::filesystem::path source = FOONKB_SOURCE_DIR;
 struct Kitchen {
   task::MotionLibrary library = task::MotionLibrary::load(task::default_motion_library_path());
   task::Environment environment = task::Environment::load(source / "data/environments/dual_ur3e.json", library);
-  video::Lexicon lexicon = video::Lexicon::load(video::default_lexicon_path());
+  Lexicon lexicon = Lexicon::load(default_lexicon_path());
 };
 
 const Kitchen& kitchen() {
@@ -33,12 +33,15 @@ nlohmann::json read_json(const std::filesystem::path& file) {
   return nlohmann::json::parse(input);
 }
 
-video::VideoScenes sample_scenes(bool ocr, const std::filesystem::path& grids = {}) {
+// The estimators read the scenes in their scenes.json form.
+perception::VideoInput scene_input(const video::VideoScenes& scenes) { return nlohmann::json(scenes).get<perception::VideoInput>(); }
+
+perception::VideoInput sample_scenes(bool ocr, const std::filesystem::path& grids = {}) {
   video::PreprocessSettings settings;
   if (!ocr) settings.subtitle_file = source / "data/samples/gyudon.srt";
   settings.ocr.language = "jpn";
   settings.grid_folder = grids;
-  return video::preprocess_video(source / "data/samples/gyudon.mp4", settings, kitchen().lexicon);
+  return scene_input(video::preprocess_video(source / "data/samples/gyudon.mp4", settings, kitchen().lexicon));
 }
 
 }  // namespace
@@ -78,7 +81,7 @@ TEST_CASE("English subtitles ground too: roles from prepositions") {
   const auto& video = test::generated_video("english");
   video::PreprocessSettings settings;
   settings.subtitle_file = video.srt;
-  const auto scenes = video::preprocess_video(video.video, settings, kitchen().lexicon);
+  const auto scenes = scene_input(video::preprocess_video(video.video, settings, kitchen().lexicon));
   const auto estimated =
       perception::LexiconTargetEstimator(kitchen().lexicon, kitchen().environment).estimate(scenes, "english");
   const nlohmann::json document = estimated.targets.to_json();
@@ -95,7 +98,7 @@ TEST_CASE("LLM target estimation: grid image and subtitles in the request, malfo
   video::PreprocessSettings settings;
   settings.subtitle_file = video.srt;
   settings.grid_folder = folder;
-  const auto scenes = video::preprocess_video(video.video, settings, kitchen().lexicon);
+  const auto scenes = scene_input(video::preprocess_video(video.video, settings, kitchen().lexicon));
   // Relevant scenes: 3 (cut), 4 (cook), 5 (no subtitle), 6 (pour).
   test::OpenAiTestServer server;
   server.enqueue(test::OpenAiTestServer::assistant("Sure! The onion is cut."));  // not JSON: refused

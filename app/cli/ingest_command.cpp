@@ -113,7 +113,7 @@ void run_ingest(const IngestOptions& options, const GlobalOptions& global) {
   const auto library = task::MotionLibrary::load(options.library.empty() ? task::default_motion_library_path()
                                                                           : std::filesystem::path(options.library));
   const auto environment = task::Environment::load(options.environment, library);
-  const auto lexicon = video::Lexicon::load(options.lexicon.empty() ? video::default_lexicon_path()
+  const auto lexicon = Lexicon::load(options.lexicon.empty() ? default_lexicon_path()
                                                                     : std::filesystem::path(options.lexicon));
   std::optional<llm::ChatClient> client;
   if (!options.llm_url.empty() || !options.model.empty() || std::getenv("FOONKB_LLM_URL")) {
@@ -139,7 +139,8 @@ void run_ingest(const IngestOptions& options, const GlobalOptions& global) {
                         std::to_string(at.frames_announced) + ", subtitles " + std::to_string(at.subtitles) +
                         ", scenes " + std::to_string(at.scenes));
       });
-  write_text_file(work / "scenes.json", nlohmann::json(scenes).dump(2) + "\n");
+  const nlohmann::json scenes_document = scenes;
+  write_text_file(work / "scenes.json", scenes_document.dump(2) + "\n");
   size_t relevant = 0;
   for (const video::Scene& scene : scenes.scenes) relevant += scene.relevant ? 1 : 0;
   progress.done("frames decoded " + std::to_string(scenes.frames_decoded) + " (" + seconds_text(scenes.duration) +
@@ -159,19 +160,20 @@ void run_ingest(const IngestOptions& options, const GlobalOptions& global) {
                 {video.string()});
 
   // 2. Target object nodes per scene.
+  const auto scene_input = scenes_document.get<perception::VideoInput>();
   perception::EstimatedTargets estimated;
   if (client) {
     nlohmann::json transcript = nlohmann::json::array();
     perception::LlmTargetEstimator estimator(*client, library, environment, lexicon);
     try {
-      estimated = estimator.estimate(scenes, work, recipe, transcript);
+      estimated = estimator.estimate(scene_input, work, recipe, transcript);
     } catch (...) {
       write_text_file(work / "llm_transcript.json", transcript.dump(2) + "\n");
       throw;
     }
     write_text_file(work / "llm_transcript.json", transcript.dump(2) + "\n");
   } else {
-    estimated = perception::LexiconTargetEstimator(lexicon, environment).estimate(scenes, recipe);
+    estimated = perception::LexiconTargetEstimator(lexicon, environment).estimate(scene_input, recipe);
   }
   for (const std::string& note : estimated.notes) std::cerr << "note: " << note << "\n";
   const std::filesystem::path targets_file = work / "targets.json";

@@ -4,7 +4,7 @@
 #include <map>
 #include <set>
 
-#include "importers/video/text.h"
+#include "src/model/text.h"
 
 namespace foonkb::perception {
 
@@ -23,19 +23,19 @@ bool starts_with(const std::u32string& text, size_t at, std::u32string_view pref
 
 // The role of each mentioned object, from the particle after it (Japanese) or the preposition
 // before it (English). A conjunct ("牛肉と玉ねぎを") takes the role of the next mention.
-std::vector<Role> roles(const std::u32string& text, const std::vector<video::TermMatch>& matches) {
+std::vector<Role> roles(const std::u32string& text, const std::vector<TermMatch>& matches) {
   std::vector<Role> result(matches.size(), Role::Patient);
   std::vector<bool> conjunct(matches.size(), false);
   for (size_t i = 0; i < matches.size(); ++i) {
-    size_t after = matches[i].position + video::comparable(matches[i].synonym).size();
+    size_t after = matches[i].position + comparable(matches[i].synonym).size();
     while (after < text.size() && text[after] == U' ') ++after;
-    if (video::is_cjk(text[matches[i].position])) {
+    if (is_cjk(text[matches[i].position])) {
       // "上に"/"中に" too: OCR sometimes loses the small "の".
       if (starts_with(text, after, U"の上") || starts_with(text, after, U"の中") || starts_with(text, after, U"上に") ||
           starts_with(text, after, U"中に") || starts_with(text, after, U"に") ||
           starts_with(text, after, U"へ") || starts_with(text, after, U"で"))
         result[i] = Role::Destination;
-      else if (starts_with(text, after, U"と") || after >= text.size() || !video::is_cjk(text[after]))
+      else if (starts_with(text, after, U"と") || after >= text.size() || !is_cjk(text[after]))
         conjunct[i] = !starts_with(text, after, U"を");
       continue;
     }
@@ -77,12 +77,12 @@ struct Kitchen {
 
 class SceneGrounding {
  public:
-  SceneGrounding(const video::Lexicon& lexicon, const task::Environment& environment, Kitchen& kitchen,
+  SceneGrounding(const Lexicon& lexicon, const task::Environment& environment, Kitchen& kitchen,
                  std::vector<std::string>& notes, int scene)
       : lexicon_(lexicon), environment_(environment), kitchen_(kitchen), notes_(notes), scene_(scene) {}
 
-  std::vector<task::TargetState> ground(const video::Scene& scene) {
-    const std::u32string text = video::comparable(scene.subtitle);
+  std::vector<task::TargetState> ground(const SceneInput& scene) {
+    const std::u32string text = comparable(scene.subtitle);
     const std::vector<Role> object_roles = roles(text, scene.objects);
     for (size_t i = 0; i < scene.objects.size(); ++i) {
       const task::EnvironmentObject* object = environment_.find_object(scene.objects[i].name);
@@ -92,7 +92,7 @@ class SceneGrounding {
       }
       mentions_.push_back({object, object_roles[i]});
     }
-    for (const video::TermMatch& action : scene.actions) apply(action.name);
+    for (const TermMatch& action : scene.actions) apply(action.name);
     std::vector<task::TargetState> targets;
     for (const std::string& name : touched_) {
       task::TargetState target{name, {}, {}};
@@ -152,7 +152,7 @@ class SceneGrounding {
         if (object->type == "ingredient") names.push_back(object->name);
       return names;
     };
-    const video::LexiconEntry* entry = lexicon_.find_action(action);
+    const LexiconEntry* entry = lexicon_.find_action(action);
     const std::string status = entry ? entry->status : "";
     if (action == "Cut") {
       for (const std::string& name : ingredients()) set_status(name, status);
@@ -206,7 +206,7 @@ class SceneGrounding {
       if (target->type == "machine" && object->type == "container") kitchen_.vessel = object->name;
       // An ingredient goes into the cooking vessel prepared (an onion cut), even if unseen.
       const bool into_vessel = where == kitchen_.vessel;
-      for (const video::LexiconEntry& entry : lexicon_.object_entries()) {
+      for (const LexiconEntry& entry : lexicon_.object_entries()) {
         if (entry.name != object->name || entry.prepared.empty() || !into_vessel) continue;
         const std::string current = kitchen_.status[object->name];
         if (current.empty() || current == "whole" || current == "raw") set_status(object->name, entry.prepared);
@@ -214,7 +214,7 @@ class SceneGrounding {
     }
   }
 
-  const video::Lexicon& lexicon_;
+  const Lexicon& lexicon_;
   const task::Environment& environment_;
   Kitchen& kitchen_;
   std::vector<std::string>& notes_;
@@ -226,19 +226,19 @@ class SceneGrounding {
 
 }  // namespace
 
-LexiconTargetEstimator::LexiconTargetEstimator(const video::Lexicon& lexicon, const task::Environment& environment)
+LexiconTargetEstimator::LexiconTargetEstimator(const Lexicon& lexicon, const task::Environment& environment)
     : lexicon_(lexicon), environment_(environment) {}
 
-EstimatedTargets LexiconTargetEstimator::estimate(const video::VideoScenes& scenes, const std::string& recipe) const {
+EstimatedTargets LexiconTargetEstimator::estimate(const VideoInput& scenes, const std::string& recipe) const {
   EstimatedTargets result;
   result.targets.recipe = recipe;
-  result.targets.video = scenes.video.path;
+  result.targets.video = scenes.video;
   Kitchen kitchen;
   for (const task::EnvironmentObject& object : environment_.objects) {
     kitchen.place[object.name] = object.place;
     kitchen.status[object.name] = task::Environment::attribute(object, "status");
   }
-  for (const video::Scene& scene : scenes.scenes) {
+  for (const SceneInput& scene : scenes.scenes) {
     task::Scene target_scene{scene.subtitle, scene.reason, scene.start, scene.end, scene.relevant, {}};
     if (scene.relevant && !scene.subtitle.empty()) {
       SceneGrounding grounding(lexicon_, environment_, kitchen, result.notes, scene.index);

@@ -11,8 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "importers/video/lexicon.h"
-#include "importers/video/video_scenes.h"
+#include "planner/perception/scene_input.h"
 #include "planner/task/environment.h"
 #include "planner/task/targets.h"
 
@@ -26,13 +25,13 @@ struct EstimatedTargets {
 class LexiconTargetEstimator {
  public:
   // Both must outlive the estimator.
-  LexiconTargetEstimator(const video::Lexicon& lexicon, const task::Environment& environment);
+  LexiconTargetEstimator(const Lexicon& lexicon, const task::Environment& environment);
 
   // One targets scene per video scene, in order; irrelevant scenes carry no targets.
-  EstimatedTargets estimate(const video::VideoScenes& scenes, const std::string& recipe) const;
+  EstimatedTargets estimate(const VideoInput& scenes, const std::string& recipe) const;
 
  private:
-  const video::Lexicon& lexicon_;
+  const Lexicon& lexicon_;
   const task::Environment& environment_;
 };
 

@@ -41,7 +41,7 @@ std::filesystem::path default_llm_targets_schema_path() {
 }
 
 LlmTargetEstimator::LlmTargetEstimator(llm::ChatClient& client, const task::MotionLibrary& library,
-                                       const task::Environment& environment, const video::Lexicon& lexicon,
+                                       const task::Environment& environment, const Lexicon& lexicon,
                                        LlmEstimateSettings settings)
     : client_(client), library_(library), environment_(environment), lexicon_(lexicon), settings_(settings),
       schema_(JsonSchema::load(default_llm_targets_schema_path())) {}
@@ -65,7 +65,7 @@ std::string LlmTargetEstimator::system_prompt() const {
       "object that follows the given schema, nothing else.";
 }
 
-std::string LlmTargetEstimator::user_prompt(const video::VideoScenes& scenes, size_t scene,
+std::string LlmTargetEstimator::user_prompt(const VideoInput& scenes, size_t scene,
                                             const std::vector<task::TargetState>& state_so_far) const {
   std::ostringstream text;
   text << "Allowed actions:\n";
@@ -93,10 +93,10 @@ std::string LlmTargetEstimator::user_prompt(const video::VideoScenes& scenes, si
     for (const std::string& value : status->values) text << " " << value;
     text << "\n";
   }
-  const video::Scene& current_scene = scenes.scenes[scene];
+  const SceneInput& current_scene = scenes.scenes[scene];
   text << "Subtitles:\n";
   for (size_t i = scene > 0 ? scene - 1 : 0; i < scenes.scenes.size() && i <= scene + 1; ++i) {
-    const video::Scene& other = scenes.scenes[i];
+    const SceneInput& other = scenes.scenes[i];
     text << (i == scene ? "- THIS SCENE " : "- scene ") << other.index << " (" << other.start << "-" << other.end
          << " s): " << (other.subtitle.empty() ? "(no subtitle)" : other.subtitle) << "\n";
   }
@@ -158,7 +158,7 @@ std::vector<task::TargetState> LlmTargetEstimator::parse_reply(const std::string
   return targets;
 }
 
-EstimatedTargets LlmTargetEstimator::estimate(const video::VideoScenes& scenes, const std::filesystem::path& grid_folder,
+EstimatedTargets LlmTargetEstimator::estimate(const VideoInput& scenes, const std::filesystem::path& grid_folder,
                                               const std::string& recipe, nlohmann::json& transcript) {
   // The offline estimate is the fallback for scenes the LLM cannot answer well.
   EstimatedTargets result = LexiconTargetEstimator(lexicon_, environment_).estimate(scenes, recipe);
@@ -166,7 +166,7 @@ EstimatedTargets LlmTargetEstimator::estimate(const video::VideoScenes& scenes, 
   std::vector<task::TargetState> state_so_far;
   const llm::ReplyFormat format{"scene_targets", schema_.document(), false};
   for (size_t i = 0; i < scenes.scenes.size(); ++i) {
-    const video::Scene& scene = scenes.scenes[i];
+    const SceneInput& scene = scenes.scenes[i];
     task::Scene& target_scene = result.targets.scenes[i];
     if (!scene.relevant && !settings_.irrelevant_scenes_too) continue;
     llm::ChatRequest request;

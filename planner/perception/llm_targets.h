@@ -31,11 +31,11 @@ class LlmTargetEstimator {
  public:
   // Everything must outlive the estimator.
   LlmTargetEstimator(llm::ChatClient& client, const task::MotionLibrary& library,
-                     const task::Environment& environment, const video::Lexicon& lexicon,
+                     const task::Environment& environment, const Lexicon& lexicon,
                      LlmEstimateSettings settings = {});
 
   // `grid_folder` holds the scenes' grid images. `transcript` receives one entry per exchange.
-  EstimatedTargets estimate(const video::VideoScenes& scenes, const std::filesystem::path& grid_folder,
+  EstimatedTargets estimate(const VideoInput& scenes, const std::filesystem::path& grid_folder,
                             const std::string& recipe, nlohmann::json& transcript);
 
   // Checks one reply text; the targets, or Error(BadInput) with the JSON path of what is wrong.
@@ -43,13 +43,13 @@ class LlmTargetEstimator {
 
  private:
   std::string system_prompt() const;
-  std::string user_prompt(const video::VideoScenes& scenes, size_t scene,
+  std::string user_prompt(const VideoInput& scenes, size_t scene,
                           const std::vector<task::TargetState>& state_so_far) const;
 
   llm::ChatClient& client_;
   const task::MotionLibrary& library_;
   const task::Environment& environment_;
-  const video::Lexicon& lexicon_;
+  const Lexicon& lexicon_;
   LlmEstimateSettings settings_;
   JsonSchema schema_;
 };
