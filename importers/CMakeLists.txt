@@ -1,4 +1,4 @@
-# FOON text and JSON readers (core dependencies only).
-foonkb_layer(foonkb_importers LINK foonkb_core)
+# FOON text and JSON readers (the model only).
+foonkb_layer(foonkb_importers PUBLIC foonkb_model)
 # Subtitle files, video frames, OCR, scenes and key-frame grids (OpenCV, Tesseract).
 add_subdirectory(video)

@@ -15,16 +15,28 @@ target_compile_definitions(foonkb_test_paths INTERFACE
 # library and every area use the same level, since they share one precompiled header.
 set(test_optimization $<$<CONFIG:Release>:-O1>)
 
-# Shared test support (loopback OpenAI server, video fixtures), compiled once for the planner areas.
+# Shared test support (loopback OpenAI server, video fixtures): no layer of its own, so every area
+# may use it.
 file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(foonkb_test_support STATIC ${support_sources})
-target_link_libraries(foonkb_test_support PUBLIC foonkb_layers foonkb_test_paths Catch2::Catch2 PRIVATE foonkb_warnings)
+target_link_libraries(foonkb_test_support PUBLIC nlohmann_json::nlohmann_json foonkb_test_paths Catch2::Catch2
+  PRIVATE foonkb_warnings)
 target_compile_options(foonkb_test_support PRIVATE ${test_optimization})
 # Catch2 and nlohmann/json, precompiled once for every test area.
 foonkb_precompile_headers(foonkb_test_support <catch2/catch.hpp>)
 
-# The knowledge-base areas link only the core and its readers and writers, not the planner layers.
-set(core_areas core store import graph export cli)
+# The layers each area tests, and nothing else (tests/layers checks the includes).
+set(core_layers foonkb_model)
+set(store_layers foonkb_store foonkb_importers)
+set(import_layers foonkb_importers foonkb_store)
+set(graph_layers foonkb_graph foonkb_importers foonkb_store)
+set(export_layers foonkb_exporters foonkb_importers foonkb_store Boost::graph)  # reads GraphML back
+set(cli_layers foonkb_model SQLite::SQLite3)  # runs the binary; checks the database it writes
+set(task_layers foonkb_task)
+set(llm_layers foonkb_llm foonkb_task)
+set(perception_layers foonkb_perception foonkb_video foonkb_llm foonkb_task)
+set(motion_layers foonkb_motion foonkb_task)
+set(video_layers foonkb_video foonkb_task foonkb_store)
 
 foreach(area IN LISTS areas)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}_*_test.cpp)
@@ -32,11 +44,7 @@ foreach(area IN LISTS areas)
     continue()
   endif()
   add_executable(foonkb_${area}_tests ${sources})
-  if(area IN_LIST core_areas)
-    target_link_libraries(foonkb_${area}_tests PRIVATE foonkb_core foonkb_importers foonkb_exporters foonkb_test_paths)
-  else()
-    target_link_libraries(foonkb_${area}_tests PRIVATE foonkb_test_support)
-  endif()
+  target_link_libraries(foonkb_${area}_tests PRIVATE ${${area}_layers} foonkb_test_support)
   target_link_libraries(foonkb_${area}_tests PRIVATE Catch2::Catch2WithMain foonkb_warnings)
   target_compile_options(foonkb_${area}_tests PRIVATE ${test_optimization})
   foonkb_reuse_precompiled_headers(foonkb_${area}_tests FROM foonkb_test_support)
@@ -46,3 +54,4 @@ foreach(area IN LISTS areas)
     EXTRA_ARGS --warn NoTests  # a test whose name no longer matches fails instead of passing empty
     PROPERTIES ENVIRONMENT "OMP_THREAD_LIMIT=1")
 endforeach()
+

@@ -1,16 +1,34 @@
-# The foonkb executable: one source file per command.
-file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(foonkb ${cli_sources})
-target_link_libraries(foonkb PRIVATE foonkb_layers CLI11::CLI11 foonkb_warnings)
-foonkb_precompile_headers(foonkb <CLI/CLI.hpp>)  # the benchmarks reuse it (bench/CMakeLists.txt)
+# The command line: one source file per command. foonkb runs the knowledge-base commands itself
+# and executes a helper beside it, foonkb-<command>, for each command that needs the video, motion
+# or LLM stack (command.h), so that the other commands load none of those libraries.
+add_library(foonkb_cli STATIC command_line.cpp command_files.cpp)
+target_link_libraries(foonkb_cli PUBLIC CLI11::CLI11 PRIVATE foonkb_model foonkb_exporters foonkb_warnings)
+foonkb_precompile_headers(foonkb_cli <CLI/CLI.hpp>)  # the executables and the benchmarks reuse it
 
 # Every command file instantiates the same few hundred CLI11 functions, and at -O3 compiling them
-# is most of each file's time, so the commands compile as two unity sources of about equal cost:
-# the knowledge-base commands and the planner commands. A new command file outside both groups
-# compiles on its own.
-set(knowledge_base_sources main.cpp command_files.cpp import_command.cpp stats_command.cpp
-  recipes_command.cpp show_command.cpp search_command.cpp tree_command.cpp export_command.cpp)
-set(planner_sources plan_command.cpp validate_command.cpp ingest_command.cpp motion_command.cpp)
-set_source_files_properties(${knowledge_base_sources} PROPERTIES UNITY_GROUP knowledge_base)
-set_source_files_properties(${planner_sources} PROPERTIES UNITY_GROUP planner)
+# is most of each file's time, so each executable compiles as unity sources: foonkb's as two of
+# about equal cost, so that neither core waits on the other.
+add_executable(foonkb main.cpp import_command.cpp stats_command.cpp recipes_command.cpp show_command.cpp
+  search_command.cpp tree_command.cpp export_command.cpp validate_command.cpp)
+target_link_libraries(foonkb PRIVATE foonkb_cli foonkb_store foonkb_graph foonkb_importers foonkb_exporters
+  foonkb_task foonkb_model foonkb_warnings)
+set_source_files_properties(main.cpp import_command.cpp stats_command.cpp recipes_command.cpp show_command.cpp
+  PROPERTIES UNITY_GROUP records)
+set_source_files_properties(search_command.cpp tree_command.cpp export_command.cpp validate_command.cpp
+  PROPERTIES UNITY_GROUP retrieval)
 set_target_properties(foonkb PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+foonkb_reuse_precompiled_headers(foonkb FROM foonkb_cli)
+
+# foonkb_helper(<command> LINK <layers...>): foonkb-<command> from <command>_main.cpp and
+# <command>_command.cpp, built whenever foonkb is.
+function(foonkb_helper command)
+  cmake_parse_arguments(PARSE_ARGV 1 HELPER "" "" "LINK")
+  add_executable(foonkb-${command} ${command}_main.cpp ${command}_command.cpp)
+  target_link_libraries(foonkb-${command} PRIVATE foonkb_cli ${HELPER_LINK} foonkb_warnings)
+  set_target_properties(foonkb-${command} PROPERTIES UNITY_BUILD ON)
+  foonkb_reuse_precompiled_headers(foonkb-${command} FROM foonkb_cli)
+  add_dependencies(foonkb foonkb-${command})
+endfunction()
+foonkb_helper(plan LINK foonkb_llm foonkb_task foonkb_store foonkb_model)
+foonkb_helper(ingest LINK foonkb_video foonkb_perception foonkb_llm foonkb_task foonkb_store foonkb_model)
+foonkb_helper(motion LINK foonkb_motion foonkb_task foonkb_model)

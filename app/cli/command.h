@@ -1,10 +1,12 @@
 // The command-line layer: one file per command, each adding its subcommand to the CLI11 app.
-// A command's action throws foonkb::Error on failure; main() maps the error kind to the exit code.
+// A command's action throws foonkb::Error on failure; run_command_line() maps the error kind to
+// the exit code.
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace foonkb::cli {
 
@@ -25,5 +27,20 @@ void add_plan_command(CLI::App& app, const GlobalOptions& options);
 void add_validate_command(CLI::App& app, const GlobalOptions& options);
 void add_ingest_command(CLI::App& app, const GlobalOptions& options);
 void add_motion_command(CLI::App& app, const GlobalOptions& options);
+
+// A command that needs the video, motion or LLM stack runs in its own executable beside foonkb,
+// foonkb-<name>, which foonkb executes git-style: those libraries load only when it runs.
+// foonkb lists it in its help with this summary; the helper gives its subcommand the same one.
+struct HelperCommand {
+  std::string_view name;
+  std::string_view summary;
+};
+inline constexpr HelperCommand helper_commands[] = {
+    {"plan", "Plan a recipe's targets in a kitchen, check it, write and merge it"},
+    {"ingest", "Turn a subtitled cooking video into targets, a validated robot plan and new knowledge"},
+    {"motion", "Plan the arm motions of a task plan (FCL collision model, RRT-Connect, straight lines) and write trajectories"},
+};
+// The summary of a helper command; `name` must be one of helper_commands.
+std::string helper_summary(std::string_view name);
 
 }  // namespace foonkb::cli

@@ -236,8 +236,7 @@ void run_ingest(const IngestOptions& options, const GlobalOptions& global) {
 
 void add_ingest_command(CLI::App& app, const GlobalOptions& options) {
   auto ingest = std::make_shared<IngestOptions>();
-  CLI::App* command = app.add_subcommand(
-      "ingest", "Turn a subtitled cooking video into targets, a validated robot plan and new knowledge");
+  CLI::App* command = app.add_subcommand("ingest", helper_summary("ingest"));
   command->add_option("video", ingest->video, "the cooking video (any format FFmpeg reads)")->required();
   command->add_option("--env", ingest->environment, "environment JSON (e.g. data/environments/dual_ur3e.json)")
       ->required();

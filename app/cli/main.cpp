@@ -1,50 +1,23 @@
-// foonkb: the FOON knowledge base and robot cooking planner.
-#include <cstdlib>
-#include <iostream>
-
-#include "app/cli/command.h"
-#include "src/model/error.h"
-
-namespace foonkb::cli {
-
-std::filesystem::path GlobalOptions::database_path() const {
-  if (!database.empty()) return database;
-  if (const char* from_environment = std::getenv("FOONKB_DB"); from_environment && *from_environment)
-    return from_environment;
-  return "foonkb.db";
-}
-
-}  // namespace foonkb::cli
+// foonkb: the FOON knowledge base and robot cooking planner. The knowledge-base commands run
+// here; a helper command (command.h) runs in its own executable, which this one executes.
+#include "app/cli/command_line.h"
 
 int main(int argc, char** argv) {
-  using namespace foonkb;
-  CLI::App app{"foonkb: a FOON knowledge base and task/motion planner for robot cooking"};
-  app.require_subcommand(1);
-  cli::GlobalOptions options;
-  app.add_option("--db", options.database, "SQLite knowledge base (default $FOONKB_DB or ./foonkb.db)");
-
-  cli::add_import_command(app, options);
-  cli::add_stats_command(app, options);
-  cli::add_recipes_command(app, options);
-  cli::add_show_command(app, options);
-  cli::add_search_command(app, options);
-  cli::add_tree_command(app, options);
-  cli::add_export_command(app, options);
-  cli::add_plan_command(app, options);
-  cli::add_validate_command(app, options);
-  cli::add_ingest_command(app, options);
-  cli::add_motion_command(app, options);
-
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& error) {
-    return app.exit(error) == 0 ? 0 : static_cast<int>(ErrorKind::Usage);
-  } catch (const Error& error) {
-    std::cerr << "foonkb: " << error.what() << "\n";
-    return static_cast<int>(error.kind());
-  } catch (const std::exception& error) {
-    std::cerr << "foonkb: " << error.what() << "\n";
-    return static_cast<int>(ErrorKind::Failed);
-  }
-  return 0;
+  using namespace foonkb::cli;
+  if (const HelperCommand* helper = requested_helper(argc, argv)) return run_helper(*helper, argv);
+  // A helper command is listed in the help at its place; it never runs here.
+  const auto list_helper = [](CLI::App& app, std::string_view name) { app.add_subcommand(std::string(name), helper_summary(name)); };
+  return run_command_line(argc, argv, [&](CLI::App& app, const GlobalOptions& options) {
+    add_import_command(app, options);
+    add_stats_command(app, options);
+    add_recipes_command(app, options);
+    add_show_command(app, options);
+    add_search_command(app, options);
+    add_tree_command(app, options);
+    add_export_command(app, options);
+    list_helper(app, "plan");
+    add_validate_command(app, options);
+    list_helper(app, "ingest");
+    list_helper(app, "motion");
+  });
 }

@@ -88,8 +88,7 @@ void run(const MotionOptions& options) {
 void add_motion_command(CLI::App& app, const GlobalOptions&) {
   auto options = std::make_shared<MotionOptions>();
   options->robot = motion::default_robot_model_path().string();
-  CLI::App* command = app.add_subcommand(
-      "motion", "Plan the arm motions of a task plan (FCL collision model, RRT-Connect, straight lines) and write trajectories");
+  CLI::App* command = app.add_subcommand("motion", helper_summary("motion"));
   command->add_option("--env", options->environment, "environment (kitchen) JSON file")->required();
   command->add_option("--plan", options->plan, "task plan, JSON or text form")->required();
   command->add_option("--out", options->out, "trajectory JSON (ROS JointTrajectory layout) to write");

@@ -179,7 +179,7 @@ void run(const PlanOptions& options, const GlobalOptions& global) {
 
 void add_plan_command(CLI::App& app, const GlobalOptions& global) {
   auto options = std::make_shared<PlanOptions>();
-  CLI::App* command = app.add_subcommand("plan", "Plan a recipe's targets in a kitchen, check it, write and merge it");
+  CLI::App* command = app.add_subcommand("plan", helper_summary("plan"));
   command->add_option("--env", options->environment, "environment JSON (the kitchen)")->required();
   command->add_option("--targets", options->targets, "targets JSON (scenes and target object states)")->required();
   command->add_option("--out", options->out, "plan JSON to write; the text form goes beside it (.txt)")->required();

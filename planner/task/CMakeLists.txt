@@ -1,4 +1,5 @@
-foonkb_layer(foonkb_task LINK foonkb_core)
+# The task planner knows only the model: no store, no graph. The offline search lives in offline/.
+foonkb_layer(foonkb_task FOLDERS . offline PUBLIC foonkb_model)
 
 # The input schemas are part of the formats, so they are built in; the
 # motion library, the grounding map and the forms table stay data files that users edit, found through
@@ -10,8 +11,6 @@ set(schema_files
   ${PROJECT_SOURCE_DIR}/data/schemas/plan.schema.json
   ${PROJECT_SOURCE_DIR}/data/schemas/grounding.schema.json
   ${PROJECT_SOURCE_DIR}/data/schemas/forms.schema.json)
-if(TARGET foonkb_task)
-  foonkb_embed_texts(foonkb_task NAMESPACE foonkb::task::schemas COMMENT "Embedding data/schemas/*.schema.json"
-    INPUTS ${schema_files})
-  target_compile_definitions(foonkb_task PRIVATE FOONKB_DATA_DIR_DEFAULT="${PROJECT_SOURCE_DIR}/data")
-endif()
+foonkb_embed_texts(foonkb_task NAMESPACE foonkb::task::schemas COMMENT "Embedding data/schemas/*.schema.json"
+  INPUTS ${schema_files})
+target_compile_definitions(foonkb_task PRIVATE FOONKB_DATA_DIR_DEFAULT="${PROJECT_SOURCE_DIR}/data")

@@ -1,0 +1,24 @@
+// The command line every foonkb executable shares: the global options, the commands the
+// executable registers, and the exit code of each error kind (1 usage, 2 bad input, 3 not found).
+#pragma once
+
+#include <functional>
+
+#include "app/cli/command.h"
+
+namespace foonkb::cli {
+
+using CommandRegistration = std::function<void(CLI::App& app, const GlobalOptions& options)>;
+
+// Parses argv with the commands `add_commands` registers, runs the chosen one and returns the
+// process's exit code.
+int run_command_line(int argc, char** argv, const CommandRegistration& add_commands);
+
+// The helper command argv names (its first argument that is not a global option), or nullptr.
+const HelperCommand* requested_helper(int argc, char** argv);
+
+// Replaces the process with foonkb-<name> from foonkb's own folder, passing argv unchanged.
+// Returns only on failure, with the exit code after printing why.
+int run_helper(const HelperCommand& helper, char** argv);
+
+}  // namespace foonkb::cli
