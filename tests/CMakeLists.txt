@@ -55,3 +55,8 @@ foreach(area IN LISTS areas)
     PROPERTIES ENVIRONMENT "OMP_THREAD_LIMIT=1")
 endforeach()
 
+# The layers: every #include "..." between folders must be an edge of tests/layers/allowed_edges.txt.
+add_executable(foonkb_layer_check layers/layer_check.cpp)
+target_link_libraries(foonkb_layer_check PRIVATE foonkb_warnings)
+add_test(NAME "layers: every include between folders is an allowed edge"
+  COMMAND foonkb_layer_check ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/layers/allowed_edges.txt)
