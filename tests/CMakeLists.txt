@@ -32,7 +32,7 @@ set(import_layers foonkb_importers foonkb_store)
 set(graph_layers foonkb_graph foonkb_importers foonkb_store)
 set(export_layers foonkb_exporters foonkb_importers foonkb_store Boost::graph)  # reads GraphML back
 set(cli_layers foonkb_model SQLite::SQLite3)  # runs the binary; checks the database it writes
-set(task_layers foonkb_task SQLite::SQLite3)  # and the database the binary writes
+set(task_layers foonkb_task foonkb_importers SQLite::SQLite3)  # recipes to ground; the database the binary writes
 set(llm_layers foonkb_llm foonkb_task SQLite::SQLite3)  # and the database the binary writes
 set(perception_layers foonkb_perception foonkb_video foonkb_llm foonkb_task)
 set(motion_layers foonkb_motion foonkb_task)
