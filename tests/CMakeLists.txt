@@ -24,7 +24,7 @@ set(core_support_sources skip.cpp corpus.cpp project_files.cpp scratch.cpp files
     universes.cpp)
 list(TRANSFORM core_support_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/support/)
 add_library(foonkb_test_core_support STATIC ${core_support_sources})
-target_link_libraries(foonkb_test_core_support PUBLIC foonkb_core foonkb_test_paths Catch2::Catch2 PRIVATE foonkb_warnings)
+target_link_libraries(foonkb_test_core_support PUBLIC foonkb_model foonkb_graph SQLite::SQLite3 foonkb_test_paths Catch2::Catch2 PRIVATE foonkb_warnings)
 # On skip.cpp alone: a definition of the whole target would be baked into the shared precompiled header.
 set_source_files_properties(support/skip.cpp PROPERTIES COMPILE_DEFINITIONS FOONKB_TEST_SKIP_EXIT_CODE=${test_skip_exit_code})
 target_compile_options(foonkb_test_core_support PRIVATE ${test_optimization})
@@ -35,12 +35,25 @@ foonkb_precompile_headers(foonkb_test_core_support <catch2/catch.hpp>)
 file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 list(REMOVE_ITEM support_sources ${core_support_sources})
 add_library(foonkb_test_support STATIC ${support_sources})
-target_link_libraries(foonkb_test_support PUBLIC foonkb_layers foonkb_test_core_support PRIVATE foonkb_warnings)
+target_link_libraries(foonkb_test_support PUBLIC foonkb_task foonkb_llm foonkb_test_core_support PRIVATE foonkb_warnings)
 target_compile_options(foonkb_test_support PRIVATE ${test_optimization})
 foonkb_reuse_precompiled_headers(foonkb_test_support FROM foonkb_test_core_support)
 
-# The knowledge-base areas link only the core and its readers and writers, not the planner layers.
+# The knowledge-base areas use only the core support; the planner areas also the planner fixtures.
 set(core_areas core store import graph export cli)
+
+# The layers each area tests, and nothing else (tests/layers checks the includes).
+set(core_layers foonkb_model)
+set(store_layers foonkb_store foonkb_importers)
+set(import_layers foonkb_importers foonkb_store)
+set(graph_layers foonkb_graph foonkb_importers foonkb_store)
+set(export_layers foonkb_exporters foonkb_importers foonkb_store Boost::graph)  # reads GraphML back
+set(cli_layers foonkb_model SQLite::SQLite3)  # runs the binary; checks the database it writes
+set(task_layers foonkb_task foonkb_importers SQLite::SQLite3)  # recipes to ground; the database the binary writes
+set(llm_layers foonkb_llm foonkb_task SQLite::SQLite3)  # and the database the binary writes
+set(perception_layers foonkb_perception foonkb_video foonkb_llm foonkb_task)
+set(motion_layers foonkb_motion foonkb_task)
+set(video_layers foonkb_video foonkb_task foonkb_store)
 
 foreach(area IN LISTS areas)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}_*_test.cpp)
@@ -48,9 +61,8 @@ foreach(area IN LISTS areas)
     continue()
   endif()
   add_executable(foonkb_${area}_tests ${sources})
-  if(area IN_LIST core_areas)
-    target_link_libraries(foonkb_${area}_tests PRIVATE foonkb_core foonkb_importers foonkb_exporters foonkb_test_core_support)
-  else()
+  target_link_libraries(foonkb_${area}_tests PRIVATE ${${area}_layers} foonkb_test_core_support)
+  if(NOT area IN_LIST core_areas)
     target_link_libraries(foonkb_${area}_tests PRIVATE foonkb_test_support)
   endif()
   target_link_libraries(foonkb_${area}_tests PRIVATE Catch2::Catch2WithMain foonkb_warnings)
@@ -62,3 +74,9 @@ foreach(area IN LISTS areas)
     EXTRA_ARGS --warn NoTests  # a test whose name no longer matches fails instead of passing empty
     PROPERTIES ENVIRONMENT "OMP_THREAD_LIMIT=1" SKIP_RETURN_CODE ${test_skip_exit_code})
 endforeach()
+
+# The layers: every #include "..." between folders must be an edge of tests/layers/allowed_edges.txt.
+add_executable(foonkb_layer_check layers/layer_check.cpp)
+target_link_libraries(foonkb_layer_check PRIVATE foonkb_warnings)
+add_test(NAME "layers: every include between folders is an allowed edge"
+  COMMAND foonkb_layer_check ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/layers/allowed_edges.txt)

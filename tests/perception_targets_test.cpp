@@ -19,7 +19,7 @@ using test::read_json;
 namespace {
 
 struct Kitchen : test::SampleKitchen {
-  video::Lexicon lexicon = video::Lexicon::load(video::default_lexicon_path());
+  Lexicon lexicon = Lexicon::load(default_lexicon_path());
 };
 
 const Kitchen& kitchen() {
@@ -27,12 +27,15 @@ const Kitchen& kitchen() {
   return loaded;
 }
 
-video::VideoScenes sample_scenes(bool ocr, const std::filesystem::path& grids = {}) {
+// The estimators read the scenes in their scenes.json form.
+perception::VideoInput scene_input(const video::VideoScenes& scenes) { return nlohmann::json(scenes).get<perception::VideoInput>(); }
+
+perception::VideoInput sample_scenes(bool ocr, const std::filesystem::path& grids = {}) {
   video::PreprocessSettings settings;
   if (!ocr) settings.subtitle_file = test::data_file("samples/gyudon.srt");
   settings.ocr.language = "jpn";
   settings.grid_folder = grids;
-  return video::preprocess_video(test::data_file("samples/gyudon.mp4"), settings, kitchen().lexicon);
+  return scene_input(video::preprocess_video(test::data_file("samples/gyudon.mp4"), settings, kitchen().lexicon));
 }
 
 }  // namespace
@@ -71,7 +74,7 @@ TEST_CASE("English subtitles ground too: roles from prepositions") {
   const auto& video = test::generated_video("english");
   video::PreprocessSettings settings;
   settings.subtitle_file = video.srt;
-  const auto scenes = video::preprocess_video(video.video, settings, kitchen().lexicon);
+  const auto scenes = scene_input(video::preprocess_video(video.video, settings, kitchen().lexicon));
   const auto estimated =
       perception::LexiconTargetEstimator(kitchen().lexicon, kitchen().environment).estimate(scenes, "english");
   const nlohmann::json document = estimated.targets.to_json();
@@ -88,7 +91,7 @@ TEST_CASE("LLM target estimation: grid image and subtitles in the request, malfo
   video::PreprocessSettings settings;
   settings.subtitle_file = video.srt;
   settings.grid_folder = folder;
-  const auto scenes = video::preprocess_video(video.video, settings, kitchen().lexicon);
+  const auto scenes = scene_input(video::preprocess_video(video.video, settings, kitchen().lexicon));
   // Relevant scenes: 3 (cut), 4 (cook), 5 (no subtitle), 6 (pour).
   test::OpenAiTestServer server;
   server.enqueue(test::OpenAiTestServer::assistant("Sure! The onion is cut."));  // not JSON: refused
