@@ -12,7 +12,7 @@
 #include "planner/motion/trajectory.h"
 #include "planner/task/plan.h"
 #include "app/cli/command.h"
-#include "app/cli/command_files.h"
+#include "app/pipeline/work_files.h"
 #include "src/model/error.h"
 
 namespace foonkb::cli {
@@ -74,11 +74,11 @@ void run(const MotionOptions& options) {
   std::printf("%zu steps planned in %.1f ms; trajectory %.1f s, %zu points\n", motions.steps.size(), total * 1000,
               trajectory.points.empty() ? 0.0 : trajectory.points.back().time, trajectory.points.size());
   if (!options.out.empty()) {
-    write_text_file(options.out, motion::trajectory_to_json(trajectory).dump(1) + "\n");
+    pipeline::write_text_file(options.out, motion::trajectory_to_json(trajectory).dump(1) + "\n");
     std::printf("wrote %s\n", options.out.c_str());
   }
   if (!options.csv.empty()) {
-    write_text_file(options.csv, motion::trajectory_to_csv(trajectory));
+    pipeline::write_text_file(options.csv, motion::trajectory_to_csv(trajectory));
     std::printf("wrote %s\n", options.csv.c_str());
   }
 }

@@ -1,4 +1,4 @@
-#include "app/cli/command_files.h"
+#include "app/pipeline/work_files.h"
 
 #include <array>
 #include <chrono>
@@ -9,7 +9,7 @@
 #include "src/model/content_hash.h"
 #include "src/model/error.h"
 
-namespace foonkb::cli {
+namespace foonkb::pipeline {
 
 void write_text_file(const std::filesystem::path& path, const std::string& text) {
   write_output_file(path, [&](std::ostream& out) { out << text; });
@@ -34,4 +34,4 @@ std::string utc_now_iso8601() {
   return text;
 }
 
-}  // namespace foonkb::cli
+}  // namespace foonkb::pipeline

@@ -1,0 +1,156 @@
+#include "app/pipeline/ingest_video.h"
+
+#include <cstdio>
+
+#include "app/pipeline/plan_delivery.h"
+#include "app/pipeline/work_files.h"
+#include "importers/video/video_scenes.h"
+#include "planner/perception/lexicon_targets.h"
+#include "planner/perception/llm_targets.h"
+#include "planner/task/environment.h"
+#include "planner/task/motion_library.h"
+#include "planner/task/world.h"
+#include "src/model/error.h"
+
+namespace foonkb::pipeline {
+
+namespace {
+
+std::string seconds_text(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f s", seconds);
+  return text;
+}
+
+// " (the first warning)", or nothing: the likely cause when a stage finds nothing to go on with.
+std::string first_warning(const video::VideoScenes& scenes) {
+  return scenes.warnings.empty() ? std::string() : " (" + scenes.warnings.front() + ")";
+}
+
+// The source of the plan's recipe becomes the video: the identity is the video's bytes, so the
+// same video ingested again (whatever estimated or planned it) is a known source.
+void describe_video_source(Source& source, const video::VideoScenes& scenes, const std::filesystem::path& video,
+                           const std::filesystem::path& targets_file, const std::string& estimator,
+                           const task::PlannerOutcome& outcome) {
+  nlohmann::ordered_json details;
+  details["recipe"] = source.name;
+  details["duration"] = scenes.duration;
+  details["fps"] = scenes.video.fps;
+  details["width"] = scenes.video.width;
+  details["height"] = scenes.video.height;
+  details["frames_decoded"] = scenes.frames_decoded;
+  details["subtitles"] = scenes.subtitle_source;
+  details["scenes"] = nlohmann::json::array();
+  for (const video::Scene& scene : scenes.scenes)
+    details["scenes"].push_back({{"index", scene.index}, {"start", scene.start}, {"end", scene.end},
+                                 {"relevant", scene.relevant}, {"subtitle", scene.subtitle}});
+  details["targets"] = targets_file.string();
+  details["estimator"] = estimator;
+  details["planner"] = outcome.planner;
+  details["steps"] = outcome.plan.steps.size();
+  details["time"] = utc_now_iso8601();
+  source.kind = "video";
+  source.path = video.string();
+  source.content_hash = file_content_hash(video);
+  source.details_json = details.dump();
+}
+
+}  // namespace
+
+IngestReport ingest_video(const IngestRequest& request, const std::filesystem::path& database, Progress& progress) {
+  const std::unique_ptr<task::TaskPlanner> planner = make_task_planner(request.planner, request.planner_settings);
+  const std::filesystem::path& video = request.video;
+  const auto library = task::MotionLibrary::load(request.library.empty() ? task::default_motion_library_path()
+                                                                         : request.library);
+  const auto environment = task::Environment::load(request.environment, library);
+  const auto lexicon = video::Lexicon::load(request.lexicon.empty() ? video::default_lexicon_path() : request.lexicon);
+  std::optional<llm::ChatClient> client;
+  if (request.target_llm) client.emplace(*request.target_llm);  // Error(Usage) when the URL or the model is missing
+
+  IngestReport report;
+  report.work = request.work.empty() ? std::filesystem::path(video.string() + ".foonkb") : request.work;
+  std::filesystem::create_directories(report.work);
+  report.recipe = request.recipe.empty() ? video.stem().string() : request.recipe;
+
+  // 1. Frames, subtitles, scenes, grids.
+  video::PreprocessSettings settings;
+  settings.sample_rate = request.fps;
+  settings.ocr.language = request.language;
+  settings.subtitle_file = request.subtitles;
+  settings.grid_folder = report.work;
+  const video::VideoScenes scenes = video::preprocess_video(
+      video, settings, lexicon, [&](const video::PreprocessProgress& at) {
+        progress.update("frames decoded " + std::to_string(at.frames_decoded) + "/" +
+                        std::to_string(at.frames_announced) + ", subtitles " + std::to_string(at.subtitles) +
+                        ", scenes " + std::to_string(at.scenes));
+      });
+  write_text_file(report.work / "scenes.json", nlohmann::json(scenes).dump(2) + "\n");
+  size_t relevant = 0;
+  for (const video::Scene& scene : scenes.scenes) relevant += scene.relevant ? 1 : 0;
+  progress.done("frames decoded " + std::to_string(scenes.frames_decoded) + " (" + seconds_text(scenes.duration) +
+                "), " + std::to_string(scenes.samples) + " sampled, " + std::to_string(scenes.subtitles.size()) +
+                " subtitles (" + scenes.subtitle_source + "), scenes found " + std::to_string(scenes.scenes.size()) +
+                ", " + std::to_string(relevant) + " relevant");
+  for (const std::string& warning : scenes.warnings) progress.done("warning: " + warning);
+  // Knowledge with a video as its source must come from the whole video: a cut-off file would
+  // merge a partial recipe under the hash of its partial bytes.
+  if (scenes.truncated)
+    throw Error(ErrorKind::BadInput, "the video is truncated: " + scenes.warnings.front() + "; nothing merged",
+                {video.string()});
+  if (relevant == 0)
+    throw Error(ErrorKind::BadInput, "no relevant scene: nothing to plan" + first_warning(scenes), {video.string()});
+
+  // 2. Target object nodes per scene.
+  perception::EstimatedTargets estimated;
+  if (client) {
+    nlohmann::json transcript = nlohmann::json::array();
+    perception::LlmTargetEstimator estimator(*client, library, environment, lexicon);
+    try {
+      estimated = estimator.estimate(scenes, report.work, report.recipe, transcript);
+    } catch (...) {
+      write_text_file(report.work / "llm_transcript.json", transcript.dump(2) + "\n");
+      throw;
+    }
+    write_text_file(report.work / "llm_transcript.json", transcript.dump(2) + "\n");
+  } else {
+    estimated = perception::LexiconTargetEstimator(lexicon, environment).estimate(scenes, report.recipe);
+  }
+  for (const std::string& note : estimated.notes) progress.done("note: " + note);
+  const std::filesystem::path targets_file = report.work / "targets.json";
+  write_text_file(targets_file, estimated.targets.to_json().dump(2) + "\n");
+  // Read back through the planner's own reader: the file we hand on passes its schema and checks.
+  const task::Targets targets = task::Targets::load(targets_file, library);
+  report.scenes = targets.scenes.size();
+  for (const task::Scene& scene : targets.scenes) report.targets += scene.targets.size();
+  progress.done("targets " + std::to_string(report.targets) + " object states over " + std::to_string(report.scenes) +
+                " scenes (" + (client ? "LLM " + client->settings().model : std::string("lexicon, offline")) + ")");
+  if (report.targets == 0)
+    throw Error(ErrorKind::BadInput,
+                "no target object state could be estimated from the " + std::to_string(relevant) +
+                    " relevant scenes: nothing to plan or merge" + first_warning(scenes),
+                {video.string()});
+
+  // 3. Plan, check, write, and merge: robot-level FOON units, the video as their source, each unit
+  // spanning its scene.
+  const task::World world(library, environment);
+  progress.update(std::string("planning round 1 (") + planner->name() + " planner)");
+  const task::PlannerOutcome outcome = planner->plan(world, targets);
+  if (!outcome.solved())
+    throw Error(ErrorKind::BadInput, "no plan reaches the video's targets: " + outcome.failure, {targets_file.string()});
+  const std::string estimator = client ? "llm " + client->settings().model : std::string("lexicon");
+  const task::PlanProvenance provenance{targets_file.string(), outcome.planner, outcome.model, utc_now_iso8601()};
+  report.merged = deliver_plan(world, targets, outcome.plan, provenance, PlanFiles::beside(report.work / "plan.json"),
+                               request.merge ? std::optional(database) : std::nullopt,
+                               [&](Source& source) {
+                                 describe_video_source(source, scenes, video, targets_file, estimator, outcome);
+                               })
+                      .merged;
+  report.plan_steps = outcome.plan.steps.size();
+  std::string planned = "planning rounds " + std::to_string(outcome.rounds + 1) + " (" + outcome.planner + "), " +
+                        std::to_string(report.plan_steps) + " steps";
+  for (const std::string& note : outcome.notes) planned += ", " + note;
+  progress.done(planned + "; validator: every step holds");
+  return report;
+}
+
+}  // namespace foonkb::pipeline

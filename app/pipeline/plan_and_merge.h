@@ -1,0 +1,44 @@
+// plan_and_merge: a recipe's targets planned in a kitchen by the chosen task planner, every step
+// checked, the plan written (JSON and its text form beside it) and merged into the knowledge base
+// as robot-level FOON. A plan merged before is a known source and adds nothing.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "app/pipeline/plan_delivery.h"
+#include "app/pipeline/progress.h"
+#include "app/pipeline/task_planners.h"
+#include "planner/task/task_planner.h"
+#include "src/store/store.h"
+
+namespace foonkb::pipeline {
+
+struct PlanRequest {
+  std::filesystem::path environment;  // the kitchen
+  std::filesystem::path targets;      // scenes and their target object states
+  std::filesystem::path out;          // the plan JSON; the text form goes beside it
+  std::filesystem::path library;      // the motion library; empty: default_motion_library_path()
+  std::string planner = "offline";    // a name of task_planner_names()
+  TaskPlannerSettings planner_settings;
+  std::filesystem::path transcript;   // where a planner's transcript goes; empty: beside `out`
+  bool merge = true;                  // false: write the files, leave the knowledge base alone
+};
+
+struct PlanReport {
+  std::string recipe;                // the targets' recipe
+  std::string targets_file;          // as the targets name themselves in errors
+  task::PlannerOutcome outcome;      // the plan and how it got there
+  PlanFiles files;                   // written when the outcome is solved
+  std::optional<std::filesystem::path> transcript;  // written whenever the planner kept one
+  std::optional<MergeReport> merged;                // none: not merged
+};
+
+// The database at `database` is opened only to merge, so a run that fails creates none. When the
+// planner finds no plan the report says why (outcome.status, outcome.failure) and only the
+// transcript is written. Throws Error: Usage for an unknown planner or missing LLM settings,
+// BadInput for a malformed file, Failed when the plan does not hold or a file cannot be written.
+PlanReport plan_and_merge(const PlanRequest& request, const std::filesystem::path& database, Progress& progress);
+
+}  // namespace foonkb::pipeline
