@@ -1,7 +1,7 @@
 # One Catch2 executable per area: tests/<area>_*_test.cpp -> foonkb_<area>_tests.
 # Tests find the binary, the source tree and a scratch folder through these definitions;
 # the FOON corpus comes at run time from $FOON_CORPUS_DIR (tests that need it skip without it).
-set(areas core store import graph export cli task llm perception motion video)
+set(areas core store import graph export cli task llm perception motion video pipeline)
 
 # Where tests find the binary, the source tree and their scratch folder.
 add_library(foonkb_test_paths INTERFACE)
@@ -36,6 +36,9 @@ foreach(area IN LISTS areas)
     target_link_libraries(foonkb_${area}_tests PRIVATE foonkb_core foonkb_importers foonkb_exporters foonkb_test_paths)
   else()
     target_link_libraries(foonkb_${area}_tests PRIVATE foonkb_test_support)
+  endif()
+  if(area STREQUAL pipeline)
+    target_link_libraries(foonkb_${area}_tests PRIVATE foonkb_pipeline)
   endif()
   target_link_libraries(foonkb_${area}_tests PRIVATE Catch2::Catch2WithMain foonkb_warnings)
   target_compile_options(foonkb_${area}_tests PRIVATE ${test_optimization})
