@@ -22,12 +22,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/pipeline/task_planners.h"
 #include "bench/measure.h"
 #include "planner/llm/chat_client.h"
 #include "planner/llm/llm_planner.h"
 #include "planner/task/environment.h"
 #include "planner/task/motion_library.h"
 #include "planner/task/offline_planner.h"
+#include "planner/task/task_planner.h"
 #include "planner/task/validator.h"
 #include "src/model/error.h"
 
@@ -143,27 +145,33 @@ void bench_validator(const task::World& world, const std::vector<Recipe>& recipe
 TableRow bench_llm(const task::World& world, const std::vector<Recipe>& recipes, const BenchOptions& options,
                    bool validate) {
   TableRow row{validate ? "llm" : "llm --no-validate", recipes.size(), 0, 0, 0};
-  llm::ChatClient client(options.chat);
-  llm::LlmPlannerSettings settings;
+  pipeline::TaskPlannerSettings settings;
+  settings.chat = options.chat;
   settings.max_rounds = validate ? options.max_rounds : 1;
   settings.repair = false;
   settings.offline.max_expansions = options.max_expansions;
+  const std::unique_ptr<task::TaskPlanner> planner = pipeline::make_task_planner("llm", settings);
   for (const Recipe& recipe : recipes) {
     const auto start = Clock::now();
+    task::PlannerOutcome outcome;
+    std::string failed;  // the endpoint failed, or the targets do not compile in this kitchen
     try {
-      llm::LlmPlanResult result = llm::LlmPlanner(client, world, recipe.targets, settings).plan();
-      const double elapsed = seconds_since(start);
-      const int replanning = std::max(0, result.report.rounds - 1);
-      std::printf("%-17s %-14s %s, %d rounds, %zu steps, %.1f s%s%s\n", row.planner.c_str(), recipe.name.c_str(),
-                  result.report.solved ? "solved" : "NOT solved", result.report.rounds, result.plan.steps.size(), elapsed,
-                  result.report.solved ? "" : ": ", result.report.failure.c_str());
-      if (result.report.solved) ++row.planned;
-      row.rounds += replanning;
-      row.seconds += elapsed;
+      outcome = planner->plan(world, recipe.targets);
+      if (outcome.status == task::PlanStatus::EndpointFailed) failed = outcome.failure;
     } catch (const Error& error) {
-      row.seconds += seconds_since(start);
-      std::printf("%-17s %-14s failed: %s\n", row.planner.c_str(), recipe.name.c_str(), error.what());
+      failed = error.what();
     }
+    const double elapsed = seconds_since(start);
+    row.seconds += elapsed;
+    if (!failed.empty()) {
+      std::printf("%-17s %-14s failed: %s\n", row.planner.c_str(), recipe.name.c_str(), failed.c_str());
+      continue;
+    }
+    std::printf("%-17s %-14s %s, %zu rounds, %zu steps, %.1f s%s%s\n", row.planner.c_str(), recipe.name.c_str(),
+                outcome.solved() ? "solved" : "NOT solved", outcome.rounds + 1, outcome.plan.steps.size(), elapsed,
+                outcome.solved() ? "" : ": ", outcome.failure.c_str());
+    if (outcome.solved()) ++row.planned;
+    row.rounds += static_cast<double>(outcome.rounds);
   }
   return row;
 }
