@@ -2,7 +2,7 @@
 # Each links the layers it measures, and nothing else.
 set(import_bench_layers foonkb_importers foonkb_store)
 set(motion_bench_layers foonkb_motion foonkb_task foonkb_store)
-set(plan_bench_layers foonkb_llm foonkb_task)
+set(plan_bench_layers foonkb_pipeline foonkb_llm foonkb_task)
 set(retrieval_bench_layers foonkb_graph foonkb_importers foonkb_store)
 set(store_ceiling_layers foonkb_store)
 set(video_bench_layers foonkb_video)

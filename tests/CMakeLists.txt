@@ -1,7 +1,7 @@
 # One Catch2 executable per area: tests/<area>_*_test.cpp -> foonkb_<area>_tests.
 # Tests find the binary, the source tree and a scratch folder through these definitions;
 # the FOON corpus comes at run time from $FOON_CORPUS_DIR (tests that need it skip without it, and fail under CI=true).
-set(areas core store import graph export cli task llm perception motion video)
+set(areas core store import graph export cli task llm perception motion video pipeline)
 
 # Where tests find the binary, the source tree and their scratch folder.
 add_library(foonkb_test_paths INTERFACE)
@@ -54,6 +54,7 @@ set(llm_layers foonkb_llm foonkb_task SQLite::SQLite3)  # and the database the b
 set(perception_layers foonkb_perception foonkb_video foonkb_llm foonkb_task)
 set(motion_layers foonkb_motion foonkb_task)
 set(video_layers foonkb_video foonkb_task foonkb_store)
+set(pipeline_layers foonkb_pipeline foonkb_task foonkb_store)
 
 foreach(area IN LISTS areas)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}_*_test.cpp)

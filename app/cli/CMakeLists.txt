@@ -1,7 +1,7 @@
 # The command line: one source file per command. foonkb runs the knowledge-base commands itself
 # and executes a helper beside it, foonkb-<command>, for each command that needs the video, motion
 # or LLM stack (command.h), so that the other commands load none of those libraries.
-add_library(foonkb_cli STATIC command_line.cpp command_files.cpp)
+add_library(foonkb_cli STATIC command_line.cpp terminal_progress.cpp)
 target_link_libraries(foonkb_cli PUBLIC CLI11::CLI11 PRIVATE foonkb_model foonkb_exporters foonkb_warnings)
 foonkb_precompile_headers(foonkb_cli <CLI/CLI.hpp>)  # the executables and the benchmarks reuse it
 
@@ -29,6 +29,6 @@ function(foonkb_helper command)
   foonkb_reuse_precompiled_headers(foonkb-${command} FROM foonkb_cli)
   add_dependencies(foonkb foonkb-${command})
 endfunction()
-foonkb_helper(plan LINK foonkb_llm foonkb_task foonkb_store foonkb_model)
-foonkb_helper(ingest LINK foonkb_video foonkb_perception foonkb_llm foonkb_task foonkb_store foonkb_model)
-foonkb_helper(motion LINK foonkb_motion foonkb_task foonkb_model)
+foonkb_helper(plan LINK foonkb_pipeline foonkb_llm foonkb_task foonkb_store foonkb_model)
+foonkb_helper(ingest LINK foonkb_pipeline foonkb_video foonkb_perception foonkb_llm foonkb_task foonkb_store foonkb_model)
+foonkb_helper(motion LINK foonkb_pipeline foonkb_motion foonkb_task foonkb_model)
