@@ -58,7 +58,7 @@ const KitchenObject& KitchenLayout::solid(const std::string& name) const {
 double KitchenLayout::support_height(const std::string& place) const {
   if (const KitchenRegion* region = find_region(place)) return region->center.z() + region->size.z() / 2;
   const KitchenObject& object = solid(place);
-  if (object.type == "container") return object.bottom().z() + kContainerFloor;
+  if (object.kind == task::EntityKind::Container) return object.bottom().z() + kContainerFloor;
   return object.top();
 }
 
@@ -66,7 +66,7 @@ bool KitchenLayout::is_fixed_body(const KitchenObject& object) const {
   if (!object.has_geometry) return false;
   if (find_region(object.place)) return true;
   const KitchenObject* support = find(object.place);
-  return support && support->type == "machine";
+  return support && support->kind == task::EntityKind::Machine;
 }
 
 void KitchenLayout::move(const std::string& name, const Eigen::Isometry3d& new_pose) {
@@ -102,7 +102,7 @@ KitchenLayout KitchenLayout::from_environment(const task::Environment& environme
   for (const task::EnvironmentObject& source : environment.objects) {
     KitchenObject object;
     object.name = source.name;
-    object.type = source.type;
+    object.kind = source.kind;
     object.place = source.place;
     if (source.geometry.shape == task::Geometry::Shape::Box) {
       object.shape = Shape::box(vector(source.geometry.size));
@@ -150,7 +150,7 @@ KitchenLayout KitchenLayout::from_environment(const task::Environment& environme
       KitchenObject& object = kitchen.objects[i];
       const KitchenObject* support = kitchen.find(object.place);
       if (!object.has_geometry || environment.objects[i].position || !support || !support->has_geometry) continue;
-      if (support->type == "container") {
+      if (support->kind == task::EntityKind::Container) {
         kitchen.put_inside(object.name, support->name);
       } else {
         object.pose = support->pose;

@@ -293,7 +293,7 @@ StepMotion StepPlanner::plan(const task::Motion& library_motion, const task::Pla
       manipulation.allowed = {{gripper, object.name}};
       // Lifted out of a container it rests in, it slides along the container's walls and floor.
       const KitchenObject* container = kitchen.find(object.place);
-      if (container && container->type == "container") manipulation.allowed.push_back({object.name, container->name});
+      if (container && container->kind == task::EntityKind::Container) manipulation.allowed.push_back({object.name, container->name});
       manipulation.attach = object.name;
       break;
     }
@@ -312,7 +312,7 @@ StepMotion StepPlanner::plan(const task::Motion& library_motion, const task::Pla
         Eigen::Vector3d spot = support.pose.translation();
         spot.z() = kitchen.support_height(location);
         bottoms.push_back(spot);
-        manipulation.release_into_container = support.type == "container";
+        manipulation.release_into_container = support.kind == task::EntityKind::Container;
         if (manipulation.release_into_container) manipulation.allowed.push_back({object.name, support.name});
       }
       manipulation.targets = place_targets(object, bottoms, poses);

@@ -129,7 +129,7 @@ std::vector<task::TargetState> LlmTargetEstimator::parse_reply(const std::string
       const auto* region = environment_.find_region(place);
       const auto* holder = environment_.find_object(place);
       const auto* hand = environment_.find_hand(place);
-      if (!region && !hand && !(holder && (holder->type == "container" || holder->type == "machine")))
+      if (!region && !hand && !(holder && (holder->kind == task::EntityKind::Container || holder->kind == task::EntityKind::Machine)))
         throw Error(ErrorKind::BadInput, "'" + place + "' is not a region, hand, container or machine of the kitchen",
                     {"LLM reply", 0, path + "/place"});
       target.attributes.emplace_back("place", region ? region->name : hand ? hand->name : holder->name);
@@ -167,7 +167,7 @@ EstimatedTargets LlmTargetEstimator::estimate(const VideoInput& scenes, const st
   const llm::ReplyFormat format{"scene_targets", schema_.document(), false};
   for (size_t i = 0; i < scenes.scenes.size(); ++i) {
     const SceneInput& scene = scenes.scenes[i];
-    task::Scene& target_scene = result.targets.scenes[i];
+    task::TargetScene& target_scene = result.targets.scenes[i];
     if (!scene.relevant && !settings_.irrelevant_scenes_too) continue;
     llm::ChatRequest request;
     request.messages.push_back(llm::ChatMessage::system(system_prompt()));

@@ -6,17 +6,6 @@
 #include "src/model/identity.h"
 
 namespace foonkb::task {
-namespace {
-
-EntityKind object_kind(const std::string& type) {
-  if (type == "ingredient") return EntityKind::Ingredient;
-  if (type == "container") return EntityKind::Container;
-  if (type == "tool") return EntityKind::Tool;
-  return EntityKind::Machine;
-}
-
-}  // namespace
-
 World::World(const MotionLibrary& library, const Environment& environment)
     : library_(&library), environment_(&environment), uses_{""} {
   auto add = [&](const std::string& name, EntityKind kind, uint16_t use) {
@@ -34,7 +23,7 @@ World::World(const MotionLibrary& library, const Environment& environment)
   for (const Region& region : environment.regions) add(region.name, EntityKind::Region, 0);
   first_object_ = static_cast<EntityId>(entities_.size());
   for (const EnvironmentObject& object : environment.objects)
-    add(object.name, object_kind(object.type), intern_use(object.use));
+    add(object.name, object.kind, intern_use(object.use));
   if (entities_.size() >= kNoEntity) throw Error(ErrorKind::BadInput, "too many things in the kitchen", {environment.file});
 
   reach_.assign(environment.hands.size() * entities_.size(), false);
@@ -113,7 +102,7 @@ World::World(const MotionLibrary& library, const Environment& environment)
           result.literal = *id;
           break;
         }
-        case AttributeCode::Type: result.literal = static_cast<uint16_t>(object_kind(text)); break;
+        case AttributeCode::Type: result.literal = static_cast<uint16_t>(parse_object_kind(text).value_or(EntityKind::Machine)); break;
         case AttributeCode::Use: result.literal = intern_use(text); break;
         case AttributeCode::Declared: {
           const auto& values = attributes[declared].values;
@@ -165,26 +154,26 @@ const std::string& World::value_name(size_t declared, uint16_t value) const {
   return library_->attributes()[declared].values[value];
 }
 
-EntityId World::holding(const State& state, EntityId hand) const {
+EntityId World::holding(const WorldState& state, EntityId hand) const {
   for (size_t o = 0, n = object_count(); o < n; ++o)
     if (state.values[o * stride_] == hand) return static_cast<EntityId>(first_object_ + o);
   return kNoEntity;
 }
 
-std::vector<EntityId> World::contents(const State& state, EntityId holder) const {
+std::vector<EntityId> World::contents(const WorldState& state, EntityId holder) const {
   std::vector<EntityId> result;
   for (size_t o = 0, n = object_count(); o < n; ++o)
     if (state.values[o * stride_] == holder) result.push_back(static_cast<EntityId>(first_object_ + o));
   return result;
 }
 
-EntityId World::region_of(const State& state, EntityId thing) const {
+EntityId World::region_of(const WorldState& state, EntityId thing) const {
   // Bounded by the object count: a plan may nest containers into a cycle (bowl in pan in bowl).
   for (size_t depth = 0; is_object(thing) && depth <= object_count(); ++depth) thing = place(state, thing);
   return thing != kNoEntity && entities_[thing].kind == EntityKind::Region ? thing : kNoEntity;
 }
 
-bool World::condition_holds(const State& state, const Action& action, const CompiledCondition& condition) const {
+bool World::condition_holds(const WorldState& state, const Action& action, const CompiledCondition& condition) const {
   const EntityId node = action.binding[condition.variable];
   auto operand = [&](const CompiledOperand& item) -> uint16_t {
     return item.variable >= 0 ? action.binding[item.variable] : item.literal;
@@ -224,13 +213,13 @@ bool World::condition_holds(const State& state, const Action& action, const Comp
   return false;
 }
 
-bool World::holds(const State& state, const Action& action) const {
+bool World::holds(const WorldState& state, const Action& action) const {
   for (const CompiledCondition& condition : motions_[action.motion].conditions)
     if (!condition_holds(state, action, condition)) return false;
   return true;
 }
 
-void World::apply(const State& before, const Action& action, State& after) const {
+void World::apply(const WorldState& before, const Action& action, WorldState& after) const {
   for (const CompiledEffect& effect : motions_[action.motion].effects) {
     const uint16_t value = effect.value.variable >= 0 ? action.binding[effect.value.variable] : effect.value.literal;
     const size_t offset = effect.attribute == AttributeCode::Place ? 0 : 1 + effect.declared;
