@@ -67,7 +67,7 @@ void bench_universe(const std::vector<Recipe>& corpus, size_t copies, size_t sam
   const UniverseGraph graph(universe);
   const double graph_build = seconds_since(start);
   start = Clock::now();
-  const Kitchen kitchen = Kitchen::recipe_starts(graph);
+  const AvailableObjects kitchen = AvailableObjects::recipe_starts(graph);
   const double kitchen_build = seconds_since(start);
   std::printf("%s universe load: %zu units, %zu object nodes, %zu recipes in %.3f s\n", name.c_str(),
               universe.units.size(), universe.objects.size(), universe.recipes.size(), load);

@@ -36,7 +36,7 @@ TEST_CASE("the peanut butter and jelly recipe alone: its four units, in its orde
   REQUIRE(universe.recipes.size() == 1);
   REQUIRE(universe.recipes[0].units.size() == 4);
   const UniverseGraph graph(universe);
-  const Kitchen kitchen = Kitchen::recipe_starts(graph);
+  const AvailableObjects kitchen = AvailableObjects::recipe_starts(graph);
   std::vector<std::string> starts;
   for (size_t object : kitchen.objects()) starts.push_back(object_text(universe.objects[object]));
   std::sort(starts.begin(), starts.end());
@@ -71,7 +71,7 @@ TEST_CASE("every tagged final product of the corpus: both strategies give an exe
   }
   const Universe universe = import_universe("corpus-retrieval", corpus_files(folder));
   const UniverseGraph graph(universe);
-  const Kitchen kitchen = Kitchen::recipe_starts(graph);
+  const AvailableObjects kitchen = AvailableObjects::recipe_starts(graph);
   const auto greedy = make_retrieval_strategy("greedy"), optimal = make_retrieval_strategy("optimal");
   size_t goals = 0, smaller = 0, recipe_shorter = 0, greedy_units = 0, optimal_units = 0;
   std::vector<double> optimal_costs;

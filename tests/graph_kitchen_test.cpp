@@ -2,7 +2,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "src/graph/kitchen.h"
+#include "src/graph/available_objects.h"
 #include "src/graph/state_syntax.h"
 #include "src/graph/unit_costs.h"
 #include "src/model/error.h"
@@ -118,7 +118,7 @@ TEST_CASE("the default kitchen is what each recipe uses before it makes it") {
   universe.recipes.push_back(two);
 
   const UniverseGraph graph(universe);
-  const Kitchen kitchen = Kitchen::recipe_starts(graph);
+  const AvailableObjects kitchen = AvailableObjects::recipe_starts(graph);
   std::vector<std::string> starts;
   for (size_t object : kitchen.objects()) starts.push_back(object_text(universe.objects[object]));
   std::sort(starts.begin(), starts.end());
@@ -128,7 +128,7 @@ TEST_CASE("the default kitchen is what each recipe uses before it makes it") {
 TEST_CASE("kitchen items the universe does not hold are kept as unknown") {
   const Universe universe = universe_of(recipe("r", {unit("cut", {"bread"}, {"bread | sliced"})}));
   const UniverseGraph graph(universe);
-  const Kitchen kitchen(graph, {object("bread"), object("bread | toasted")});
+  const AvailableObjects kitchen(graph, {object("bread"), object("bread | toasted")});
   CHECK(kitchen.objects() == std::vector<size_t>{index_of(universe, "bread")});
   REQUIRE(kitchen.unknown().size() == 1);
   CHECK(object_text(kitchen.unknown()[0]) == "bread toasted");

@@ -14,10 +14,10 @@ using namespace foonkb::testing;
 
 namespace {
 
-Kitchen kitchen_of(const UniverseGraph& graph, const std::vector<std::string>& items) {
+AvailableObjects kitchen_of(const UniverseGraph& graph, const std::vector<std::string>& items) {
   std::vector<ObjectNode> nodes;
   for (const std::string& item : items) nodes.push_back(object(item));
-  return Kitchen(graph, nodes);
+  return AvailableObjects(graph, nodes);
 }
 
 }  // namespace
@@ -31,7 +31,7 @@ TEST_CASE("least costs: tree cost sums the inputs, the lower bound takes the lar
       unit("pour", {"dressing | in[jar]"}, {"salad | dressed"}),
   }));
   const UniverseGraph graph(universe);
-  const Kitchen kitchen = kitchen_of(graph, {"tomato | whole", "knife | clean"});
+  const AvailableObjects kitchen = kitchen_of(graph, {"tomato | whole", "knife | clean"});
   const LeastCosts least(graph, kitchen, UnitCosts());
   const size_t salad = index_of(universe, "salad"), sliced = index_of(universe, "tomato | sliced");
   CHECK(least.tree_cost(index_of(universe, "tomato | whole")) == 0);
@@ -57,7 +57,7 @@ TEST_CASE("least costs follow the cost table: an expensive motion loses to a lon
       unit("mix", {"y"}, {"goal"}),
   }));
   const UniverseGraph graph(universe);
-  const Kitchen kitchen = kitchen_of(graph, {"x", "z"});
+  const AvailableObjects kitchen = kitchen_of(graph, {"x", "z"});
   const size_t goal = index_of(universe, "goal");
   CHECK(LeastCosts(graph, kitchen, UnitCosts()).producer(goal) == 0);
   const std::filesystem::path path = std::filesystem::path(FOONKB_TEST_SCRATCH) / "least_costs.json";
@@ -88,7 +88,7 @@ TEST_CASE("optimal retrieval gives the same tree with a shared table as with its
   const UniverseGraph graph(universe);
   std::vector<std::string> items{"whisk"};
   for (int copy = 0; copy < 20; ++copy) items.push_back("milk " + std::to_string(copy));
-  const Kitchen kitchen = kitchen_of(graph, items);
+  const AvailableObjects kitchen = kitchen_of(graph, items);
   const UnitCosts costs;
   const LeastCosts least(graph, kitchen, costs);
   const auto optimal = make_retrieval_strategy("optimal");

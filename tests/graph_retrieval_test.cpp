@@ -41,7 +41,7 @@ TaskTree retrieve(const Universe& universe, const std::vector<std::string>& kitc
   const UniverseGraph graph(universe);
   std::vector<ObjectNode> items;
   for (const std::string& item : kitchen_items) items.push_back(object(item));
-  const Kitchen kitchen(graph, items);
+  const AvailableObjects kitchen(graph, items);
   return retrieve_task_tree(graph, kitchen, costs, Goal{object(goal)}, *make_retrieval_strategy(strategy));
 }
 

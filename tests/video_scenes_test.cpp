@@ -24,7 +24,7 @@ VideoScenes read_video(const std::filesystem::path& video, PreprocessSettings se
 void check_scenes_match_truth(const VideoScenes& scenes, const nlohmann::json& truth) {
   REQUIRE(scenes.scenes.size() == truth["scenes"].size());
   for (size_t i = 0; i < scenes.scenes.size(); ++i) {
-    const Scene& scene = scenes.scenes[i];
+    const VideoScene& scene = scenes.scenes[i];
     const auto& expected = truth["scenes"][i];
     INFO("scene " << scene.index << " '" << scene.subtitle << "': " << scene.reason);
     CHECK(std::abs(scene.start - expected["start"].get<double>()) <= scenes.sample_step + 1e-6);
@@ -107,7 +107,7 @@ TEST_CASE("each scene gets a 3x3 key-frame grid with its long side at most 1024 
   settings.subtitle_file = video.srt;
   settings.grid_folder = folder;
   const VideoScenes scenes = read_video(video.video, settings);
-  for (const Scene& scene : scenes.scenes) {
+  for (const VideoScene& scene : scenes.scenes) {
     REQUIRE_FALSE(scene.grid.empty());
     const cv::Mat grid = cv::imread((folder / scene.grid).string());
     REQUIRE_FALSE(grid.empty());

@@ -85,7 +85,7 @@ Recipe video_recipe(const task::World& world, const task::Plan& plan, const task
   details["frames_decoded"] = scenes.frames_decoded;
   details["subtitles"] = scenes.subtitle_source;
   details["scenes"] = nlohmann::json::array();
-  for (const video::Scene& scene : scenes.scenes)
+  for (const video::VideoScene& scene : scenes.scenes)
     details["scenes"].push_back({{"index", scene.index}, {"start", scene.start}, {"end", scene.end},
                                  {"relevant", scene.relevant}, {"subtitle", scene.subtitle}});
   details["targets"] = targets_file.string();
@@ -141,7 +141,7 @@ void run_ingest(const IngestOptions& options, const GlobalOptions& global) {
       });
   write_text_file(work / "scenes.json", nlohmann::json(scenes).dump(2) + "\n");
   size_t relevant = 0;
-  for (const video::Scene& scene : scenes.scenes) relevant += scene.relevant ? 1 : 0;
+  for (const video::VideoScene& scene : scenes.scenes) relevant += scene.relevant ? 1 : 0;
   progress.done("frames decoded " + std::to_string(scenes.frames_decoded) + " (" + seconds_text(scenes.duration) +
                 "), " + std::to_string(scenes.samples) + " sampled, " + std::to_string(scenes.subtitles.size()) +
                 " subtitles (" + scenes.subtitle_source + "), scenes found " + std::to_string(scenes.scenes.size()) +

@@ -44,7 +44,7 @@ std::string side_text(const Universe& universe, const std::vector<UnitEdge>& sid
   return text;
 }
 
-void print_tree(std::ostream& out, const Universe& universe, const Kitchen& kitchen, bool default_kitchen,
+void print_tree(std::ostream& out, const Universe& universe, const AvailableObjects& kitchen, bool default_kitchen,
                 const Goal& goal, const TaskTree& tree) {
   out << "goal: " << object_text(goal.node) << " (level " << static_cast<int>(goal.level) << ")\n"
       << "makes: " << object_text(universe.objects[tree.goal]) << "\n"
@@ -74,7 +74,7 @@ void run(const GlobalOptions& global, const TreeOptions& options) {
                 Location{.file = database.string()});
   const Universe universe = Store::open(database).universe();
   const UniverseGraph graph(universe);
-  const Kitchen kitchen = options.kitchen.empty() ? Kitchen::recipe_starts(graph) : Kitchen(graph, items);
+  const AvailableObjects kitchen = options.kitchen.empty() ? AvailableObjects::recipe_starts(graph) : AvailableObjects(graph, items);
   for (const ObjectNode& unknown : kitchen.unknown())
     std::cerr << "foonkb: " << options.kitchen << ": no object node \"" << object_text(unknown)
               << "\" in the universe; ignored\n";

@@ -92,7 +92,7 @@ void SceneSplitter::close(double end_seconds) {
   on_scene_(std::move(span));
 }
 
-void classify_scene(Scene& scene, const Lexicon& lexicon, const SceneSettings& settings) {
+void classify_scene(VideoScene& scene, const Lexicon& lexicon, const SceneSettings& settings) {
   scene.actions = scene.subtitle.empty() ? std::vector<TermMatch>{} : lexicon.actions(scene.subtitle);
   scene.objects = scene.subtitle.empty() ? std::vector<TermMatch>{} : lexicon.objects(scene.subtitle);
   char activity[32];
@@ -116,7 +116,7 @@ void classify_scene(Scene& scene, const Lexicon& lexicon, const SceneSettings& s
   }
 }
 
-void to_json(nlohmann::json& json, const Scene& scene) {
+void to_json(nlohmann::json& json, const VideoScene& scene) {
   const auto matches = [](const std::vector<TermMatch>& list) {
     nlohmann::json array = nlohmann::json::array();
     for (const TermMatch& match : list)
@@ -130,7 +130,7 @@ void to_json(nlohmann::json& json, const Scene& scene) {
   if (scene.subtitle_index >= 0) json["subtitle_index"] = scene.subtitle_index;
 }
 
-void from_json(const nlohmann::json& json, Scene& scene) {
+void from_json(const nlohmann::json& json, VideoScene& scene) {
   const auto matches = [](const nlohmann::json& array) {
     std::vector<TermMatch> list;
     for (const auto& item : array)

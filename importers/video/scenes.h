@@ -1,4 +1,4 @@
-// Scenes: the video split at subtitle changes. SceneSplitter works online on the sampled frames:
+// Video scenes: the video split at subtitle changes. SceneSplitter works online on the sampled frames:
 // each run of samples showing one subtitle is a scene; a pause without subtitle shorter than
 // `min_gap` seconds belongs to the scene before it, a longer one is a scene of its own. Scenes tile
 // the video from 0 to its end. Where no subtitle is shown, a cut (most of the picture changing
@@ -23,7 +23,7 @@ namespace foonkb::video {
 enum class SceneKind { Cooking, Talk, Title };
 const char* scene_kind_name(SceneKind kind);
 
-struct Scene {
+struct VideoScene {
   int index = 0;                // 1-based, in video order
   double start = 0, end = 0;    // seconds
   int subtitle_index = -1;      // into the subtitles, -1 when the scene has none
@@ -77,9 +77,9 @@ class SceneSplitter {
 };
 
 // Fills kind, relevance, reason and lexicon matches of a scene whose subtitle is set.
-void classify_scene(Scene& scene, const Lexicon& lexicon, const SceneSettings& settings);
+void classify_scene(VideoScene& scene, const Lexicon& lexicon, const SceneSettings& settings);
 
-void to_json(nlohmann::json& json, const Scene& scene);
-void from_json(const nlohmann::json& json, Scene& scene);
+void to_json(nlohmann::json& json, const VideoScene& scene);
+void from_json(const nlohmann::json& json, VideoScene& scene);
 
 }  // namespace foonkb::video

@@ -57,9 +57,9 @@ VideoScenes preprocess_video(const std::filesystem::path& video, const Preproces
   SubtitleMerger merger(sampler.step(), settings.merge);
 
   const cv::Size tile = grid_tile_size({result.video.width, result.video.height}, settings.grid_long_side);
-  std::vector<Scene> scenes;
+  std::vector<VideoScene> scenes;
   const auto on_scene = [&](SceneSpan&& span) {
-    Scene scene;
+    VideoScene scene;
     scene.index = static_cast<int>(scenes.size()) + 1;
     scene.start = span.start, scene.end = span.end;
     scene.subtitle_index = span.subtitle_index;
@@ -124,7 +124,7 @@ VideoScenes preprocess_video(const std::filesystem::path& video, const Preproces
     result.warnings.push_back(ocr ? "no burned-in subtitle was found (OCR " + settings.ocr.language +
                                         "): only scenes without subtitle remain"
                                   : "the subtitle file has no cue");
-  for (Scene& scene : scenes) {
+  for (VideoScene& scene : scenes) {
     if (scene.subtitle_index >= 0) scene.subtitle = result.subtitles[static_cast<size_t>(scene.subtitle_index)].text;
     classify_scene(scene, lexicon, settings.scenes);
   }
@@ -166,7 +166,7 @@ void from_json(const nlohmann::json& json, VideoScenes& scenes) {
   scenes.ocr_runs = json.value("ocr_runs", size_t{0});
   scenes.truncated = json.value("truncated", false);
   scenes.subtitles = json.at("subtitles").get<std::vector<Subtitle>>();
-  scenes.scenes = json.at("scenes").get<std::vector<Scene>>();
+  scenes.scenes = json.at("scenes").get<std::vector<VideoScene>>();
   scenes.warnings = json.value("warnings", std::vector<std::string>{});
 }
 

@@ -45,7 +45,7 @@ struct VideoScenes {
   std::string subtitle_source;  // "ocr:jpn", or the subtitle file's path
   size_t ocr_runs = 0;          // Tesseract recognitions (the rest of the samples reused a reading)
   std::vector<Subtitle> subtitles;
-  std::vector<Scene> scenes;
+  std::vector<VideoScene> scenes;
   bool truncated = false;             // the stream ended well before its header's duration
   std::vector<std::string> warnings;  // e.g. no subtitle found, video shorter than announced
 };

@@ -81,7 +81,7 @@ class SceneGrounding {
                  std::vector<std::string>& notes, int scene)
       : lexicon_(lexicon), environment_(environment), kitchen_(kitchen), notes_(notes), scene_(scene) {}
 
-  std::vector<task::TargetState> ground(const video::Scene& scene) {
+  std::vector<task::TargetState> ground(const video::VideoScene& scene) {
     const std::u32string text = video::comparable(scene.subtitle);
     const std::vector<Role> object_roles = roles(text, scene.objects);
     for (size_t i = 0; i < scene.objects.size(); ++i) {
@@ -238,7 +238,7 @@ EstimatedTargets LexiconTargetEstimator::estimate(const video::VideoScenes& scen
     kitchen.place[object.name] = object.place;
     kitchen.status[object.name] = task::Environment::attribute(object, "status");
   }
-  for (const video::Scene& scene : scenes.scenes) {
+  for (const video::VideoScene& scene : scenes.scenes) {
     task::Scene target_scene{scene.subtitle, scene.reason, scene.start, scene.end, scene.relevant, {}};
     if (scene.relevant && !scene.subtitle.empty()) {
       SceneGrounding grounding(lexicon_, environment_, kitchen, result.notes, scene.index);

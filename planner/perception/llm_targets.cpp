@@ -93,10 +93,10 @@ std::string LlmTargetEstimator::user_prompt(const video::VideoScenes& scenes, si
     for (const std::string& value : status->values) text << " " << value;
     text << "\n";
   }
-  const video::Scene& current_scene = scenes.scenes[scene];
+  const video::VideoScene& current_scene = scenes.scenes[scene];
   text << "Subtitles:\n";
   for (size_t i = scene > 0 ? scene - 1 : 0; i < scenes.scenes.size() && i <= scene + 1; ++i) {
-    const video::Scene& other = scenes.scenes[i];
+    const video::VideoScene& other = scenes.scenes[i];
     text << (i == scene ? "- THIS SCENE " : "- scene ") << other.index << " (" << other.start << "-" << other.end
          << " s): " << (other.subtitle.empty() ? "(no subtitle)" : other.subtitle) << "\n";
   }
@@ -166,7 +166,7 @@ EstimatedTargets LlmTargetEstimator::estimate(const video::VideoScenes& scenes, 
   std::vector<task::TargetState> state_so_far;
   const llm::ReplyFormat format{"scene_targets", schema_.document(), false};
   for (size_t i = 0; i < scenes.scenes.size(); ++i) {
-    const video::Scene& scene = scenes.scenes[i];
+    const video::VideoScene& scene = scenes.scenes[i];
     task::Scene& target_scene = result.targets.scenes[i];
     if (!scene.relevant && !settings_.irrelevant_scenes_too) continue;
     llm::ChatRequest request;

@@ -19,7 +19,7 @@ struct Pass {
 };
 
 template <class Combine>
-Pass settle_forward(const UniverseGraph& graph, const Kitchen& kitchen, const std::vector<double>& unit_cost,
+Pass settle_forward(const UniverseGraph& graph, const AvailableObjects& kitchen, const std::vector<double>& unit_cost,
                     Combine combine) {
   const size_t object_count = graph.object_count(), unit_count = graph.unit_count();
   Pass pass{std::vector<double>(object_count, std::numeric_limits<double>::infinity()),
@@ -67,7 +67,7 @@ Pass settle_forward(const UniverseGraph& graph, const Kitchen& kitchen, const st
 
 }  // namespace
 
-LeastCosts::LeastCosts(const UniverseGraph& graph, const Kitchen& kitchen, const UnitCosts& costs) {
+LeastCosts::LeastCosts(const UniverseGraph& graph, const AvailableObjects& kitchen, const UnitCosts& costs) {
   const Universe& universe = graph.universe();
   unit_cost_.reserve(universe.units.size());
   for (const UniverseUnit& unit : universe.units) unit_cost_.push_back(costs.of(unit.motion));

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "src/graph/flat_lists.h"
-#include "src/graph/kitchen.h"
+#include "src/graph/available_objects.h"
 #include "src/graph/unit_costs.h"
 #include "src/graph/universe_graph.h"
 
@@ -28,7 +28,7 @@ class LeastCosts {
  public:
   static constexpr uint32_t kNoUnit = std::numeric_limits<uint32_t>::max();
 
-  LeastCosts(const UniverseGraph& graph, const Kitchen& kitchen, const UnitCosts& costs);
+  LeastCosts(const UniverseGraph& graph, const AvailableObjects& kitchen, const UnitCosts& costs);
 
   // Infinite for an object no tree makes from the kitchen; 0 for a kitchen item.
   double tree_cost(size_t object) const { return tree_cost_[object]; }

@@ -24,7 +24,7 @@ std::unique_ptr<RetrievalStrategy> make_retrieval_strategy(std::string_view name
   throw Error(ErrorKind::Usage, "unknown strategy \"" + std::string(name) + "\" (expected greedy or optimal)");
 }
 
-std::vector<size_t> missing_inputs(const UniverseGraph& graph, const Kitchen& kitchen,
+std::vector<size_t> missing_inputs(const UniverseGraph& graph, const AvailableObjects& kitchen,
                                    const std::vector<size_t>& goals) {
   std::unordered_set<size_t> seen(goals.begin(), goals.end());
   std::deque<size_t> queue(goals.begin(), goals.end());
@@ -45,7 +45,7 @@ std::vector<size_t> missing_inputs(const UniverseGraph& graph, const Kitchen& ki
   return missing;
 }
 
-TaskTree retrieve_task_tree(const UniverseGraph& graph, const Kitchen& kitchen, const UnitCosts& costs,
+TaskTree retrieve_task_tree(const UniverseGraph& graph, const AvailableObjects& kitchen, const UnitCosts& costs,
                             const Goal& goal, const RetrievalStrategy& strategy, const LeastCosts* least_costs) {
   std::vector<size_t> goals = graph.matching(goal.node, goal.level);
   if (goals.empty())
@@ -54,7 +54,7 @@ TaskTree retrieve_task_tree(const UniverseGraph& graph, const Kitchen& kitchen, 
   return retrieve_task_tree(graph, kitchen, costs, goals, strategy, least_costs);
 }
 
-TaskTree retrieve_task_tree(const UniverseGraph& graph, const Kitchen& kitchen, const UnitCosts& costs,
+TaskTree retrieve_task_tree(const UniverseGraph& graph, const AvailableObjects& kitchen, const UnitCosts& costs,
                             const std::vector<size_t>& goals, const RetrievalStrategy& strategy,
                             const LeastCosts* least_costs) {
   for (size_t goal : goals)

@@ -19,7 +19,7 @@ namespace foonkb {
 
 struct RetrievalProblem {
   const UniverseGraph& graph;
-  const Kitchen& kitchen;
+  const AvailableObjects& kitchen;
   const UnitCosts& costs;
   std::vector<size_t> goals;  // object nodes any of which is the goal, ascending; none in the kitchen
   // For this kitchen and these costs, built once and shared by many queries; optimal builds its own
@@ -41,15 +41,15 @@ std::unique_ptr<RetrievalStrategy> make_retrieval_strategy(std::string_view name
 // Resolves the goal against the universe and runs the strategy. A goal node already in the kitchen
 // gives an empty tree. Throws Error(NotFound) when no node satisfies the goal, or when no tree exists:
 // then the message names the inputs that the kitchen lacks and no unit makes.
-TaskTree retrieve_task_tree(const UniverseGraph& graph, const Kitchen& kitchen, const UnitCosts& costs,
+TaskTree retrieve_task_tree(const UniverseGraph& graph, const AvailableObjects& kitchen, const UnitCosts& costs,
                             const Goal& goal, const RetrievalStrategy& strategy,
                             const LeastCosts* least_costs = nullptr);
 // The same for goal nodes already resolved (ascending object indices).
-TaskTree retrieve_task_tree(const UniverseGraph& graph, const Kitchen& kitchen, const UnitCosts& costs,
+TaskTree retrieve_task_tree(const UniverseGraph& graph, const AvailableObjects& kitchen, const UnitCosts& costs,
                             const std::vector<size_t>& goals, const RetrievalStrategy& strategy,
                             const LeastCosts* least_costs = nullptr);
 
 // The object nodes that some route to `goals` needs but the kitchen lacks and no unit makes, ascending.
-std::vector<size_t> missing_inputs(const UniverseGraph& graph, const Kitchen& kitchen, const std::vector<size_t>& goals);
+std::vector<size_t> missing_inputs(const UniverseGraph& graph, const AvailableObjects& kitchen, const std::vector<size_t>& goals);
 
 }  // namespace foonkb

@@ -9,7 +9,7 @@
 
 namespace foonkb {
 
-TaskTree make_task_tree(const UniverseGraph& graph, const Kitchen& kitchen, const UnitCosts& costs,
+TaskTree make_task_tree(const UniverseGraph& graph, const AvailableObjects& kitchen, const UnitCosts& costs,
                         std::string strategy, size_t goal, std::vector<size_t> units) {
   const Universe& universe = graph.universe();
   TaskTree tree{std::move(strategy), goal, std::move(units)};
@@ -35,7 +35,7 @@ TaskTree make_task_tree(const UniverseGraph& graph, const Kitchen& kitchen, cons
   return tree;
 }
 
-std::vector<size_t> needed_units(const Universe& universe, const Kitchen& kitchen, size_t goal,
+std::vector<size_t> needed_units(const Universe& universe, const AvailableObjects& kitchen, size_t goal,
                                  const std::vector<size_t>& units) {
   std::unordered_map<size_t, size_t> first_maker;  // object -> position in `units`
   for (size_t position = 0; position < units.size(); ++position)

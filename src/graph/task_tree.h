@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "src/graph/kitchen.h"
+#include "src/graph/available_objects.h"
 #include "src/graph/unit_costs.h"
 #include "src/graph/universe_graph.h"
 #include "src/model/identity.h"
@@ -31,12 +31,12 @@ struct TaskTree {
 
 // Builds the tree for `units` (already in executable order) and checks it: throws Error(Failed)
 // if a unit's input is neither in the kitchen nor made earlier, or if the goal is not made.
-TaskTree make_task_tree(const UniverseGraph& graph, const Kitchen& kitchen, const UnitCosts& costs,
+TaskTree make_task_tree(const UniverseGraph& graph, const AvailableObjects& kitchen, const UnitCosts& costs,
                         std::string strategy, size_t goal, std::vector<size_t> units);
 
 // The units of the executable sequence `units` that making `goal` needs, in the same order: each needed
 // object comes from the kitchen or from the first unit in the sequence that makes it.
-std::vector<size_t> needed_units(const Universe& universe, const Kitchen& kitchen, size_t goal,
+std::vector<size_t> needed_units(const Universe& universe, const AvailableObjects& kitchen, size_t goal,
                                  const std::vector<size_t>& units);
 
 }  // namespace foonkb

@@ -1,4 +1,4 @@
-#include "src/graph/kitchen.h"
+#include "src/graph/available_objects.h"
 
 #include <algorithm>
 #include <fstream>
@@ -81,7 +81,7 @@ std::vector<ObjectNode> read_kitchen_file(const std::filesystem::path& path) {
   return items;
 }
 
-Kitchen::Kitchen(const UniverseGraph& graph, const std::vector<ObjectNode>& items) : Kitchen(graph.object_count()) {
+AvailableObjects::AvailableObjects(const UniverseGraph& graph, const std::vector<ObjectNode>& items) : AvailableObjects(graph.object_count()) {
   for (const ObjectNode& item : items) {
     const std::string key = object_key(item);
     bool known = false;
@@ -96,9 +96,9 @@ Kitchen::Kitchen(const UniverseGraph& graph, const std::vector<ObjectNode>& item
   std::sort(objects_.begin(), objects_.end());
 }
 
-Kitchen Kitchen::recipe_starts(const UniverseGraph& graph) {
+AvailableObjects AvailableObjects::recipe_starts(const UniverseGraph& graph) {
   const Universe& universe = graph.universe();
-  Kitchen kitchen(graph.object_count());
+  AvailableObjects kitchen(graph.object_count());
   std::vector<char> made(graph.object_count(), 0);
   std::vector<size_t> made_here;  // to reset `made` per recipe in time proportional to the recipe
   for (const UniverseRecipe& recipe : universe.recipes) {
@@ -117,7 +117,7 @@ Kitchen Kitchen::recipe_starts(const UniverseGraph& graph) {
   return kitchen;
 }
 
-void Kitchen::add(size_t object) {
+void AvailableObjects::add(size_t object) {
   if (available_[object]) return;
   available_[object] = 1;
   objects_.push_back(object);

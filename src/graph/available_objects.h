@@ -1,4 +1,5 @@
-// Kitchen: the object nodes a robot has at hand before it starts, as a set over one UniverseGraph.
+// AvailableObjects: the object nodes a robot has at hand before it starts (its kitchen), as a set
+// over one UniverseGraph: where a retrieval may start from.
 // A kitchen file is JSON (format in README.md; example data/kitchens/sandwich_kitchen.json):
 //   {"objects": [{"label": "bread", "states": ["sliced", "on[plate]"]},
 //                {"label": "jar", "states": [{"state": "contains", "ingredients": ["jelly"]}]}]}
@@ -19,20 +20,20 @@ namespace foonkb {
 // Reads a kitchen file's items (canonical). Throws Error(BadInput) naming the file and JSON path.
 std::vector<ObjectNode> read_kitchen_file(const std::filesystem::path& path);
 
-class Kitchen {
+class AvailableObjects {
  public:
   // The items, resolved against the graph's universe.
-  Kitchen(const UniverseGraph& graph, const std::vector<ObjectNode>& items);
+  AvailableObjects(const UniverseGraph& graph, const std::vector<ObjectNode>& items);
   // What the recipes start from: every object node that some recipe uses before an earlier unit of
   // the same recipe made it (recipes walked in source order).
-  static Kitchen recipe_starts(const UniverseGraph& graph);
+  static AvailableObjects recipe_starts(const UniverseGraph& graph);
 
   bool has(size_t object) const { return available_[object] != 0; }
   const std::vector<size_t>& objects() const { return objects_; }       // ascending
   const std::vector<ObjectNode>& unknown() const { return unknown_; }  // items not in the universe
 
  private:
-  explicit Kitchen(size_t object_count) : available_(object_count, 0) {}
+  explicit AvailableObjects(size_t object_count) : available_(object_count, 0) {}
   void add(size_t object);
 
   std::vector<char> available_;  // per object index of the universe
