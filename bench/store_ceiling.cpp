@@ -20,8 +20,8 @@
 #include <CLI/CLI.hpp>
 
 #include "bench/measure.h"
+#include "embedded/foonkb/sql.h"
 #include "src/model/error.h"
-#include "src/store/queries.h"
 #include "src/store/sqlite.h"
 
 using namespace foonkb;
@@ -146,12 +146,12 @@ int main(int argc, char** argv) {
 
     {  // schema.sql, with the project's connection settings and its bulk merge's deferred indexes
       auto into = sqlite::Database::open(fresh_database(work, "ceiling_schema"));
-      into.execute(sql::query("connection_setup"), "connection_setup");
-      into.execute(sql::query("schema"), "schema");
+      into.execute(sql::connection_setup);
+      into.execute(sql::schema);
       const std::vector<std::string> indexes =
           texts(into, "SELECT sql FROM sqlite_schema WHERE type = 'index' AND sql IS NOT NULL");
-      into.execute(sql::query("bulk_indexes_drop"), "bulk_indexes_drop");
-      into.execute(sql::query("foreign_keys_off"), "foreign_keys_off");
+      into.execute(sql::bulk_indexes_drop);
+      into.execute(sql::foreign_keys_off);
       into.execute("ATTACH " + quoted(original) + " AS source", "attach");
       timed_copy("schema", into, indexes, occurrences);
     }
@@ -166,7 +166,7 @@ int main(int argc, char** argv) {
     // With the project's settings (WAL), then with no journal at all: what crash safety costs.
     for (const bool journal : {true, false}) {
       auto into = sqlite::Database::open(fresh_database(work, journal ? "ceiling_packed" : "ceiling_packed_no_journal"));
-      into.execute(sql::query("connection_setup"), "connection_setup");
+      into.execute(sql::connection_setup);
       if (!journal) into.execute("PRAGMA journal_mode = OFF", "journal off");
       into.execute(kPackedTables, "packed tables");
       into.execute("ATTACH " + quoted(packed) + " AS source", "attach");

@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "src/model/embedded_text.h"
+
 namespace foonkb {
 
 struct SchemaViolation {
@@ -32,6 +34,8 @@ class JsonSchema {
   explicit JsonSchema(nlohmann::json schema, std::string name = "schema");
   // Reads and compiles a schema file; I/O and parse errors throw Error naming the file.
   static JsonSchema load(const std::filesystem::path& file);
+  // A schema built into the program, compiled on its first use and kept; errors name its file.
+  static const JsonSchema& embedded(const EmbeddedText& schema);
 
   const nlohmann::json& document() const;
 

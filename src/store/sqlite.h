@@ -12,6 +12,8 @@
 #include <string>
 #include <string_view>
 
+#include "src/model/embedded_text.h"
+
 namespace foonkb::sqlite {
 
 class Database {
@@ -22,6 +24,7 @@ class Database {
   const std::filesystem::path& path() const { return path_; }
   // Runs one or more statements without results (schema, pragmas, transaction control).
   void execute(std::string_view sql, std::string_view what);
+  void execute(const EmbeddedText& query) { execute(query.text, query.name); }  // one of queries/*.sql
   int64_t last_insert_id() const { return sqlite3_last_insert_rowid(handle()); }
   bool in_transaction() const { return sqlite3_get_autocommit(handle()) == 0; }
   // Throws the error of the last failed call, `what` naming the statement.

@@ -20,7 +20,7 @@ namespace {
 
 // The schema version is written once, in schema.sql's "PRAGMA user_version = N;".
 int64_t expected_schema_version() {
-  const std::string_view schema = sql::query("schema");
+  const std::string_view schema = sql::schema.text;
   constexpr std::string_view marker = "PRAGMA user_version = ";
   const size_t at = schema.rfind(marker);
   int64_t version = 0;
@@ -35,24 +35,24 @@ int64_t expected_schema_version() {
 void check_or_create_schema(Store::Impl& impl) {
   const int64_t expected = expected_schema_version();
   const std::string file = impl.database.path().string();
-  int64_t version = impl.statement("schema_version").find_integer().value_or(0);
+  int64_t version = impl.statement(sql::schema_version).find_integer().value_or(0);
   if (version == 0) {
-    impl.execute("transaction_begin");
+    impl.execute(sql::transaction_begin);
     try {
       // Checked again under the write lock: another process may have created it meanwhile.
-      version = impl.statement("schema_version").find_integer().value_or(0);
-      const int64_t tables = impl.statement("table_count").find_integer().value_or(0);
+      version = impl.statement(sql::schema_version).find_integer().value_or(0);
+      const int64_t tables = impl.statement(sql::table_count).find_integer().value_or(0);
       if (version == 0 && tables > 0)
         throw Error(ErrorKind::BadInput,
                     "not a foonkb database: it has " + std::to_string(tables) + " tables but no schema version",
                     {file});
       if (version == 0) {
-        impl.execute("schema");
+        impl.execute(sql::schema);
         version = expected;
       }
-      impl.execute("transaction_commit");
+      impl.execute(sql::transaction_commit);
     } catch (...) {
-      impl.execute("transaction_rollback");
+      impl.execute(sql::transaction_rollback);
       throw;
     }
   }
@@ -66,13 +66,13 @@ void check_or_create_schema(Store::Impl& impl) {
 // The explicit indexes by name, with their CREATE statements.
 std::map<std::string, std::string> index_definitions(Store::Impl& impl) {
   std::map<std::string, std::string> definitions;
-  impl.statement("index_definitions").rows([&](sqlite::Statement& row) { definitions.emplace(row.text(0), row.text(1)); });
+  impl.statement(sql::index_definitions).rows([&](sqlite::Statement& row) { definitions.emplace(row.text(0), row.text(1)); });
   return definitions;
 }
 
 void defer_indexes(Store::Impl& impl) {
   const auto before = index_definitions(impl);
-  impl.execute("bulk_indexes_drop");
+  impl.execute(sql::bulk_indexes_drop);
   const auto after = index_definitions(impl);
   for (const auto& [name, definition] : before)
     if (!after.count(name)) impl.deferred_indexes.push_back(definition);
@@ -89,11 +89,11 @@ void build_deferred_indexes(Store::Impl& impl) {
 // whether this is a bulk merge (the database has no object node yet).
 bool begin_caches(Store::Impl& impl) {
   // Another connection's commit makes cached ids stale (its rows are unknown to the caches).
-  const int64_t version = impl.statement("data_version").find_integer().value_or(0);
+  const int64_t version = impl.statement(sql::data_version).find_integer().value_or(0);
   if (version != impl.data_version) impl.drop_caches();
   impl.data_version = version;
   if (!impl.objects.empty()) return false;
-  impl.caches_complete = impl.statement("object_node_count").find_integer() == 0;
+  impl.caches_complete = impl.statement(sql::object_node_count).find_integer() == 0;
   if (impl.caches_complete) defer_indexes(impl);  // rebuilding them costs only this transaction's rows
   return impl.caches_complete;
 }
@@ -105,13 +105,13 @@ bool begin_caches(Store::Impl& impl) {
 // turns out not to be, the empty transaction is ended and begun again with them on.
 void begin_write(Store::Impl& impl) {
   const bool may_be_bulk = impl.objects.empty();
-  impl.execute(may_be_bulk ? "foreign_keys_off" : "foreign_keys_on");
-  impl.execute("transaction_begin");
+  impl.execute(may_be_bulk ? sql::foreign_keys_off : sql::foreign_keys_on);
+  impl.execute(sql::transaction_begin);
   impl.foreign_keys_deferred = begin_caches(impl);
   if (may_be_bulk && !impl.foreign_keys_deferred) {
-    impl.execute("transaction_rollback");  // nothing was written yet
-    impl.execute("foreign_keys_on");
-    impl.execute("transaction_begin");
+    impl.execute(sql::transaction_rollback);  // nothing was written yet
+    impl.execute(sql::foreign_keys_on);
+    impl.execute(sql::transaction_begin);
     begin_caches(impl);
   }
 }
@@ -120,7 +120,7 @@ void begin_write(Store::Impl& impl) {
 void check_foreign_keys(Store::Impl& impl) {
   if (!impl.foreign_keys_deferred) return;
   std::string violation;
-  impl.statement("foreign_key_check").rows([&](sqlite::Statement& row) {
+  impl.statement(sql::foreign_key_check).rows([&](sqlite::Statement& row) {
     if (violation.empty())
       violation = "a row of " + row.text(0) + " (rowid " + row.text(1) + ") refers to a missing row of " + row.text(2);
   });
@@ -132,7 +132,7 @@ void end_write(Store::Impl& impl) {
   if (!impl.foreign_keys_deferred) return;
   impl.foreign_keys_deferred = false;
   try {
-    impl.execute("foreign_keys_on");
+    impl.execute(sql::foreign_keys_on);
   } catch (...) {  // begin_write sets them again before every write transaction
   }
 }
@@ -147,7 +147,7 @@ Store::~Store() = default;
 Store Store::open(const std::filesystem::path& path) {
   auto impl = std::make_unique<Impl>(sqlite::Database::open(path));
   sqlite3_busy_timeout(impl->database.handle(), 10000);
-  impl->execute("connection_setup");
+  impl->execute(sql::connection_setup);
   check_or_create_schema(*impl);
   return Store(std::move(impl));
 }
@@ -155,7 +155,7 @@ Store Store::open(const std::filesystem::path& path) {
 void Store::transaction(const std::function<void()>& work) {
   Impl& impl = *impl_;
   const bool outermost = impl.depth == 0;
-  if (!outermost) impl.execute("savepoint_begin");
+  if (!outermost) impl.execute(sql::savepoint_begin);
   ++impl.depth;
   try {
     if (outermost) begin_write(impl);
@@ -164,7 +164,7 @@ void Store::transaction(const std::function<void()>& work) {
     --impl.depth;
     impl.drop_caches();  // they may hold ids of rows that are now gone
     try {
-      impl.execute(outermost ? "transaction_rollback" : "savepoint_rollback");
+      impl.execute(outermost ? sql::transaction_rollback : sql::savepoint_rollback);
     } catch (...) {  // SQLite may have rolled back already (or BEGIN failed); the first error is the one to report
     }
     if (outermost) {
@@ -177,18 +177,18 @@ void Store::transaction(const std::function<void()>& work) {
   }
   --impl.depth;
   if (!outermost) {
-    impl.execute("savepoint_release");
+    impl.execute(sql::savepoint_release);
     return;
   }
   try {
     build_deferred_indexes(impl);
     check_foreign_keys(impl);
-    impl.execute("transaction_commit");
+    impl.execute(sql::transaction_commit);
   } catch (...) {
     impl.drop_caches();
     impl.deferred_indexes.clear();
     try {
-      impl.execute("transaction_rollback");
+      impl.execute(sql::transaction_rollback);
     } catch (...) {
     }
     end_write(impl);
@@ -203,7 +203,7 @@ namespace {
 // then `insert`, which returns the new row id.
 template <class Insert>
 int64_t find_or_insert(Store::Impl& impl, Store::Impl::Cache& cache, const std::string& key,
-                       std::string_view find_query, Insert&& insert) {
+                       const EmbeddedText& find_query, Insert&& insert) {
   std::optional<int64_t> id = cache.find(key);
   if (id) return *id;
   if (!impl.caches_complete) id = impl.statement(find_query).start().bind(1, key).find_integer();
@@ -214,11 +214,12 @@ int64_t find_or_insert(Store::Impl& impl, Store::Impl::Cache& cache, const std::
 
 struct Vocabulary {
   Store::Impl::Cache Store::Impl::*cache;
-  std::string_view find, insert;
+  const EmbeddedText& find;
+  const EmbeddedText& insert;
 };
-constexpr Vocabulary kObjectLabels{&Store::Impl::object_labels, "object_label_find", "object_label_insert"};
-constexpr Vocabulary kStateLabels{&Store::Impl::state_labels, "state_label_find", "state_label_insert"};
-constexpr Vocabulary kMotionLabels{&Store::Impl::motion_labels, "motion_label_find", "motion_label_insert"};
+constexpr Vocabulary kObjectLabels{&Store::Impl::object_labels, sql::object_label_find, sql::object_label_insert};
+constexpr Vocabulary kStateLabels{&Store::Impl::state_labels, sql::state_label_find, sql::state_label_insert};
+constexpr Vocabulary kMotionLabels{&Store::Impl::motion_labels, sql::motion_label_find, sql::motion_label_insert};
 
 class Merger {
  public:
@@ -235,32 +236,32 @@ class Merger {
 
   int64_t state_id(const State& state) {
     const std::string key = state_key(state);
-    return find_or_insert(impl_, impl_.states, key, "state_find", [&] {
+    return find_or_insert(impl_, impl_.states, key, sql::state_find, [&] {
       const int64_t label = label_id(kStateLabels, state.label, state.foon_id);
-      auto& insert = impl_.statement("state_insert").start().bind(1, label);
+      auto& insert = impl_.statement(sql::state_insert).start().bind(1, label);
       if (!state.related.empty()) insert.bind(2, label_id(kObjectLabels, state.related, -1));
       insert.bind(3, key).run();
       const int64_t id = impl_.database.last_insert_id();
       for (const std::string& ingredient : state.ingredients)  // a set: canonicalize made it unique
-        impl_.statement("state_ingredient_insert").start().bind(1, id).bind(2, label_id(kObjectLabels, ingredient, -1)).run();
+        impl_.statement(sql::state_ingredient_insert).start().bind(1, id).bind(2, label_id(kObjectLabels, ingredient, -1)).run();
       return id;
     });
   }
 
   int64_t object_id(const ObjectNode& node) {
     const std::string key = object_key(node);
-    return find_or_insert(impl_, impl_.objects, key, "object_node_find", [&] {
+    return find_or_insert(impl_, impl_.objects, key, sql::object_node_find, [&] {
       const int64_t label = label_id(kObjectLabels, node.label, node.foon_id);
       std::vector<int64_t> states;
       states.reserve(node.states.size());
       for (const State& state : node.states) states.push_back(state_id(state));
-      impl_.statement("object_node_insert")
+      impl_.statement(sql::object_node_insert)
           .start()
           .bind(1, label)
           .bind(2, key)
           .run();
       const int64_t id = impl_.database.last_insert_id();
-      for (int64_t state : states) impl_.statement("object_node_state_insert").start().bind(1, id).bind(2, state).run();
+      for (int64_t state : states) impl_.statement(sql::object_node_state_insert).start().bind(1, id).bind(2, state).run();
       ++report_.objects_new;
       return id;
     });
@@ -295,12 +296,12 @@ class Merger {
     append_key(key, inputs);
     key += '#';
     append_key(key, outputs);
-    return find_or_insert(impl_, impl_.units, key, "unit_find", [&] {
-      impl_.statement("unit_insert").start().bind(1, motion).bind(2, key).run();
+    return find_or_insert(impl_, impl_.units, key, sql::unit_find, [&] {
+      impl_.statement(sql::unit_insert).start().bind(1, motion).bind(2, key).run();
       const int64_t id = impl_.database.last_insert_id();
       auto add = [&](const Side& objects, std::string_view role) {
         for (size_t i = 0; i < objects.size(); ++i)
-          impl_.statement("unit_object_insert")
+          impl_.statement(sql::unit_object_insert)
               .start()
               .bind(1, id)
               .bind(2, role)
@@ -319,7 +320,7 @@ class Merger {
   void goals(int64_t source, const std::vector<UnitObject>& objects) {
     for (const UnitObject& object : objects)
       if (object.category_tag)
-        impl_.statement("source_goal_insert").start().bind(1, source).bind(2, object_id(object.node)).bind(3, *object.category_tag).run();
+        impl_.statement(sql::source_goal_insert).start().bind(1, source).bind(2, object_id(object.node)).bind(3, *object.category_tag).run();
   }
 
  private:
@@ -338,12 +339,12 @@ MergeReport Store::merge(const Recipe& recipe) {
   }
   report.units_seen = recipe.units.size();
   const Source& source = recipe.source;
-  if (auto known = impl.statement("source_find").start().bind(1, source.kind).bind(2, source.content_hash).find_integer()) {
+  if (auto known = impl.statement(sql::source_find).start().bind(1, source.kind).bind(2, source.content_hash).find_integer()) {
     report.source_was_known = true;
     report.source_id = *known;
     return report;
   }
-  impl.statement("source_insert")
+  impl.statement(sql::source_insert)
       .start()
       .bind(1, source.kind)
       .bind(2, source.name)
@@ -362,7 +363,7 @@ MergeReport Store::merge(const Recipe& recipe) {
     merger.goals(report.source_id, unit.inputs);
     merger.goals(report.source_id, unit.outputs);
     const UnitSpan& span = occurrence.span;
-    impl.statement("occurrence_insert")
+    impl.statement(sql::occurrence_insert)
         .start()
         .bind(1, report.source_id)
         .bind(2, static_cast<int64_t>(position))

@@ -7,8 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "embedded/foonkb/sql.h"
 #include "src/store/key_ids.h"
-#include "src/store/queries.h"
 #include "src/store/sqlite.h"
 #include "src/store/store.h"
 
@@ -17,25 +17,25 @@ namespace foonkb {
 struct Store::Impl {
   explicit Impl(sqlite::Database opened) : database(std::move(opened)) {}
 
-  // The prepared statement of queries/<name>.sql, prepared once per Store.
-  sqlite::Statement& statement(std::string_view name) {
-    auto found = statements.find(name);
+  // The prepared statement of one of queries/*.sql (foonkb::sql::<name>), prepared once per Store.
+  sqlite::Statement& statement(const EmbeddedText& query) {
+    auto found = statements.find(query.name);
     if (found == statements.end())
-      found = statements.emplace(std::string(name), sqlite::Statement(database, sql::query(name), std::string(name))).first;
+      found = statements.emplace(query.name, sqlite::Statement(database, query.text, std::string(query.name))).first;
     return found->second;
   }
-  void execute(std::string_view name) { database.execute(sql::query(name), name); }
+  void execute(const EmbeddedText& query) { database.execute(query); }
 
   // Runs `read` on one consistent snapshot (a read transaction unless a write one is open).
   template <class Read>
   auto read_snapshot(Read&& read) {
     if (depth > 0) return read();
-    execute("read_begin");
+    execute(sql::read_begin);
     struct End {
       Impl* impl;
       ~End() {
         try {
-          impl->execute("transaction_commit");
+          impl->execute(sql::transaction_commit);
         } catch (...) {  // a read-only transaction has nothing to lose
         }
       }
@@ -51,7 +51,7 @@ struct Store::Impl {
   using Cache = KeyIds;
 
   sqlite::Database database;  // declared first: destroyed after the statements
-  std::map<std::string, sqlite::Statement, std::less<>> statements;
+  std::map<std::string_view, sqlite::Statement> statements;  // by query name
   Cache object_labels, state_labels, motion_labels, states, objects, units;
   bool caches_complete = false;  // the caches hold every row: a miss means "not in the database"
   // CREATE statements of the indexes dropped for a bulk merge into an empty database (store.cpp):

@@ -47,17 +47,17 @@ class Reader {
   std::optional<ObjectNode> object(int64_t id) {
     if (auto found = objects_.find(id); found != objects_.end()) return found->second;
     std::optional<ObjectNode> node;
-    impl_.statement("object_get").start().bind(1, id).rows([&](const sqlite::Statement& row) {
+    impl_.statement(sql::object_get).start().bind(1, id).rows([&](const sqlite::Statement& row) {
       node = ObjectNode{row.text(0), {}, foon_id_of(row, 1)};
     });
     if (!node) return std::nullopt;
     std::vector<int64_t> state_ids;
-    impl_.statement("object_states_get").start().bind(1, id).rows([&](const sqlite::Statement& row) {
+    impl_.statement(sql::object_states_get).start().bind(1, id).rows([&](const sqlite::Statement& row) {
       state_ids.push_back(row.integer(0));
       node->states.push_back(state_from_row(row));
     });
     for (size_t i = 0; i < state_ids.size(); ++i)
-      impl_.statement("state_ingredients_get").start().bind(1, state_ids[i]).rows([&](const sqlite::Statement& row) {
+      impl_.statement(sql::state_ingredients_get).start().bind(1, state_ids[i]).rows([&](const sqlite::Statement& row) {
         node->states[i].ingredients.push_back(row.text(0));
       });
     canonicalize(*node);
@@ -67,14 +67,14 @@ class Reader {
 
   std::optional<StoredUnit> unit(int64_t id) {
     std::optional<StoredUnit> stored;
-    impl_.statement("unit_get").start().bind(1, id).rows([&](const sqlite::Statement& row) {
+    impl_.statement(sql::unit_get).start().bind(1, id).rows([&](const sqlite::Statement& row) {
       stored = StoredUnit{id};
       stored->unit.motion = row.text(0);
       stored->unit.motion_foon_id = foon_id_of(row, 1);
     });
     if (!stored) return std::nullopt;
     std::vector<std::tuple<bool, int64_t, bool>> edges;  // output?, object id, in motion
-    impl_.statement("unit_objects_get").start().bind(1, id).rows([&](const sqlite::Statement& row) {
+    impl_.statement(sql::unit_objects_get).start().bind(1, id).rows([&](const sqlite::Statement& row) {
       edges.emplace_back(row.text(0) == "output", row.integer(1), row.integer(2) != 0);
     });
     for (const auto& [output, object_id, in_motion] : edges) {
@@ -120,44 +120,44 @@ Universe Store::universe() {
     // States first (with their ingredients), then the object nodes that carry them.
     std::vector<State> states;
     DenseIndex state_index;
-    impl.statement("universe_states").rows([&](const sqlite::Statement& row) {
+    impl.statement(sql::universe_states).rows([&](const sqlite::Statement& row) {
       state_index.add(row.integer(0), states.size());
       states.push_back(state_from_row(row));
     });
-    impl.statement("universe_state_ingredients").rows([&](const sqlite::Statement& row) {
+    impl.statement(sql::universe_state_ingredients).rows([&](const sqlite::Statement& row) {
       states[state_index[row.integer(0)]].ingredients.push_back(row.text(1));
     });
     DenseIndex object_index;
-    impl.statement("universe_objects").rows([&](const sqlite::Statement& row) {
+    impl.statement(sql::universe_objects).rows([&](const sqlite::Statement& row) {
       object_index.add(row.integer(0), universe.objects.size());
       universe.object_ids.push_back(row.integer(0));
       universe.objects.push_back(ObjectNode{row.text(1), {}, foon_id_of(row, 2)});
     });
-    impl.statement("universe_object_states").rows([&](const sqlite::Statement& row) {
+    impl.statement(sql::universe_object_states).rows([&](const sqlite::Statement& row) {
       universe.objects[object_index[row.integer(0)]].states.push_back(states[state_index[row.integer(1)]]);
     });
     for (ObjectNode& node : universe.objects) canonicalize(node);  // states in canonical order
 
     DenseIndex unit_index;
-    impl.statement("universe_units").rows([&](const sqlite::Statement& row) {
+    impl.statement(sql::universe_units).rows([&](const sqlite::Statement& row) {
       unit_index.add(row.integer(0), universe.units.size());
       universe.units.push_back(UniverseUnit{row.integer(0), row.text(1)});
     });
-    impl.statement("universe_unit_objects").rows([&](const sqlite::Statement& row) {
+    impl.statement(sql::universe_unit_objects).rows([&](const sqlite::Statement& row) {
       UniverseUnit& unit = universe.units[unit_index[row.integer(0)]];
       UnitEdge edge{object_index[row.integer(2)], row.integer(3) != 0};
       (row.text(1) == "output" ? unit.outputs : unit.inputs).push_back(edge);
     });
 
     DenseIndex recipe_index;
-    impl.statement("universe_sources").rows([&](const sqlite::Statement& row) {
+    impl.statement(sql::universe_sources).rows([&](const sqlite::Statement& row) {
       recipe_index.add(row.integer(0), universe.recipes.size());
       universe.recipes.push_back(UniverseRecipe{row.integer(0), row.text(1), row.text(2)});
     });
-    impl.statement("universe_occurrences").rows([&](const sqlite::Statement& row) {
+    impl.statement(sql::universe_occurrences).rows([&](const sqlite::Statement& row) {
       universe.recipes[recipe_index[row.integer(0)]].units.push_back(unit_index[row.integer(1)]);
     });
-    impl.statement("universe_goals").rows([&](const sqlite::Statement& row) {
+    impl.statement(sql::universe_goals).rows([&](const sqlite::Statement& row) {
       universe.recipes[recipe_index[row.integer(0)]].goals.push_back(RecipeGoal{object_index[row.integer(1)], row.text(2)});
     });
     return universe;
@@ -169,17 +169,17 @@ std::optional<Recipe> Store::recipe(std::string_view name) {
   return impl.read_snapshot([&]() -> std::optional<Recipe> {
     std::optional<Recipe> recipe;
     int64_t source_id = 0;
-    impl.statement("source_by_name").start().bind(1, name).rows([&](const sqlite::Statement& row) {
+    impl.statement(sql::source_by_name).start().bind(1, name).rows([&](const sqlite::Statement& row) {
       source_id = row.integer(0);
       recipe = Recipe{Source{row.text(1), row.text(2), row.text(3), row.text(4), row.text(5)}};
     });
     if (!recipe) return std::nullopt;
     std::vector<std::pair<int64_t, std::string>> goals;  // object id, category tag
-    impl.statement("source_goals").start().bind(1, source_id).rows([&](const sqlite::Statement& row) {
+    impl.statement(sql::source_goals).start().bind(1, source_id).rows([&](const sqlite::Statement& row) {
       goals.emplace_back(row.integer(0), row.text(1));
     });
     std::vector<std::pair<int64_t, UnitSpan>> occurrences;
-    impl.statement("source_occurrences").start().bind(1, source_id).rows([&](const sqlite::Statement& row) {
+    impl.statement(sql::source_occurrences).start().bind(1, source_id).rows([&](const sqlite::Statement& row) {
       occurrences.emplace_back(row.integer(0), span_from_row(row, 1));
     });
     Reader reader(impl);
@@ -208,7 +208,7 @@ std::optional<StoredUnit> Store::unit(int64_t id) {
   return impl.read_snapshot([&] {
     std::optional<StoredUnit> stored = Reader(impl).unit(id);
     if (stored)
-      impl.statement("unit_occurrences_get").start().bind(1, id).rows([&](const sqlite::Statement& row) {
+      impl.statement(sql::unit_occurrences_get).start().bind(1, id).rows([&](const sqlite::Statement& row) {
         stored->occurrences.emplace_back(row.text(0), span_from_row(row, 1));
       });
     return stored;
@@ -221,7 +221,7 @@ std::optional<StoredObject> Store::object(int64_t id) {
     std::optional<ObjectNode> node = Reader(impl).object(id);
     if (!node) return std::nullopt;
     StoredObject stored{id, std::move(*node)};
-    impl.statement("object_units_get").start().bind(1, id).rows([&](const sqlite::Statement& row) {
+    impl.statement(sql::object_units_get).start().bind(1, id).rows([&](const sqlite::Statement& row) {
       (row.text(1) == "output" ? stored.made_by : stored.used_by).push_back(row.integer(0));
     });
     return stored;
@@ -232,18 +232,18 @@ StoreStats Store::stats(size_t top) {
   Impl& impl = *impl_;
   return impl.read_snapshot([&] {
     StoreStats stats;
-    impl.statement("stats_counts").rows([&](const sqlite::Statement& row) {
+    impl.statement(sql::stats_counts).rows([&](const sqlite::Statement& row) {
       size_t* fields[] = {&stats.recipes, &stats.units, &stats.occurrences, &stats.object_nodes,
                           &stats.objects, &stats.states, &stats.motions};
       for (int i = 0; i < 7; ++i) *fields[i] = static_cast<size_t>(row.integer(i));
     });
-    auto top_list = [&](std::string_view query, std::vector<LabelCount>& out) {
+    auto top_list = [&](const EmbeddedText& query, std::vector<LabelCount>& out) {
       impl.statement(query).start().bind(1, static_cast<int64_t>(top)).rows([&](const sqlite::Statement& row) {
         out.push_back(LabelCount{row.text(0), static_cast<size_t>(row.integer(1))});
       });
     };
-    top_list("stats_top_objects", stats.top_objects);
-    top_list("stats_top_motions", stats.top_motions);
+    top_list(sql::stats_top_objects, stats.top_objects);
+    top_list(sql::stats_top_motions, stats.top_motions);
     return stats;
   });
 }
@@ -253,12 +253,12 @@ std::vector<RecipeSummary> Store::recipes() {
   return impl.read_snapshot([&] {
     std::vector<RecipeSummary> recipes;
     DenseIndex index;
-    impl.statement("recipes_list").rows([&](const sqlite::Statement& row) {
+    impl.statement(sql::recipes_list).rows([&](const sqlite::Statement& row) {
       index.add(row.integer(0), recipes.size());
       recipes.push_back(RecipeSummary{row.integer(0), row.text(1), row.text(2), row.text(3),
                                       static_cast<size_t>(row.integer(4))});
     });
-    impl.statement("recipes_goals").rows([&](const sqlite::Statement& row) {
+    impl.statement(sql::recipes_goals).rows([&](const sqlite::Statement& row) {
       recipes[index[row.integer(0)]].goals.push_back(row.text(1));
     });
     return recipes;
@@ -273,9 +273,9 @@ std::vector<SearchHit> Store::search(std::string_view text) {
     for (char& c : name_text)
       if (c == '_' || c == '-') c = ' ';
     const std::string pattern = like_pattern(text), name_pattern = like_pattern(name_text);
-    for (auto [kind, query] : {std::pair{"recipe", "search_recipes"}, {"object", "search_objects"},
-                               {"state", "search_states"}, {"motion", "search_motions"}})
-      impl.statement(query).start().bind(1, kind == std::string_view("recipe") ? name_pattern : pattern).rows([&](const sqlite::Statement& row) {
+    for (auto [kind, query] : {std::pair{"recipe", &sql::search_recipes}, {"object", &sql::search_objects},
+                               {"state", &sql::search_states}, {"motion", &sql::search_motions}})
+      impl.statement(*query).start().bind(1, kind == std::string_view("recipe") ? name_pattern : pattern).rows([&](const sqlite::Statement& row) {
         hits.push_back(SearchHit{kind, row.integer(0), row.text(1), static_cast<size_t>(row.integer(2))});
       });
     return hits;
