@@ -5,6 +5,7 @@
 #include "importers/recipe_reader.h"
 #include "src/model/error.h"
 #include "src/model/identity.h"
+#include "src/model/input_file.h"
 
 namespace foonkb {
 namespace {
@@ -104,12 +105,7 @@ FunctionalUnit unit_of(const json& value, const std::string& path) {
 }  // namespace
 
 ReadResult parse_foon_json(std::string_view bytes, const std::string& file, const ReadOptions& options) {
-  json document;
-  try {
-    document = json::parse(bytes);
-  } catch (const json::parse_error& error) {
-    throw Error(ErrorKind::BadInput, std::string("not valid JSON: ") + error.what(), {file});
-  }
+  json document = parse_json(bytes, file);
   std::string root;
   if (document.is_object() && document.contains("units")) {
     document = document["units"];
@@ -138,10 +134,7 @@ ReadResult parse_foon_json(std::string_view bytes, const std::string& file, cons
 }
 
 ReadResult read_foon_json(const std::filesystem::path& path, const ReadOptions& options) {
-  const std::string bytes = read_file_bytes(path);
-  ReadResult result = parse_foon_json(bytes, path.string(), options);
-  name_file_source(result.recipe.source, "foon-json", path, bytes);
-  return result;
+  return read_recipe_with(parse_foon_json, "foon-json", path, options);
 }
 
 }  // namespace foonkb

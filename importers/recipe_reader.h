@@ -22,13 +22,15 @@ struct ReadResult {
 };
 
 // Reads `path` by its extension; throws Error(BadInput) for another extension or a bad file,
-// Error(Failed) when it cannot be read.
+// Error(NotFound) when it cannot be opened (src/model/input_file.h).
 ReadResult read_recipe_file(const std::filesystem::path& path, const ReadOptions& options = {});
 
-// Fills the source's kind, name (the file's stem), path and content hash for a file read as `bytes`.
-void name_file_source(Source& source, std::string kind, const std::filesystem::path& path, std::string_view bytes);
+// The parser of one format: bytes, the file name for messages, the options.
+using ParseRecipe = ReadResult (*)(std::string_view bytes, const std::string& file, const ReadOptions& options);
 
-// The whole file as bytes (Error(Failed) naming the file when it cannot be read).
-std::string read_file_bytes(const std::filesystem::path& path);
+// Reads `path` whole and parses it with `parse`; the source gets `kind`, the file's stem as name,
+// its path and the content hash of its bytes.
+ReadResult read_recipe_with(ParseRecipe parse, std::string kind, const std::filesystem::path& path,
+                            const ReadOptions& options);
 
 }  // namespace foonkb

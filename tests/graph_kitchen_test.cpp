@@ -77,7 +77,13 @@ TEST_CASE("a bad kitchen file names the file and the JSON path") {
   CHECK(error.where().field == "/0/states/0/related");
   error = bad_input([] { read_kitchen_file(write_file("bad4.json", "{not json")); });
   CHECK_THAT(error.message(), Catch::Contains("not valid JSON"));
-  bad_input([] { read_kitchen_file(std::filesystem::path(FOONKB_TEST_SCRATCH) / "missing.json"); });
+  try {
+    read_kitchen_file(std::filesystem::path(FOONKB_TEST_SCRATCH) / "missing.json");
+    FAIL("no error");
+  } catch (const Error& error) {
+    CHECK(error.kind() == ErrorKind::NotFound);
+    CHECK_THAT(error.what(), Catch::EndsWith("missing.json: cannot read the kitchen file: No such file or directory"));
+  }
 }
 
 TEST_CASE("a costs file gives per-motion costs") {

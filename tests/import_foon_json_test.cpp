@@ -59,7 +59,7 @@ TEST_CASE("lossless form: each state carries its own ingredients and related obj
 }
 
 TEST_CASE("JSON errors name the file and the JSON path") {
-  CHECK(error_of("[{") .find("bad.json: not valid JSON") == 0);
+  CHECK(error_of("[{") .find("bad.json:1: not valid JSON: parse error at line 1, column 3") == 0);
   CHECK(error_of("{}") == "bad.json: /: expected a list of functional units");
   CHECK(error_of(R"([{"input_nodes": [], "output_nodes": []}])") == "bad.json: /0/motion_node: expected a string");
   CHECK(error_of(R"([{"input_nodes": [{"label": 3}], "motion_node": "cut", "output_nodes": []}])") ==

@@ -28,7 +28,7 @@ struct OracleKitchen {
   std::map<std::string, std::set<std::string>> reached;  // per hand: the regions it works in
 
   explicit OracleKitchen(const std::string& file) {
-    const nlohmann::json document = parse_json(read_text_file(file), file);
+    const nlohmann::json document = read_json_file(file);
     std::set<std::string> regions;
     for (const auto& region : document["regions"]) {
       kind[region["name"]] = "region";

@@ -107,7 +107,7 @@ const std::vector<Instance> kInstances = {
 TEST_CASE("every motion has a passing instance and every precondition an instance breaking exactly it") {
   const MotionLibrary library = MotionLibrary::load(kData + "/motion_library.json");
   const std::string kitchen_file = kData + "/environments/dual_ur3e.json";
-  const nlohmann::json kitchen = parse_json(read_text_file(kitchen_file), kitchen_file);
+  const nlohmann::json kitchen = foonkb::read_json_file(kitchen_file);
   std::set<std::string> passing, broken;
   for (const Instance& instance : kInstances) {
     INFO(instance.prefix << instance.step);

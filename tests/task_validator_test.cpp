@@ -67,7 +67,7 @@ std::string scratch_file(const std::string& name, const std::string& text) {
 }
 
 std::string library_error(const std::string& edit_from, const std::string& edit_to) {
-  std::string text = read_text_file(kData + "/motion_library.json");
+  std::string text = read_file(kData + "/motion_library.json");
   const size_t at = text.find(edit_from);
   REQUIRE(at != std::string::npos);
   text.replace(at, edit_from.size(), edit_to);
@@ -107,7 +107,7 @@ TEST_CASE("library load checks name the entry") {
 TEST_CASE("a hand's reach names regions of the kitchen, and absent reaches every region") {
   const MotionLibrary library = MotionLibrary::load(kData + "/motion_library.json");
   const std::string file = kData + "/environments/dual_ur3e.json";
-  nlohmann::json kitchen = parse_json(read_text_file(file), file);
+  nlohmann::json kitchen = read_json_file(file);
   kitchen["hands"][1]["reaches"] = {"Right storage", "Top shelf"};
   try {
     Environment::parse(kitchen, "edited.json", library);
@@ -143,7 +143,7 @@ TEST_CASE("a hand's reach names regions of the kitchen, and absent reaches every
 }
 
 TEST_CASE("a motion added to the library file is validated without code changes") {
-  std::string text = read_text_file(kData + "/motion_library.json");
+  std::string text = read_file(kData + "/motion_library.json");
   const std::string stir = R"({"name": "Turn on", "variables": [{"name": "?object", "type": "machine"}, {"name": "?hand", "type": "hand"}],
       "inputs": [{"node": "?hand", "require": {"holding": "empty"}}, {"node": "?object", "require": {"power": "off"}}],
       "outputs": [{"node": "?object", "set": {"power": "on"}}]},

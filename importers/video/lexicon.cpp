@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
 
 #include "importers/video/text.h"
 #include "src/model/error.h"
+#include "src/model/input_file.h"
 
 namespace foonkb::video {
 
@@ -117,14 +117,7 @@ std::vector<TermMatch> match(const std::vector<LexiconEntry>& entries, std::stri
 
 Lexicon Lexicon::load(const std::filesystem::path& file) {
   const std::string name = file.string();
-  std::ifstream input(file);
-  if (!input) throw Error(ErrorKind::NotFound, "cannot open lexicon", {name});
-  nlohmann::json document;
-  try {
-    document = nlohmann::json::parse(input);
-  } catch (const nlohmann::json::parse_error& error) {
-    throw Error(ErrorKind::BadInput, std::string("not JSON: ") + error.what(), {name});
-  }
+  const nlohmann::json document = read_json_file(file, "lexicon");
   Lexicon lexicon;
   lexicon.actions_ = read_entries(document, "actions", name);
   lexicon.objects_ = read_entries(document, "objects", name);

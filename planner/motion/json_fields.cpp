@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "src/model/error.h"
 
@@ -67,25 +65,6 @@ Eigen::Isometry3d JsonField::pose() const {
                           .toRotationMatrix();
   }
   return result;
-}
-
-nlohmann::json read_json_file(const std::string& file) {
-  std::ifstream input(file);
-  if (!input) throw Error(ErrorKind::NotFound, "cannot open file", Location{file});
-  std::stringstream buffer;
-  buffer << input.rdbuf();
-  std::string text = buffer.str();
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& error) {
-    // error.byte is 1-based; count the lines before it so the message points at the line.
-    std::size_t end = std::min<std::size_t>(error.byte, text.size());
-    int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + end, '\n'));
-    throw Error(ErrorKind::BadInput, std::string("not valid JSON: ") + error.what(), Location{file, line});
-  } catch (const nlohmann::json::out_of_range& error) {
-    // A number too large for a double (1e400): not finite, so no pose or limit can use it.
-    throw Error(ErrorKind::BadInput, std::string("not a finite number: ") + error.what(), Location{file});
-  }
 }
 
 }  // namespace foonkb::motion

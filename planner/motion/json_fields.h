@@ -30,6 +30,5 @@ struct JsonField {
   [[noreturn]] void fail(const std::string& message) const;  // BadInput at this field
 };
 
-nlohmann::json read_json_file(const std::string& file);  // parse errors name file and line
 
 }  // namespace foonkb::motion

@@ -4,6 +4,7 @@
 
 #include "planner/motion/json_fields.h"
 #include "src/model/error.h"
+#include "src/model/input_file.h"
 
 namespace foonkb::motion {
 
@@ -123,7 +124,7 @@ std::filesystem::path default_robot_model_path() {
 }
 
 RobotModel load_robot_model(const std::filesystem::path& file) {
-  return parse_robot_model(read_json_file(file.string()), file.string());
+  return parse_robot_model(read_json_file(file, "robot model"), file.string());
 }
 
 }  // namespace foonkb::motion

@@ -1,23 +1,15 @@
 #include "planner/perception/llm_targets.h"
 
-#include <cstdlib>
-#include <fstream>
 #include <map>
 #include <sstream>
 
+#include "embedded/foonkb/llm/schemas.h"
 #include "src/model/error.h"
+#include "src/model/input_file.h"
 
 namespace foonkb::perception {
 
 namespace {
-
-std::string read_bytes(const std::filesystem::path& file) {
-  std::ifstream input(file, std::ios::binary);
-  if (!input) throw Error(ErrorKind::NotFound, "cannot read the scene's grid image", {file.string()});
-  std::stringstream buffer;
-  buffer << input.rdbuf();
-  return buffer.str();
-}
 
 // The request body with image data replaced by a short placeholder, for a readable transcript.
 nlohmann::json without_images(nlohmann::json body) {
@@ -34,17 +26,11 @@ nlohmann::json without_images(nlohmann::json body) {
 
 }  // namespace
 
-std::filesystem::path default_llm_targets_schema_path() {
-  if (const char* data = std::getenv("FOONKB_DATA_DIR"); data && *data)
-    return std::filesystem::path(data) / "schemas" / "llm_targets.schema.json";
-  return std::filesystem::path(FOONKB_DATA_DIR_DEFAULT) / "schemas" / "llm_targets.schema.json";
-}
-
 LlmTargetEstimator::LlmTargetEstimator(llm::ChatClient& client, const task::MotionLibrary& library,
                                        const task::Environment& environment, const video::Lexicon& lexicon,
                                        LlmEstimateSettings settings)
     : client_(client), library_(library), environment_(environment), lexicon_(lexicon), settings_(settings),
-      schema_(JsonSchema::load(default_llm_targets_schema_path())) {}
+      schema_(JsonSchema::embedded(llm::schemas::llm_targets)) {}
 
 std::string LlmTargetEstimator::system_prompt() const {
   return
@@ -172,7 +158,7 @@ EstimatedTargets LlmTargetEstimator::estimate(const video::VideoScenes& scenes, 
     llm::ChatRequest request;
     request.messages.push_back(llm::ChatMessage::system(system_prompt()));
     llm::ChatMessage user = llm::ChatMessage::user(user_prompt(scenes, i, state_so_far));
-    if (!scene.grid.empty()) user.add_image(llm::data_url("image/jpeg", read_bytes(grid_folder / scene.grid)));
+    if (!scene.grid.empty()) user.add_image(llm::data_url("image/jpeg", read_file(grid_folder / scene.grid, "scene's grid image")));
     request.messages.push_back(std::move(user));
     request.reply_format = format;
     bool accepted = false;

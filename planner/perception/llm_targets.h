@@ -24,9 +24,6 @@ struct LlmEstimateSettings {
   bool irrelevant_scenes_too = false; // ask about scenes the lexicon marked irrelevant as well
 };
 
-// The reply schema, data/schemas/llm_targets.schema.json ($FOONKB_DATA_DIR or the source tree).
-std::filesystem::path default_llm_targets_schema_path();
-
 class LlmTargetEstimator {
  public:
   // Everything must outlive the estimator.
@@ -51,7 +48,7 @@ class LlmTargetEstimator {
   const task::Environment& environment_;
   const video::Lexicon& lexicon_;
   LlmEstimateSettings settings_;
-  JsonSchema schema_;
+  const JsonSchema& schema_;  // llm::schemas::llm_targets, built in
 };
 
 }  // namespace foonkb::perception

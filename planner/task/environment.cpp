@@ -37,12 +37,11 @@ const Region* Environment::find_region(std::string_view name) const { return fin
 const Hand* Environment::find_hand(std::string_view name) const { return find_named(hands, name); }
 
 Environment Environment::load(const std::filesystem::path& file, const MotionLibrary& library) {
-  const std::string name = file.string();
-  return parse(parse_json(read_text_file(file), name), name, library);
+  return parse(read_json_file(file, "environment file"), file.string(), library);
 }
 
 Environment Environment::parse(const json& document, const std::string& file, const MotionLibrary& library) {
-  check_schema(document, "environment", file);
+  check_schema(document, schemas::environment, file);
   Environment environment;
   environment.file = file;
   environment.name = document.value("name", "");

@@ -1,51 +1,12 @@
 #include "planner/task/json_input.h"
 
-#include <fstream>
-#include <map>
-#include <sstream>
-
 #include "src/model/error.h"
 #include "src/model/json_schema.h"
 
 namespace foonkb::task {
-namespace schemas {
-const std::map<std::string, std::string_view, std::less<>>& embedded_texts();
-}
 
-std::string read_text_file(const std::filesystem::path& file) {
-  std::ifstream stream(file, std::ios::binary);
-  if (!stream) throw Error(ErrorKind::NotFound, "cannot open file", Location{file.string()});
-  std::ostringstream text;
-  text << stream.rdbuf();
-  return text.str();
-}
-
-nlohmann::json parse_json(std::string_view text, const std::string& file) {
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& error) {
-    size_t end = std::min(error.byte, text.size());
-    int line = 1;
-    for (size_t i = 0; i + 1 < end; ++i) line += text[i] == '\n';
-    std::string message = error.what();
-    // nlohmann's text starts with "[json.exception.parse_error.101] parse error at line..": keep the reason.
-    if (auto colon = message.find(": "); colon != std::string::npos) message = message.substr(colon + 2);
-    throw Error(ErrorKind::BadInput, "not valid JSON: " + message, Location{file, line});
-  }
-}
-
-void check_schema(const nlohmann::json& document, std::string_view schema, const std::string& file) {
-  // Compiled once per schema; the map is filled on first use and never changes after.
-  static const std::map<std::string, JsonSchema, std::less<>> compiled = [] {
-    std::map<std::string, JsonSchema, std::less<>> result;
-    for (const auto& [name, text] : schemas::embedded_texts())
-      result.emplace(name, JsonSchema(nlohmann::json::parse(text), "data/schemas/" + name + ".schema.json"));
-    return result;
-  }();
-  auto found = compiled.find(schema);
-  if (found == compiled.end())
-    throw Error(ErrorKind::Failed, "no built-in schema named " + std::string(schema));
-  found->second.require_valid(document, file);
+void check_schema(const nlohmann::json& document, const EmbeddedText& schema, const std::string& file) {
+  JsonSchema::embedded(schema).require_valid(document, file);
 }
 
 std::string json_path(std::string_view base, std::string_view key) {

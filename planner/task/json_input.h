@@ -1,6 +1,6 @@
-// Reading the task planner's JSON inputs: a parse error names the file and line, and a document is
-// checked against its schema from data/schemas/ (built into the program), naming the file and the
-// JSON path of the first violation. Both throw Error(BadInput).
+// Checking the task planner's JSON inputs (read by src/model/input_file.h, whose parse errors name
+// the file and line): a document is checked against its schema from data/schemas/ (built into the
+// program), naming the file and the JSON path of the first violation. Both throw Error(BadInput).
 #pragma once
 
 #include <filesystem>
@@ -8,12 +8,14 @@
 #include <string>
 #include <string_view>
 
+#include "embedded/foonkb/task/schemas.h"
+#include "src/model/embedded_text.h"
+#include "src/model/input_file.h"
+
 namespace foonkb::task {
 
-std::string read_text_file(const std::filesystem::path& file);  // Error(NotFound) when missing
-nlohmann::json parse_json(std::string_view text, const std::string& file);
-// schema: "motion_library", "environment", "targets" or "plan".
-void check_schema(const nlohmann::json& document, std::string_view schema, const std::string& file);
+// schema: schemas::motion_library, schemas::environment, schemas::targets or schemas::plan.
+void check_schema(const nlohmann::json& document, const EmbeddedText& schema, const std::string& file);
 
 // Throws Error(BadInput) with `message` at `file` and JSON `path`.
 [[noreturn]] void fail(const std::string& file, const std::string& path, const std::string& message);

@@ -171,12 +171,11 @@ int Motion::variable_index(std::string_view name) const {
 }
 
 MotionLibrary MotionLibrary::load(const std::filesystem::path& file) {
-  const std::string name = file.string();
-  return parse(parse_json(read_text_file(file), name), name);
+  return parse(read_json_file(file, "motion library"), file.string());
 }
 
 MotionLibrary MotionLibrary::parse(const json& document, const std::string& file) {
-  check_schema(document, "motion_library", file);
+  check_schema(document, schemas::motion_library, file);
   MotionLibrary library;
   library.file_ = file;
   if (document.contains("attributes")) {

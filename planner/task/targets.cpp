@@ -9,12 +9,11 @@ namespace foonkb::task {
 using nlohmann::json;
 
 Targets Targets::load(const std::filesystem::path& file, const MotionLibrary& library) {
-  const std::string name = file.string();
-  return parse(parse_json(read_text_file(file), name), name, library);
+  return parse(read_json_file(file, "targets file"), file.string(), library);
 }
 
 Targets Targets::parse(const json& document, const std::string& file, const MotionLibrary& library) {
-  check_schema(document, "targets", file);
+  check_schema(document, schemas::targets, file);
   Targets targets;
   targets.file = file;
   targets.recipe = document["recipe"].get<std::string>();

@@ -1,11 +1,11 @@
 #include "src/graph/available_objects.h"
 
 #include <algorithm>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "src/model/error.h"
 #include "src/graph/state_syntax.h"
+#include "src/model/error.h"
+#include "src/model/input_file.h"
 #include "src/model/identity.h"
 
 namespace foonkb {
@@ -59,14 +59,7 @@ ObjectNode object_from_json(const json& value, const std::filesystem::path& file
 }  // namespace
 
 std::vector<ObjectNode> read_kitchen_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(ErrorKind::BadInput, "cannot read the kitchen file", Location{.file = path.string()});
-  json document;
-  try {
-    document = json::parse(in);
-  } catch (const json::parse_error& error) {
-    bad(Location{.file = path.string()}, std::string("not valid JSON: ") + error.what());
-  }
+  json document = read_json_file(path, "kitchen file");
   const json* objects = &document;
   std::string prefix;
   if (document.is_object()) {

@@ -17,7 +17,8 @@
 
 namespace foonkb {
 
-// Reads a kitchen file's items (canonical). Throws Error(BadInput) naming the file and JSON path.
+// Reads a kitchen file's items (canonical). Throws Error(NotFound) when it cannot be read, Error(BadInput)
+// naming the file and JSON path when it is malformed.
 std::vector<ObjectNode> read_kitchen_file(const std::filesystem::path& path);
 
 class AvailableObjects {

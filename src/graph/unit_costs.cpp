@@ -1,10 +1,10 @@
 #include "src/graph/unit_costs.h"
 
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "src/model/error.h"
+#include "src/model/input_file.h"
 #include "src/model/identity.h"
 
 namespace foonkb {
@@ -21,14 +21,7 @@ double cost_at(const nlohmann::json& value, const std::filesystem::path& path, c
 
 UnitCosts UnitCosts::read_file(const std::filesystem::path& path) {
   const Location file{.file = path.string()};
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(ErrorKind::BadInput, "cannot read the costs file", file);
-  nlohmann::json document;
-  try {
-    document = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& error) {
-    throw Error(ErrorKind::BadInput, std::string("not valid JSON: ") + error.what(), file);
-  }
+  const nlohmann::json document = read_json_file(path, "costs file");
   if (!document.is_object())
     throw Error(ErrorKind::BadInput, "expected {\"default\": cost, \"motions\": {motion: cost}}", file);
   UnitCosts costs;

@@ -2,13 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <map>
+#include <mutex>
 #include <regex>
-#include <sstream>
 #include <unordered_map>
 #include <unordered_set>
 
 #include "src/model/error.h"
+#include "src/model/input_file.h"
 
 namespace foonkb {
 
@@ -447,14 +448,17 @@ JsonSchema::JsonSchema(json schema, std::string name) {
 }
 
 JsonSchema JsonSchema::load(const std::filesystem::path& file) {
-  std::ifstream stream(file);
-  if (!stream) throw Error(ErrorKind::NotFound, "cannot open schema file", Location{file.string()});
-  try {
-    return JsonSchema(json::parse(stream), file.string());
-  } catch (const json::parse_error& error) {
-    throw Error(ErrorKind::BadInput, std::string("schema is not valid JSON: ") + error.what(),
-                Location{file.string()});
-  }
+  return JsonSchema(read_json_file(file, "schema file"), file.string());
+}
+
+const JsonSchema& JsonSchema::embedded(const EmbeddedText& schema) {
+  static std::mutex mutex;
+  static std::map<const EmbeddedText*, JsonSchema> compiled;  // nodes stay put: references remain valid
+  const std::lock_guard lock(mutex);
+  auto found = compiled.find(&schema);
+  if (found == compiled.end())
+    found = compiled.emplace(&schema, JsonSchema(json::parse(schema.text), std::string(schema.file))).first;
+  return found->second;
 }
 
 const json& JsonSchema::document() const { return compiled_->root; }

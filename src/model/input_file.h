@@ -1,0 +1,24 @@
+// Reading input files whole: the one place that opens them, so every failure names the file.
+// `what` says what the file is for in the message ("cannot read the kitchen file: No such file or
+// directory"); the path goes into the error's Location.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+
+namespace foonkb {
+
+// The file's bytes. Error(NotFound) when it cannot be opened (missing, a folder, no permission),
+// Error(Failed) when reading it fails part way.
+std::string read_file(const std::filesystem::path& path, std::string_view what = "file");
+
+// `text` as JSON. Error(BadInput) at `file` and the line of the parse error, the message giving
+// nlohmann's reason with its line and column; a number too large for a double is refused too.
+nlohmann::json parse_json(std::string_view text, const std::string& file);
+
+// read_file, then parse_json.
+nlohmann::json read_json_file(const std::filesystem::path& path, std::string_view what = "file");
+
+}  // namespace foonkb
