@@ -6,17 +6,12 @@
 
 #include "src/graph/state_syntax.h"
 #include "src/graph/universe_graph.h"
+#include "src/model/text.h"
 
 namespace foonkb {
 namespace {
 
 using EdgeId = FoonGraph::edge_descriptor;
-
-std::string joined(const std::vector<std::string>& parts, const char* separator) {
-  std::string out;
-  for (size_t i = 0; i < parts.size(); ++i) out += (i ? separator : "") + parts[i];
-  return out;
-}
 
 // The text of one node field of an object vertex; a unit vertex has only kind and label.
 template <class Field>
@@ -48,18 +43,18 @@ void write_graphml(std::ostream& out, const Universe& universe) {
   properties.property("states", object_field(view, [](const ObjectNode& node, size_t) {
     std::vector<std::string> states;
     for (const State& state : node.states) states.push_back(state_text(state));
-    return joined(states, "; ");
+    return join(states, "; ");
   }));
   properties.property("ingredients", object_field(view, [](const ObjectNode& node, size_t) {
     std::vector<std::string> ingredients;
     for (const State& state : node.states) ingredients.insert(ingredients.end(), state.ingredients.begin(), state.ingredients.end());
-    return joined(ingredients, ", ");
+    return join(ingredients, ", ");
   }));
   properties.property("related", object_field(view, [](const ObjectNode& node, size_t) {
     std::vector<std::string> related;
     for (const State& state : node.states)
       if (!state.related.empty()) related.push_back(state.related);
-    return joined(related, ", ");
+    return join(related, ", ");
   }));
   properties.property("category_tag", object_field(view, [&tags](const ObjectNode&, size_t object) {
     auto tag = tags.find(object);

@@ -16,16 +16,10 @@
 #include "importers/recipe_reader.h"
 #include "src/model/error.h"
 #include "src/model/identity.h"
+#include "src/model/text.h"
 
 namespace foonkb {
 namespace {
-
-std::string_view trim(std::string_view text) {
-  const char* spaces = " \t\r\n\f\v";
-  size_t begin = text.find_first_not_of(spaces);
-  if (begin == std::string_view::npos) return {};
-  return text.substr(begin, text.find_last_not_of(spaces) - begin + 1);
-}
 
 std::vector<std::string_view> split(std::string_view text, char separator) {
   std::vector<std::string_view> parts;
@@ -290,10 +284,7 @@ ReadResult parse_foon_text(std::string_view bytes, const std::string& file, cons
 }
 
 ReadResult read_foon_text(const std::filesystem::path& path, const ReadOptions& options) {
-  const std::string bytes = read_file_bytes(path);
-  ReadResult result = parse_foon_text(bytes, path.string(), options);
-  name_file_source(result.recipe.source, "foon-text", path, bytes);
-  return result;
+  return read_recipe_with(parse_foon_text, "foon-text", path, options);
 }
 
 }  // namespace foonkb

@@ -1,22 +1,17 @@
 #include "importers/video/subtitle.h"
 
 #include <algorithm>
-#include <fstream>
 #include <regex>
 #include <sstream>
 
 #include "importers/video/text.h"
 #include "src/model/error.h"
+#include "src/model/input_file.h"
+#include "src/model/text.h"
 
 namespace foonkb::video {
 
 namespace {
-
-std::string trim(const std::string& text) {
-  const auto first = text.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos) return "";
-  return text.substr(first, text.find_last_not_of(" \t\r\n") - first + 1);
-}
 
 // "HH:MM:SS,mmm" (SRT) or "[HH:]MM:SS.mmm" (VTT) -> seconds; false when malformed.
 bool parse_timestamp(const std::string& text, bool vtt, double& seconds) {
@@ -38,11 +33,7 @@ std::vector<Subtitle> read_subtitle_file(const std::filesystem::path& file) {
   if (extension != ".srt" && extension != ".vtt")
     throw Error(ErrorKind::BadInput, "subtitle file must be .srt or .vtt, got '" + extension + "'", {name});
   const bool vtt = extension == ".vtt";
-  std::ifstream input(file, std::ios::binary);
-  if (!input) throw Error(ErrorKind::NotFound, "cannot open subtitle file", {name});
-  std::stringstream buffer;
-  buffer << input.rdbuf();
-  std::string content = buffer.str();
+  std::string content = read_file(file, "subtitle file");
   if (content.rfind("\xEF\xBB\xBF", 0) == 0) content.erase(0, 3);  // byte-order mark
 
   if (const size_t bad = invalid_utf8_offset(content); bad != std::string::npos) {
@@ -72,7 +63,7 @@ std::vector<Subtitle> read_subtitle_file(const std::filesystem::path& file) {
     // A block: optional identifier line, the timing line, text lines up to a blank line.
     size_t block_end = at;
     while (block_end < lines.size() && !trim(lines[block_end]).empty()) ++block_end;
-    const std::string first = trim(lines[at]);
+    const std::string first(trim(lines[at]));
     if (vtt && (first.rfind("NOTE", 0) == 0 || first == "STYLE" || first == "REGION")) { at = block_end; continue; }
     size_t timing_line = at;
     if (first.find("-->") == std::string::npos) ++timing_line;  // identifier (SRT number or VTT cue id)
@@ -90,7 +81,7 @@ std::vector<Subtitle> read_subtitle_file(const std::filesystem::path& file) {
       throw Error(ErrorKind::BadInput, "cue ends at or before it starts", {name, line_number, "end"});
     for (size_t text_line = timing_line + 1; text_line < block_end; ++text_line) {
       // Markup such as <i> or VTT voice tags is not part of what was said.
-      const std::string plain = trim(std::regex_replace(lines[text_line], markup, ""));
+      const std::string plain(trim(std::regex_replace(lines[text_line], markup, "")));
       if (plain.empty()) continue;
       if (!cue.text.empty()) cue.text += ' ';
       cue.text += plain;

@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "src/model/text.h"
+
 namespace foonkb::llm {
 
 using task::EntityKind;
@@ -147,7 +149,7 @@ std::string describe_targets(const task::Targets& targets) {
         text << (a ? "," : "") << " " << target.attributes[a].first << " " << target.attributes[a].second;
       if (target.contents) {
         text << (target.attributes.empty() ? "" : ",") << " contents exactly ";
-        for (size_t i = 0; i < target.contents->size(); ++i) text << (i ? ", " : "") << (*target.contents)[i];
+        text << join(*target.contents, ", ");
       }
       text << "\n";
     }

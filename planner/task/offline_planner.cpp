@@ -10,18 +10,13 @@
 #include "src/model/error.h"
 #include "planner/task/validator.h"
 #include "src/model/identity.h"
+#include "src/model/text.h"
 
 namespace foonkb::task {
 namespace {
 
 constexpr unsigned kUnreachable = std::numeric_limits<unsigned>::max();
 constexpr uint8_t kFar = 255;
-
-std::string join(const std::vector<std::string>& items, std::string_view separator) {
-  std::string text;
-  for (const std::string& item : items) text += (text.empty() ? "" : std::string(separator)) + item;
-  return text;
-}
 
 // The open-addressing table of search nodes: the node index + 1 per slot, 0 = empty.
 uint64_t hash_values(const uint16_t* values, size_t count, uint32_t scene) {

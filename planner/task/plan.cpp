@@ -5,15 +5,10 @@
 #include "planner/task/json_input.h"
 #include "planner/task/motion_library.h"
 #include "src/model/error.h"
+#include "src/model/text.h"
 
 namespace foonkb::task {
 namespace {
-
-std::string_view trim(std::string_view text) {
-  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front()))) text.remove_prefix(1);
-  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.remove_suffix(1);
-  return text;
-}
 
 // Arguments in the motion's declared order; names the motion does not declare follow as given.
 void order_arguments(PlanStep& step, const MotionLibrary& library) {
@@ -37,7 +32,7 @@ const std::string* PlanStep::argument(std::string_view name) const {
 }
 
 Plan read_plan(const std::filesystem::path& file, const MotionLibrary& library) {
-  const std::string text = read_text_file(file);
+  const std::string text = read_file(file, "plan file");
   std::string_view start = trim(text);
   if (!start.empty() && start.front() == '{') return parse_plan_json(text, file.string(), library);
   return parse_plan_text(text, file.string(), library);
@@ -45,7 +40,7 @@ Plan read_plan(const std::filesystem::path& file, const MotionLibrary& library) 
 
 Plan parse_plan_json(std::string_view text, const std::string& file, const MotionLibrary& library) {
   const nlohmann::json document = parse_json(text, file);
-  check_schema(document, "plan", file);
+  check_schema(document, schemas::plan, file);
   Plan plan;
   plan.recipe = document.value("recipe", "");
   for (const nlohmann::json& entry : document["steps"]) {

@@ -1,13 +1,9 @@
 #include "planner/task/validator.h"
 
+#include "src/model/text.h"
+
 namespace foonkb::task {
 namespace {
-
-std::string join(const std::vector<std::string>& items, std::string_view separator = ", ") {
-  std::string text;
-  for (const std::string& item : items) text += (text.empty() ? "" : std::string(separator)) + item;
-  return text;
-}
 
 std::string kinds_text(KindMask kinds) {
   std::vector<std::string> names;
@@ -57,7 +53,7 @@ std::variant<Action, StepFailure> Validator::resolve(const PlanStep& step, size_
   if (motion_index < 0) {
     std::vector<std::string> names;
     for (const Motion& motion : world.library().motions()) names.push_back(motion.name);
-    failure.message = "unknown motion '" + step.motion + "'; the motions are " + join(names);
+    failure.message = "unknown motion '" + step.motion + "'; the motions are " + join(names, ", ");
     return failure;
   }
   const Motion& motion = world.library().motions()[motion_index];
@@ -89,7 +85,7 @@ std::variant<Action, StepFailure> Validator::resolve(const PlanStep& step, size_
     action.binding[v] = *id;
   }
   if (!missing.empty()) {
-    failure.message = motion.name + " needs " + join(missing) + " too";
+    failure.message = motion.name + " needs " + join(missing, ", ") + " too";
     return failure;
   }
   // Types, then distinct things: each reported for every variable it concerns.
@@ -166,7 +162,7 @@ std::vector<Mismatch> Validator::mismatches(const State& state, const Action& ac
       case AttributeCode::Contents: {
         std::vector<std::string> inside;
         for (EntityId id : world.contents(state, node)) inside.push_back(world.name(id));
-        actual = inside.empty() ? "empty" : join(inside);
+        actual = inside.empty() ? "empty" : join(inside, ", ");
         const std::string contains = inside.empty() ? "it is empty" : "it contains " + actual;
         if (condition.op == ConditionOp::Includes) {
           expected = "includes " + options.front();
@@ -188,7 +184,7 @@ std::vector<Mismatch> Validator::mismatches(const State& state, const Action& ac
         std::vector<std::string> reached;
         for (EntityId id = 0; id < world.entities().size(); ++id)
           if (world.entities()[id].kind == EntityKind::Region && world.reaches(node, id)) reached.push_back(world.name(id));
-        actual = reached.empty() ? "no region" : join(reached);
+        actual = reached.empty() ? "no region" : join(reached, ", ");
         const std::string& target = options.front();
         const EntityId region = world.region_of(state, condition.operands[0].variable >= 0
                                                            ? action.binding[condition.operands[0].variable]

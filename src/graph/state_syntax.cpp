@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "src/model/identity.h"
+#include "src/model/text.h"
 
 namespace foonkb {
 namespace {
@@ -56,7 +57,7 @@ std::string state_text(const State& state) {
   std::string text = state.label;
   if (!state.ingredients.empty()) {
     text += '{';
-    for (size_t i = 0; i < state.ingredients.size(); ++i) text += (i ? ", " : "") + state.ingredients[i];
+    text += join(state.ingredients, ", ");
     text += '}';
   }
   if (!state.related.empty()) text += '[' + state.related + ']';
