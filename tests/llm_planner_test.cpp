@@ -185,7 +185,7 @@ TEST_CASE("a correct reply is accepted in one round, and the request carries the
   CHECK(user.find("Scene 4") != std::string::npos);
   CHECK(user.find("onion: place frying pan, status cut") != std::string::npos);
   CHECK(user.find("Example") != std::string::npos);
-  json schema = llm::response_format_schema("llm_plan_reply");
+  json schema = llm::response_format_schema(llm::schemas::llm_plan_reply);
   CHECK(user.find(schema.dump(2)) != std::string::npos);  // the schema pasted into the prompt
   CHECK(body["response_format"]["type"] == "json_schema");
   CHECK(body["response_format"]["json_schema"]["name"] == "plan_reply");
@@ -204,9 +204,9 @@ TEST_CASE("a wrong hand is fed back, naming the hand, and the LLM re-plans from 
   CHECK(result.report.solved);
   CHECK(result.report.rounds == 2);
   REQUIRE(result.report.per_round.size() == 2);
-  CHECK(result.report.per_round[0].verdict == "step failed");
+  CHECK(result.report.per_round[0].verdict == llm::RoundVerdict::StepFailed);
   CHECK(result.report.per_round[0].steps_accepted == bad_step);
-  CHECK(result.report.per_round[1].verdict == "accepted");
+  CHECK(result.report.per_round[1].verdict == llm::RoundVerdict::Accepted);
   CHECK(result.plan.steps.size() == correct.size());
   check_valid(result.plan);
 
@@ -237,8 +237,8 @@ TEST_CASE("a reply that is not JSON, or not in the schema, is a failed round wit
   llm::LlmPlanResult result = run(server);
   CHECK(result.report.solved);
   CHECK(result.report.rounds == 3);
-  CHECK(result.report.per_round[0].verdict == "malformed reply");
-  CHECK(result.report.per_round[1].verdict == "malformed reply");
+  CHECK(result.report.per_round[0].verdict == llm::RoundVerdict::MalformedReply);
+  CHECK(result.report.per_round[1].verdict == llm::RoundVerdict::MalformedReply);
   auto requests = server.requests();
   REQUIRE(requests.size() == 3);
   std::string not_json = last_user_message(requests[1].json());
@@ -256,7 +256,7 @@ TEST_CASE("a plan that stops short gets the unmet targets back and is continued"
   server.enqueue(OpenAiTestServer::assistant(reply_with(correct, half)));
   llm::LlmPlanResult result = run(server);
   CHECK(result.report.solved);
-  CHECK(result.report.per_round.at(0).verdict == "targets unmet");
+  CHECK(result.report.per_round.at(0).verdict == llm::RoundVerdict::TargetsUnmet);
   CHECK_FALSE(result.report.per_round.at(0).failures.empty());
   std::string feedback = last_user_message(server.requests().at(1).json());
   CHECK(feedback.find("All " + std::to_string(half) + " steps so far hold, but scene") == 0);
@@ -283,7 +283,7 @@ TEST_CASE("a reply that never recovers ends at the round limit, then the offline
     llm::LlmPlanResult result = run(server, settings, {}, stir_fry());
     CHECK(server.requests().size() == 4);
     CHECK(result.report.rounds == 4);
-    for (const auto& round : result.report.per_round) CHECK(round.verdict == "step failed");
+    for (const auto& round : result.report.per_round) CHECK(round.verdict == llm::RoundVerdict::StepFailed);
     CHECK(result.report.per_round[0].failures.at(0).find("unknown motion 'Teleport'") != std::string::npos);
     CHECK(result.report.llm_steps == 3);
     CHECK(result.report.repaired);

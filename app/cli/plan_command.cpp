@@ -50,8 +50,8 @@ struct PlannerOutcome {
 using PlannerFunction = std::function<PlannerOutcome(const World&, const Targets&)>;
 
 std::string round_line(const llm::RoundReport& round) {
-  std::string line = "round " + std::to_string(round.round) + ": " + round.verdict;
-  if (round.verdict != "malformed reply") {
+  std::string line = "round " + std::to_string(round.round) + ": " + llm::verdict_text(round.verdict);
+  if (round.verdict != llm::RoundVerdict::MalformedReply) {
     line += " (" + std::to_string(round.steps_accepted) + " of " + std::to_string(round.steps_proposed) + " steps held";
     if (round.steps_ignored) line += ", " + std::to_string(round.steps_ignored) + " after the last scene dropped";
     line += ")";
@@ -89,7 +89,7 @@ PlannerOutcome plan_with_llm(const PlanOptions& options, const World& world, con
   outcome.rounds = report.rounds > 0 ? static_cast<size_t>(report.rounds - 1) : 0;
   size_t failed_rounds = 0;
   for (const llm::RoundReport& round : report.per_round) {
-    if (round.verdict != "accepted") ++failed_rounds;
+    if (round.verdict != llm::RoundVerdict::Accepted) ++failed_rounds;
     outcome.notes.push_back(round_line(round));
   }
   if (report.solved) outcome.repaired = failed_rounds;

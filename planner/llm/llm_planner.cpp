@@ -6,6 +6,7 @@
 #include "planner/llm/reply_schemas.h"
 #include "planner/task/validator.h"
 #include "src/model/error.h"
+#include "src/model/text.h"
 
 namespace foonkb::llm {
 
@@ -13,7 +14,6 @@ using nlohmann::json;
 
 namespace {
 
-constexpr const char* kReplySchema = "llm_plan_reply";
 constexpr size_t kViolationsShown = 5;
 
 // The reply's steps as plan steps (arguments named by the motion's variable order), or what is
@@ -28,7 +28,7 @@ std::variant<std::vector<task::PlanStep>, std::string> parse_reply(const std::st
     if (auto colon = message.find("] "); colon != std::string::npos) message = message.substr(colon + 2);
     return "the reply is not JSON (" + message + ")";
   }
-  auto violations = reply_schema(kReplySchema).validate(reply);
+  auto violations = JsonSchema::embedded(schemas::llm_plan_reply).validate(reply);
   if (!violations.empty()) {
     std::string text = "the reply does not follow the reply schema: ";
     for (size_t i = 0; i < violations.size() && i < kViolationsShown; ++i)
@@ -71,12 +71,6 @@ std::optional<task::StepFailure> argument_count_failure(const task::PlanStep& st
                                names + "), got " + std::to_string(step.arguments.size())};
 }
 
-std::string join_lines(const std::vector<std::string>& lines, const char* separator) {
-  std::string text;
-  for (const std::string& line : lines) text += (text.empty() ? "" : separator) + line;
-  return text;
-}
-
 json messages_json(const std::vector<ChatMessage>& messages, size_t from) {
   json result = json::array();
   for (size_t m = from; m < messages.size(); ++m) {
@@ -89,6 +83,16 @@ json messages_json(const std::vector<ChatMessage>& messages, size_t from) {
 }
 
 }  // namespace
+
+const char* verdict_text(RoundVerdict verdict) {
+  switch (verdict) {
+    case RoundVerdict::Accepted: return "accepted";
+    case RoundVerdict::MalformedReply: return "malformed reply";
+    case RoundVerdict::StepFailed: return "step failed";
+    case RoundVerdict::TargetsUnmet: return "targets unmet";
+  }
+  return "unknown";
+}
 
 LlmPlanner::LlmPlanner(ChatClient& client, const task::World& world, const task::Targets& targets,
                        LlmPlannerSettings settings)
@@ -107,7 +111,7 @@ LlmPlanResult LlmPlanner::plan() {
     return scene;
   };
 
-  const json schema_for_model = response_format_schema(kReplySchema);
+  const json schema_for_model = response_format_schema(schemas::llm_plan_reply);
   const PlanPrompt prompt = plan_prompt(*world_, *targets_, schema_for_model);
   ChatRequest request;
   request.messages = {ChatMessage::system(prompt.system), ChatMessage::user(prompt.user)};
@@ -158,7 +162,7 @@ LlmPlanResult LlmPlanner::plan() {
     std::string feedback;
     auto parsed = parse_reply(reply.content, library);
     if (auto* problem = std::get_if<std::string>(&parsed)) {
-      round_report.verdict = "malformed reply";
+      round_report.verdict = RoundVerdict::MalformedReply;
       round_report.failures = {*problem};
       feedback = "Your reply could not be used: " + *problem +
                  ". Answer with one JSON object that follows the reply schema and nothing else. ";
@@ -195,21 +199,21 @@ LlmPlanResult LlmPlanner::plan() {
       }
       const std::string kitchen = "\n\nThe kitchen after the steps that hold:\n" + describe_kitchen(*world_, state);
       if (failure) {
-        round_report.verdict = "step failed";
+        round_report.verdict = RoundVerdict::StepFailed;
         if (failure->mismatches.empty()) round_report.failures = {failure->message};
         for (const task::Mismatch& mismatch : failure->mismatches) round_report.failures.push_back(mismatch.text);
         feedback = task::feedback_text(*failure) + kitchen;
       } else if (next_scene < scene_count) {
-        round_report.verdict = "targets unmet";
+        round_report.verdict = RoundVerdict::TargetsUnmet;
         const task::Scene& scene = targets_->scenes[next_scene];
         round_report.failures = offline_.unmet(state, next_scene);
         feedback = "All " + std::to_string(result.plan.steps.size()) + " steps so far hold, but scene " +
                    std::to_string(next_scene + 1) + (scene.description.empty() ? "" : " (" + scene.description + ")") +
-                   " is not reached: " + join_lines(round_report.failures, "; ") +
+                   " is not reached: " + join(round_report.failures, "; ") +
                    ". Give the further steps, from step " + std::to_string(result.plan.steps.size() + 1) +
                    " on, that reach it and the scenes after it." + kitchen;
       } else {
-        round_report.verdict = "accepted";
+        round_report.verdict = RoundVerdict::Accepted;
       }
     }
 
@@ -218,7 +222,7 @@ LlmPlanResult LlmPlanner::plan() {
                       {"reply", reply.content},
                       {"finish_reason", reply.finish_reason},
                       {"http_attempts", reply.attempts},
-                      {"verdict", round_report.verdict},
+                      {"verdict", verdict_text(round_report.verdict)},
                       {"failures", round_report.failures},
                       {"steps_proposed", round_report.steps_proposed},
                       {"steps_accepted", round_report.steps_accepted},

@@ -27,9 +27,19 @@ struct LlmPlannerSettings {
   task::PlannerSettings offline;
 };
 
+// What became of one round's reply.
+enum class RoundVerdict {
+  Accepted,        // every step held and the targets are reached
+  MalformedReply,  // not JSON, or not in the reply schema
+  StepFailed,      // a step did not hold
+  TargetsUnmet,    // every step held, but a scene's targets are not reached
+};
+// "accepted", "malformed reply", "step failed", "targets unmet": as in transcripts and printouts.
+const char* verdict_text(RoundVerdict verdict);
+
 struct RoundReport {
   int round = 0;                   // 1-based
-  std::string verdict;             // "accepted", "malformed reply", "step failed", "targets unmet"
+  RoundVerdict verdict = RoundVerdict::Accepted;
   size_t steps_proposed = 0;       // in this reply
   size_t steps_accepted = 0;       // of them, those that held
   size_t steps_ignored = 0;        // of them, those after the last scene was reached (dropped)
