@@ -55,7 +55,7 @@ TEST_CASE("plans round-trip between the JSON and the text form") {
 namespace {
 
 std::string library_error(const std::string& edit_from, const std::string& edit_to) {
-  std::string text = read_text_file(test::motion_library_file());
+  std::string text = read_file(test::motion_library_file());
   const size_t at = text.find(edit_from);
   REQUIRE(at != std::string::npos);
   text.replace(at, edit_from.size(), edit_to);
@@ -95,7 +95,7 @@ TEST_CASE("library load checks name the entry") {
 TEST_CASE("a hand's reach names regions of the kitchen, and absent reaches every region") {
   const MotionLibrary library = MotionLibrary::load(test::motion_library_file());
   const std::string file = test::environment_file().string();
-  nlohmann::json kitchen = parse_json(read_text_file(file), file);
+  nlohmann::json kitchen = read_json_file(file);
   kitchen["hands"][1]["reaches"] = {"Right storage", "Top shelf"};
   try {
     Environment::parse(kitchen, "edited.json", library);
@@ -131,7 +131,7 @@ TEST_CASE("a hand's reach names regions of the kitchen, and absent reaches every
 }
 
 TEST_CASE("a motion added to the library file is validated without code changes") {
-  std::string text = read_text_file(test::motion_library_file());
+  std::string text = read_file(test::motion_library_file());
   const std::string stir = R"({"name": "Turn on", "variables": [{"name": "?object", "type": "machine"}, {"name": "?hand", "type": "hand"}],
       "inputs": [{"node": "?hand", "require": {"holding": "empty"}}, {"node": "?object", "require": {"power": "off"}}],
       "outputs": [{"node": "?object", "set": {"power": "on"}}]},

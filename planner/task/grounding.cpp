@@ -52,11 +52,11 @@ class FirstSeen {
 
 GroundingMap GroundingMap::load(const std::filesystem::path& file, const MotionLibrary& library) {
   const std::string name = file.string();
-  return parse(parse_json(read_text_file(file), name), name, library);
+  return parse(read_json_file(file, "grounding map"), name, library);
 }
 
 GroundingMap GroundingMap::parse(const json& document, const std::string& file, const MotionLibrary& library) {
-  check_schema(document, "grounding", file);
+  check_schema(document, schemas::grounding, file);
   GroundingMap map;
   map.file_ = file;
 

@@ -34,11 +34,11 @@ std::string with_singular_head(std::string_view label) {
 
 FormTable FormTable::load(const std::filesystem::path& file) {
   const std::string name = file.string();
-  return parse(parse_json(read_text_file(file), name), name);
+  return parse(read_json_file(file, "form table"), name);
 }
 
 FormTable FormTable::parse(const nlohmann::json& document, const std::string& file) {
-  check_schema(document, "forms", file);
+  check_schema(document, schemas::forms, file);
   FormTable table;
   table.default_form_ = *parse_form(document["default"].get<std::string>());
   std::map<std::string, std::string, std::less<>> first_path;  // entry -> where it was first given

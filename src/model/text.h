@@ -1,7 +1,7 @@
-// Text helpers for subtitles in any script: UTF-8 validation and code points, the edit distance
-// used to decide that two OCR readings are "the same subtitle", and the tokens that word-level
-// scores count (words for space-separated scripts; single characters for Japanese and Chinese,
-// which have no word separators).
+// Text helpers every layer shares: trimming and joining; and for subtitles in any script, UTF-8
+// validation and code points, the edit distance used to decide that two OCR readings are "the same
+// subtitle", and the tokens that word-level scores count (words for space-separated scripts; single
+// characters for Japanese and Chinese, which have no word separators).
 #pragma once
 
 #include <cstddef>
@@ -10,6 +10,12 @@
 #include <vector>
 
 namespace foonkb {
+
+// `text` without leading and trailing ASCII whitespace (space, \t, \n, \v, \f, \r).
+std::string_view trim(std::string_view text);
+
+// The items with `separator` between each two: join({"a", "b"}, ", ") == "a, b".
+std::string join(const std::vector<std::string>& items, std::string_view separator);
 
 // Byte offset of the first invalid UTF-8 sequence, or npos when `text` is valid UTF-8.
 size_t invalid_utf8_offset(std::string_view text);
