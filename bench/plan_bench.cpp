@@ -157,7 +157,7 @@ TableRow bench_llm(const task::World& world, const std::vector<Recipe>& recipes,
     std::string failed;  // the endpoint failed, or the targets do not compile in this kitchen
     try {
       outcome = planner->plan(world, recipe.targets);
-      if (outcome.status == task::PlanStatus::EndpointFailed) failed = outcome.failure;
+      if (outcome.status == task::OutcomeStatus::EndpointFailed) failed = outcome.failure;
     } catch (const Error& error) {
       failed = error.what();
     }

@@ -21,7 +21,7 @@ namespace {
 
 const std::string kData = std::string(FOONKB_SOURCE_DIR) + "/data";
 
-json shipped_library() { return task::parse_json(task::read_text_file(kData + "/motion_library.json"), "motion_library.json"); }
+json shipped_library() { return read_json_file(kData + "/motion_library.json"); }
 
 json& motion_named(json& library, const std::string& name) {
   json& motions = library["motions"];
@@ -65,7 +65,7 @@ TEST_CASE("a motion the shipped library lacks, declared with Cut's kind, plans a
   const task::Targets targets = task::Targets::load(kData + "/recipes/onion_salad/targets.json", library);
   const task::PlanResult planned = task::OfflinePlanner(world, targets).plan();
   INFO(planned.reason);
-  REQUIRE(planned.solved);
+  REQUIRE(planned.solved());
   const auto chops = std::count_if(planned.plan.steps.begin(), planned.plan.steps.end(),
                                    [](const task::PlanStep& step) { return step.motion == "Chop"; });
   CHECK(chops == 1);  // the onion, cut in the salad's first scene

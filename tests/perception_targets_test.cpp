@@ -61,7 +61,7 @@ TEST_CASE("the offline targets of the sample are planned, and the plan validates
   const task::Targets targets = task::Targets::parse(estimated.targets.to_json(), "estimated", kitchen().library);
   const task::PlanResult result = task::OfflinePlanner(kitchen().world, targets).plan();
   INFO(result.reason);
-  REQUIRE(result.solved);
+  REQUIRE(result.solved());
   CHECK(kitchen().validator.validate(result.plan).ok());
   // The video never shows the onion being cut; the plan cuts it.
   bool cuts_onion = false;

@@ -14,23 +14,18 @@
 #include "planner/task/world.h"
 #include "src/model/content_hash.h"
 #include "src/store/store.h"
-#include "tests/store_scratch.h"
+#include "tests/support/database_dump.h"
+#include "tests/support/files.h"
+#include "tests/support/scratch.h"
+#include "tests/support/project_files.h"
 #include "tests/support/video_fixtures.h"
 
 using namespace foonkb;
 
 namespace {
 
-const std::filesystem::path data = std::filesystem::path(FOONKB_SOURCE_DIR) / "data";
 
-std::string read_bytes(const std::filesystem::path& file) {
-  std::ifstream input(file, std::ios::binary);
-  std::stringstream buffer;
-  buffer << input.rdbuf();
-  return buffer.str();
-}
-
-nlohmann::json read_json(const std::filesystem::path& file) { return nlohmann::json::parse(read_bytes(file)); }
+using test::read_json;
 
 bool has_line(const pipeline::ProgressLog& progress, const std::string& part) {
   return std::any_of(progress.lines().begin(), progress.lines().end(),
@@ -40,13 +35,13 @@ bool has_line(const pipeline::ProgressLog& progress, const std::string& part) {
 }  // namespace
 
 TEST_CASE("ingest_video of the sample with its subtitle file: a validated plan and the video merged once") {
-  const auto folder = testing::scratch_folder("pipeline_ingest_sample");
+  const auto folder = test::scratch_folder("pipeline_ingest_sample");
   const auto database = folder / "kb.db";
-  const nlohmann::json truth = read_json(data / "samples/gyudon.truth.json");
+  const nlohmann::json truth = read_json(test::data_file("samples/gyudon.truth.json"));
   pipeline::IngestRequest request;
-  request.video = data / "samples/gyudon.mp4";
-  request.subtitles = data / "samples/gyudon.srt";
-  request.environment = data / "environments/dual_ur3e.json";
+  request.video = test::data_file("samples/gyudon.mp4");
+  request.subtitles = test::data_file("samples/gyudon.srt");
+  request.environment = test::data_file("environments/dual_ur3e.json");
   request.work = folder / "work";
 
   pipeline::ProgressLog progress;
@@ -85,7 +80,7 @@ TEST_CASE("ingest_video of the sample with its subtitle file: a validated plan a
     CHECK(recipes[0].name == "gyudon");
     const auto recipe = store.recipe("gyudon");
     REQUIRE(recipe);
-    CHECK(recipe->source.content_hash == content_hash(read_bytes(request.video)));
+    CHECK(recipe->source.content_hash == content_hash(test::read_file(request.video)));
     const nlohmann::json details = nlohmann::json::parse(recipe->source.details_json);
     CHECK(details["estimator"] == "lexicon");
     CHECK(details["planner"] == "offline");
@@ -93,10 +88,10 @@ TEST_CASE("ingest_video of the sample with its subtitle file: a validated plan a
     CHECK(recipe->units.size() == report.plan_steps);
   }
 
-  const std::string before = testing::database_dump(database);
+  const std::string before = test::database_dump(database);
   const pipeline::IngestReport again = pipeline::ingest_video(request, database, progress);
   REQUIRE(again.merged);
   CHECK(again.merged->source_was_known);
   CHECK(again.merged->units_new == 0);
-  CHECK(testing::database_dump(database) == before);
+  CHECK(test::database_dump(database) == before);
 }

@@ -15,35 +15,30 @@
 #include "planner/task/world.h"
 #include "src/model/error.h"
 #include "src/store/store.h"
-#include "tests/store_scratch.h"
+#include "tests/support/database_dump.h"
+#include "tests/support/files.h"
+#include "tests/support/scratch.h"
+#include "tests/support/project_files.h"
 #include "tests/support/openai_test_server.h"
 
 using namespace foonkb;
 
 namespace {
 
-const std::filesystem::path data = std::filesystem::path(FOONKB_SOURCE_DIR) / "data";
-const std::filesystem::path kitchen_file = data / "environments/dual_ur3e.json";
+const std::filesystem::path kitchen_file = test::data_file("environments/dual_ur3e.json");
 
 pipeline::PlanRequest tomato_salad(const std::filesystem::path& folder) {
   pipeline::PlanRequest request;
   request.environment = kitchen_file;
-  request.targets = data / "recipes/tomato_salad/targets.json";
+  request.targets = test::data_file("recipes/tomato_salad/targets.json");
   request.out = folder / "plan.json";
   return request;
-}
-
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 }  // namespace
 
 TEST_CASE("plan_and_merge of a sample recipe merges one unit a step, and running it again adds nothing") {
-  const auto folder = testing::scratch_folder("pipeline_plan_and_merge");
+  const auto folder = test::scratch_folder("pipeline_plan_and_merge");
   const auto database = folder / "kb.db";
   pipeline::ProgressLog progress;
   const pipeline::PlanReport report = pipeline::plan_and_merge(tomato_salad(folder), database, progress);
@@ -78,16 +73,16 @@ TEST_CASE("plan_and_merge of a sample recipe merges one unit a step, and running
     CHECK(recipe->units.size() == 9);
   }
 
-  const std::string before = testing::database_dump(database);
+  const std::string before = test::database_dump(database);
   const pipeline::PlanReport again = pipeline::plan_and_merge(tomato_salad(folder), database, progress);
   REQUIRE(again.merged);
   CHECK(again.merged->source_was_known);
   CHECK(again.merged->units_new == 0);
-  CHECK(testing::database_dump(database) == before);
+  CHECK(test::database_dump(database) == before);
 }
 
 TEST_CASE("plan_and_merge without merging writes the plan files and creates no database") {
-  const auto folder = testing::scratch_folder("pipeline_plan_no_merge");
+  const auto folder = test::scratch_folder("pipeline_plan_no_merge");
   pipeline::PlanRequest request = tomato_salad(folder);
   request.merge = false;
   pipeline::ProgressLog progress;
@@ -100,12 +95,12 @@ TEST_CASE("plan_and_merge without merging writes the plan files and creates no d
 }
 
 TEST_CASE("plan_and_merge whose search stops at its limit reports why and writes nothing") {
-  const auto folder = testing::scratch_folder("pipeline_plan_limit");
+  const auto folder = test::scratch_folder("pipeline_plan_limit");
   pipeline::PlanRequest request = tomato_salad(folder);
   request.planner_settings.offline.max_expansions = 1;
   pipeline::ProgressLog progress;
   const pipeline::PlanReport report = pipeline::plan_and_merge(request, folder / "kb.db", progress);
-  CHECK(report.outcome.status == task::PlanStatus::LimitReached);
+  CHECK(report.outcome.status == task::OutcomeStatus::LimitReached);
   CHECK_THAT(report.outcome.failure, Catch::Contains("search limit"));
   CHECK_FALSE(report.merged);
   CHECK_FALSE(std::filesystem::exists(folder / "plan.json"));
@@ -113,7 +108,7 @@ TEST_CASE("plan_and_merge whose search stops at its limit reports why and writes
 }
 
 TEST_CASE("plan_and_merge with the llm planner and a failing endpoint keeps the transcript, nothing else") {
-  const auto folder = testing::scratch_folder("pipeline_plan_llm_endpoint");
+  const auto folder = test::scratch_folder("pipeline_plan_llm_endpoint");
   test::OpenAiTestServer server;
   server.enqueue(test::OpenAiTestServer::error(500, "the model is down"));
   pipeline::PlanRequest request = tomato_salad(folder);
@@ -123,13 +118,13 @@ TEST_CASE("plan_and_merge with the llm planner and a failing endpoint keeps the 
   request.planner_settings.chat.max_retries = 0;
   pipeline::ProgressLog progress;
   const pipeline::PlanReport report = pipeline::plan_and_merge(request, folder / "kb.db", progress);
-  CHECK(report.outcome.status == task::PlanStatus::EndpointFailed);
+  CHECK(report.outcome.status == task::OutcomeStatus::EndpointFailed);
   CHECK(report.outcome.planner == "llm");
   CHECK(report.outcome.model == "test-model");
   CHECK_THAT(report.outcome.failure, Catch::Contains("500"));
   REQUIRE(report.transcript);
   CHECK(*report.transcript == folder / "plan.transcript.json");
-  const nlohmann::json transcript = nlohmann::json::parse(read_text(*report.transcript));
+  const nlohmann::json transcript = nlohmann::json::parse(test::read_file(*report.transcript));
   REQUIRE(transcript["rounds"].size() == 1);
   CHECK(transcript["rounds"][0].contains("error"));
   CHECK_FALSE(std::filesystem::exists(folder / "plan.json"));
@@ -137,7 +132,7 @@ TEST_CASE("plan_and_merge with the llm planner and a failing endpoint keeps the 
 }
 
 TEST_CASE("a planner name that does not exist is refused, naming the known ones, before anything is touched") {
-  const auto folder = testing::scratch_folder("pipeline_unknown_planner");
+  const auto folder = test::scratch_folder("pipeline_unknown_planner");
   const auto refused = [](const std::function<void()>& run) {
     try {
       run();
@@ -156,8 +151,8 @@ TEST_CASE("a planner name that does not exist is refused, naming the known ones,
   CHECK(refused([&] { pipeline::plan_and_merge(plan, folder / "kb.db", progress); }));
 
   pipeline::IngestRequest ingest;
-  ingest.video = data / "samples/gyudon.mp4";
-  ingest.subtitles = data / "samples/gyudon.srt";
+  ingest.video = test::data_file("samples/gyudon.mp4");
+  ingest.subtitles = test::data_file("samples/gyudon.srt");
   ingest.environment = kitchen_file;
   ingest.work = folder / "work";
   ingest.planner = "astar";

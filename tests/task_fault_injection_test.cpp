@@ -182,7 +182,7 @@ TEST_CASE("the oracle accepts every planned plan, so it can judge the faulted on
     INFO(recipe);
     const Targets targets = kitchen.recipe(recipe);
     const PlanResult result = OfflinePlanner(kitchen.world, targets).plan();
-    REQUIRE(result.solved);
+    REQUIRE(result.solved());
     REQUIRE_FALSE(result.plan.steps.empty());
     CHECK_FALSE(oracle_first_failure(kitchen_file, result.plan).has_value());
   }
@@ -198,7 +198,7 @@ TEST_CASE("1250 seeded faults: the validator rejects every one that breaks a pre
   std::vector<std::string> places;
   for (const Region& region : environment.regions) places.push_back(region.name);
   for (const EnvironmentObject& object : environment.objects)
-    if (object.type == "container" || object.type == "machine") places.push_back(object.name);
+    if (object.holds_things()) places.push_back(object.name);
 
   std::mt19937 random(20240611);
   size_t trials = 0, breaking = 0, rejected_at_first = 0, harmless_accepted = 0;

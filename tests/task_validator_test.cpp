@@ -134,8 +134,9 @@ TEST_CASE("a motion added to the library file is validated without code changes"
   std::string text = read_file(test::motion_library_file());
   const std::string stir = R"({"name": "Turn on", "variables": [{"name": "?object", "type": "machine"}, {"name": "?hand", "type": "hand"}],
       "inputs": [{"node": "?hand", "require": {"holding": "empty"}}, {"node": "?object", "require": {"power": "off"}}],
-      "outputs": [{"node": "?object", "set": {"power": "on"}}]},
-    )";
+      "outputs": [{"node": "?object", "set": {"power": "on"}}],
+      "manipulation": {"kind": "stir", "hand": "?hand", "object": "?object"}},
+    )";  // the validator reads no manipulation kind; the schema requires one
   text.replace(text.find(R"({
       "name": "Pick")"), 0, stir);
   text.replace(text.find(R"("attributes": [)") + 15, 0, R"({"name": "power", "values": ["off", "on"]},)");

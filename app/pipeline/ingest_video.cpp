@@ -41,7 +41,7 @@ void describe_video_source(Source& source, const video::VideoScenes& scenes, con
   details["frames_decoded"] = scenes.frames_decoded;
   details["subtitles"] = scenes.subtitle_source;
   details["scenes"] = nlohmann::json::array();
-  for (const video::Scene& scene : scenes.scenes)
+  for (const video::VideoScene& scene : scenes.scenes)
     details["scenes"].push_back({{"index", scene.index}, {"start", scene.start}, {"end", scene.end},
                                  {"relevant", scene.relevant}, {"subtitle", scene.subtitle}});
   details["targets"] = targets_file.string();
@@ -63,7 +63,7 @@ IngestReport ingest_video(const IngestRequest& request, const std::filesystem::p
   const auto library = task::MotionLibrary::load(request.library.empty() ? task::default_motion_library_path()
                                                                          : request.library);
   const auto environment = task::Environment::load(request.environment, library);
-  const auto lexicon = video::Lexicon::load(request.lexicon.empty() ? video::default_lexicon_path() : request.lexicon);
+  const auto lexicon = Lexicon::load(request.lexicon.empty() ? default_lexicon_path() : request.lexicon);
   std::optional<llm::ChatClient> client;
   if (request.target_llm) client.emplace(*request.target_llm);  // Error(Usage) when the URL or the model is missing
 
@@ -86,7 +86,7 @@ IngestReport ingest_video(const IngestRequest& request, const std::filesystem::p
       });
   write_text_file(report.work / "scenes.json", nlohmann::json(scenes).dump(2) + "\n");
   size_t relevant = 0;
-  for (const video::Scene& scene : scenes.scenes) relevant += scene.relevant ? 1 : 0;
+  for (const video::VideoScene& scene : scenes.scenes) relevant += scene.relevant ? 1 : 0;
   progress.done("frames decoded " + std::to_string(scenes.frames_decoded) + " (" + seconds_text(scenes.duration) +
                 "), " + std::to_string(scenes.samples) + " sampled, " + std::to_string(scenes.subtitles.size()) +
                 " subtitles (" + scenes.subtitle_source + "), scenes found " + std::to_string(scenes.scenes.size()) +
@@ -100,20 +100,21 @@ IngestReport ingest_video(const IngestRequest& request, const std::filesystem::p
   if (relevant == 0)
     throw Error(ErrorKind::BadInput, "no relevant scene: nothing to plan" + first_warning(scenes), {video.string()});
 
-  // 2. Target object nodes per scene.
+  // 2. Target object nodes per scene, from the scenes in their scenes.json form.
+  const auto scene_input = nlohmann::json(scenes).get<perception::VideoInput>();
   perception::EstimatedTargets estimated;
   if (client) {
     nlohmann::json transcript = nlohmann::json::array();
     perception::LlmTargetEstimator estimator(*client, library, environment, lexicon);
     try {
-      estimated = estimator.estimate(scenes, report.work, report.recipe, transcript);
+      estimated = estimator.estimate(scene_input, report.work, report.recipe, transcript);
     } catch (...) {
       write_text_file(report.work / "llm_transcript.json", transcript.dump(2) + "\n");
       throw;
     }
     write_text_file(report.work / "llm_transcript.json", transcript.dump(2) + "\n");
   } else {
-    estimated = perception::LexiconTargetEstimator(lexicon, environment).estimate(scenes, report.recipe);
+    estimated = perception::LexiconTargetEstimator(lexicon, environment).estimate(scene_input, report.recipe);
   }
   for (const std::string& note : estimated.notes) progress.done("note: " + note);
   const std::filesystem::path targets_file = report.work / "targets.json";
@@ -121,7 +122,7 @@ IngestReport ingest_video(const IngestRequest& request, const std::filesystem::p
   // Read back through the planner's own reader: the file we hand on passes its schema and checks.
   const task::Targets targets = task::Targets::load(targets_file, library);
   report.scenes = targets.scenes.size();
-  for (const task::Scene& scene : targets.scenes) report.targets += scene.targets.size();
+  for (const task::TargetScene& scene : targets.scenes) report.targets += scene.targets.size();
   progress.done("targets " + std::to_string(report.targets) + " object states over " + std::to_string(report.scenes) +
                 " scenes (" + (client ? "LLM " + client->settings().model : std::string("lexicon, offline")) + ")");
   if (report.targets == 0)

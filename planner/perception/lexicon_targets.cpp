@@ -182,7 +182,7 @@ class SceneGrounding {
     std::string where = destination();
     std::vector<const task::EnvironmentObject*> moved;
     for (const auto* object : patients)
-      if (object->name != where && object->type != "machine") moved.push_back(object);
+      if (object->name != where && object->kind != task::EntityKind::Machine) moved.push_back(object);
     if (where.empty()) where = kitchen_.vessel;
     if (where.empty()) {
       note("the subtitle names no destination and no cooking vessel is known yet");

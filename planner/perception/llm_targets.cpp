@@ -66,7 +66,7 @@ std::string LlmTargetEstimator::user_prompt(const VideoInput& scenes, size_t sce
       if (found->second.count("place")) place = found->second["place"];
       if (found->second.count("status")) status = found->second["status"];
     }
-    text << "- " << object.name << " (" << object.type << "): place " << place;
+    text << "- " << object.name << " (" << task::kind_name(object.kind) << "): place " << place;
     if (!status.empty()) text << ", status " << status;
     text << "\n";
   }

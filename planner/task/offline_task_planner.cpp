@@ -9,14 +9,14 @@ PlannerOutcome OfflineTaskPlanner::plan(const World& world, const Targets& targe
   PlanResult result = OfflinePlanner(world, targets, settings_).plan();
   PlannerOutcome outcome;
   outcome.planner = name();
-  if (!result.solved) {
-    outcome.status = result.limit_reached ? PlanStatus::LimitReached : PlanStatus::Unreachable;
+  if (!result.solved()) {
+    outcome.status = result.status == PlanStatus::LimitReached ? OutcomeStatus::LimitReached : OutcomeStatus::Unreachable;
     outcome.failure = std::move(result.reason);
     return outcome;
   }
   outcome.plan = std::move(result.plan);
   outcome.notes.push_back(std::to_string(result.expansions) + " states expanded");
-  outcome.notes.push_back(result.proven_shortest
+  outcome.notes.push_back(result.status == PlanStatus::ProvenShortest
                               ? "shortest: proven, no plan has fewer steps"
                               : "shortest: not proven (the proof search limit was reached); no plan has fewer than " +
                                     std::to_string(result.fewest_possible) + " steps");

@@ -16,7 +16,7 @@
 
 namespace foonkb::task {
 
-enum class PlanStatus {
+enum class OutcomeStatus {
   Solved,          // the plan reaches every scene's targets
   Unreachable,     // no plan exists: proven
   LimitReached,    // the planner stopped at one of its settings, so that no plan exists is not proven
@@ -25,7 +25,7 @@ enum class PlanStatus {
 
 // What a planner hands back: the plan and how it got there.
 struct PlannerOutcome {
-  PlanStatus status = PlanStatus::Solved;
+  OutcomeStatus status = OutcomeStatus::Solved;
   Plan plan;                      // used only when solved
   std::string planner;            // "offline", "llm"
   std::string model;              // the LLM model, empty for the offline planner
@@ -35,7 +35,7 @@ struct PlannerOutcome {
   std::string failure;            // why not solved, in words
   std::optional<nlohmann::json> transcript;  // the LLM conversation, to be saved beside the plan
 
-  bool solved() const { return status == PlanStatus::Solved; }
+  bool solved() const { return status == OutcomeStatus::Solved; }
 };
 
 class TaskPlanner {
