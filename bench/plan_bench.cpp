@@ -117,7 +117,7 @@ void bench_validator(const task::World& world, const std::vector<Recipe>& recipe
   while (seconds_since(start) < 1.0) {
     for (int repeat = 0; repeat < 100; ++repeat)
       for (const task::PlanResult* plan : plans) {
-        task::State state = world.initial_state();
+        task::WorldState state = world.initial_state();
         for (size_t i = 0; i < plan->actions.size(); ++i)
           if (validator.step(state, plan->actions[i], i)) ++failures;
         steps += plan->actions.size();

@@ -40,7 +40,7 @@ task::Plan plan_from_text(const Kitchen& kitchen, const std::string& text, const
   const task::Validator validator(kitchen.world);
   const task::OfflinePlanner goals(kitchen.world, kitchen.targets);
   const size_t scenes = kitchen.targets.scenes.size();
-  task::State state = kitchen.world.initial_state();
+  task::WorldState state = kitchen.world.initial_state();
   size_t scene = 0;
   for (size_t i = 0; i < plan.steps.size(); ++i) {
     while (scene < scenes && goals.satisfied(state, scene)) ++scene;
@@ -110,7 +110,7 @@ void check_valid(const task::Plan& plan, const Kitchen& in = kitchen()) {
   REQUIRE(validation.ok());
   task::OfflinePlanner goals(in.world, in.targets);
   size_t scene = 0;
-  task::State state = in.world.initial_state();
+  task::WorldState state = in.world.initial_state();
   auto advance = [&] {
     while (scene < in.targets.scenes.size() && goals.satisfied(state, scene)) ++scene;
   };

@@ -63,7 +63,7 @@ TEST_CASE("every sample recipe is planned, re-checked by the validator, and each
     REQUIRE(check.ok());
     CHECK(check.steps_checked == result.plan.steps.size());
     // Replay step by step: when the steps of a scene are done, that scene's targets hold.
-    State state = k.world.initial_state();
+    WorldState state = k.world.initial_state();
     for (size_t s = 0; s < result.plan.steps.size(); ++s) {
       REQUIRE_FALSE(k.validator.step(state, result.actions[s], s).has_value());
       const int scene = result.plan.steps[s].scene;
@@ -126,7 +126,7 @@ TEST_CASE("gyudon: a 29-step plan exists, so no bound may prove the planner's lo
       "gyudon_29", k.library);
   REQUIRE(plan.steps.size() == 29);
   const OfflinePlanner planner(k.world, targets);
-  State state = k.world.initial_state();
+  WorldState state = k.world.initial_state();
   size_t scene = 0;
   auto advance = [&] {
     while (scene < targets.scenes.size() && planner.satisfied(state, scene)) ++scene;
@@ -196,7 +196,7 @@ TEST_CASE("the greedy trap: greedy parks the onion in the sauce cup and fails, l
   REQUIRE(lookahead.solved);
   REQUIRE(k.validator.validate(lookahead.plan).ok());
   CHECK_FALSE(has_step(lookahead.plan, "Pour | cutting board | Left hand | sauce cup", k.library));
-  const State end = k.validator.validate(lookahead.plan).final_state;
+  const WorldState end = k.validator.validate(lookahead.plan).final_state;
   const EntityId onion = *k.world.find("onion");
   CHECK(k.world.value_name(0, k.world.value(end, onion, 0)) == "cut");
   CHECK(k.world.name(k.world.place(end, onion)) == "plate");
@@ -319,7 +319,7 @@ TEST_CASE("re-planning from a mid-recipe state finishes the remaining scenes") {
   const OfflinePlanner planner(k.world, targets);
   const PlanResult whole = planner.plan();
   REQUIRE(whole.solved);
-  State state = k.world.initial_state();
+  WorldState state = k.world.initial_state();
   size_t s = 0;
   for (; s < whole.actions.size() && whole.plan.steps[s].scene <= 4; ++s)
     REQUIRE_FALSE(k.validator.step(state, whole.actions[s], s).has_value());

@@ -179,7 +179,7 @@ void run_ingest(const IngestOptions& options, const GlobalOptions& global) {
   // Read back through the planner's own reader: the file we hand on passes its schema and checks.
   const task::Targets targets = task::Targets::load(targets_file, library);
   size_t target_count = 0;
-  for (const task::Scene& scene : targets.scenes) target_count += scene.targets.size();
+  for (const task::TargetScene& scene : targets.scenes) target_count += scene.targets.size();
   std::cerr << "targets " << target_count << " object states over " << targets.scenes.size() << " scenes ("
             << (client ? "LLM " + client->settings().model : std::string("lexicon, offline")) << ")\n";
   if (target_count == 0)

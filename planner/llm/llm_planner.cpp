@@ -102,7 +102,7 @@ LlmPlanResult LlmPlanner::plan() {
   const task::Validator validator(*world_);
   const task::MotionLibrary& library = world_->library();
   const size_t scene_count = targets_->scenes.size();
-  auto advance = [&](const task::State& state, size_t scene) {
+  auto advance = [&](const task::WorldState& state, size_t scene) {
     while (scene < scene_count && offline_.satisfied(state, scene)) ++scene;
     return scene;
   };
@@ -136,7 +136,7 @@ LlmPlanResult LlmPlanner::plan() {
                              {"repaired_steps", report.repaired_steps},
                              {"failure", report.failure}};
   };
-  task::State state = world_->initial_state();
+  task::WorldState state = world_->initial_state();
   size_t next_scene = advance(state, 0);  // 0-based: the first scene whose targets are not reached yet
   size_t first_new_message = 0;
 
@@ -201,7 +201,7 @@ LlmPlanResult LlmPlanner::plan() {
         feedback = task::feedback_text(*failure) + kitchen;
       } else if (next_scene < scene_count) {
         round_report.verdict = "targets unmet";
-        const task::Scene& scene = targets_->scenes[next_scene];
+        const task::TargetScene& scene = targets_->scenes[next_scene];
         round_report.failures = offline_.unmet(state, next_scene);
         feedback = "All " + std::to_string(result.plan.steps.size()) + " steps so far hold, but scene " +
                    std::to_string(next_scene + 1) + (scene.description.empty() ? "" : " (" + scene.description + ")") +

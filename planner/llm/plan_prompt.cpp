@@ -96,7 +96,7 @@ std::string describe_motions(const task::MotionLibrary& library) {
   return text.str();
 }
 
-std::string describe_kitchen(const task::World& world, const task::State& state) {
+std::string describe_kitchen(const task::World& world, const task::WorldState& state) {
   const auto& entities = world.entities();
   const auto& attributes = world.library().attributes();
   std::ostringstream text;
@@ -132,7 +132,7 @@ std::string describe_kitchen(const task::World& world, const task::State& state)
 std::string describe_targets(const task::Targets& targets) {
   std::ostringstream text;
   for (size_t s = 0; s < targets.scenes.size(); ++s) {
-    const task::Scene& scene = targets.scenes[s];
+    const task::TargetScene& scene = targets.scenes[s];
     text << "Scene " << s + 1;
     if (!scene.subtitle.empty()) text << " (subtitle \"" << scene.subtitle << "\")";
     if (!scene.description.empty()) text << ": " << scene.description;

@@ -19,7 +19,7 @@ std::string foon_background();
 // preconditions and its effects, in words.
 std::string describe_motions(const task::MotionLibrary& library);
 // Every hand, region and object of the kitchen in `state`: type, place, contents, declared attributes.
-std::string describe_kitchen(const task::World& world, const task::State& state);
+std::string describe_kitchen(const task::World& world, const task::WorldState& state);
 // The scenes with their target object states; irrelevant scenes are listed as such.
 std::string describe_targets(const task::Targets& targets);
 

@@ -22,7 +22,7 @@ MotionPlanner::MotionPlanner(const RobotModel& robot, const task::MotionLibrary&
 PlanMotions MotionPlanner::plan(const task::Plan& plan, const Kitchen& start) const {
   task::World logic(library_, environment_);
   task::Validator validator(logic);
-  task::State state = logic.initial_state();
+  task::WorldState state = logic.initial_state();
 
   PlanMotions result;
   result.plan_steps = plan.steps.size();

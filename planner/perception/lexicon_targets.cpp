@@ -239,7 +239,7 @@ EstimatedTargets LexiconTargetEstimator::estimate(const video::VideoScenes& scen
     kitchen.status[object.name] = task::Environment::attribute(object, "status");
   }
   for (const video::Scene& scene : scenes.scenes) {
-    task::Scene target_scene{scene.subtitle, scene.reason, scene.start, scene.end, scene.relevant, {}};
+    task::TargetScene target_scene{scene.subtitle, scene.reason, scene.start, scene.end, scene.relevant, {}};
     if (scene.relevant && !scene.subtitle.empty()) {
       SceneGrounding grounding(lexicon_, environment_, kitchen, result.notes, scene.index);
       target_scene.targets = grounding.ground(scene);

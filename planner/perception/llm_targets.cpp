@@ -167,7 +167,7 @@ EstimatedTargets LlmTargetEstimator::estimate(const video::VideoScenes& scenes, 
   const llm::ReplyFormat format{"scene_targets", schema_.document(), false};
   for (size_t i = 0; i < scenes.scenes.size(); ++i) {
     const video::Scene& scene = scenes.scenes[i];
-    task::Scene& target_scene = result.targets.scenes[i];
+    task::TargetScene& target_scene = result.targets.scenes[i];
     if (!scene.relevant && !settings_.irrelevant_scenes_too) continue;
     llm::ChatRequest request;
     request.messages.push_back(llm::ChatMessage::system(system_prompt()));

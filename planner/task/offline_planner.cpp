@@ -39,10 +39,10 @@ uint64_t hash_values(const uint16_t* values, size_t count, uint32_t scene) {
 }
 
 // The states a plan passes through: `start`, then the state after each action.
-std::vector<State> states_along(const World& world, const State& start, const std::vector<Action>& actions) {
-  std::vector<State> states{start};
+std::vector<WorldState> states_along(const World& world, const WorldState& start, const std::vector<Action>& actions) {
+  std::vector<WorldState> states{start};
   for (const Action& action : actions) {
-    State next = states.back();
+    WorldState next = states.back();
     world.apply(states.back(), action, next);
     states.push_back(std::move(next));
   }
@@ -64,7 +64,7 @@ OfflinePlanner::OfflinePlanner(const World& world, const Targets& targets, Plann
   edges_into_.resize(world.object_count());
   sealed_in_place_.resize(world.object_count());
   home_region_.assign(world.entities().size(), kNoEntity);
-  const State initial = world.initial_state();
+  const WorldState initial = world.initial_state();
   for (EntityId id = world.first_object(); id < world.entities().size(); ++id)
     if (const EntityId place = world.place(initial, id); world.entities()[place].kind == EntityKind::Region)
       home_region_[id] = place;
@@ -169,7 +169,7 @@ OfflinePlanner::OfflinePlanner(const World& world, const Targets& targets, Plann
   };
   const std::string& kitchen = world.environment().file;
   for (size_t s = 0; s < targets.scenes.size(); ++s) {
-    const Scene& scene = targets.scenes[s];
+    const TargetScene& scene = targets.scenes[s];
     if (!scene.relevant || scene.targets.empty()) continue;
     CompiledScene compiled{s, {}, {}};
     for (size_t t = 0; t < scene.targets.size(); ++t) {
@@ -417,7 +417,7 @@ void OfflinePlanner::plan_bindings() {
 }
 
 template <typename Visit>
-void OfflinePlanner::successors(const State& state, const Relevance& relevance, Visit&& visit) const {
+void OfflinePlanner::successors(const WorldState& state, const Relevance& relevance, Visit&& visit) const {
   const World& world = *world_;
   for (size_t m = 0; m < world.motions().size(); ++m) {
     const CompiledMotion& motion = world.motions()[m];
@@ -467,7 +467,7 @@ void OfflinePlanner::successors(const State& state, const Relevance& relevance, 
   }
 }
 
-OfflinePlanner::Relevance OfflinePlanner::relevant_things(const State& state, size_t first) const {
+OfflinePlanner::Relevance OfflinePlanner::relevant_things(const WorldState& state, size_t first) const {
   const World& world = *world_;
   const size_t count = world.entities().size();
   Relevance relevance{std::vector<bool>(count, false), std::vector<bool>(count, false)};
@@ -548,7 +548,7 @@ OfflinePlanner::Relevance OfflinePlanner::relevant_things(const State& state, si
   return relevance;
 }
 
-size_t OfflinePlanner::abstract_node(const State& state, size_t object) const {
+size_t OfflinePlanner::abstract_node(const WorldState& state, size_t object) const {
   const size_t base = object * world_->stride();
   size_t node = state.values[base] * value_combinations_;
   for (size_t a = 0; a < value_multipliers_.size(); ++a) node += state.values[base + 1 + a] * value_multipliers_[a];
@@ -810,7 +810,7 @@ OfflinePlanner::ObjectGoal OfflinePlanner::costs_to(size_t object, std::vector<b
   return costs;
 }
 
-bool OfflinePlanner::holds(const State& state, const Check& check) const {
+bool OfflinePlanner::holds(const WorldState& state, const Check& check) const {
   const World& world = *world_;
   switch (check.attribute) {
     case AttributeCode::Place: return world.place(state, check.entity) == check.value;
@@ -830,14 +830,14 @@ bool OfflinePlanner::holds(const State& state, const Check& check) const {
   }
 }
 
-bool OfflinePlanner::satisfied(const State& state, size_t scene) const {
+bool OfflinePlanner::satisfied(const WorldState& state, size_t scene) const {
   for (const CompiledScene& compiled : scenes_)
     if (compiled.index == scene)
       return std::all_of(compiled.checks.begin(), compiled.checks.end(), [&](const Check& check) { return holds(state, check); });
   return true;
 }
 
-std::vector<std::string> OfflinePlanner::unmet(const State& state, size_t scene) const {
+std::vector<std::string> OfflinePlanner::unmet(const WorldState& state, size_t scene) const {
   const World& world = *world_;
   std::vector<std::string> result;
   for (const CompiledScene& compiled : scenes_) {
@@ -868,12 +868,12 @@ std::vector<std::string> OfflinePlanner::unmet(const State& state, size_t scene)
 }
 
 std::string OfflinePlanner::scene_name(size_t compiled) const {
-  const Scene& scene = targets_->scenes[scenes_[compiled].index];
+  const TargetScene& scene = targets_->scenes[scenes_[compiled].index];
   return "scene " + std::to_string(scenes_[compiled].index + 1) + " (" +
          (scene.description.empty() ? scene.subtitle : scene.description) + ")";
 }
 
-unsigned OfflinePlanner::heuristic(const State& state, size_t first, size_t last) const {
+unsigned OfflinePlanner::heuristic(const WorldState& state, size_t first, size_t last) const {
   if (first >= last) return 0;
   const World& world = *world_;
   // The whole rest of the recipe (chain), or one scene alone.
@@ -989,7 +989,7 @@ unsigned OfflinePlanner::heuristic(const State& state, size_t first, size_t last
   return std::max({largest, exclusive_sum + picks + shared_largest, hands_bound});
 }
 
-unsigned OfflinePlanner::stir_windows(const State& state, size_t first, size_t last) const {
+unsigned OfflinePlanner::stir_windows(const WorldState& state, size_t first, size_t last) const {
   struct Window {
     size_t value, start, end;  // value: attribute * 256 + value; scenes start..end
   };
@@ -1020,14 +1020,14 @@ unsigned OfflinePlanner::stir_windows(const State& state, size_t first, size_t l
   return stirs;
 }
 
-unsigned OfflinePlanner::future_cost(const State& state, size_t scene) const {
+unsigned OfflinePlanner::future_cost(const WorldState& state, size_t scene) const {
   if (scene >= scenes_.size()) return 0;
   unsigned sum = 0;
   for (const ObjectGoal& goal : scenes_[scene].chain) sum += goal.distance[abstract_node(state, goal.object)];
   return sum;
 }
 
-PlanResult OfflinePlanner::plan(const State& start, size_t first_scene) const {
+PlanResult OfflinePlanner::plan(const WorldState& start, size_t first_scene) const {
   using Mode = PlannerSettings::Mode;
   size_t first = 0;
   while (first < scenes_.size() && scenes_[first].index < first_scene) ++first;
@@ -1076,7 +1076,7 @@ PlanResult OfflinePlanner::plan(const State& start, size_t first_scene) const {
   return result;
 }
 
-std::vector<size_t> OfflinePlanner::parked_holds(const std::vector<State>& states, const std::vector<Action>& actions) const {
+std::vector<size_t> OfflinePlanner::parked_holds(const std::vector<WorldState>& states, const std::vector<Action>& actions) const {
   const World& world = *world_;
   auto held = [&](size_t step, EntityId thing) {
     const EntityId place = world.place(states[step], thing);
@@ -1108,11 +1108,11 @@ std::vector<size_t> OfflinePlanner::parked_holds(const std::vector<State>& state
   return positions;
 }
 
-void OfflinePlanner::shorten_suffixes(const State& start, PlanResult& result, size_t& budget) const {
+void OfflinePlanner::shorten_suffixes(const WorldState& start, PlanResult& result, size_t& budget) const {
   size_t suffix_budget = std::min(budget, settings_.suffix_expansions);
   std::vector<size_t> tried;  // positions searched from since the steps before them last changed
   while (suffix_budget > 0) {
-    const std::vector<State> states = states_along(*world_, start, result.actions);
+    const std::vector<WorldState> states = states_along(*world_, start, result.actions);
     const std::vector<size_t> positions = parked_holds(states, result.actions);
     const auto untried = std::find_if(positions.begin(), positions.end(), [&](size_t position) {
       return position > 0 && std::find(tried.begin(), tried.end(), position) == tried.end();
@@ -1140,7 +1140,7 @@ void OfflinePlanner::shorten_suffixes(const State& start, PlanResult& result, si
   }
 }
 
-PlanResult OfflinePlanner::scene_by_scene(const State& start, size_t scene, bool lookahead, size_t& budget,
+PlanResult OfflinePlanner::scene_by_scene(const WorldState& start, size_t scene, bool lookahead, size_t& budget,
                                           bool after_end_state, size_t share_divisor) const {
   PlanResult total;
   total.plan.recipe = targets_->recipe;
@@ -1149,7 +1149,7 @@ PlanResult OfflinePlanner::scene_by_scene(const State& start, size_t scene, bool
     return total;
   }
   if (explain_unreachable(start, scene, total)) return total;
-  std::vector<State> excluded;
+  std::vector<WorldState> excluded;
   PlanResult failure;
   bool gave_up = true;  // tried every end state allowed, and the scenes after failed from each
   for (size_t attempt = 0; attempt <= (lookahead ? settings_.max_backtracks : 0); ++attempt) {
@@ -1168,7 +1168,7 @@ PlanResult OfflinePlanner::scene_by_scene(const State& start, size_t scene, bool
       gave_up = false;
       break;
     }
-    State end = states_along(*world_, start, part.actions).back();
+    WorldState end = states_along(*world_, start, part.actions).back();
     PlanResult rest = scene_by_scene(end, scene + 1, lookahead, budget, true, share_divisor);
     total.expansions += rest.expansions;
     total.generated += rest.generated;
@@ -1199,7 +1199,7 @@ PlanResult OfflinePlanner::scene_by_scene(const State& start, size_t scene, bool
 }
 
 // A target no sequence of motions can reach, even with everything else ignored, is reported as such.
-bool OfflinePlanner::explain_unreachable(const State& start, size_t first, PlanResult& result) const {
+bool OfflinePlanner::explain_unreachable(const WorldState& start, size_t first, PlanResult& result) const {
   const World& world = *world_;
   const size_t last = scenes_.size();
   for (size_t s = first; s < last; ++s)
@@ -1226,12 +1226,12 @@ bool OfflinePlanner::explain_unreachable(const State& start, size_t first, PlanR
   return false;
 }
 
-PlanResult OfflinePlanner::search(const State& start, size_t first, size_t last, bool prune_dead_ends,
-                                  const std::vector<State>& excluded, size_t budget, unsigned bound) const {
+PlanResult OfflinePlanner::search(const WorldState& start, size_t first, size_t last, bool prune_dead_ends,
+                                  const std::vector<WorldState>& excluded, size_t budget, unsigned bound) const {
   const World& world = *world_;
   PlanResult result;
   result.plan.recipe = targets_->recipe;
-  auto advance = [&](const State& state, size_t scene) {
+  auto advance = [&](const WorldState& state, size_t scene) {
     while (scene < last && std::all_of(scenes_[scene].checks.begin(), scenes_[scene].checks.end(),
                                        [&](const Check& check) { return holds(state, check); }))
       ++scene;
@@ -1278,7 +1278,7 @@ PlanResult OfflinePlanner::search(const State& start, size_t first, size_t last,
     for (uint32_t entry : old)
       if (entry) lookup(state_of(entry - 1), nodes[entry - 1].scene) = entry;
   };
-  auto add = [&](const State& state, uint32_t scene, uint32_t parent, uint16_t g, const Action& action) {
+  auto add = [&](const WorldState& state, uint32_t scene, uint32_t parent, uint16_t g, const Action& action) {
     uint32_t& entry = lookup(state.values.data(), scene);
     if (entry && nodes[entry - 1].g <= g) return;
     const unsigned h = heuristic(state, scene, last);
@@ -1311,7 +1311,7 @@ PlanResult OfflinePlanner::search(const State& start, size_t first, size_t last,
   add(start, static_cast<uint32_t>(advance(start, first)), std::numeric_limits<uint32_t>::max(), 0, Action{});
   uint32_t best = 0;  // the node that got furthest (scenes, then closest by heuristic)
   unsigned best_h = kUnreachable;
-  State current, next;
+  WorldState current, next;
   current.values.resize(width);
   while (!open.empty()) {
     const Open top = open.top();
@@ -1326,7 +1326,7 @@ PlanResult OfflinePlanner::search(const State& start, size_t first, size_t last,
       best_h = top.h;
     }
     if (node.scene == last &&
-        std::none_of(excluded.begin(), excluded.end(), [&](const State& state) {
+        std::none_of(excluded.begin(), excluded.end(), [&](const WorldState& state) {
           return std::equal(state.values.begin(), state.values.end(), state_of(top.node));
         })) {
       std::vector<uint32_t> path;
@@ -1360,7 +1360,7 @@ PlanResult OfflinePlanner::search(const State& start, size_t first, size_t last,
   if (!result.limit_reached && bound != kUnreachable) result.fewest_possible = bound;
   const size_t stuck = nodes.empty() ? first : nodes[best].scene;
   result.failed_scene = static_cast<int>(scenes_[std::min(stuck, last - 1)].index + 1);
-  State closest;
+  WorldState closest;
   if (!nodes.empty()) closest.values.assign(state_of(best), state_of(best) + width);
   std::string misses = nodes.empty() ? "" : join(unmet(closest, scenes_[std::min(stuck, last - 1)].index), "; ");
   result.reason = scene_name(std::min(stuck, last - 1)) + ": targets unreachable " +

@@ -103,12 +103,12 @@ class OfflinePlanner {
   // From the world's initial state, or from `start` with the scenes before `first_scene`
   // (0-based index into Targets::scenes) taken as done: re-planning after a failed step.
   PlanResult plan() const { return plan(world_->initial_state(), 0); }
-  PlanResult plan(const State& start, size_t first_scene) const;
+  PlanResult plan(const WorldState& start, size_t first_scene) const;
 
   // Do the targets of scene `scene` (0-based) hold in `state`? Irrelevant scenes always hold.
-  bool satisfied(const State& state, size_t scene) const;
+  bool satisfied(const WorldState& state, size_t scene) const;
   // The targets of `scene` that `state` misses, in words ("onion: status must be cut, is whole").
-  std::vector<std::string> unmet(const State& state, size_t scene) const;
+  std::vector<std::string> unmet(const WorldState& state, size_t scene) const;
 
   const PlannerSettings& settings() const { return settings_; }
 
@@ -175,8 +175,8 @@ class OfflinePlanner {
     std::vector<uint16_t> checks;
   };
 
-  bool holds(const State& state, const Check& check) const;
-  size_t abstract_node(const State& state, size_t object) const;
+  bool holds(const WorldState& state, const Check& check) const;
+  size_t abstract_node(const WorldState& state, size_t object) const;
   void build_projection(size_t object);
   bool fixed_conditions_hold(const CompiledMotion& motion, const std::array<EntityId, kMaxVariables>& forced) const;
   std::vector<bool> goal_nodes(size_t object, const std::vector<const Check*>& checks) const;
@@ -196,44 +196,44 @@ class OfflinePlanner {
   struct Relevance {
     std::vector<bool> any, destination;
   };
-  Relevance relevant_things(const State& state, size_t first) const;
+  Relevance relevant_things(const WorldState& state, size_t first) const;
   template <typename Visit>
-  void successors(const State& state, const Relevance& relevance, Visit&& visit) const;
+  void successors(const WorldState& state, const Relevance& relevance, Visit&& visit) const;
   // Lower bound on the actions still needed for scenes [first, last) (last = first + 1 or all);
   // kUnreachable for a dead end.
-  unsigned heuristic(const State& state, size_t first, size_t last) const;
+  unsigned heuristic(const WorldState& state, size_t first, size_t last) const;
   // Lower bound on the stirs (Mix, Cook) scenes [first, last) still need, from the targets alone.
   // Where a target wants a stir value (stir_value_) that the thing lacks at its previous target on
   // that attribute (or now, for the first), a stir setting the value happens in that window of
   // scenes. One stir serves every window of its value it lies in, so per value the count is the
   // most windows that do not overlap (beef cooked by scene 5, seasoning cooked in scene 7: two
   // Cooks); the values add up, since no stir sets two of them.
-  unsigned stir_windows(const State& state, size_t first, size_t last) const;
+  unsigned stir_windows(const WorldState& state, size_t first, size_t last) const;
   // Sum over objects of their distances through every scene from `scene` on: the tie-break that
   // prefers, among equally short ways, end states closer to the later targets.
-  unsigned future_cost(const State& state, size_t scene) const;
+  unsigned future_cost(const WorldState& state, size_t scene) const;
   // A* from `start` (at scene `first`) until scene `last` is reached in a state not in `excluded`,
   // by a plan of fewer than `bound` actions. prune_dead_ends: cut states from which some later
   // scene is unreachable. fewest_possible: the largest f taken from the open list, or `bound`
   // when the search ran out of states; with last = all scenes, no plan is shorter.
-  PlanResult search(const State& start, size_t first, size_t last, bool prune_dead_ends,
-                    const std::vector<State>& excluded, size_t budget, unsigned bound) const;
-  bool explain_unreachable(const State& start, size_t first, PlanResult& result) const;
+  PlanResult search(const WorldState& start, size_t first, size_t last, bool prune_dead_ends,
+                    const std::vector<WorldState>& excluded, size_t budget, unsigned bound) const;
+  bool explain_unreachable(const WorldState& start, size_t first, PlanResult& result) const;
   std::string scene_name(size_t compiled) const;
   // Where a search for a shorter rest of the plan `actions` (through `states`) may pay, latest first:
   // before each pick that starts a hold of a thing the plan parks later, putting it down and
   // picking it up again with no step using it in between (gyudon's spatula, put back between the
   // Cooks so that the same hand can take the chopsticks). Step indices into `actions`.
-  std::vector<size_t> parked_holds(const std::vector<State>& states, const std::vector<Action>& actions) const;
+  std::vector<size_t> parked_holds(const std::vector<WorldState>& states, const std::vector<Action>& actions) const;
   // Shortest: from each of parked_holds but the start (the proof searches from there), latest
   // first, a joint search through the remaining scenes for a rest shorter than the plan's
   // (f >= its length cut), suffix_expansions states in all, taken off `budget` too; a rest it
   // finds replaces the plan's, and the positions are found again.
-  void shorten_suffixes(const State& start, PlanResult& result, size_t& budget) const;
+  void shorten_suffixes(const WorldState& start, PlanResult& result, size_t& budget) const;
   // `budget`: expansions left for the whole plan() call, shared by every search it runs.
   // after_end_state: `start` is one of the previous scene's end states, which may be exchanged; a
   // search from one gets budget / (max_backtracks + 1) / share_divisor expansions at most.
-  PlanResult scene_by_scene(const State& start, size_t scene, bool lookahead, size_t& budget,
+  PlanResult scene_by_scene(const WorldState& start, size_t scene, bool lookahead, size_t& budget,
                             bool after_end_state, size_t share_divisor) const;
 
   const World* world_;

@@ -10,7 +10,7 @@
 namespace foonkb::task {
 namespace {
 
-ObjectNode node_of(const World& world, const State& state, EntityId id) {
+ObjectNode node_of(const World& world, const WorldState& state, EntityId id) {
   ObjectNode node{world.name(id), {}, -1};
   const Entity& entity = world.entities()[id];
   if (entity.kind == EntityKind::Hand) {
@@ -49,7 +49,7 @@ Recipe plan_to_recipe(const World& world, const Plan& plan, const Targets* targe
   details["steps"] = plan.steps.size();
   recipe.source.details_json = details.dump();
 
-  State state = world.initial_state();
+  WorldState state = world.initial_state();
   for (size_t i = 0; i < plan.steps.size(); ++i) {
     auto resolved = validator.resolve(plan.steps[i], i);
     if (auto* failure = std::get_if<StepFailure>(&resolved))
@@ -62,7 +62,7 @@ Recipe plan_to_recipe(const World& world, const Plan& plan, const Targets* targe
       if (effect.on_contents)
         for (EntityId content : world.contents(state, action.binding[effect.variable]))
           if (std::find(touched.begin(), touched.end(), content) == touched.end()) touched.push_back(content);
-    State after = state;
+    WorldState after = state;
     if (auto failure = validator.step(after, action, i))
       throw Error(ErrorKind::BadInput, failure->message, Location{"", 0, "", static_cast<int>(i)});
     FunctionalUnit unit;
@@ -77,7 +77,7 @@ Recipe plan_to_recipe(const World& world, const Plan& plan, const Targets* targe
     span.position = static_cast<int>(i);
     const int scene = plan.steps[i].scene;
     if (targets && scene >= 1 && static_cast<size_t>(scene) <= targets->scenes.size()) {
-      const Scene& source = targets->scenes[scene - 1];
+      const TargetScene& source = targets->scenes[scene - 1];
       span.start_seconds = source.start;
       span.end_seconds = source.end;
       span.start_raw = std::to_string(source.start);

@@ -24,7 +24,7 @@ Targets Targets::parse(const json& document, const std::string& file, const Moti
   for (size_t i = 0; i < scenes.size(); ++i) {
     const json& entry = scenes[i];
     const std::string base = json_path("/scenes", i);
-    Scene scene{entry.value("subtitle", ""), entry.value("description", ""), entry["start"].get<double>(),
+    TargetScene scene{entry.value("subtitle", ""), entry.value("description", ""), entry["start"].get<double>(),
                 entry["end"].get<double>(), entry["relevant"].get<bool>(), {}};
     if (scene.end < scene.start) fail(file, json_path(base, "end"), "a scene cannot end before it starts");
     if (i > 0 && scene.start < targets.scenes.back().start)
@@ -60,7 +60,7 @@ json Targets::to_json() const {
   if (!title.empty()) document["title"] = title;
   if (!video.empty()) document["video"] = video;
   json scene_list = json::array();
-  for (const Scene& scene : scenes) {
+  for (const TargetScene& scene : scenes) {
     json entry = json::object();
     if (!scene.subtitle.empty()) entry["subtitle"] = scene.subtitle;
     if (!scene.description.empty()) entry["description"] = scene.description;

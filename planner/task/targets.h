@@ -24,7 +24,8 @@ struct TargetState {
   std::optional<std::vector<std::string>> contents;
 };
 
-struct Scene {
+// One scene of the video and the target states that hold at its end.
+struct TargetScene {
   std::string subtitle;     // as read or recognised, may be empty
   std::string description;  // what happens, in plain words
   double start = 0, end = 0;  // seconds into the video
@@ -36,7 +37,7 @@ struct Targets {
   std::string recipe;  // "gyudon"
   std::string title;   // "Gyudon (beef bowl)"
   std::string video;   // path of the source video, may be empty
-  std::vector<Scene> scenes;
+  std::vector<TargetScene> scenes;
   std::string file;
 
   // Reads and checks a file (schema, times, attributes the library declares). Names of objects

@@ -122,7 +122,7 @@ std::variant<Action, StepFailure> Validator::resolve(const PlanStep& step, size_
   return action;
 }
 
-std::vector<Mismatch> Validator::mismatches(const State& state, const Action& action) const {
+std::vector<Mismatch> Validator::mismatches(const WorldState& state, const Action& action) const {
   const World& world = *world_;
   const Motion& motion = world.library().motions()[action.motion];
   const CompiledMotion& compiled = world.motions()[action.motion];
@@ -225,9 +225,9 @@ std::vector<Mismatch> Validator::mismatches(const State& state, const Action& ac
   return result;
 }
 
-std::optional<StepFailure> Validator::step(State& state, const Action& action, size_t index) const {
+std::optional<StepFailure> Validator::step(WorldState& state, const Action& action, size_t index) const {
   if (world_->holds(state, action)) {
-    State before = state;
+    WorldState before = state;
     world_->apply(before, action, state);
     return std::nullopt;
   }
@@ -237,9 +237,9 @@ std::optional<StepFailure> Validator::step(State& state, const Action& action, s
   return failure;
 }
 
-ValidationResult Validator::validate(const Plan& plan, State start) const {
+ValidationResult Validator::validate(const Plan& plan, WorldState start) const {
   ValidationResult result;
-  State next = start;
+  WorldState next = start;
   for (size_t i = 0; i < plan.steps.size(); ++i) {
     auto resolved = resolve(plan.steps[i], i);
     if (auto* failure = std::get_if<StepFailure>(&resolved)) {

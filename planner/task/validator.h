@@ -54,7 +54,7 @@ struct ValidationResult {
   bool ok() const { return !failure; }
   size_t steps_checked = 0;  // steps that held
   std::optional<StepFailure> failure;
-  State final_state;  // after the last step that held
+  WorldState final_state;  // after the last step that held
 };
 
 class Validator {
@@ -65,11 +65,11 @@ class Validator {
   // Binds a named step; an Action, or the failure of the step's own kind.
   std::variant<Action, StepFailure> resolve(const PlanStep& step, size_t index) const;
   // Checks a resolved action in `state`: on success applies it and returns nothing.
-  std::optional<StepFailure> step(State& state, const Action& action, size_t index) const;
+  std::optional<StepFailure> step(WorldState& state, const Action& action, size_t index) const;
   // Every mismatch of a resolved action in `state` (empty when it holds).
-  std::vector<Mismatch> mismatches(const State& state, const Action& action) const;
+  std::vector<Mismatch> mismatches(const WorldState& state, const Action& action) const;
   ValidationResult validate(const Plan& plan) const { return validate(plan, world_->initial_state()); }
-  ValidationResult validate(const Plan& plan, State start) const;
+  ValidationResult validate(const Plan& plan, WorldState start) const;
 
   // The named step of an action, for plans the planners make.
   PlanStep to_step(const Action& action) const;

@@ -165,26 +165,26 @@ const std::string& World::value_name(size_t declared, uint16_t value) const {
   return library_->attributes()[declared].values[value];
 }
 
-EntityId World::holding(const State& state, EntityId hand) const {
+EntityId World::holding(const WorldState& state, EntityId hand) const {
   for (size_t o = 0, n = object_count(); o < n; ++o)
     if (state.values[o * stride_] == hand) return static_cast<EntityId>(first_object_ + o);
   return kNoEntity;
 }
 
-std::vector<EntityId> World::contents(const State& state, EntityId holder) const {
+std::vector<EntityId> World::contents(const WorldState& state, EntityId holder) const {
   std::vector<EntityId> result;
   for (size_t o = 0, n = object_count(); o < n; ++o)
     if (state.values[o * stride_] == holder) result.push_back(static_cast<EntityId>(first_object_ + o));
   return result;
 }
 
-EntityId World::region_of(const State& state, EntityId thing) const {
+EntityId World::region_of(const WorldState& state, EntityId thing) const {
   // Bounded by the object count: a plan may nest containers into a cycle (bowl in pan in bowl).
   for (size_t depth = 0; is_object(thing) && depth <= object_count(); ++depth) thing = place(state, thing);
   return thing != kNoEntity && entities_[thing].kind == EntityKind::Region ? thing : kNoEntity;
 }
 
-bool World::condition_holds(const State& state, const Action& action, const CompiledCondition& condition) const {
+bool World::condition_holds(const WorldState& state, const Action& action, const CompiledCondition& condition) const {
   const EntityId node = action.binding[condition.variable];
   auto operand = [&](const CompiledOperand& item) -> uint16_t {
     return item.variable >= 0 ? action.binding[item.variable] : item.literal;
@@ -224,13 +224,13 @@ bool World::condition_holds(const State& state, const Action& action, const Comp
   return false;
 }
 
-bool World::holds(const State& state, const Action& action) const {
+bool World::holds(const WorldState& state, const Action& action) const {
   for (const CompiledCondition& condition : motions_[action.motion].conditions)
     if (!condition_holds(state, action, condition)) return false;
   return true;
 }
 
-void World::apply(const State& before, const Action& action, State& after) const {
+void World::apply(const WorldState& before, const Action& action, WorldState& after) const {
   for (const CompiledEffect& effect : motions_[action.motion].effects) {
     const uint16_t value = effect.value.variable >= 0 ? action.binding[effect.value.variable] : effect.value.literal;
     const size_t offset = effect.attribute == AttributeCode::Place ? 0 : 1 + effect.declared;

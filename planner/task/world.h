@@ -1,6 +1,6 @@
 // World: the motion library and an environment compiled to integers so that checking a step is a
 // few array reads. Every name is interned once: entities (hands, regions, objects) get ids, attribute
-// values get indices. A kitchen State is a flat vector: per object its place, then each attribute
+// values get indices. A kitchen WorldState is a flat vector: per object its place, then each attribute
 // the library declares. An Action is a motion index and one entity per variable. Nothing on the
 // check/apply path allocates or looks a name up; the planners and the validator share this.
 // The library and the environment must outlive the World.
@@ -30,9 +30,10 @@ struct Action {
   bool operator==(const Action&) const = default;
 };
 
-struct State {
+// The whole kitchen at one moment (the core's State is one object's state).
+struct WorldState {
   std::vector<uint16_t> values;
-  bool operator==(const State&) const = default;
+  bool operator==(const WorldState&) const = default;
 };
 
 struct Entity {
@@ -85,7 +86,7 @@ class World {
   const std::vector<CompiledMotion>& motions() const { return motions_; }
   EntityId first_object() const { return first_object_; }
   size_t object_count() const { return entities_.size() - first_object_; }
-  size_t stride() const { return stride_; }  // values per object in a State
+  size_t stride() const { return stride_; }  // values per object in a WorldState
   bool is_object(EntityId id) const { return id != kNoEntity && id >= first_object_ && id < entities_.size(); }
 
   std::optional<EntityId> find(std::string_view name) const;  // case-insensitive
@@ -93,27 +94,27 @@ class World {
   const std::string& use_name(uint16_t use) const { return uses_[use]; }
   const std::string& value_name(size_t declared, uint16_t value) const;
 
-  State initial_state() const { return initial_; }
-  EntityId place(const State& state, EntityId object) const {
+  WorldState initial_state() const { return initial_; }
+  EntityId place(const WorldState& state, EntityId object) const {
     return state.values[(object - first_object_) * stride_];
   }
-  uint16_t value(const State& state, EntityId object, size_t declared) const {
+  uint16_t value(const WorldState& state, EntityId object, size_t declared) const {
     return state.values[(object - first_object_) * stride_ + 1 + declared];
   }
-  EntityId holding(const State& state, EntityId hand) const;
+  EntityId holding(const WorldState& state, EntityId hand) const;
   // Objects whose place is `holder`, in entity order.
-  std::vector<EntityId> contents(const State& state, EntityId holder) const;
+  std::vector<EntityId> contents(const WorldState& state, EntityId holder) const;
   // The region a thing stands in, following places up through containers and machines; the
   // region itself for a region, kNoEntity for a hand or a thing in a hand.
-  EntityId region_of(const State& state, EntityId thing) const;
+  EntityId region_of(const WorldState& state, EntityId thing) const;
   // Does the environment let `hand` work in `region`? Both are entity ids.
   bool reaches(EntityId hand, EntityId region) const { return reach_[size_t(hand) * entities_.size() + region]; }
 
   // The hot path: does every condition of the action hold? (Kinds are checked by the caller.)
-  bool holds(const State& state, const Action& action) const;
-  bool condition_holds(const State& state, const Action& action, const CompiledCondition& condition) const;
+  bool holds(const WorldState& state, const Action& action) const;
+  bool condition_holds(const WorldState& state, const Action& action, const CompiledCondition& condition) const;
   // Writes the action's effects into `after`, which must start equal to `before`.
-  void apply(const State& before, const Action& action, State& after) const;
+  void apply(const WorldState& before, const Action& action, WorldState& after) const;
 
  private:
   const MotionLibrary* library_;
@@ -123,7 +124,7 @@ class World {
   std::vector<std::string> uses_;
   EntityId first_object_ = 0;
   size_t stride_ = 1;
-  State initial_;
+  WorldState initial_;
   std::vector<bool> reach_;  // hand id * entity count + region id; hands are the first entities
   std::vector<CompiledMotion> motions_;
 };
