@@ -88,15 +88,15 @@ TableRow bench_offline(const task::World& world, std::vector<Recipe>& recipes, c
     const task::PlanResult& first = *recipe.offline;
     double total = 0;
     for (double t : times) total += t;
-    const std::string shortest = first.proven_shortest ? "proven shortest"
+    const std::string shortest = first.status == task::PlanStatus::ProvenShortest ? "proven shortest"
                                  : first.fewest_possible > 0 ? "NOT proven shortest (no plan has fewer than " +
                                                                    std::to_string(first.fewest_possible) + ")"
                                                              : "NOT proven shortest";
     std::printf("offline %-14s %s, %zu steps, %s, %zu states expanded; %zu runs: p50 %.3f ms, p99 %.3f ms, %.1f plans/s\n",
-                recipe.name.c_str(), first.solved ? "solved" : ("NOT solved (" + first.reason + ")").c_str(),
+                recipe.name.c_str(), first.solved() ? "solved" : ("NOT solved (" + first.reason + ")").c_str(),
                 first.plan.steps.size(), shortest.c_str(), first.expansions, times.size(), percentile(times, 0.5) * 1e3,
                 percentile(times, 0.99) * 1e3, static_cast<double>(times.size()) / total);
-    if (first.solved) ++row.planned;
+    if (first.solved()) ++row.planned;
     row.seconds += percentile(times, 0.5);
   }
   return row;
@@ -106,7 +106,7 @@ void bench_validator(const task::World& world, const std::vector<Recipe>& recipe
   const task::Validator validator(world);
   std::vector<const task::PlanResult*> plans;
   for (const Recipe& recipe : recipes)
-    if (recipe.offline && recipe.offline->solved && !recipe.offline->actions.empty()) plans.push_back(&*recipe.offline);
+    if (recipe.offline && recipe.offline->solved() && !recipe.offline->actions.empty()) plans.push_back(&*recipe.offline);
   if (plans.empty()) {
     std::printf("validator: no offline plan to check\n");
     return;

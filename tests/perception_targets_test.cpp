@@ -65,7 +65,7 @@ TEST_CASE("the offline targets of the sample are planned, and the plan validates
   const task::World world(kitchen().library, kitchen().environment);
   const task::PlanResult result = task::OfflinePlanner(world, targets).plan();
   INFO(result.reason);
-  REQUIRE(result.solved);
+  REQUIRE(result.solved());
   CHECK(task::Validator(world).validate(result.plan).ok());
   // The video never shows the onion being cut; the plan cuts it.
   bool cuts_onion = false;

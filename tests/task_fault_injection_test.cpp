@@ -182,7 +182,7 @@ TEST_CASE("the oracle accepts every planned plan, so it can judge the faulted on
   for (const char* recipe : {"gyudon", "beef_stir_fry", "onion_salad", "scrambled_egg", "tomato_salad"}) {
     const Targets targets = Targets::load(kData + "/recipes/" + recipe + "/targets.json", library);
     const PlanResult result = OfflinePlanner(world, targets).plan();
-    REQUIRE(result.solved);
+    REQUIRE(result.solved());
     CHECK_FALSE(oracle_first_failure(kitchen_file, result.plan).has_value());
   }
 }

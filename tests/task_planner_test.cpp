@@ -57,7 +57,7 @@ TEST_CASE("every sample recipe is planned, re-checked by the validator, and each
     const Targets targets = k.recipe(name);
     const OfflinePlanner planner(k.world, targets);
     const PlanResult result = planner.plan();
-    REQUIRE(result.solved);
+    REQUIRE(result.solved());
     CHECK_FALSE(result.plan.steps.empty());
     const ValidationResult check = k.validator.validate(result.plan);
     REQUIRE(check.ok());
@@ -80,7 +80,7 @@ TEST_CASE("gyudon: the plan adds the onion cutting the video never shows") {
   Kitchen k;
   const Targets targets = k.recipe("gyudon");
   const PlanResult result = OfflinePlanner(k.world, targets).plan();
-  REQUIRE(result.solved);
+  REQUIRE(result.solved());
   CHECK(has_step(result.plan, "Pick | knife |", k.library));
   CHECK(has_step(result.plan, "Cut | onion |", k.library));
   // The onion is cut before it goes into the pan (scene 4), not later.
@@ -140,24 +140,24 @@ TEST_CASE("gyudon: a 29-step plan exists, so no bound may prove the planner's lo
   }
   CHECK(scene == targets.scenes.size());  // every scene's targets held in order
   const PlanResult result = planner.plan();
-  REQUIRE(result.solved);
+  REQUIRE(result.solved());
   CHECK(result.fewest_possible <= plan.steps.size());
   CHECK(start_bound(k.world, targets) <= plan.steps.size());
-  if (result.plan.steps.size() > plan.steps.size()) CHECK_FALSE(result.proven_shortest);
+  if (result.plan.steps.size() > plan.steps.size()) CHECK(result.status == PlanStatus::Solved);
 }
 
 TEST_CASE("gyudon: the default planner shortens lookahead's 31 steps to 29 from the spatula's first pick") {
   Kitchen k;
   const Targets targets = k.recipe("gyudon");
   const PlanResult lookahead = OfflinePlanner(k.world, targets, mode(PlannerSettings::Mode::Lookahead)).plan();
-  REQUIRE(lookahead.solved);
+  REQUIRE(lookahead.solved());
   CHECK(lookahead.plan.steps.size() == 31);
   // Lookahead puts the spatula back between the Cooks, unused, to mix the seasoning.
   CHECK(has_step(lookahead.plan, "Place | spatula |", k.library));
 
   const OfflinePlanner planner(k.world, targets);
   const PlanResult shortest = planner.plan();
-  REQUIRE(shortest.solved);
+  REQUIRE(shortest.solved());
   CHECK(shortest.plan.steps.size() == 29);
   const ValidationResult check = k.validator.validate(shortest.plan);
   REQUIRE(check.ok());
@@ -166,7 +166,7 @@ TEST_CASE("gyudon: the default planner shortens lookahead's 31 steps to 29 from 
   CHECK_FALSE(has_step(shortest.plan, "Place | spatula |", k.library));
   // The steps before the spatula's first pick are lookahead's.
   for (size_t s = 0; s < 12; ++s) CHECK(shortest.actions[s] == lookahead.actions[s]);
-  CHECK_FALSE(shortest.proven_shortest);
+  CHECK(shortest.status == PlanStatus::Solved);
   CHECK(shortest.fewest_possible > 0);
   CHECK(shortest.fewest_possible < 29);
 
@@ -178,7 +178,7 @@ TEST_CASE("gyudon: the default planner shortens lookahead's 31 steps to 29 from 
   PlannerSettings no_suffixes;
   no_suffixes.suffix_expansions = 0;
   const PlanResult unshortened = OfflinePlanner(k.world, targets, no_suffixes).plan();
-  REQUIRE(unshortened.solved);
+  REQUIRE(unshortened.solved());
   CHECK(unshortened.plan.steps.size() == 31);
 }
 
@@ -186,14 +186,14 @@ TEST_CASE("the greedy trap: greedy parks the onion in the sauce cup and fails, l
   Kitchen k;
   const Targets targets = k.recipe("onion_salad");
   const PlanResult greedy = OfflinePlanner(k.world, targets, mode(PlannerSettings::Mode::Greedy)).plan();
-  CHECK_FALSE(greedy.solved);
+  CHECK_FALSE(greedy.solved());
   CHECK(greedy.failed_scene == 3);
   CHECK(greedy.reason.find("onion") != std::string::npos);
   CHECK(greedy.reason.find("mixed") != std::string::npos);
   CHECK(has_step(greedy.plan, "Pour | cutting board | Left hand | sauce cup", k.library));
 
   const PlanResult lookahead = OfflinePlanner(k.world, targets).plan();
-  REQUIRE(lookahead.solved);
+  REQUIRE(lookahead.solved());
   REQUIRE(k.validator.validate(lookahead.plan).ok());
   CHECK_FALSE(has_step(lookahead.plan, "Pour | cutting board | Left hand | sauce cup", k.library));
   const WorldState end = k.validator.validate(lookahead.plan).final_state;
@@ -209,10 +209,10 @@ TEST_CASE("joint search agrees with lookahead on beef stir fry and scrambled egg
     const Targets targets = k.recipe(name);
     const PlanResult joint = OfflinePlanner(k.world, targets, mode(PlannerSettings::Mode::Joint)).plan();
     const PlanResult lookahead = OfflinePlanner(k.world, targets, mode(PlannerSettings::Mode::Lookahead)).plan();
-    REQUIRE(joint.solved);
-    REQUIRE(lookahead.solved);
-    CHECK(joint.proven_shortest);
-    CHECK_FALSE(lookahead.proven_shortest);
+    REQUIRE(joint.solved());
+    REQUIRE(lookahead.solved());
+    CHECK(joint.status == PlanStatus::ProvenShortest);
+    CHECK(lookahead.status == PlanStatus::Solved);
     CHECK(k.validator.validate(joint.plan).ok());
     if (name == "tomato_salad") {
       // Scene by scene, the tomato goes onto the plate first (fewest steps) and the plate must then
@@ -232,9 +232,9 @@ TEST_CASE("the default planner's plans: valid, as short as joint search's, and p
     INFO(name);
     const Targets targets = k.recipe(name);
     const PlanResult shortest = OfflinePlanner(k.world, targets).plan();
-    REQUIRE(shortest.solved);
+    REQUIRE(shortest.solved());
     CHECK(k.validator.validate(shortest.plan).ok());
-    if (shortest.proven_shortest) {
+    if (shortest.status == PlanStatus::ProvenShortest) {
       CHECK(shortest.fewest_possible == shortest.plan.steps.size());
     } else {
       CHECK(shortest.fewest_possible > 0);
@@ -247,16 +247,16 @@ TEST_CASE("the default planner's plans: valid, as short as joint search's, and p
     const Targets targets = k.recipe(name);
     const PlanResult shortest = OfflinePlanner(k.world, targets).plan();
     const PlanResult joint = OfflinePlanner(k.world, targets, mode(PlannerSettings::Mode::Joint)).plan();
-    REQUIRE(joint.solved);
-    CHECK(joint.proven_shortest);
-    CHECK(shortest.proven_shortest);
+    REQUIRE(joint.solved());
+    CHECK(joint.status == PlanStatus::ProvenShortest);
+    CHECK(shortest.status == PlanStatus::ProvenShortest);
     CHECK(joint.plan.steps.size() == shortest.plan.steps.size());
     if (name == "tomato_salad") CHECK(shortest.plan.steps.size() == 9);
   }
   // The greedy trap's 17 steps of lookahead are proven shortest too.
   const PlanResult onion = OfflinePlanner(k.world, k.recipe("onion_salad")).plan();
-  REQUIRE(onion.solved);
-  CHECK(onion.proven_shortest);
+  REQUIRE(onion.solved());
+  CHECK(onion.status == PlanStatus::ProvenShortest);
   CHECK(onion.plan.steps.size() == 17);
 }
 
@@ -266,8 +266,8 @@ TEST_CASE("a proof search cut short keeps the lookahead plan and says it is not 
   PlannerSettings settings;
   settings.proof_expansions = 10;  // the proof needs about 800
   const PlanResult result = OfflinePlanner(k.world, targets, settings).plan();
-  REQUIRE(result.solved);
-  CHECK_FALSE(result.proven_shortest);
+  REQUIRE(result.solved());
+  CHECK(result.status == PlanStatus::Solved);
   CHECK(result.fewest_possible > 0);
   CHECK(result.fewest_possible < result.plan.steps.size());
   CHECK(result.plan.steps.size() == 17);
@@ -280,8 +280,8 @@ TEST_CASE("an unreachable target is reported with its scene and the reason") {
   // Cooked rice can never be cut: Cut wants a whole ingredient and nothing makes rice whole again.
   targets.scenes[1].targets.push_back(TargetState{"rice", {{"status", "cut"}}, std::nullopt});
   const PlanResult result = OfflinePlanner(k.world, targets).plan();
-  CHECK_FALSE(result.solved);
-  CHECK_FALSE(result.limit_reached);
+  CHECK_FALSE(result.solved());
+  CHECK(result.status == PlanStatus::NoPlan);
   CHECK(result.failed_scene == 2);
   CHECK(result.reason.find("rice status cut") != std::string::npos);
   CHECK(result.reason.find("unreachable") != std::string::npos);
@@ -318,13 +318,13 @@ TEST_CASE("re-planning from a mid-recipe state finishes the remaining scenes") {
   const Targets targets = k.recipe("gyudon");
   const OfflinePlanner planner(k.world, targets);
   const PlanResult whole = planner.plan();
-  REQUIRE(whole.solved);
+  REQUIRE(whole.solved());
   WorldState state = k.world.initial_state();
   size_t s = 0;
   for (; s < whole.actions.size() && whole.plan.steps[s].scene <= 4; ++s)
     REQUIRE_FALSE(k.validator.step(state, whole.actions[s], s).has_value());
   const PlanResult rest = planner.plan(state, 4);
-  REQUIRE(rest.solved);
+  REQUIRE(rest.solved());
   CHECK(rest.plan.steps.front().scene == 5);
   CHECK(k.validator.validate(rest.plan, state).ok());
   CHECK(planner.satisfied(k.validator.validate(rest.plan, state).final_state, targets.scenes.size() - 2));
@@ -336,8 +336,8 @@ TEST_CASE("a search cut short by its budget says that no plan is not proven") {
   PlannerSettings settings;
   settings.max_expansions = 50;  // gyudon needs about 600
   const PlanResult result = OfflinePlanner(k.world, targets, settings).plan();
-  CHECK_FALSE(result.solved);
-  CHECK(result.limit_reached);
+  CHECK_FALSE(result.solved());
+  CHECK(result.status == PlanStatus::LimitReached);
   CHECK(result.expansions <= 50 + targets.scenes.size());
   CHECK(result.reason.find("search limit of 50 states") != std::string::npos);
 }
@@ -356,8 +356,8 @@ TEST_CASE("a container's own pick may also pour out what is in it: the heuristic
                                          "tray_and_beef", k.library);
   for (const PlannerSettings::Mode which : {PlannerSettings::Mode::Shortest, PlannerSettings::Mode::Joint}) {
     const PlanResult result = OfflinePlanner(k.world, targets, mode(which)).plan();
-    REQUIRE(result.solved);
-    CHECK(result.proven_shortest);
+    REQUIRE(result.solved());
+    CHECK(result.status == PlanStatus::ProvenShortest);
     CHECK(result.plan.steps.size() == 3);
     CHECK(has_step(result.plan, "Pour | meat tray | Left hand | rice bowl", k.library));
     CHECK(k.validator.validate(result.plan).ok());
@@ -402,8 +402,8 @@ TEST_CASE("stirs counted by windows of scenes: one Cook serves windows that over
       PlannerSettings settings = mode(which);
       settings.proof_expansions = 10'000;  // lookahead takes 20 steps apart; the proof needs about 3,000
       const PlanResult result = OfflinePlanner(k.world, targets, settings).plan();
-      REQUIRE(result.solved);
-      CHECK(result.proven_shortest);
+      REQUIRE(result.solved());
+      CHECK(result.status == PlanStatus::ProvenShortest);
       CHECK(result.plan.steps.size() == item.fewest);
       CHECK(k.validator.validate(result.plan).ok());
       size_t cooks = 0;
@@ -439,8 +439,8 @@ TEST_CASE("a value that a pour also sets is no stir value: a pour that cooks cou
   CHECK(start_bound(world, targets) <= 4);
   for (const PlannerSettings::Mode which : {PlannerSettings::Mode::Shortest, PlannerSettings::Mode::Joint}) {
     const PlanResult result = OfflinePlanner(world, targets, mode(which)).plan();
-    REQUIRE(result.solved);
-    CHECK(result.proven_shortest);
+    REQUIRE(result.solved());
+    CHECK(result.status == PlanStatus::ProvenShortest);
     CHECK(result.plan.steps.size() == 4);
     CHECK(has_step(result.plan, "PourCook | meat tray | Left hand | frying pan | stove", library));
     CHECK(Validator(world).validate(result.plan).ok());

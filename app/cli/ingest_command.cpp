@@ -193,10 +193,10 @@ void run_ingest(const IngestOptions& options, const GlobalOptions& global) {
   const task::World world(library, environment);
   progress.update("planning round 1 (offline planner)");
   const task::PlanResult planned = task::OfflinePlanner(world, targets).plan();
-  if (!planned.solved)
+  if (!planned.solved())
     throw Error(ErrorKind::BadInput,
                 "no plan reaches the video's targets: scene " + std::to_string(planned.failed_scene) + ": " +
-                    planned.reason + (planned.limit_reached ? " (search limit reached)" : ""),
+                    planned.reason + (planned.status == task::PlanStatus::LimitReached ? " (search limit reached)" : ""),
                 {targets_file.string()});
   const task::ValidationResult checked = task::Validator(world).validate(planned.plan);
   if (!checked.ok())

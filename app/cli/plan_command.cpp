@@ -105,11 +105,11 @@ PlannerFunction make_planner(const PlanOptions& options) {
       PlannerSettings settings;
       settings.max_expansions = options.max_expansions;
       PlanResult result = OfflinePlanner(world, targets, settings).plan();
-      if (!result.solved)
+      if (!result.solved())
         throw Error(ErrorKind::Failed, "no plan: " + result.reason, Location{targets.file});
       PlannerOutcome outcome{std::move(result.plan), "offline", "", 0, 0, {}};
       outcome.notes.push_back(std::to_string(result.expansions) + " states expanded");
-      outcome.notes.push_back(result.proven_shortest ? "shortest: proven, no plan has fewer steps"
+      outcome.notes.push_back(result.status == PlanStatus::ProvenShortest ? "shortest: proven, no plan has fewer steps"
                               : "shortest: not proven (the proof search limit was reached); no plan has fewer than " +
                                     std::to_string(result.fewest_possible) + " steps");
       return outcome;

@@ -238,10 +238,10 @@ LlmPlanResult LlmPlanner::plan() {
     task::PlanResult repaired = offline_.plan(state, next_scene);
     transcript_["repair"] = {{"from_step", result.plan.steps.size() + 1},
               {"from_scene", next_scene + 1},
-              {"solved", repaired.solved},
+              {"solved", repaired.solved()},
               {"steps", repaired.plan.steps.size()},
               {"reason", repaired.reason}};
-    if (repaired.solved) {
+    if (repaired.solved()) {
       for (task::PlanStep& step : repaired.plan.steps) result.plan.steps.push_back(std::move(step));
       report.repaired = true;
       report.repaired_steps = repaired.plan.steps.size();

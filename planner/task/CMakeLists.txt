@@ -15,3 +15,9 @@ if(TARGET foonkb_task)
     INPUTS ${schema_files})
   target_compile_definitions(foonkb_task PRIVATE FOONKB_DATA_DIR_DEFAULT="${PROJECT_SOURCE_DIR}/data")
 endif()
+
+# The offline planner's parts, one job a file (planner/task/offline/).
+if(TARGET foonkb_task)
+  file(GLOB offline_planner_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/offline/*.cpp)
+  target_sources(foonkb_task PRIVATE ${offline_planner_sources})
+endif()
