@@ -152,7 +152,7 @@ std::vector<std::string> replay_contacts(const std::string& environment_file, co
           // It went into the container it stands in; contents are no bodies of their own.
           scene.remove_fixed(object->name);
           for (const KitchenObject& container : kitchen.objects)
-            if (container.type == "container" && container.name != object->name && kitchen.is_fixed_body(container) &&
+            if (container.kind == task::EntityKind::Container && container.name != object->name && kitchen.is_fixed_body(container) &&
                 (container.pose.translation().head<2>() - object->pose.translation().head<2>()).norm() < 0.02)
               kitchen.put_inside(object->name, container.name);
         }

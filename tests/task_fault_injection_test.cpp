@@ -196,7 +196,7 @@ TEST_CASE("1250 seeded faults: the validator rejects every one that breaks a pre
   std::vector<std::string> places;
   for (const Region& region : environment.regions) places.push_back(region.name);
   for (const EnvironmentObject& object : environment.objects)
-    if (object.type == "container" || object.type == "machine") places.push_back(object.name);
+    if (object.holds_things()) places.push_back(object.name);
 
   std::mt19937 random(20240611);
   size_t trials = 0, breaking = 0, rejected_at_first = 0, harmless_accepted = 0;

@@ -63,7 +63,7 @@ const KitchenObject& Kitchen::solid(const std::string& name) const {
 double Kitchen::support_height(const std::string& place) const {
   if (const KitchenRegion* region = find_region(place)) return region->center.z() + region->size.z() / 2;
   const KitchenObject& object = solid(place);
-  if (object.type == "container") return object.bottom().z() + kContainerFloor;
+  if (object.kind == task::EntityKind::Container) return object.bottom().z() + kContainerFloor;
   return object.top();
 }
 
@@ -71,7 +71,7 @@ bool Kitchen::is_fixed_body(const KitchenObject& object) const {
   if (!object.has_geometry) return false;
   if (find_region(object.place)) return true;
   const KitchenObject* support = find(object.place);
-  return support && support->type == "machine";
+  return support && support->kind == task::EntityKind::Machine;
 }
 
 void Kitchen::move(const std::string& name, const Eigen::Isometry3d& new_pose) {
@@ -106,7 +106,7 @@ Kitchen Kitchen::from_environment(const task::Environment& environment, const Ro
   for (const task::EnvironmentObject& source : environment.objects) {
     KitchenObject object;
     object.name = source.name;
-    object.type = source.type;
+    object.kind = source.kind;
     object.place = source.place;
     if (source.geometry.shape == task::Geometry::Shape::Box) {
       object.shape = Shape::box(vector(source.geometry.size));
@@ -158,7 +158,7 @@ Kitchen Kitchen::from_environment(const task::Environment& environment, const Ro
       KitchenObject& object = kitchen.objects[i];
       const KitchenObject* support = kitchen.find(object.place);
       if (!object.has_geometry || environment.objects[i].position || !support || !support->has_geometry) continue;
-      if (support->type == "container") {
+      if (support->kind == task::EntityKind::Container) {
         kitchen.put_inside(object.name, support->name);
       } else {
         object.pose = support->pose;

@@ -17,7 +17,8 @@
 namespace foonkb::motion {
 
 struct KitchenObject {
-  std::string name, type;  // type: ingredient, container, tool, machine
+  std::string name;
+  task::EntityKind kind = task::EntityKind::Ingredient;
   Shape shape;
   bool has_geometry = false;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // of the shape's centre

@@ -290,7 +290,7 @@ StepMotion StepPlanner::plan(const task::PlanStep& step, int index, Kitchen& kit
     manipulation.allowed = {{gripper, object.name}};
     // Lifted out of a container it rests in, it slides along the container's walls and floor.
     const KitchenObject* container = kitchen.find(object.place);
-    if (container && container->type == "container") manipulation.allowed.push_back({object.name, container->name});
+    if (container && container->kind == task::EntityKind::Container) manipulation.allowed.push_back({object.name, container->name});
     manipulation.attach = object.name;
   } else if (motion_name == "place") {
     const KitchenObject& object = held();
@@ -307,7 +307,7 @@ StepMotion StepPlanner::plan(const task::PlanStep& step, int index, Kitchen& kit
       Eigen::Vector3d spot = support.pose.translation();
       spot.z() = kitchen.support_height(location);
       bottoms.push_back(spot);
-      manipulation.release_into_container = support.type == "container";
+      manipulation.release_into_container = support.kind == task::EntityKind::Container;
       if (manipulation.release_into_container) manipulation.allowed.push_back({object.name, support.name});
     }
     manipulation.targets = place_targets(object, bottoms, poses);

@@ -133,13 +133,13 @@ class SceneGrounding {
   // container that holds it ("ご飯の上に" -> the rice bowl).
   std::string destination() const {
     for (const task::EnvironmentObject* object : with_role(Role::Destination)) {
-      if (object->type == "ingredient") {
+      if (object->kind == task::EntityKind::Ingredient) {
         const auto where = kitchen_.place.find(object->name);
         const task::EnvironmentObject* holder = where == kitchen_.place.end() ? nullptr : environment_.find_object(where->second);
-        if (holder && holder->type == "container") return holder->name;
+        if (holder && holder->kind == task::EntityKind::Container) return holder->name;
         continue;
       }
-      if (object->type == "container" || object->type == "machine") return object->name;
+      if (object->kind == task::EntityKind::Container || object->kind == task::EntityKind::Machine) return object->name;
     }
     return "";
   }
@@ -149,7 +149,7 @@ class SceneGrounding {
     const auto ingredients = [&] {
       std::vector<std::string> names;
       for (const auto* object : patients)
-        if (object->type == "ingredient") names.push_back(object->name);
+        if (object->kind == task::EntityKind::Ingredient) names.push_back(object->name);
       return names;
     };
     const video::LexiconEntry* entry = lexicon_.find_action(action);
@@ -168,7 +168,7 @@ class SceneGrounding {
       place_into(patients);
     } else if (action == "Cook") {
       const std::string where = destination();
-      if (!where.empty() && environment_.find_object(where)->type == "container") kitchen_.vessel = where;
+      if (!where.empty() && environment_.find_object(where)->kind == task::EntityKind::Container) kitchen_.vessel = where;
       for (const std::string& name : ingredients()) {
         if (!kitchen_.vessel.empty() && kitchen_.place[name] != kitchen_.vessel) set_place(name, kitchen_.vessel);
         set_status(name, status);
@@ -182,7 +182,7 @@ class SceneGrounding {
     std::string where = destination();
     std::vector<const task::EnvironmentObject*> moved;
     for (const auto* object : patients)
-      if (object->name != where && object->type != "machine") moved.push_back(object);
+      if (object->name != where && object->kind != task::EntityKind::Machine) moved.push_back(object);
     if (where.empty()) where = kitchen_.vessel;
     if (where.empty()) {
       note("the subtitle names no destination and no cooking vessel is known yet");
@@ -203,7 +203,7 @@ class SceneGrounding {
     }
     for (const auto* object : moved) {
       set_place(object->name, where);
-      if (target->type == "machine" && object->type == "container") kitchen_.vessel = object->name;
+      if (target->kind == task::EntityKind::Machine && object->kind == task::EntityKind::Container) kitchen_.vessel = object->name;
       // An ingredient goes into the cooking vessel prepared (an onion cut), even if unseen.
       const bool into_vessel = where == kitchen_.vessel;
       for (const video::LexiconEntry& entry : lexicon_.object_entries()) {

@@ -80,7 +80,7 @@ std::string LlmTargetEstimator::user_prompt(const video::VideoScenes& scenes, si
       if (found->second.count("place")) place = found->second["place"];
       if (found->second.count("status")) status = found->second["status"];
     }
-    text << "- " << object.name << " (" << object.type << "): place " << place;
+    text << "- " << object.name << " (" << task::kind_name(object.kind) << "): place " << place;
     if (!status.empty()) text << ", status " << status;
     text << "\n";
   }
@@ -129,7 +129,7 @@ std::vector<task::TargetState> LlmTargetEstimator::parse_reply(const std::string
       const auto* region = environment_.find_region(place);
       const auto* holder = environment_.find_object(place);
       const auto* hand = environment_.find_hand(place);
-      if (!region && !hand && !(holder && (holder->type == "container" || holder->type == "machine")))
+      if (!region && !hand && !(holder && holder->holds_things()))
         throw Error(ErrorKind::BadInput, "'" + place + "' is not a region, hand, container or machine of the kitchen",
                     {"LLM reply", 0, path + "/place"});
       target.attributes.emplace_back("place", region ? region->name : hand ? hand->name : holder->name);

@@ -24,7 +24,19 @@ const Item* find_named(const std::vector<Item>& items, std::string_view name) {
   return nullptr;
 }
 
+EntityKind object_kind(const std::string& type, const std::string& file, const std::string& path) {
+  const std::optional<EntityKind> kind = parse_object_kind(type);
+  if (!kind) fail(file, path, "type '" + type + "' is not ingredient, container, tool or machine");
+  return *kind;
+}
+
 }  // namespace
+
+std::optional<EntityKind> parse_object_kind(std::string_view type) {
+  for (EntityKind kind : {EntityKind::Ingredient, EntityKind::Container, EntityKind::Tool, EntityKind::Machine})
+    if (kind_name(kind) == type) return kind;
+  return std::nullopt;
+}
 
 std::string Environment::attribute(const EnvironmentObject& object, std::string_view name) {
   for (const auto& [key, value] : object.attributes)
@@ -82,7 +94,7 @@ Environment Environment::parse(const json& document, const std::string& file, co
     EnvironmentObject object;
     object.name = entry["name"].get<std::string>();
     define(object.name, json_path(base, "name"));
-    object.type = entry["type"].get<std::string>();
+    object.kind = object_kind(entry["type"].get<std::string>(), file, json_path(base, "type"));
     object.use = entry.value("use", "");
     object.place = entry["place"].get<std::string>();
     if (entry.contains("status")) {
@@ -117,8 +129,8 @@ Environment Environment::parse(const json& document, const std::string& file, co
     const EnvironmentObject& object = environment.objects[i];
     const std::string path = json_path(json_path("/objects", i), "place");
     if (const EnvironmentObject* holder = environment.find_object(object.place)) {
-      if (holder->type != "container" && holder->type != "machine")
-        fail(file, path, object.name + " cannot be in " + holder->name + ", a " + holder->type);
+      if (!holder->holds_things())
+        fail(file, path, object.name + " cannot be in " + holder->name + ", a " + std::string(kind_name(holder->kind)));
       const EnvironmentObject* up = holder;
       for (size_t depth = 0; up; ++depth, up = environment.find_object(up->place))
         if (up == &object || depth > environment.objects.size()) fail(file, path, object.name + " is inside itself");
@@ -194,7 +206,7 @@ json Environment::to_json() const {
   document["hands"] = std::move(hand_list);
   json object_list = json::array();
   for (const EnvironmentObject& object : objects) {
-    json entry = {{"name", object.name}, {"type", object.type}};
+    json entry = {{"name", object.name}, {"type", std::string(kind_name(object.kind))}};
     if (!object.use.empty()) entry["use"] = object.use;
     entry["place"] = object.place;
     json extra = json::object();
@@ -203,7 +215,7 @@ json Environment::to_json() const {
       else extra[key] = value;
     }
     if (!extra.empty()) entry["attributes"] = std::move(extra);
-    if (object.type == "container" || object.type == "machine") {
+    if (object.holds_things()) {
       json contents = json::array();
       for (const EnvironmentObject& other : objects)
         if (normalize_label(other.place) == normalize_label(object.name)) contents.push_back(other.name);

@@ -16,9 +16,10 @@
 #include <utility>
 #include <vector>
 
+#include "planner/task/motion_library.h"
+
 namespace foonkb::task {
 
-class MotionLibrary;
 using Vector3 = std::array<double, 3>;
 
 // A region of the table: an axis-aligned box, center and full extents.
@@ -42,15 +43,20 @@ struct Geometry {
   double radius = 0, height = 0;
 };
 
+// The object kind a "type" names (ingredient, container, tool or machine); nullopt for any other.
+std::optional<EntityKind> parse_object_kind(std::string_view type);
+
 struct EnvironmentObject {
   std::string name;
-  std::string type;   // ingredient | container | tool | machine
+  EntityKind kind = EntityKind::Ingredient;  // the file's "type": ingredient, container, tool or machine
   std::string use;    // what a tool is for ("cut", "mix", "stir"); may be empty
   std::string place;  // a region, container, machine or hand name
   // Library-declared state attributes ("status", "power" ...), in file order; omitted = default.
   std::vector<std::pair<std::string, std::string>> attributes;
   Geometry geometry;
   std::optional<Vector3> position;  // world frame; none = a default slot of its region
+
+  bool holds_things() const { return kind == EntityKind::Container || kind == EntityKind::Machine; }
 };
 
 struct Environment {

@@ -6,17 +6,6 @@
 #include "src/model/identity.h"
 
 namespace foonkb::task {
-namespace {
-
-EntityKind object_kind(const std::string& type) {
-  if (type == "ingredient") return EntityKind::Ingredient;
-  if (type == "container") return EntityKind::Container;
-  if (type == "tool") return EntityKind::Tool;
-  return EntityKind::Machine;
-}
-
-}  // namespace
-
 World::World(const MotionLibrary& library, const Environment& environment)
     : library_(&library), environment_(&environment), uses_{""} {
   auto add = [&](const std::string& name, EntityKind kind, uint16_t use) {
@@ -34,7 +23,7 @@ World::World(const MotionLibrary& library, const Environment& environment)
   for (const Region& region : environment.regions) add(region.name, EntityKind::Region, 0);
   first_object_ = static_cast<EntityId>(entities_.size());
   for (const EnvironmentObject& object : environment.objects)
-    add(object.name, object_kind(object.type), intern_use(object.use));
+    add(object.name, object.kind, intern_use(object.use));
   if (entities_.size() >= kNoEntity) throw Error(ErrorKind::BadInput, "too many things in the kitchen", {environment.file});
 
   reach_.assign(environment.hands.size() * entities_.size(), false);
@@ -113,7 +102,7 @@ World::World(const MotionLibrary& library, const Environment& environment)
           result.literal = *id;
           break;
         }
-        case AttributeCode::Type: result.literal = static_cast<uint16_t>(object_kind(text)); break;
+        case AttributeCode::Type: result.literal = static_cast<uint16_t>(parse_object_kind(text).value_or(EntityKind::Machine)); break;
         case AttributeCode::Use: result.literal = intern_use(text); break;
         case AttributeCode::Declared: {
           const auto& values = attributes[declared].values;
