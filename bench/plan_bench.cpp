@@ -5,9 +5,12 @@
 // (recipes planned, success rate, re-planning rounds) for the offline planner and, when an
 // endpoint is given, for the LLM with validation feedback (`llm`: at most --max-rounds replies, no
 // offline repair, so a success is the LLM's own) and without (`llm --no-validate`: its first reply,
-// judged by the validator afterwards). Run from the project root. One line per figure.
+// judged by the validator afterwards). Then a growing family, the k-vegetable salad for k = 1..--salad-max
+// (each vegetable cut on the board and put in the bowl, one scene each, then tossed in a last scene),
+// generated in code from the dual UR3e kitchen: steps, the planner's lower bound, proof, states
+// expanded and the median plan time of --salad-runs plans per k. Run from the project root. One line per figure.
 // Usage: plan_bench [--runs N] [--seconds S] [--max-expansions N] [--proof-expansions N]
-//                   [--suffix-expansions N] [--recipe NAME]...
+//                   [--suffix-expansions N] [--recipe NAME]... [--salad-max K] [--salad-runs N] [--no-salad]
 //                   [--llm-url URL] [--model M] [--max-rounds N] [--timeout S]
 // The endpoint also comes from FOONKB_LLM_URL / FOONKB_LLM_MODEL, the key from FOONKB_LLM_API_KEY.
 #include <algorithm>
@@ -21,6 +24,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "app/pipeline/task_planners.h"
 #include "bench/measure.h"
@@ -32,6 +36,7 @@
 #include "planner/task/task_planner.h"
 #include "planner/task/validator.h"
 #include "src/model/error.h"
+#include "src/model/input_file.h"
 
 using namespace foonkb;
 using namespace foonkb::bench;
@@ -47,7 +52,28 @@ struct BenchOptions {
   std::vector<std::string> recipes;  // empty: every folder in data/recipes
   llm::ChatSettings chat;
   int max_rounds = llm::LlmPlannerSettings{}.max_rounds;
+  size_t salad_max = 12;  // largest k of the salad family; 0 skips it
+  size_t salad_runs = 3;  // plans per k, timed for the median
 };
+
+task::PlannerSettings planner_settings(const BenchOptions& options) {
+  task::PlannerSettings settings;
+  settings.max_expansions = options.max_expansions;
+  settings.proof_expansions = options.proof_expansions;
+  settings.suffix_expansions = options.suffix_expansions;
+  return settings;
+}
+
+std::string shortest_text(const task::PlanResult& result) {
+  if (result.status == task::PlanStatus::ProvenShortest) return "proven shortest";
+  if (result.fewest_possible > 0)
+    return "NOT proven shortest (no plan has fewer than " + std::to_string(result.fewest_possible) + ")";
+  return "NOT proven shortest";
+}
+
+std::string solved_text(const task::PlanResult& result) {
+  return result.solved() ? "solved" : "NOT solved (" + result.reason + ")";
+}
 
 struct Recipe {
   std::string name;
@@ -72,10 +98,7 @@ void print_row(const TableRow& row) {
 }
 
 TableRow bench_offline(const task::World& world, std::vector<Recipe>& recipes, const BenchOptions& options) {
-  task::PlannerSettings settings;
-  settings.max_expansions = options.max_expansions;
-  settings.proof_expansions = options.proof_expansions;
-  settings.suffix_expansions = options.suffix_expansions;
+  const task::PlannerSettings settings = planner_settings(options);
   TableRow row{"offline", recipes.size(), 0, 0, 0};
   for (Recipe& recipe : recipes) {
     std::vector<double> times;
@@ -90,13 +113,9 @@ TableRow bench_offline(const task::World& world, std::vector<Recipe>& recipes, c
     const task::PlanResult& first = *recipe.offline;
     double total = 0;
     for (double t : times) total += t;
-    const std::string shortest = first.status == task::PlanStatus::ProvenShortest ? "proven shortest"
-                                 : first.fewest_possible > 0 ? "NOT proven shortest (no plan has fewer than " +
-                                                                   std::to_string(first.fewest_possible) + ")"
-                                                             : "NOT proven shortest";
     std::printf("offline %-14s %s, %zu steps, %s, %zu states expanded; %zu runs: p50 %.3f ms, p99 %.3f ms, %.1f plans/s\n",
-                recipe.name.c_str(), first.solved() ? "solved" : ("NOT solved (" + first.reason + ")").c_str(),
-                first.plan.steps.size(), shortest.c_str(), first.expansions, times.size(), percentile(times, 0.5) * 1e3,
+                recipe.name.c_str(), solved_text(first).c_str(), first.plan.steps.size(), shortest_text(first).c_str(),
+                first.expansions, times.size(), percentile(times, 0.5) * 1e3,
                 percentile(times, 0.99) * 1e3, static_cast<double>(times.size()) / total);
     if (first.solved()) ++row.planned;
     row.seconds += percentile(times, 0.5);
@@ -176,6 +195,101 @@ TableRow bench_llm(const task::World& world, const std::vector<Recipe>& recipes,
   return row;
 }
 
+
+// The salad family's kitchen: the dual UR3e kitchen's regions and hands, its knife, cutting board, bowl and
+// mixing tool, and `k` distinct vegetables taking turns between the two storage regions, so each
+// vegetable is reached by one hand and every hand reaches the board on the Workspace: every k is solvable.
+const std::vector<std::string> salad_vegetables = {"onion",  "tomato", "cucumber", "carrot",  "pepper",  "celery",
+                                                   "radish", "lettuce", "cabbage", "zucchini", "eggplant", "beet"};
+
+nlohmann::json salad_environment(const nlohmann::json& kitchen, size_t k) {
+  nlohmann::json environment = {{"name", "salad_" + std::to_string(k)},
+                                {"description", "plan_bench: a " + std::to_string(k) + "-vegetable salad"},
+                                {"regions", kitchen.at("regions")},
+                                {"hands", kitchen.at("hands")},
+                                {"objects", nlohmann::json::array()}};
+  for (const nlohmann::json& object : kitchen.at("objects"))
+    for (const char* kept : {"knife", "cutting board", "bowl", "chopsticks"})
+      if (object.at("name") == kept) environment["objects"].push_back(object);
+  for (size_t i = 0; i < k; ++i) {
+    // Left storage columns at x = -0.60 and -0.40; Right storage in a column at x = 0.34, clear of the utensils.
+    const bool left = i % 2 == 0;
+    const size_t row = i / 2;
+    const double x = left ? (row % 2 == 0 ? -0.60 : -0.40) : 0.34;
+    const double y = left ? 0.14 + 0.14 * static_cast<double>(row / 2) : 0.12 + 0.09 * static_cast<double>(row);
+    environment["objects"].push_back({{"name", salad_vegetables.at(i)},
+                                      {"type", "ingredient"},
+                                      {"place", left ? "Left storage" : "Right storage"},
+                                      {"status", "whole"},
+                                      {"geometry", {{"shape", "cylinder"}, {"radius", 0.035}, {"height", 0.06}}},
+                                      {"position", {x, y, 0.01}}});
+  }
+  return environment;
+}
+
+// One scene per vegetable (cut, in the bowl), then a last scene tossing them all in the bowl.
+nlohmann::json salad_targets(size_t k) {
+  nlohmann::json scenes = nlohmann::json::array();
+  nlohmann::json tossed = nlohmann::json::array();
+  nlohmann::json in_bowl = nlohmann::json::array();
+  for (size_t i = 0; i < k; ++i) {
+    const std::string& vegetable = salad_vegetables.at(i);
+    const double start = 10.0 * static_cast<double>(i);
+    scenes.push_back({{"subtitle", "Cut the " + vegetable},
+                      {"description", "cut the " + vegetable + " on the board and put it in the bowl"},
+                      {"start", start},
+                      {"end", start + 10.0},
+                      {"relevant", true},
+                      {"targets", {{{"object", vegetable}, {"place", "bowl"}, {"status", "cut"}}}}});
+    tossed.push_back({{"object", vegetable}, {"status", "mixed"}});
+    in_bowl.push_back(vegetable);
+  }
+  tossed.push_back({{"object", "bowl"}, {"contents", in_bowl}});
+  const double start = 10.0 * static_cast<double>(k);
+  scenes.push_back({{"subtitle", "Toss the salad"},
+                    {"description", "mix the vegetables in the bowl"},
+                    {"start", start},
+                    {"end", start + 10.0},
+                    {"relevant", true},
+                    {"targets", tossed}});
+  return {{"recipe", "salad_" + std::to_string(k)},
+          {"title", std::to_string(k) + "-vegetable salad"},
+          {"scenes", scenes}};
+}
+
+// One line per k: how far the plan is from the planner's own lower bound as the recipe grows.
+void bench_salad_family(const task::MotionLibrary& library, const nlohmann::json& kitchen,
+                        const BenchOptions& options) {
+  const task::PlannerSettings settings = planner_settings(options);
+  for (size_t k = 1; k <= options.salad_max; ++k) {
+    const std::string name = "salad_" + std::to_string(k);
+    const task::Environment environment = task::Environment::parse(salad_environment(kitchen, k), name, library);
+    const task::World world(library, environment);
+    const task::Targets targets = task::Targets::parse(salad_targets(k), name, library);
+    std::optional<task::PlanResult> first;
+    std::vector<double> times;
+    for (size_t run = 0; run < options.salad_runs; ++run) {
+      const auto start = Clock::now();
+      task::PlanResult result = task::OfflinePlanner(world, targets, settings).plan();
+      times.push_back(seconds_since(start));
+      if (!first) first = std::move(result);
+    }
+    const size_t steps = first->plan.steps.size();
+    std::string over_bound;  // the gap to the lower bound, the 15 % target
+    if (first->solved() && first->fewest_possible > 0) {
+      char text[48];
+      std::snprintf(text, sizeof text, " (%.0f%% over it)",
+                    100.0 * (static_cast<double>(steps) / static_cast<double>(first->fewest_possible) - 1.0));
+      over_bound = text;
+    }
+    std::printf("salad k=%-2zu %2zu scenes, %2zu objects: %s, %zu steps, fewest possible %zu%s, %s, %zu states expanded; "
+                "%zu runs: median %.3f ms\n",
+                k, targets.scenes.size(), environment.objects.size(), solved_text(*first).c_str(), steps,
+                first->fewest_possible, over_bound.c_str(), shortest_text(*first).c_str(), first->expansions,
+                times.size(), percentile(times, 0.5) * 1e3);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -190,9 +304,15 @@ int main(int argc, char** argv) {
   app.add_option("--llm-url", options.chat.base_url, "OpenAI-compatible base URL for the llm rows");
   app.add_option("--model", options.chat.model, "model for the llm rows");
   app.add_option("--max-rounds", options.max_rounds, "LLM re-planning rounds");
+  app.add_option("--salad-max", options.salad_max, "largest k of the k-vegetable salad family (at most 12)")
+      ->check(CLI::Range(size_t{1}, salad_vegetables.size()));
+  app.add_option("--salad-runs", options.salad_runs, "plans per salad, timed for the median")->check(CLI::PositiveNumber);
+  bool no_salad = false;
+  app.add_flag("--no-salad", no_salad, "skip the salad family");
   int timeout_seconds = 0;
   app.add_option("--timeout", timeout_seconds, "LLM request timeout in seconds")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
+  if (no_salad) options.salad_max = 0;
   if (timeout_seconds > 0) options.chat.total_timeout = std::chrono::milliseconds(timeout_seconds * 1000);
   options.chat.fill_from_environment();
   try {
@@ -202,7 +322,8 @@ int main(int argc, char** argv) {
       return 1;
     }
     const task::MotionLibrary library = task::MotionLibrary::load(data / "motion_library.json");
-    const task::Environment environment = task::Environment::load(data / "environments" / "dual_ur3e.json", library);
+    const std::filesystem::path kitchen_file = data / "environments" / "dual_ur3e.json";
+    const task::Environment environment = task::Environment::load(kitchen_file, library);
     const task::World world(library, environment);
 
     std::vector<std::string> names = options.recipes;
@@ -223,6 +344,7 @@ int main(int argc, char** argv) {
       std::printf("llm: no endpoint (--llm-url and --model, or FOONKB_LLM_URL and FOONKB_LLM_MODEL); rows skipped\n");
     }
     for (const TableRow& row : table) print_row(row);
+    if (options.salad_max > 0) bench_salad_family(library, read_json_file(kitchen_file, "kitchen file"), options);
   } catch (const Error& error) {
     std::fprintf(stderr, "plan_bench: %s\n", error.what());
     return static_cast<int>(error.kind());
