@@ -52,7 +52,21 @@ Environment Environment::load(const std::filesystem::path& file, const MotionLib
   return parse(read_json_file(file, "environment file"), file.string(), library);
 }
 
+std::vector<std::string> Environment::inferred_forms() const {
+  std::vector<std::string> result;
+  for (const EnvironmentObject& object : objects)
+    if (object.form_inferred) result.push_back(object.name + " (" + std::string(form_name(object.form)) + ")");
+  return result;
+}
+
 Environment Environment::parse(const json& document, const std::string& file, const MotionLibrary& library) {
+  // Read once per process: kitchens are parsed often in tests and planner runs.
+  static const FormTable shipped_forms = FormTable::load(default_forms_path());
+  return parse(document, file, library, shipped_forms);
+}
+
+Environment Environment::parse(const json& document, const std::string& file, const MotionLibrary& library,
+                               const FormTable& forms) {
   check_schema(document, schemas::environment, file);
   Environment environment;
   environment.file = file;
@@ -95,6 +109,12 @@ Environment Environment::parse(const json& document, const std::string& file, co
     define(object.name, json_path(base, "name"));
     object.kind = object_kind(entry["type"].get<std::string>(), file, json_path(base, "type"));
     object.use = entry.value("use", "");
+    if (entry.contains("form")) {
+      object.form = *parse_form(entry["form"].get<std::string>());  // the schema allows only form names
+    } else if (object.kind == EntityKind::Ingredient) {
+      object.form = forms.form(object.name);
+      object.form_inferred = true;
+    }
     object.place = entry["place"].get<std::string>();
     if (entry.contains("status")) {
       object.attributes.emplace_back("status", entry["status"].get<std::string>());
@@ -207,6 +227,8 @@ json Environment::to_json() const {
   for (const EnvironmentObject& object : objects) {
     json entry = {{"name", object.name}, {"type", std::string(kind_name(object.kind))}};
     if (!object.use.empty()) entry["use"] = object.use;
+    if (!object.form_inferred && (object.kind == EntityKind::Ingredient || object.form != PhysicalForm::Solid))
+      entry["form"] = std::string(form_name(object.form));
     entry["place"] = object.place;
     json extra = json::object();
     for (const auto& [key, value] : object.attributes) {

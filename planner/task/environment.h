@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "planner/task/motion_library.h"
+#include "planner/task/physical_form.h"
 
 namespace foonkb::task {
 
@@ -50,6 +51,9 @@ struct EnvironmentObject {
   std::string name;
   EntityKind kind = EntityKind::Ingredient;  // the file's "type": ingredient, container, tool or machine
   std::string use;    // what a tool is for ("cut", "mix", "stir"); may be empty
+  // The file's "form"; absent: an ingredient's from the FormTable by its name, anything else solid.
+  PhysicalForm form = PhysicalForm::Solid;
+  bool form_inferred = false;  // an ingredient whose form came from the FormTable
   std::string place;  // a region, container, machine or hand name
   // Library-declared state attributes ("status", "power" ...), in file order; omitted = default.
   std::vector<std::pair<std::string, std::string>> attributes;
@@ -68,10 +72,16 @@ struct Environment {
 
   // Reads and checks a file: schema, unique names, places that exist, contents and holdings that
   // agree with the places, attribute values the library declares. Error(BadInput) with JSON path.
+  // Forms not in the file come from `forms`, by default the shipped data/forms.json.
   static Environment load(const std::filesystem::path& file, const MotionLibrary& library);
   static Environment parse(const nlohmann::json& document, const std::string& file,
                            const MotionLibrary& library);
+  static Environment parse(const nlohmann::json& document, const std::string& file,
+                           const MotionLibrary& library, const FormTable& forms);
   nlohmann::json to_json() const;  // contents and holdings written out
+
+  // "water (liquid)" for each object whose form was inferred, in file order: for a plan's notes.
+  std::vector<std::string> inferred_forms() const;
 
   // Case-insensitive look-ups; nullptr when absent.
   const EnvironmentObject* find_object(std::string_view name) const;

@@ -17,6 +17,19 @@ std::string article(std::string_view word) {
          std::string(word);
 }
 
+// "dashi is a liquid: it cannot be grasped; pour its jug": what the hand should do instead.
+std::string form_text(const World& world, const WorldState& state, EntityId object) {
+  const Entity& entity = world.entities()[object];
+  const std::string form(form_name(entity.form));
+  std::string text = entity.name + " is " + (entity.form == PhysicalForm::Granular ? form : article(form)) +
+                     ": it cannot be grasped; ";
+  if (entity.form == PhysicalForm::Paste) return text + "scoop it with a tool";
+  const EntityId holder = world.place(state, object);
+  if (world.is_object(holder) && world.entities()[holder].kind == EntityKind::Container)
+    return text + "pour its " + world.name(holder);
+  return text + "it moves only in a container, poured";
+}
+
 }  // namespace
 
 std::string_view failure_kind_name(FailureKind kind) {
@@ -123,6 +136,13 @@ std::vector<Mismatch> Validator::mismatches(const WorldState& state, const Actio
   const Motion& motion = world.library().motions()[action.motion];
   const CompiledMotion& compiled = world.motions()[action.motion];
   std::vector<Mismatch> result;
+  if (!world.form_allows(action)) {
+    const EntityId object = world.grasped(action);
+    result.push_back(Mismatch{world.name(object), motion.variables[motion.manipulation.object].name, "form",
+                              std::string(form_name(PhysicalForm::Solid)),
+                              std::string(form_name(world.entities()[object].form)), form_text(world, state, object),
+                              ""});
+  }
   for (size_t c = 0; c < compiled.conditions.size(); ++c) {
     const CompiledCondition& condition = compiled.conditions[c];
     if (world.condition_holds(state, action, condition)) continue;

@@ -2,8 +2,9 @@
 // (its arguments bound to the motion's variables and type-checked), every input node is compared
 // with the current state, and either the outputs are applied (the next state) or a StepFailure
 // says why not: step, motion, binding and, per mismatched attribute, the expected and the actual
-// value ("Right hand must be empty; it holds knife"). Names the kitchen or library lack are
-// failures of their own kind, never a crash. feedback_text() renders a failure for an LLM.
+// value ("Right hand must be empty; it holds knife"). A grasp of a non-solid is a mismatch of the
+// attribute "form" ("dashi is a liquid: it cannot be grasped; pour its jug"). Names the kitchen or
+// library lack are failures of their own kind, never a crash. feedback_text() renders a failure for an LLM.
 #pragma once
 
 #include <optional>
@@ -33,7 +34,7 @@ struct Mismatch {
   std::string attribute;  // "holding"
   std::string expected, actual;
   std::string text;       // "Right hand must be empty; it holds knife"
-  std::string condition;  // JSON path of the condition in the library
+  std::string condition;  // JSON path of the condition in the library; empty for the built-in form check
 };
 
 struct StepFailure {

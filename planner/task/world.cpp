@@ -8,9 +8,9 @@
 namespace foonkb::task {
 World::World(const MotionLibrary& library, const Environment& environment)
     : library_(&library), environment_(&environment), uses_{""} {
-  auto add = [&](const std::string& name, EntityKind kind, uint16_t use) {
+  auto add = [&](const std::string& name, EntityKind kind, uint16_t use, PhysicalForm form) {
     by_name_.emplace(normalize_label(name), static_cast<EntityId>(entities_.size()));
-    entities_.push_back(Entity{name, kind, use});
+    entities_.push_back(Entity{name, kind, use, form});
   };
   auto intern_use = [&](const std::string& use) -> uint16_t {
     if (use.empty()) return 0;
@@ -19,11 +19,11 @@ World::World(const MotionLibrary& library, const Environment& environment)
     uses_.push_back(use);
     return static_cast<uint16_t>(uses_.size() - 1);
   };
-  for (const Hand& hand : environment.hands) add(hand.name, EntityKind::Hand, 0);
-  for (const Region& region : environment.regions) add(region.name, EntityKind::Region, 0);
+  for (const Hand& hand : environment.hands) add(hand.name, EntityKind::Hand, 0, PhysicalForm::Solid);
+  for (const Region& region : environment.regions) add(region.name, EntityKind::Region, 0, PhysicalForm::Solid);
   first_object_ = static_cast<EntityId>(entities_.size());
   for (const EnvironmentObject& object : environment.objects)
-    add(object.name, object.kind, intern_use(object.use));
+    add(object.name, object.kind, intern_use(object.use), object.form);
   if (entities_.size() >= kNoEntity) throw Error(ErrorKind::BadInput, "too many things in the kitchen", {environment.file});
 
   reach_.assign(environment.hands.size() * entities_.size(), false);
@@ -213,7 +213,19 @@ bool World::condition_holds(const WorldState& state, const Action& action, const
   return false;
 }
 
+EntityId World::grasped(const Action& action) const {
+  const Manipulation& manipulation = library_->motions()[action.motion].manipulation;
+  if (manipulation.kind != ManipulationKind::Grasp || manipulation.object < 0) return kNoEntity;
+  return action.binding[manipulation.object];
+}
+
+bool World::form_allows(const Action& action) const {
+  const EntityId object = grasped(action);
+  return object == kNoEntity || entities_[object].form == PhysicalForm::Solid;
+}
+
 bool World::holds(const WorldState& state, const Action& action) const {
+  if (!form_allows(action)) return false;
   for (const CompiledCondition& condition : motions_[action.motion].conditions)
     if (!condition_holds(state, action, condition)) return false;
   return true;

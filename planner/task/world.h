@@ -40,6 +40,7 @@ struct Entity {
   std::string name;  // as the environment spells it
   EntityKind kind = EntityKind::Region;
   uint16_t use = 0;  // interned "use" of an object, 0 = none
+  PhysicalForm form = PhysicalForm::Solid;  // hands and regions are solid
 };
 
 enum class AttributeCode : uint8_t { Place, Holding, Contents, Type, Use, Reaches, Declared };
@@ -110,7 +111,12 @@ class World {
   // Does the environment let `hand` work in `region`? Both are entity ids.
   bool reaches(EntityId hand, EntityId region) const { return reach_[size_t(hand) * entities_.size() + region]; }
 
-  // The hot path: does every condition of the action hold? (Kinds are checked by the caller.)
+  // The built-in precondition no library states: a hand grasps only solids. The grasped object of
+  // an action whose motion grasps, else kNoEntity; form_allows is false when it is not solid.
+  EntityId grasped(const Action& action) const;
+  bool form_allows(const Action& action) const;
+  // The hot path: does every condition of the action hold, form_allows included? (Kinds are checked
+  // by the caller.)
   bool holds(const WorldState& state, const Action& action) const;
   bool condition_holds(const WorldState& state, const Action& action, const CompiledCondition& condition) const;
   // Writes the action's effects into `after`, which must start equal to `before`.

@@ -93,7 +93,7 @@ void SuccessorGenerator::bind(const WorldState& state, const Relevance& relevanc
   const CompiledMotion& motion = world.motions()[m];
   const std::vector<BindStep>& steps = binding_plans_[m];
   if (depth == steps.size()) {
-    actions.push_back(action);
+    if (world.form_allows(action)) actions.push_back(action);
     return;
   }
   const BindStep& step = steps[depth];
