@@ -6,22 +6,21 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include "planner/motion/motion_planner.h"
 #include "planner/task/json_input.h"
 #include "planner/task/offline_planner.h"
 #include "src/model/error.h"
+#include "tests/support/project_files.h"
+#include "tests/support/scratch.h"
 
 using namespace foonkb;
 using nlohmann::json;
 
 namespace {
 
-const std::string kData = std::string(FOONKB_SOURCE_DIR) + "/data";
-
-json shipped_library() { return read_json_file(kData + "/motion_library.json"); }
+json shipped_library() { return read_json_file(test::motion_library_file()); }
 
 json& motion_named(json& library, const std::string& name) {
   json& motions = library["motions"];
@@ -33,11 +32,7 @@ json& motion_named(json& library, const std::string& name) {
 
 // Writes `library` to a scratch file and returns its path.
 std::string write_library(const json& library, const std::string& name) {
-  const std::filesystem::path folder = std::filesystem::path(FOONKB_TEST_SCRATCH) / "motion";
-  std::filesystem::create_directories(folder);
-  const std::filesystem::path file = folder / name;
-  std::ofstream(file, std::ios::binary) << library.dump(1);
-  return file.string();
+  return test::write_scratch_file("motion/" + name, library.dump(1)).string();
 }
 
 // The error loading the library `file` raises.
@@ -60,9 +55,9 @@ TEST_CASE("a motion the shipped library lacks, declared with Cut's kind, plans a
   REQUIRE(library.find_motion("Cut") == nullptr);
   REQUIRE(library.find_motion("Chop")->manipulation.kind == task::ManipulationKind::Cut);
 
-  const task::Environment environment = task::Environment::load(kData + "/environments/dual_ur3e.json", library);
+  const task::Environment environment = task::Environment::load(test::environment_file(), library);
   const task::World world(library, environment);
-  const task::Targets targets = task::Targets::load(kData + "/recipes/onion_salad/targets.json", library);
+  const task::Targets targets = task::Targets::load(test::targets_file("onion_salad"), library);
   const task::PlanResult planned = task::OfflinePlanner(world, targets).plan();
   INFO(planned.reason);
   REQUIRE(planned.solved());
