@@ -2,7 +2,8 @@
 // writes is re-checked collision-free by an independent replay (scene rebuilt from the files, every
 // point and every interpolated segment), within the UR3e limits, byte-identical for the same seed;
 // the salads get a motion for every step; failures are named in robot terms, bad input names its file
-// and field, and nothing is written; the placement search moves several objects when needed.
+// and field, and nothing is written; the placement search moves several objects when needed; a stored
+// plan read from the knowledge base (--recipe) moves as its plan file does.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -379,4 +380,37 @@ TEST_CASE("motion command: bad input names the file and the field, exit 2, nothi
     CHECK_THAT(run.output, Catch::Contains("robot_infinite_yaw.json: not a finite number"));
   }
   CHECK_FALSE(std::filesystem::exists(out));
+}
+
+TEST_CASE("motion command: a stored plan read from the knowledge base moves as its plan file does") {
+  const std::filesystem::path folder = test::scratch_folder("motion/stored_plan");
+  const std::string database = quoted((folder / "kb.db").string());
+  const std::string foonkb = quoted(test::foonkb_binary().string()) + " --db " + database;
+  Run planned = test::run_shell(foonkb + " plan --env " + quoted(kEnvironment) + " --targets " +
+                                quoted(test::targets_file("onion_salad").string()) + " --out " +
+                                quoted((folder / "plan.json").string()));
+  INFO(planned.output);
+  REQUIRE(planned.exit_code == 0);
+
+  const std::string common = " --env " + quoted(kEnvironment) + " --seed 1";
+  Run from_file = test::run_shell(foonkb + " motion --plan " + quoted((folder / "plan.json").string()) + common +
+                                  " --out " + quoted((folder / "file.traj.json").string()));
+  Run from_database = test::run_shell(foonkb + " motion --recipe onion_salad" + common + " --out " +
+                                      quoted((folder / "stored.traj.json").string()));
+  INFO(from_file.output << "\n" << from_database.output);
+  CHECK(from_file.exit_code == 0);
+  CHECK(from_database.exit_code == 0);
+  CHECK_THAT(from_database.output, Catch::Contains("stored plan of onion_salad: 17 steps, planned in kitchen dual_ur3e"));
+  const int steps_with_motion = count_lines_with(from_file.output, " rad");
+  CHECK(steps_with_motion == 17);
+  CHECK(count_lines_with(from_database.output, " rad") == steps_with_motion);
+  CHECK(read_file(folder / "stored.traj.json") == read_file(folder / "file.traj.json"));
+
+  // Exactly one of --plan and --recipe; an unknown recipe is not found, exit 3, and names it.
+  Run unknown = test::run_shell(foonkb + " motion --recipe onion_soup" + common);
+  CHECK(unknown.exit_code == 3);
+  CHECK_THAT(unknown.output, Catch::Contains("no recipe 'onion_soup'"));
+  CHECK(test::run_shell(foonkb + " motion" + common).exit_code == 1);
+  CHECK(test::run_shell(foonkb + " motion --recipe onion_salad --plan " + quoted((folder / "plan.json").string()) + common)
+            .exit_code == 1);
 }

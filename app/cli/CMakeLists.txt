@@ -8,12 +8,12 @@ foonkb_precompile_headers(foonkb_cli <CLI/CLI.hpp>)  # the executables and the b
 # Every command file instantiates the same few hundred CLI11 functions, and at -O3 compiling them
 # is most of each file's time, so each executable compiles as unity sources: foonkb's as two of
 # about equal cost, so that neither core waits on the other.
-add_executable(foonkb main.cpp import_command.cpp stats_command.cpp recipes_command.cpp show_command.cpp
-  search_command.cpp tree_command.cpp export_command.cpp validate_command.cpp)
+add_executable(foonkb main.cpp import_command.cpp stats_command.cpp recipes_command.cpp plans_command.cpp
+  show_command.cpp search_command.cpp tree_command.cpp export_command.cpp validate_command.cpp)
 target_link_libraries(foonkb PRIVATE foonkb_cli foonkb_store foonkb_graph foonkb_importers foonkb_exporters
   foonkb_task foonkb_model foonkb_warnings)
-set_source_files_properties(main.cpp import_command.cpp stats_command.cpp recipes_command.cpp show_command.cpp
-  PROPERTIES UNITY_GROUP records)
+set_source_files_properties(main.cpp import_command.cpp stats_command.cpp recipes_command.cpp plans_command.cpp
+  show_command.cpp PROPERTIES UNITY_GROUP records)
 set_source_files_properties(search_command.cpp tree_command.cpp export_command.cpp validate_command.cpp
   PROPERTIES UNITY_GROUP retrieval)
 set_target_properties(foonkb PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
@@ -31,4 +31,4 @@ function(foonkb_helper command)
 endfunction()
 foonkb_helper(plan LINK foonkb_pipeline foonkb_llm foonkb_task foonkb_store foonkb_model)
 foonkb_helper(ingest LINK foonkb_pipeline foonkb_video foonkb_perception foonkb_llm foonkb_task foonkb_store foonkb_model)
-foonkb_helper(motion LINK foonkb_pipeline foonkb_motion foonkb_task foonkb_model)
+foonkb_helper(motion LINK foonkb_pipeline foonkb_motion foonkb_task foonkb_store foonkb_model)

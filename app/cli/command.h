@@ -19,6 +19,7 @@ struct GlobalOptions {
 void add_import_command(CLI::App& app, const GlobalOptions& options);
 void add_stats_command(CLI::App& app, const GlobalOptions& options);
 void add_recipes_command(CLI::App& app, const GlobalOptions& options);
+void add_plans_command(CLI::App& app, const GlobalOptions& options);
 void add_show_command(CLI::App& app, const GlobalOptions& options);
 void add_search_command(CLI::App& app, const GlobalOptions& options);
 void add_tree_command(CLI::App& app, const GlobalOptions& options);
@@ -36,9 +37,9 @@ struct HelperCommand {
   std::string_view summary;
 };
 inline constexpr HelperCommand helper_commands[] = {
-    {"plan", "Plan a recipe's targets in a kitchen, check it, write and merge it"},
+    {"plan", "Plan a recipe's targets (a file or a stored recipe's) in a kitchen, check it, write and merge it"},
     {"ingest", "Turn a subtitled cooking video into targets, a validated robot plan and new knowledge"},
-    {"motion", "Plan the arm motions of a task plan (FCL collision model, RRT-Connect, straight lines) and write trajectories"},
+    {"motion", "Plan the arm motions of a task plan (a file or a stored recipe's; FCL collision model, RRT-Connect, straight lines) and write trajectories"},
 };
 // The summary of a helper command; `name` must be one of helper_commands.
 std::string helper_summary(std::string_view name);

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
     add_import_command(app, options);
     add_stats_command(app, options);
     add_recipes_command(app, options);
+    add_plans_command(app, options);
     add_show_command(app, options);
     add_search_command(app, options);
     add_tree_command(app, options);

@@ -1,4 +1,5 @@
-// foonkb motion: plans the robot motions of a task plan in a kitchen (dual UR3e), prints one line a
+// foonkb motion: plans the robot motions of a task plan (a file, or the steps a stored recipe keeps
+// in the knowledge base) in a kitchen (dual UR3e), prints one line a
 // step (motion, arm, planning time, path length, or the failure in robot terms), and writes the
 // trajectory (JSON in the ROS JointTrajectory layout, optionally CSV) only when every step has a
 // motion. --find-placement first searches initial object placements that make every step feasible.
@@ -11,7 +12,9 @@
 #include "planner/motion/placement_search.h"
 #include "planner/motion/trajectory.h"
 #include "planner/task/plan.h"
+#include "planner/task/stored_plan.h"
 #include "app/cli/command.h"
+#include "app/pipeline/stored_plans.h"
 #include "app/pipeline/work_files.h"
 #include "src/model/error.h"
 
@@ -20,7 +23,7 @@ namespace foonkb::cli {
 namespace {
 
 struct MotionOptions {
-  std::string environment, plan, out, csv, robot, library;
+  std::string environment, plan, recipe, out, csv, robot, library;
   unsigned seed = 1;
   double time_limit = 2.0;
   bool find_placement = false;
@@ -40,12 +43,27 @@ void print_steps(const motion::PlanMotions& motions, const task::Plan& plan) {
     std::printf("step %2zu  %-34s not planned (an earlier step has no motion)\n", i + 1, plan.steps[i].motion.c_str());
 }
 
-void run(const MotionOptions& options) {
+// The plan file, or the stored plan of the recipe (the one planned in this kitchen when there is one).
+task::Plan load_plan(const MotionOptions& options, const task::MotionLibrary& library,
+                     const task::Environment& environment, const std::filesystem::path& database) {
+  if (options.plan.empty() == options.recipe.empty())
+    throw Error(ErrorKind::Usage, "motion: exactly one of --plan FILE and --recipe NAME is required");
+  if (!options.plan.empty()) return task::read_plan(options.plan, library);
+  const std::string kitchen = task::kitchen_hash(environment);
+  const task::StoredPlan stored = pipeline::find_stored_plan(database, options.recipe, kitchen);
+  std::printf("stored plan of %s: %zu steps, planned in kitchen %s (%s)\n", stored.recipe.c_str(), stored.steps,
+              stored.kitchen.c_str(), stored.planner.c_str());
+  if (stored.kitchen_hash != kitchen)
+    std::printf("note: %s is not the kitchen the plan was made for\n", environment.file.c_str());
+  return stored.read_plan(library);
+}
+
+void run(const MotionOptions& options, const GlobalOptions& global) {
   ompl::RNG::setSeed(options.seed == 0 ? 1 : options.seed);
   auto library = task::MotionLibrary::load(options.library.empty() ? task::default_motion_library_path() : std::filesystem::path(options.library));
   auto environment = task::Environment::load(options.environment, library);
   motion::RobotModel robot = motion::load_robot_model(options.robot);
-  task::Plan plan = task::read_plan(options.plan, library);
+  task::Plan plan = load_plan(options, library, environment, global.database_path());
 
   motion::StepPlannerSettings settings;
   settings.transfer.seed = options.seed;
@@ -85,12 +103,14 @@ void run(const MotionOptions& options) {
 
 }  // namespace
 
-void add_motion_command(CLI::App& app, const GlobalOptions&) {
+void add_motion_command(CLI::App& app, const GlobalOptions& global) {
   auto options = std::make_shared<MotionOptions>();
   options->robot = motion::default_robot_model_path().string();
   CLI::App* command = app.add_subcommand("motion", helper_summary("motion"));
   command->add_option("--env", options->environment, "environment (kitchen) JSON file")->required();
-  command->add_option("--plan", options->plan, "task plan, JSON or text form")->required();
+  CLI::Option* plan = command->add_option("--plan", options->plan, "task plan, JSON or text form");
+  command->add_option("--recipe", options->recipe, "a stored recipe whose plan the knowledge base keeps (see foonkb plans)")
+      ->excludes(plan);
   command->add_option("--out", options->out, "trajectory JSON (ROS JointTrajectory layout) to write");
   command->add_option("--csv", options->csv, "trajectory CSV to write");
   command->add_option("--seed", options->seed, "random seed of the sampling planner (same seed, same output)")->capture_default_str();
@@ -99,7 +119,7 @@ void add_motion_command(CLI::App& app, const GlobalOptions&) {
   command->add_option("--library", options->library, "motion library JSON (default data/motion_library.json)");
   command->add_flag("--find-placement", options->find_placement,
                     "search initial object placements for which every step has a collision-free motion");
-  command->callback([options] { run(*options); });
+  command->callback([options, &global] { run(*options, global); });
 }
 
 }  // namespace foonkb::cli

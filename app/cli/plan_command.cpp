@@ -1,5 +1,6 @@
-// foonkb plan: plan a recipe's targets in a kitchen, check every step, write the plan (JSON and the
-// text form beside it), print a short report, and merge the robot-level FOON into the knowledge base.
+// foonkb plan: plan a recipe's targets (a file, or a stored recipe's) in a kitchen, check every step,
+// write the plan (JSON and the text form beside it), print a short report, and merge the robot-level
+// FOON into the knowledge base.
 #include <algorithm>
 #include <chrono>
 #include <iostream>
@@ -23,6 +24,8 @@ struct PlanOptions {
 
 void run(const PlanOptions& options, const GlobalOptions& global) {
   pipeline::PlanRequest request = options.request;
+  if (request.targets.empty() && request.recipe.empty())
+    throw Error(ErrorKind::Usage, "plan: --targets FILE or --recipe NAME is required");
   request.merge = !options.no_merge;
   request.planner_settings.repair = !options.no_repair;
   llm::ChatSettings& chat = request.planner_settings.chat;
@@ -59,9 +62,13 @@ void add_plan_command(CLI::App& app, const GlobalOptions& global) {
   auto options = std::make_shared<PlanOptions>();
   pipeline::PlanRequest& request = options->request;
   pipeline::TaskPlannerSettings& planner = request.planner_settings;
-  CLI::App* command = app.add_subcommand("plan", "Plan a recipe's targets in a kitchen, check it, write and merge it");
+  CLI::App* command = app.add_subcommand("plan", helper_summary("plan"));
   command->add_option("--env", request.environment, "environment JSON (the kitchen)")->required();
-  command->add_option("--targets", request.targets, "targets JSON (scenes and target object states)")->required();
+  CLI::Option* targets =
+      command->add_option("--targets", request.targets, "targets JSON (scenes and target object states)");
+  CLI::Option* recipe = command->add_option(
+      "--recipe", request.recipe, "a stored recipe (planned or ingested, see foonkb plans) to re-plan in --env");
+  targets->excludes(recipe);
   command->add_option("--out", request.out, "plan JSON to write; the text form goes beside it (.txt)")->required();
   command->add_option("--library", request.library, "motion library JSON (default data/motion_library.json)");
   command->add_option("--planner", request.planner, "offline (default) or llm");

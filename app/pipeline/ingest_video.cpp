@@ -28,11 +28,11 @@ std::string first_warning(const video::VideoScenes& scenes) {
 }
 
 // The source of the plan's recipe becomes the video: the identity is the video's bytes, so the
-// same video ingested again (whatever estimated or planned it) is a known source.
+// same video ingested again (whatever estimated or planned it) is a known source. The stored plan
+// the details already hold (stored_plan.h) stays.
 void describe_video_source(Source& source, const video::VideoScenes& scenes, const std::filesystem::path& video,
-                           const std::filesystem::path& targets_file, const std::string& estimator,
-                           const task::PlannerOutcome& outcome) {
-  nlohmann::ordered_json details;
+                           const std::filesystem::path& targets_file, const std::string& estimator) {
+  nlohmann::ordered_json details = nlohmann::ordered_json::parse(source.details_json);
   details["recipe"] = source.name;
   details["duration"] = scenes.duration;
   details["fps"] = scenes.video.fps;
@@ -46,9 +46,6 @@ void describe_video_source(Source& source, const video::VideoScenes& scenes, con
                                  {"relevant", scene.relevant}, {"subtitle", scene.subtitle}});
   details["targets"] = targets_file.string();
   details["estimator"] = estimator;
-  details["planner"] = outcome.planner;
-  details["steps"] = outcome.plan.steps.size();
-  details["time"] = utc_now_iso8601();
   source.kind = "video";
   source.path = video.string();
   source.content_hash = file_content_hash(video);
@@ -143,7 +140,7 @@ IngestReport ingest_video(const IngestRequest& request, const std::filesystem::p
   report.merged = deliver_plan(world, targets, outcome.plan, provenance, PlanFiles::beside(report.work / "plan.json"),
                                request.merge ? std::optional(database) : std::nullopt,
                                [&](Source& source) {
-                                 describe_video_source(source, scenes, video, targets_file, estimator, outcome);
+                                 describe_video_source(source, scenes, video, targets_file, estimator);
                                })
                       .merged;
   report.plan_steps = outcome.plan.steps.size();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "planner/task/stored_plan.h"
 #include "planner/task/validator.h"
 #include "src/model/content_hash.h"
 #include "src/model/error.h"
@@ -39,14 +40,24 @@ Recipe plan_to_recipe(const World& world, const Plan& plan, const Targets* targe
   Recipe recipe;
   const std::string name = plan.recipe.empty() ? "plan" : plan.recipe;
   const std::string text = plan_to_text(plan, world.library());
-  recipe.source = Source{"plan", name, provenance.targets_file, content_hash(name + "\n" + text), ""};
+  const Environment& kitchen = world.environment();
+  const std::string kitchen_key = kitchen_hash(kitchen);
+  recipe.source = Source{"plan", name, provenance.targets_file, content_hash(name + "\n" + kitchen_key + "\n" + text), ""};
   nlohmann::ordered_json details;
   details["recipe"] = name;
   details["targets"] = provenance.targets_file;
-  details["planner"] = provenance.planner;
-  details["model"] = provenance.model;
-  details["time"] = provenance.time;
-  details["steps"] = plan.steps.size();
+  StoredPlan stored;
+  stored.recipe = name;
+  stored.kitchen = kitchen_name(kitchen);
+  stored.kitchen_file = kitchen.file;
+  stored.kitchen_hash = kitchen_key;
+  stored.planner = provenance.planner;
+  stored.model = provenance.model;
+  stored.time = provenance.time;
+  stored.steps = plan.steps.size();
+  if (targets) stored.targets = targets->to_json();
+  stored.plan = nlohmann::json::parse(plan_to_json(plan, world.library()));
+  write_stored_plan(details, stored);
   recipe.source.details_json = details.dump();
 
   WorldState state = world.initial_state();

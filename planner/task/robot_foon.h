@@ -3,8 +3,10 @@
 // and the objects its effects move or change) with their states before the step, its outputs the
 // same nodes after. States: an object's status ("cut"), where it is ("in[frying pan]"), a
 // container's contents ("contains{beef, onion}"); a hand is "empty" or "holding[knife]".
-// The source is of kind "plan"; its content hash covers the recipe name and the plan text only, so
-// merging the same plan again adds nothing, whatever the time or the planner.
+// The source is of kind "plan"; its content hash covers the recipe name, the kitchen (kitchen_hash)
+// and the plan text only, so merging the same plan for the same kitchen again adds nothing, whatever
+// the time or the planner, and the same steps planned in another kitchen are a source of their own.
+// Its details keep the StoredPlan (stored_plan.h): kitchen, planner, targets and steps.
 #pragma once
 
 #include <string>
@@ -24,7 +26,7 @@ struct PlanProvenance {
 };
 
 // `plan` must hold from the world's initial state (Error(BadInput) naming the step otherwise).
-// `targets` (may be null) gives the steps' scene time spans.
+// `targets` (may be null) gives the steps' scene time spans and is stored with the plan.
 Recipe plan_to_recipe(const World& world, const Plan& plan, const Targets* targets, const PlanProvenance& provenance);
 
 }  // namespace foonkb::task

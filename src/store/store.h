@@ -43,6 +43,12 @@ struct RecipeSummary {
   std::vector<std::string> goals;  // goal object keys
 };
 
+struct SourceRecord {
+  int64_t id = 0;
+  Source source;            // details included
+  std::string imported_at;  // ISO 8601, UTC
+};
+
 struct StoredUnit {
   int64_t id = 0;
   FunctionalUnit unit;                      // canonical
@@ -82,6 +88,8 @@ class Store {
   StoreStats stats(size_t top = 10);
   std::vector<RecipeSummary> recipes();
   std::optional<Recipe> recipe(std::string_view name);  // units in source order, canonical
+  std::vector<SourceRecord> sources();                   // oldest first
+  std::vector<SourceRecord> sources(std::string_view name);  // those of one recipe name, oldest first
   std::optional<StoredUnit> unit(int64_t id);
   std::optional<StoredObject> object(int64_t id);
   std::vector<SearchHit> search(std::string_view text);

@@ -111,6 +111,10 @@ std::string like_pattern(std::string_view text) {
   return pattern + "%";
 }
 
+SourceRecord source_from_row(const sqlite::Statement& row) {
+  return SourceRecord{row.integer(0), Source{row.text(1), row.text(2), row.text(3), row.text(4), row.text(5)}, row.text(6)};
+}
+
 }  // namespace
 
 Universe Store::universe() {
@@ -200,6 +204,26 @@ std::optional<Recipe> Store::recipe(std::string_view name) {
           if (units[u].input_ids[i] == object_id) recipe->units[u].unit.inputs[i].category_tag = tag;
     }
     return recipe;
+  });
+}
+
+std::vector<SourceRecord> Store::sources() {
+  Impl& impl = *impl_;
+  return impl.read_snapshot([&] {
+    std::vector<SourceRecord> sources;
+    impl.statement(sql::sources_list).rows([&](const sqlite::Statement& row) { sources.push_back(source_from_row(row)); });
+    return sources;
+  });
+}
+
+std::vector<SourceRecord> Store::sources(std::string_view name) {
+  Impl& impl = *impl_;
+  return impl.read_snapshot([&] {
+    std::vector<SourceRecord> sources;
+    impl.statement(sql::sources_named).start().bind(1, name).rows([&](const sqlite::Statement& row) {
+      sources.push_back(source_from_row(row));
+    });
+    return sources;
   });
 }
 
