@@ -180,7 +180,8 @@ TEST_CASE("gyudon: the default planner shortens lookahead's 31 steps to 29 from 
   CHECK(plan_to_json(OfflinePlanner(again.world, again.recipe("gyudon")).plan().plan, again.library) ==
         plan_to_json(shortest.plan, k.library));
 
-  // With no states for the rests, the 31 steps stay: the proof alone, in its 1,000 states, finds no shorter plan.
+  // With no states for the rests, the 31 steps stay: neither the proof, in its 1,000 states, nor the
+  // weighted searches after it find a shorter plan.
   PlannerSettings no_suffixes;
   no_suffixes.suffix_expansions = 0;
   const PlanResult unshortened = OfflinePlanner(k.world, targets, no_suffixes).plan();
@@ -266,11 +267,29 @@ TEST_CASE("the default planner's plans: valid, as short as joint search's, and p
   CHECK(onion.plan.steps.size() == 17);
 }
 
+TEST_CASE("the weighted searches after the proof leave every sample recipe's plan as it is") {
+  Kitchen k;
+  PlannerSettings no_improvement;
+  no_improvement.improve_expansions = 0;
+  for (const std::string& name : kRecipes) {
+    INFO(name);
+    const Targets targets = k.recipe(name);
+    const PlanResult plan = OfflinePlanner(k.world, targets).plan();
+    const PlanResult unimproved = OfflinePlanner(k.world, targets, no_improvement).plan();
+    REQUIRE(plan.solved());
+    CHECK(plan.plan.steps.size() == kPlanSteps.at(name));
+    CHECK(plan_to_json(plan.plan, k.library) == plan_to_json(unimproved.plan, k.library));
+    CHECK((plan.status == unimproved.status));
+    CHECK(plan.fewest_possible == unimproved.fewest_possible);
+  }
+}
+
 TEST_CASE("a proof search cut short keeps the lookahead plan and says it is not proven shortest") {
   Kitchen k;
   const Targets targets = k.recipe("onion_salad");
   PlannerSettings settings;
   settings.proof_expansions = 10;  // the proof needs about 800
+  settings.improve_expansions = 0;  // and no weighted search after it
   const PlanResult result = OfflinePlanner(k.world, targets, settings).plan();
   REQUIRE(result.solved());
   CHECK_FALSE((result.status == PlanStatus::ProvenShortest));
@@ -278,6 +297,12 @@ TEST_CASE("a proof search cut short keeps the lookahead plan and says it is not 
   CHECK(result.fewest_possible < result.plan.steps.size());
   CHECK(result.plan.steps.size() == 17);
   CHECK(k.validator.validate(result.plan).ok());
+  // The weighted searches after the proof run out of states below 17 steps: that proves the plan.
+  settings.improve_expansions = PlannerSettings{}.improve_expansions;
+  const PlanResult proven = OfflinePlanner(k.world, targets, settings).plan();
+  CHECK((proven.status == PlanStatus::ProvenShortest));
+  CHECK(proven.fewest_possible == 17);
+  CHECK(plan_to_json(proven.plan, k.library) == plan_to_json(result.plan, k.library));
 }
 
 TEST_CASE("an unreachable target is reported with its scene and the reason") {

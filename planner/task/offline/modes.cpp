@@ -101,6 +101,32 @@ void shorten_suffixes(const Problem& problem, const WorldState& start, PlanResul
   }
 }
 
+// While the proof leaves the plan unproven: weighted joint searches (least g + improve_weight * h
+// first, which follows the heuristic deep where plain A* widens its f layers) for a plan with fewer
+// steps, states with g + h at or over the plan's length cut, improve_expansions states in all, taken
+// off `budget` too. A plan found replaces the plan and bounds the next search. A search that runs out
+// of states below the bound proves the plan shortest, as the proof would have.
+void improve(const Problem& problem, const WorldState& start, size_t first, PlanResult& result, size_t& budget) {
+  size_t improve_budget = std::min(budget, problem.settings.improve_expansions);
+  while (improve_budget > 0) {
+    const PlanResult shorter =
+        search(problem, start, first, problem.scenes.size(), true, {},
+               {improve_budget, static_cast<unsigned>(result.actions.size()), problem.settings.improve_weight});
+    improve_budget -= std::min(improve_budget, shorter.expansions);
+    budget -= std::min(budget, shorter.expansions);
+    result.expansions += shorter.expansions;
+    result.generated += shorter.generated;
+    if (shorter.status == PlanStatus::NoPlan) {
+      result.status = PlanStatus::ProvenShortest;
+      result.fewest_possible = result.actions.size();
+      return;
+    }
+    if (!shorter.solved()) return;
+    result.plan.steps = shorter.plan.steps;
+    result.actions = shorter.actions;
+  }
+}
+
 // Scenes from `scene` on, one search each. `budget`: expansions left for the whole plan() call,
 // shared by every search it runs. after_end_state: `start` is one of the previous scene's end
 // states, which may be exchanged; a search from one gets budget / (max_backtracks + 1) /
@@ -201,6 +227,7 @@ PlanResult plan_in_mode(const Problem& problem, const WorldState& start, size_t 
   // without finding one proves it shortest.
   PlanResult shorter = joint(problem, start, first, std::min(budget, settings.proof_expansions),
                              static_cast<unsigned>(result.plan.steps.size()));
+  budget -= std::min(budget, shorter.expansions);
   shorter.expansions += result.expansions;
   shorter.generated += result.generated;
   if (shorter.solved()) return shorter;
@@ -208,6 +235,7 @@ PlanResult plan_in_mode(const Problem& problem, const WorldState& start, size_t 
   result.fewest_possible = shorter.fewest_possible;
   result.expansions = shorter.expansions;
   result.generated = shorter.generated;
+  if (result.status != PlanStatus::ProvenShortest) improve(problem, start, first, result, budget);
   return result;
 }
 

@@ -61,11 +61,11 @@ PlanResult search(const Problem& problem, const WorldState& start, size_t first,
       known.g = g;
       known.parent = parent;
       known.action = action;
-      open.push(g + h, h, future, entry - 1);
+      open.push(g + limits.weight * h, h, future, entry - 1);
       return;
     }
     const uint32_t id = registry.add(entry, state.values.data(), {parent, g, static_cast<uint16_t>(scene), false, action});
-    open.push(g + h, h, future, id);
+    open.push(g + limits.weight * h, h, future, id);
     ++result.generated;
   };
 
@@ -79,10 +79,10 @@ PlanResult search(const Problem& problem, const WorldState& start, size_t first,
   while (!open.empty()) {
     const OpenList::Entry top = open.pop();
     StateRegistry::Node& node = registry.node(top.node);
-    if (node.closed || top.f != node.g + top.h) continue;
+    if (node.closed || top.f != node.g + limits.weight * top.h) continue;
     node.closed = true;
     // Every plan passes through an open state whose f is at most its length: none is shorter than the least f open.
-    result.fewest_possible = std::max<size_t>(result.fewest_possible, top.f);
+    if (limits.weight == 1) result.fewest_possible = std::max<size_t>(result.fewest_possible, top.f);
     if (node.scene > registry.node(best).scene || (node.scene == registry.node(best).scene && top.h < best_h)) {
       best = top.node;
       best_h = top.h;

@@ -13,6 +13,7 @@ struct Problem;
 struct SearchLimits {
   size_t budget = 0;   // states to expand at most
   unsigned bound = 0;  // only plans of fewer actions count (kUnreachable: any length)
+  unsigned weight = 1;  // the open list orders by g + weight * h
 };
 
 // From `start` (at scene `first`) until scene `last` (indices into Problem::scenes) is reached in
