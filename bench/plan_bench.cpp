@@ -7,10 +7,10 @@
 // offline repair, so a success is the LLM's own) and without (`llm --no-validate`: its first reply,
 // judged by the validator afterwards). Then a growing family, the k-vegetable salad for k = 1..--salad-max
 // (each vegetable cut on the board and put in the bowl, one scene each, then tossed in a last scene),
-// generated in code from the dual UR3e kitchen: steps, the planner's lower bound, proof, states
+// generated in code from the dual UR3e kitchen (bench/salad_family.h): steps, the planner's lower bound, proof, states
 // expanded and the median plan time of --salad-runs plans per k. Run from the project root. One line per figure.
 // Usage: plan_bench [--runs N] [--seconds S] [--max-expansions N] [--proof-expansions N]
-//                   [--suffix-expansions N] [--recipe NAME]... [--salad-max K] [--salad-runs N] [--no-salad]
+//                   [--suffix-expansions N] [--improve-expansions N] [--recipe NAME]... [--salad-max K] [--salad-runs N] [--no-salad]
 //                   [--llm-url URL] [--model M] [--max-rounds N] [--timeout S]
 // The endpoint also comes from FOONKB_LLM_URL / FOONKB_LLM_MODEL, the key from FOONKB_LLM_API_KEY.
 #include <algorithm>
@@ -28,6 +28,7 @@
 
 #include "app/pipeline/task_planners.h"
 #include "bench/measure.h"
+#include "bench/salad_family.h"
 #include "planner/llm/chat_client.h"
 #include "planner/llm/llm_planner.h"
 #include "planner/task/environment.h"
@@ -49,6 +50,7 @@ struct BenchOptions {
   size_t max_expansions = task::PlannerSettings{}.max_expansions;
   size_t proof_expansions = task::PlannerSettings{}.proof_expansions;
   size_t suffix_expansions = task::PlannerSettings{}.suffix_expansions;
+  size_t improve_expansions = task::PlannerSettings{}.improve_expansions;
   std::vector<std::string> recipes;  // empty: every folder in data/recipes
   llm::ChatSettings chat;
   int max_rounds = llm::LlmPlannerSettings{}.max_rounds;
@@ -61,6 +63,7 @@ task::PlannerSettings planner_settings(const BenchOptions& options) {
   settings.max_expansions = options.max_expansions;
   settings.proof_expansions = options.proof_expansions;
   settings.suffix_expansions = options.suffix_expansions;
+  settings.improve_expansions = options.improve_expansions;
   return settings;
 }
 
@@ -195,68 +198,6 @@ TableRow bench_llm(const task::World& world, const std::vector<Recipe>& recipes,
   return row;
 }
 
-
-// The salad family's kitchen: the dual UR3e kitchen's regions and hands, its knife, cutting board, bowl and
-// mixing tool, and `k` distinct vegetables taking turns between the two storage regions, so each
-// vegetable is reached by one hand and every hand reaches the board on the Workspace: every k is solvable.
-const std::vector<std::string> salad_vegetables = {"onion",  "tomato", "cucumber", "carrot",  "pepper",  "celery",
-                                                   "radish", "lettuce", "cabbage", "zucchini", "eggplant", "beet"};
-
-nlohmann::json salad_environment(const nlohmann::json& kitchen, size_t k) {
-  nlohmann::json environment = {{"name", "salad_" + std::to_string(k)},
-                                {"description", "plan_bench: a " + std::to_string(k) + "-vegetable salad"},
-                                {"regions", kitchen.at("regions")},
-                                {"hands", kitchen.at("hands")},
-                                {"objects", nlohmann::json::array()}};
-  for (const nlohmann::json& object : kitchen.at("objects"))
-    for (const char* kept : {"knife", "cutting board", "bowl", "chopsticks"})
-      if (object.at("name") == kept) environment["objects"].push_back(object);
-  for (size_t i = 0; i < k; ++i) {
-    // Left storage columns at x = -0.60 and -0.40; Right storage in a column at x = 0.34, clear of the utensils.
-    const bool left = i % 2 == 0;
-    const size_t row = i / 2;
-    const double x = left ? (row % 2 == 0 ? -0.60 : -0.40) : 0.34;
-    const double y = left ? 0.14 + 0.14 * static_cast<double>(row / 2) : 0.12 + 0.09 * static_cast<double>(row);
-    environment["objects"].push_back({{"name", salad_vegetables.at(i)},
-                                      {"type", "ingredient"},
-                                      {"place", left ? "Left storage" : "Right storage"},
-                                      {"status", "whole"},
-                                      {"geometry", {{"shape", "cylinder"}, {"radius", 0.035}, {"height", 0.06}}},
-                                      {"position", {x, y, 0.01}}});
-  }
-  return environment;
-}
-
-// One scene per vegetable (cut, in the bowl), then a last scene tossing them all in the bowl.
-nlohmann::json salad_targets(size_t k) {
-  nlohmann::json scenes = nlohmann::json::array();
-  nlohmann::json tossed = nlohmann::json::array();
-  nlohmann::json in_bowl = nlohmann::json::array();
-  for (size_t i = 0; i < k; ++i) {
-    const std::string& vegetable = salad_vegetables.at(i);
-    const double start = 10.0 * static_cast<double>(i);
-    scenes.push_back({{"subtitle", "Cut the " + vegetable},
-                      {"description", "cut the " + vegetable + " on the board and put it in the bowl"},
-                      {"start", start},
-                      {"end", start + 10.0},
-                      {"relevant", true},
-                      {"targets", {{{"object", vegetable}, {"place", "bowl"}, {"status", "cut"}}}}});
-    tossed.push_back({{"object", vegetable}, {"status", "mixed"}});
-    in_bowl.push_back(vegetable);
-  }
-  tossed.push_back({{"object", "bowl"}, {"contents", in_bowl}});
-  const double start = 10.0 * static_cast<double>(k);
-  scenes.push_back({{"subtitle", "Toss the salad"},
-                    {"description", "mix the vegetables in the bowl"},
-                    {"start", start},
-                    {"end", start + 10.0},
-                    {"relevant", true},
-                    {"targets", tossed}});
-  return {{"recipe", "salad_" + std::to_string(k)},
-          {"title", std::to_string(k) + "-vegetable salad"},
-          {"scenes", scenes}};
-}
-
 // One line per k: how far the plan is from the planner's own lower bound as the recipe grows.
 void bench_salad_family(const task::MotionLibrary& library, const nlohmann::json& kitchen,
                         const BenchOptions& options) {
@@ -300,6 +241,8 @@ int main(int argc, char** argv) {
   app.add_option("--max-expansions", options.max_expansions, "planner expansion budget");
   app.add_option("--proof-expansions", options.proof_expansions, "states the shortest-plan proof may take");
   app.add_option("--suffix-expansions", options.suffix_expansions, "states the shortening of plan rests may take");
+  app.add_option("--improve-expansions", options.improve_expansions,
+                 "states the weighted searches for a plan shorter than an unproven one may take");
   app.add_option("--recipe", options.recipes, "recipe folder under data/recipes (repeatable; default all)");
   app.add_option("--llm-url", options.chat.base_url, "OpenAI-compatible base URL for the llm rows");
   app.add_option("--model", options.chat.model, "model for the llm rows");
