@@ -11,6 +11,7 @@
 // expanded and the median plan time of --salad-runs plans per k. Run from the project root. One line per figure.
 // Usage: plan_bench [--runs N] [--seconds S] [--max-expansions N] [--proof-expansions N]
 //                   [--suffix-expansions N] [--improve-expansions N] [--recipe NAME]... [--salad-max K] [--salad-runs N] [--no-salad]
+//                   [--salad-whole-kitchen]
 //                   [--llm-url URL] [--model M] [--max-rounds N] [--timeout S]
 // The endpoint also comes from FOONKB_LLM_URL / FOONKB_LLM_MODEL, the key from FOONKB_LLM_API_KEY.
 #include <algorithm>
@@ -56,6 +57,7 @@ struct BenchOptions {
   int max_rounds = llm::LlmPlannerSettings{}.max_rounds;
   size_t salad_max = 12;  // largest k of the salad family; 0 skips it
   size_t salad_runs = 3;  // plans per k, timed for the median
+  bench::SaladKitchen salad_kitchen = bench::SaladKitchen::Utensils;
 };
 
 task::PlannerSettings planner_settings(const BenchOptions& options) {
@@ -204,7 +206,7 @@ void bench_salad_family(const task::MotionLibrary& library, const nlohmann::json
   const task::PlannerSettings settings = planner_settings(options);
   for (size_t k = 1; k <= options.salad_max; ++k) {
     const std::string name = "salad_" + std::to_string(k);
-    const task::Environment environment = task::Environment::parse(salad_environment(kitchen, k), name, library);
+    const task::Environment environment = task::Environment::parse(salad_environment(kitchen, k, options.salad_kitchen), name, library);
     const task::World world(library, environment);
     const task::Targets targets = task::Targets::parse(salad_targets(k), name, library);
     std::optional<task::PlanResult> first;
@@ -252,10 +254,14 @@ int main(int argc, char** argv) {
   app.add_option("--salad-runs", options.salad_runs, "plans per salad, timed for the median")->check(CLI::PositiveNumber);
   bool no_salad = false;
   app.add_flag("--no-salad", no_salad, "skip the salad family");
+  bool whole_kitchen = false;
+  app.add_flag("--salad-whole-kitchen", whole_kitchen,
+               "the salads keep every object of the kitchen (16 + k), not only their utensils (4 + k)");
   int timeout_seconds = 0;
   app.add_option("--timeout", timeout_seconds, "LLM request timeout in seconds")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   if (no_salad) options.salad_max = 0;
+  if (whole_kitchen) options.salad_kitchen = bench::SaladKitchen::Whole;
   if (timeout_seconds > 0) options.chat.total_timeout = std::chrono::milliseconds(timeout_seconds * 1000);
   options.chat.fill_from_environment();
   try {

@@ -5,6 +5,7 @@
 // shortest plan cuts everything with one pick of the knife. Deterministic; k is 1 to 12.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -17,19 +18,30 @@ namespace foonkb::bench {
 inline const std::vector<std::string> salad_vegetables = {"onion",  "tomato", "cucumber", "carrot",  "pepper",  "celery",
                                                    "radish", "lettuce", "cabbage", "zucchini", "eggplant", "beet"};
 
-// The kitchen of the k-vegetable salad: `kitchen`'s regions and hands (the dual UR3e kitchen's), its
-// knife, cutting board, bowl and chopsticks, and `k` distinct vegetables taking turns between the two
-// storage regions, so each vegetable is reached by one hand and every hand reaches the board on the
-// Workspace: every k is solvable.
-inline nlohmann::json salad_environment(const nlohmann::json& kitchen, size_t k) {
+// Which of the kitchen's objects the salad's kitchen keeps besides the vegetables.
+enum class SaladKitchen {
+  Utensils,  // the knife, cutting board, bowl and chopsticks: 4 + k objects
+  Whole,     // every object not named like a vegetable (the kitchen's own onion and tomato): 16 + k in dual UR3e
+};
+
+// The kitchen of the k-vegetable salad: `kitchen`'s regions and hands (the dual UR3e kitchen's), the
+// objects `which` keeps, and `k` distinct vegetables taking turns between the two storage regions, so
+// each vegetable is reached by one hand and every hand reaches the board on the Workspace: every k is
+// solvable.
+inline nlohmann::json salad_environment(const nlohmann::json& kitchen, size_t k,
+                                        SaladKitchen which = SaladKitchen::Utensils) {
   nlohmann::json environment = {{"name", "salad_" + std::to_string(k)},
                                 {"description", "plan_bench: a " + std::to_string(k) + "-vegetable salad"},
                                 {"regions", kitchen.at("regions")},
                                 {"hands", kitchen.at("hands")},
                                 {"objects", nlohmann::json::array()}};
-  for (const nlohmann::json& object : kitchen.at("objects"))
-    for (const char* kept : {"knife", "cutting board", "bowl", "chopsticks"})
-      if (object.at("name") == kept) environment["objects"].push_back(object);
+  for (const nlohmann::json& object : kitchen.at("objects")) {
+    const std::string name = object.at("name").get<std::string>();
+    const bool kept = which == SaladKitchen::Whole
+                          ? std::find(salad_vegetables.begin(), salad_vegetables.end(), name) == salad_vegetables.end()
+                          : name == "knife" || name == "cutting board" || name == "bowl" || name == "chopsticks";
+    if (kept) environment["objects"].push_back(object);
+  }
   for (size_t i = 0; i < k; ++i) {
     // Left storage columns at x = -0.60 and -0.40; Right storage in a column at x = 0.34, clear of the utensils.
     const bool left = i % 2 == 0;

@@ -21,11 +21,12 @@ namespace {
 
 // One salad of the family in the dual UR3e kitchen, and its default plan.
 struct Salad {
-  explicit Salad(size_t k, PlannerSettings settings = {})
+  explicit Salad(size_t k, PlannerSettings settings = {}, bench::SaladKitchen which = bench::SaladKitchen::Utensils)
       : name("salad_" + std::to_string(k)),
         library(MotionLibrary::load(test::motion_library_file())),
         environment(Environment::parse(
-            bench::salad_environment(read_json_file(test::environment_file(), "kitchen file"), k), name, library)),
+            bench::salad_environment(read_json_file(test::environment_file(), "kitchen file"), k, which), name,
+            library)),
         world(library, environment),
         targets(Targets::parse(bench::salad_targets(k), name, library)),
         planner(world, targets, settings),
@@ -51,9 +52,16 @@ size_t count_steps(const Plan& plan, const std::string& motion, const std::strin
 }  // namespace
 
 TEST_CASE("a growing salad: the default plan stays within 15 % of the planner's lower bound") {
-  for (size_t k : {8, 12}) {
-    INFO("k = " << k);
-    const Salad salad(k);
+  struct Size {
+    size_t k;
+    bench::SaladKitchen which;
+    size_t objects;
+  };
+  for (const Size size : {Size{8, bench::SaladKitchen::Utensils, 12}, Size{12, bench::SaladKitchen::Whole, 28}}) {
+    INFO("k = " << size.k << ", " << size.objects << " objects");
+    const Salad salad(size.k, {}, size.which);
+    REQUIRE(salad.environment.objects.size() == size.objects);
+    REQUIRE(salad.targets.scenes.size() == size.k + 1);
     const PlanResult& result = salad.result;
     REQUIRE(result.solved());
     const ValidationResult check = Validator(salad.world).validate(result.plan);
