@@ -23,7 +23,7 @@ struct PlannerSettings {
   size_t max_backtracks = 16;         // Lookahead, Shortest: other end states tried per scene
   size_t proof_expansions = 1'000;    // Shortest: states for proving the Lookahead plan shortest, at most
   size_t suffix_expansions = 2'000;   // Shortest: states for shortening the Lookahead plan's rests, in all
-  size_t improve_expansions = 1'000;  // Shortest: states for shortening a plan the proof left unproven, in all
+  size_t improve_expansions = 500;    // Shortest: states for shortening a plan the proof left unproven, in all
   unsigned improve_weight = 2;        // Shortest: those searches take the least g + improve_weight * h first
 };
 
