@@ -297,8 +297,8 @@ TEST_CASE("a proof search cut short keeps the lookahead plan and says it is not 
   CHECK(result.fewest_possible < result.plan.steps.size());
   CHECK(result.plan.steps.size() == 17);
   CHECK(k.validator.validate(result.plan).ok());
-  // The weighted searches after the proof run out of states below 17 steps: that proves the plan.
-  settings.improve_expansions = PlannerSettings{}.improve_expansions;
+  // Weighted searches after the proof that run out of states below 17 steps prove the plan.
+  settings.improve_expansions = 2'000;
   const PlanResult proven = OfflinePlanner(k.world, targets, settings).plan();
   CHECK((proven.status == PlanStatus::ProvenShortest));
   CHECK(proven.fewest_possible == 17);
