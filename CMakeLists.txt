@@ -17,6 +17,16 @@ target_compile_options(foonkb_warnings INTERFACE -Wall -Wextra -Werror -Wno-miss
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 find_package(SQLite3 REQUIRED)
+# foonkb_sqlite: SQLite linked statically when the archive is there (Debian's libsqlite3-dev ships
+# it): a command then spends no start-up time relocating and binding the shared library.
+add_library(foonkb_sqlite INTERFACE)
+find_library(SQLITE3_ARCHIVE NAMES libsqlite3.a)
+if(SQLITE3_ARCHIVE)
+  target_link_libraries(foonkb_sqlite INTERFACE ${SQLITE3_ARCHIVE} m)
+  target_include_directories(foonkb_sqlite SYSTEM INTERFACE ${SQLite3_INCLUDE_DIRS})
+else()
+  target_link_libraries(foonkb_sqlite INTERFACE SQLite::SQLite3)
+endif()
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS graph filesystem system)

@@ -6,3 +6,5 @@ PRAGMA journal_mode = WAL;
 PRAGMA synchronous = NORMAL;
 PRAGMA cache_size = -262144;
 PRAGMA temp_store = FILE;
+-- Reads map the file instead of copying every page into the cache: a read command's start-up.
+PRAGMA mmap_size = 268435456;

@@ -1,1 +1,1 @@
-SELECT n.id, l.label, l.foon_id FROM object_node n JOIN object_label l ON l.id = n.object_label_id ORDER BY n.id;
+SELECT id, object_label_id FROM object_node ORDER BY id;

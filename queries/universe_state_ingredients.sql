@@ -1,1 +1,1 @@
-SELECT i.state_id, l.label FROM state_ingredient i JOIN object_label l ON l.id = i.object_label_id;
+SELECT state_id, object_label_id FROM state_ingredient;

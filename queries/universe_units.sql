@@ -1,1 +1,1 @@
-SELECT u.id, m.label FROM functional_unit u JOIN motion_label m ON m.id = u.motion_label_id ORDER BY u.id;
+SELECT id, motion_label_id FROM functional_unit ORDER BY id;

@@ -24,7 +24,7 @@ set(core_support_sources skip.cpp corpus.cpp project_files.cpp scratch.cpp files
     universes.cpp)
 list(TRANSFORM core_support_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/support/)
 add_library(foonkb_test_core_support STATIC ${core_support_sources})
-target_link_libraries(foonkb_test_core_support PUBLIC foonkb_model foonkb_graph SQLite::SQLite3 foonkb_test_paths Catch2::Catch2 PRIVATE foonkb_warnings)
+target_link_libraries(foonkb_test_core_support PUBLIC foonkb_model foonkb_graph foonkb_sqlite foonkb_test_paths Catch2::Catch2 PRIVATE foonkb_warnings)
 # On skip.cpp alone: a definition of the whole target would be baked into the shared precompiled header.
 set_source_files_properties(support/skip.cpp PROPERTIES COMPILE_DEFINITIONS FOONKB_TEST_SKIP_EXIT_CODE=${test_skip_exit_code})
 target_compile_options(foonkb_test_core_support PRIVATE ${test_optimization})
@@ -48,9 +48,9 @@ set(store_layers foonkb_store foonkb_importers)
 set(import_layers foonkb_importers foonkb_store)
 set(graph_layers foonkb_graph foonkb_importers foonkb_store)
 set(export_layers foonkb_exporters foonkb_importers foonkb_store Boost::graph)  # reads GraphML back
-set(cli_layers foonkb_model SQLite::SQLite3)  # runs the binary; checks the database it writes
-set(task_layers foonkb_task foonkb_importers SQLite::SQLite3)  # recipes to ground; the database the binary writes
-set(llm_layers foonkb_llm foonkb_task SQLite::SQLite3)  # and the database the binary writes
+set(cli_layers foonkb_model foonkb_sqlite)  # runs the binary; checks the database it writes
+set(task_layers foonkb_task foonkb_importers foonkb_sqlite)  # recipes to ground; the database the binary writes
+set(llm_layers foonkb_llm foonkb_task foonkb_sqlite)  # and the database the binary writes
 set(perception_layers foonkb_perception foonkb_video foonkb_llm foonkb_task)
 set(motion_layers foonkb_motion foonkb_task)
 set(video_layers foonkb_video foonkb_task foonkb_store)

@@ -17,6 +17,8 @@ set_source_files_properties(main.cpp import_command.cpp stats_command.cpp recipe
 set_source_files_properties(search_command.cpp tree_command.cpp export_command.cpp validate_command.cpp
   PROPERTIES UNITY_GROUP retrieval)
 set_target_properties(foonkb PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+# The C++ runtime linked in: binding libstdc++'s thousands of symbols is a third of a short command.
+target_link_options(foonkb PRIVATE -static-libstdc++ -static-libgcc)
 foonkb_reuse_precompiled_headers(foonkb FROM foonkb_cli)
 
 # foonkb_helper(<command> LINK <layers...>): foonkb-<command> from <command>_main.cpp and

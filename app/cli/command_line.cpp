@@ -44,6 +44,16 @@ int run_command_line(int argc, char** argv, const CommandRegistration& add_comma
   return 0;
 }
 
+void exit_without_teardown() {
+  std::cout.flush();
+  std::cerr.flush();
+  if (!std::cout) {
+    std::cerr << "foonkb: writing to the standard output failed\n";
+    std::_Exit(static_cast<int>(ErrorKind::Failed));
+  }
+  std::_Exit(0);
+}
+
 const HelperCommand* requested_helper(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string_view argument = argv[i];

@@ -14,6 +14,12 @@ using CommandRegistration = std::function<void(CLI::App& app, const GlobalOption
 // process's exit code.
 int run_command_line(int argc, char** argv, const CommandRegistration& add_commands);
 
+// Ends the process with exit code 0 once a command has written its output, without destroying
+// what it built: a loaded universe is a hundred thousand allocations whose one-by-one teardown
+// costs a tenth of a short command, and the system frees the memory at once. Only for a command
+// that has released every file and database it opened.
+[[noreturn]] void exit_without_teardown();
+
 // The helper command argv names (its first argument that is not a global option), or nullptr.
 const HelperCommand* requested_helper(int argc, char** argv);
 

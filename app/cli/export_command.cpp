@@ -9,6 +9,7 @@
 #include "exporters/output_file.h"
 #include "importers/recipe_reader.h"
 #include "app/cli/command.h"
+#include "app/cli/command_line.h"
 #include "src/graph/unit_values.h"
 #include "src/model/error.h"
 #include "src/store/store.h"
@@ -45,12 +46,16 @@ Selection select(const GlobalOptions& global, const ExportOptions& options) {
 
 void write(std::ostream& out, const std::string& format, const Selection& selection) {
   if (format == "dot" || format == "graphml") {
-    const Universe universe = selection.universe ? *selection.universe : universe_of(*selection.recipe);
+    std::optional<Universe> converted;
+    if (!selection.universe) converted = universe_of(*selection.recipe);
+    const Universe& universe = selection.universe ? *selection.universe : *converted;
     if (format == "dot") write_dot(out, universe, selection.title);
     else write_graphml(out, universe);
     return;
   }
-  const Recipe recipe = selection.recipe ? *selection.recipe : recipe_of(*selection.universe);
+  std::optional<Recipe> converted;
+  if (!selection.recipe) converted = recipe_of(*selection.universe);
+  const Recipe& recipe = selection.recipe ? *selection.recipe : *converted;
   if (format == "foon") write_foon_text(out, recipe);
   else write_foon_json(out, recipe);
 }
@@ -61,9 +66,10 @@ void run(const GlobalOptions& global, const ExportOptions& options) {
     write(std::cout, options.format, selection);
     std::cout.flush();
     if (!std::cout) throw Error(ErrorKind::Failed, "writing to the standard output failed");
-    return;
+  } else {
+    write_output_file(options.out, [&](std::ostream& out) { write(out, options.format, selection); });
   }
-  write_output_file(options.out, [&](std::ostream& out) { write(out, options.format, selection); });
+  exit_without_teardown();
 }
 
 }  // namespace

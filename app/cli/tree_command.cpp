@@ -5,6 +5,7 @@
 #include "exporters/foon_json_exporter.h"
 #include "exporters/output_file.h"
 #include "app/cli/command.h"
+#include "app/cli/command_line.h"
 #include "src/graph/retrieval.h"
 #include "src/graph/state_syntax.h"
 #include "src/graph/unit_values.h"
@@ -85,6 +86,7 @@ void run(const GlobalOptions& global, const TreeOptions& options) {
     write_output_file(options.out, [&](std::ostream& out) { write_foon_json(out, recipe_of(universe, tree)); });
     std::cout << "wrote " << options.out << "\n";
   }
+  exit_without_teardown();
 }
 
 }  // namespace

@@ -6,24 +6,36 @@
 
 namespace foonkb {
 
-UniverseGraph::UniverseGraph(const Universe& universe)
-    : universe_(universe), graph_(universe.objects.size() + universe.units.size()) {
-  if (boost::num_vertices(graph_) > std::numeric_limits<uint32_t>::max())
+UniverseGraph::UniverseGraph(const Universe& universe) : universe_(universe) {
+  const size_t vertices = universe.objects.size() + universe.units.size();
+  size_t edge_count = 0;
+  for (const UniverseUnit& unit : universe.units) edge_count += unit.inputs.size() + unit.outputs.size();
+  if (vertices > std::numeric_limits<uint32_t>::max() || edge_count > std::numeric_limits<uint32_t>::max())
     throw Error(ErrorKind::Failed, "the universe is too large for the graph view");
+  // Edges in unit order, inputs before outputs: the rows of one source keep this order, so every
+  // object's in- and out-edges come in ascending unit order.
+  std::vector<std::pair<uint32_t, uint32_t>> edges;
+  std::vector<GraphEdge> edge_values;
+  edges.reserve(edge_count);
+  edge_values.reserve(edge_count);
+  for (size_t unit = 0; unit < universe.units.size(); ++unit) {
+    for (const UnitEdge& input : universe.units[unit].inputs) {
+      edges.emplace_back(object_vertex(input.object), unit_vertex(unit));
+      edge_values.push_back(GraphEdge{input.in_motion});
+    }
+    for (const UnitEdge& output : universe.units[unit].outputs) {
+      edges.emplace_back(unit_vertex(unit), object_vertex(output.object));
+      edge_values.push_back(GraphEdge{output.in_motion});
+    }
+  }
+  graph_ = FoonGraph(boost::edges_are_unsorted_multi_pass, edges.begin(), edges.end(), edge_values.begin(),
+                     static_cast<uint32_t>(vertices));
   for (size_t object = 0; object < universe.objects.size(); ++object) {
     graph_[object_vertex(object)] = {VertexKind::Object, static_cast<uint32_t>(object)};
     by_label_[universe.objects[object].label].push_back(static_cast<uint32_t>(object));
   }
-  // Units are added in ascending index, so every object's in- and out-edges are in ascending unit order.
-  for (size_t unit = 0; unit < universe.units.size(); ++unit) {
+  for (size_t unit = 0; unit < universe.units.size(); ++unit)
     graph_[unit_vertex(unit)] = {VertexKind::Unit, static_cast<uint32_t>(unit)};
-    for (const UnitEdge& input : universe.units[unit].inputs)
-      boost::add_edge(object_vertex(input.object), unit_vertex(unit), GraphEdge{input.in_motion}, graph_);
-    for (const UnitEdge& output : universe.units[unit].outputs)
-      boost::add_edge(unit_vertex(unit), object_vertex(output.object), GraphEdge{output.in_motion}, graph_);
-  }
-  if (boost::num_edges(graph_) > std::numeric_limits<uint32_t>::max())
-    throw Error(ErrorKind::Failed, "the universe has too many edges for the graph view");
   for (size_t object = 0; object < universe.objects.size(); ++object) {
     for (auto [edge, end] = boost::in_edges(object_vertex(object), graph_); edge != end; ++edge)
       producers_.items.push_back(graph_[boost::source(*edge, graph_)].index);

@@ -6,7 +6,7 @@
 // through FlatLists: a walk over a large universe is bound by cache misses.
 #pragma once
 
-#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -30,9 +30,10 @@ struct GraphEdge {
   bool in_motion = false;
 };
 
-// Edges are kept in a vector (not the default list): a universe of millions of edges stays compact.
-using FoonGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::bidirectionalS, GraphVertex, GraphEdge,
-                                        boost::no_property, boost::vecS>;
+// A compressed sparse row graph: built in one pass over the edges with a few allocations (a
+// universe of millions of edges stays compact, and loading it is a small part of a command).
+using FoonGraph = boost::compressed_sparse_row_graph<boost::bidirectionalS, GraphVertex, GraphEdge, boost::no_property,
+                                                     uint32_t, uint32_t>;
 using GraphVertexId = FoonGraph::vertex_descriptor;
 
 class UniverseGraph {

@@ -1,43 +1,15 @@
-// Reading the universe back: the dense load for the graph layer (a few full-table scans, no
-// per-row queries), and the small per-id reads behind recipe, unit, object, stats and search.
+// The small per-id reads behind recipe, unit, object, stats and search (the dense universe load
+// is universe_read.cpp).
 #include <unordered_map>
 
 #include "src/model/error.h"
 #include "src/model/identity.h"
 #include "src/store/store.h"
+#include "src/store/row_reading.h"
 #include "src/store/store_impl.h"
 
 namespace foonkb {
 namespace {
-
-// Row id -> index into a dense vector. Row ids are dense (nothing is deleted), so a vector is
-// the fast map; an id never seen maps to kMissing.
-class DenseIndex {
- public:
-  static constexpr size_t kMissing = static_cast<size_t>(-1);
-  void add(int64_t id, size_t index) {
-    if (static_cast<size_t>(id) >= slots_.size()) slots_.resize(static_cast<size_t>(id) + 1, kMissing);
-    slots_[static_cast<size_t>(id)] = index;
-  }
-  size_t operator[](int64_t id) const {
-    return id >= 0 && static_cast<size_t>(id) < slots_.size() ? slots_[static_cast<size_t>(id)] : kMissing;
-  }
-
- private:
-  std::vector<size_t> slots_;
-};
-
-int foon_id_of(const sqlite::Statement& row, int column) {
-  return row.is_null(column) ? -1 : static_cast<int>(row.integer(column));
-}
-
-State state_from_row(const sqlite::Statement& row) {  // columns: id, label, foon_id, related
-  State state;
-  state.label = row.text(1);
-  state.foon_id = foon_id_of(row, 2);
-  state.related = row.text(3);
-  return state;
-}
 
 // Reads one object node, unit or recipe at a time, remembering the objects it has read.
 class Reader {
@@ -116,57 +88,6 @@ SourceRecord source_from_row(const sqlite::Statement& row) {
 }
 
 }  // namespace
-
-Universe Store::universe() {
-  Impl& impl = *impl_;
-  return impl.read_snapshot([&] {
-    Universe universe;
-    // States first (with their ingredients), then the object nodes that carry them.
-    std::vector<State> states;
-    DenseIndex state_index;
-    impl.statement(sql::universe_states).rows([&](const sqlite::Statement& row) {
-      state_index.add(row.integer(0), states.size());
-      states.push_back(state_from_row(row));
-    });
-    impl.statement(sql::universe_state_ingredients).rows([&](const sqlite::Statement& row) {
-      states[state_index[row.integer(0)]].ingredients.push_back(row.text(1));
-    });
-    DenseIndex object_index;
-    impl.statement(sql::universe_objects).rows([&](const sqlite::Statement& row) {
-      object_index.add(row.integer(0), universe.objects.size());
-      universe.object_ids.push_back(row.integer(0));
-      universe.objects.push_back(ObjectNode{row.text(1), {}, foon_id_of(row, 2)});
-    });
-    impl.statement(sql::universe_object_states).rows([&](const sqlite::Statement& row) {
-      universe.objects[object_index[row.integer(0)]].states.push_back(states[state_index[row.integer(1)]]);
-    });
-    for (ObjectNode& node : universe.objects) canonicalize(node);  // states in canonical order
-
-    DenseIndex unit_index;
-    impl.statement(sql::universe_units).rows([&](const sqlite::Statement& row) {
-      unit_index.add(row.integer(0), universe.units.size());
-      universe.units.push_back(UniverseUnit{row.integer(0), row.text(1)});
-    });
-    impl.statement(sql::universe_unit_objects).rows([&](const sqlite::Statement& row) {
-      UniverseUnit& unit = universe.units[unit_index[row.integer(0)]];
-      UnitEdge edge{object_index[row.integer(2)], row.integer(3) != 0};
-      (row.text(1) == "output" ? unit.outputs : unit.inputs).push_back(edge);
-    });
-
-    DenseIndex recipe_index;
-    impl.statement(sql::universe_sources).rows([&](const sqlite::Statement& row) {
-      recipe_index.add(row.integer(0), universe.recipes.size());
-      universe.recipes.push_back(UniverseRecipe{row.integer(0), row.text(1), row.text(2)});
-    });
-    impl.statement(sql::universe_occurrences).rows([&](const sqlite::Statement& row) {
-      universe.recipes[recipe_index[row.integer(0)]].units.push_back(unit_index[row.integer(1)]);
-    });
-    impl.statement(sql::universe_goals).rows([&](const sqlite::Statement& row) {
-      universe.recipes[recipe_index[row.integer(0)]].goals.push_back(RecipeGoal{object_index[row.integer(1)], row.text(2)});
-    });
-    return universe;
-  });
-}
 
 std::optional<Recipe> Store::recipe(std::string_view name) {
   Impl& impl = *impl_;

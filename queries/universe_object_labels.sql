@@ -1,0 +1,1 @@
+SELECT id, label, foon_id FROM object_label;

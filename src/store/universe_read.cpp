@@ -1,0 +1,124 @@
+// The dense universe load for the graph layer: one scan per table, no joins and no per-row
+// queries. Labels are read once per label table and copied from there; the store writes only
+// canonical values, so the load puts states in canonical order by their stored key instead of
+// canonicalizing every node again.
+#include <algorithm>
+#include <numeric>
+
+#include "src/store/row_reading.h"
+#include "src/store/store.h"
+#include "src/store/store_impl.h"
+
+namespace foonkb {
+namespace {
+
+struct Label {
+  std::string text;
+  int foon_id = -1;
+};
+
+// One label table (object, state or motion labels) by row id.
+class LabelTable {
+ public:
+  LabelTable(Store::Impl& impl, const EmbeddedText& query, bool has_foon_id) {
+    impl.statement(query).rows([&](const sqlite::Statement& row) {
+      index_.add(row.integer(0), labels_.size());
+      labels_.push_back(Label{row.text(1), has_foon_id ? foon_id_of(row, 2) : -1});
+    });
+  }
+  const Label& operator[](int64_t id) const { return labels_[index_[id]]; }
+
+ private:
+  DenseIndex index_;
+  std::vector<Label> labels_;
+};
+
+struct StoredState {
+  State state;
+  std::string key;  // state_key(state): the canonical order of an object node's states
+};
+
+std::vector<StoredState> read_states(Store::Impl& impl, const LabelTable& object_labels, DenseIndex& index) {
+  const LabelTable state_labels(impl, sql::universe_state_labels, true);
+  std::vector<StoredState> states;
+  impl.statement(sql::universe_states).rows([&](const sqlite::Statement& row) {
+    index.add(row.integer(0), states.size());
+    const Label& label = state_labels[row.integer(1)];
+    StoredState stored{State{label.text, {}, row.is_null(2) ? std::string() : object_labels[row.integer(2)].text,
+                             label.foon_id},
+                       row.text(3)};
+    states.push_back(std::move(stored));
+  });
+  impl.statement(sql::universe_state_ingredients).rows([&](const sqlite::Statement& row) {
+    states[index[row.integer(0)]].state.ingredients.push_back(object_labels[row.integer(1)].text);
+  });
+  for (StoredState& stored : states) std::sort(stored.state.ingredients.begin(), stored.state.ingredients.end());
+  return states;
+}
+
+void read_objects(Store::Impl& impl, const LabelTable& object_labels, Universe& universe, DenseIndex& index) {
+  impl.statement(sql::universe_objects).rows([&](const sqlite::Statement& row) {
+    index.add(row.integer(0), universe.objects.size());
+    universe.object_ids.push_back(row.integer(0));
+    const Label& label = object_labels[row.integer(1)];
+    universe.objects.push_back(ObjectNode{label.text, {}, label.foon_id});
+  });
+  DenseIndex state_index;
+  const std::vector<StoredState> states = read_states(impl, object_labels, state_index);
+  std::vector<std::vector<size_t>> states_of(universe.objects.size());
+  impl.statement(sql::universe_object_states).rows([&](const sqlite::Statement& row) {
+    states_of[index[row.integer(0)]].push_back(state_index[row.integer(1)]);
+  });
+  for (size_t object = 0; object < universe.objects.size(); ++object) {
+    std::vector<size_t>& order = states_of[object];
+    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return states[a].key < states[b].key; });
+    std::vector<State>& node_states = universe.objects[object].states;
+    node_states.reserve(order.size());
+    for (size_t state : order) node_states.push_back(states[state].state);
+  }
+}
+
+void read_units(Store::Impl& impl, const DenseIndex& object_index, Universe& universe, DenseIndex& index) {
+  const LabelTable motion_labels(impl, sql::universe_motion_labels, false);
+  impl.statement(sql::universe_units).rows([&](const sqlite::Statement& row) {
+    index.add(row.integer(0), universe.units.size());
+    universe.units.push_back(UniverseUnit{row.integer(0), motion_labels[row.integer(1)].text});
+  });
+  impl.statement(sql::universe_unit_objects).rows([&](const sqlite::Statement& row) {
+    UniverseUnit& unit = universe.units[index[row.integer(0)]];
+    (row.integer(1) != 0 ? unit.outputs : unit.inputs).push_back(UnitEdge{object_index[row.integer(2)], row.integer(3) != 0});
+  });
+}
+
+void read_recipes(Store::Impl& impl, const DenseIndex& object_index, const DenseIndex& unit_index, Universe& universe) {
+  DenseIndex index;
+  impl.statement(sql::universe_sources).rows([&](const sqlite::Statement& row) {
+    index.add(row.integer(0), universe.recipes.size());
+    universe.recipes.push_back(UniverseRecipe{row.integer(0), row.text(1), row.text(2)});
+  });
+  impl.statement(sql::universe_occurrences).rows([&](const sqlite::Statement& row) {
+    universe.recipes[index[row.integer(0)]].units.push_back(unit_index[row.integer(1)]);
+  });
+  impl.statement(sql::universe_goals).rows([&](const sqlite::Statement& row) {
+    universe.recipes[index[row.integer(0)]].goals.push_back(RecipeGoal{object_index[row.integer(1)], row.text(2)});
+  });
+}
+
+}  // namespace
+
+Universe Store::universe() {
+  Impl& impl = *impl_;
+  return impl.read_snapshot([&] {
+    Universe universe;
+    DenseIndex object_index, unit_index;
+    {
+      const LabelTable object_labels(impl, sql::universe_object_labels, true);
+      read_objects(impl, object_labels, universe, object_index);
+    }
+    read_units(impl, object_index, universe, unit_index);
+    read_recipes(impl, object_index, unit_index, universe);
+    return universe;
+  });
+}
+
+}  // namespace foonkb
