@@ -71,8 +71,8 @@ void bench_universe(const std::vector<Recipe>& corpus, size_t copies, size_t sam
   const double kitchen_build = seconds_since(start);
   std::printf("%s universe load: %zu units, %zu object nodes, %zu recipes in %.3f s\n", name.c_str(),
               universe.units.size(), universe.objects.size(), universe.recipes.size(), load);
-  std::printf("%s graph build: %zu vertices, %zu edges in %.3f s\n", name.c_str(), boost::num_vertices(graph.graph()),
-              boost::num_edges(graph.graph()), graph_build);
+  std::printf("%s graph build: %zu vertices, %zu edges in %.3f s\n", name.c_str(), size_t{boost::num_vertices(graph.graph())},
+              size_t{boost::num_edges(graph.graph())}, graph_build);
   std::printf("%s default kitchen: %zu object nodes in %.3f s\n", name.c_str(), kitchen.objects().size(), kitchen_build);
 
   std::vector<size_t> goals;

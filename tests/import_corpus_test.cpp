@@ -58,6 +58,22 @@ TEST_CASE("every corpus file imports with 1,954 occurrences and one unit skipped
   size_t goals = 0;
   for (const auto& recipe : universe.recipes) goals += recipe.goals.size();
   CHECK(goals == 100);
+  // The load orders states by their stored keys instead of canonicalizing: every node must come out
+  // canonical, and be the node the store has under its id.
+  size_t not_canonical = 0, differing = 0;
+  for (size_t i = 0; i < universe.objects.size(); ++i) {
+    ObjectNode canonical = universe.objects[i];
+    canonicalize(canonical);
+    const ObjectNode& loaded = universe.objects[i];
+    bool same = canonical.label == loaded.label && canonical.states.size() == loaded.states.size();
+    for (size_t s = 0; same && s < loaded.states.size(); ++s)
+      same = state_key(canonical.states[s]) == state_key(loaded.states[s]) &&
+             canonical.states[s].ingredients == loaded.states[s].ingredients;
+    not_canonical += !same;
+    differing += object_key(store.object(universe.object_ids[i])->node) != object_key(universe.objects[i]);
+  }
+  CHECK(not_canonical == 0);
+  CHECK(differing == 0);
   std::cout << "corpus: " << stats.units << " units, " << stats.object_nodes << " object nodes, "
             << warnings.size() << " warnings\n";
 }
