@@ -28,6 +28,8 @@ void add_plan_command(CLI::App& app, const GlobalOptions& options);
 void add_validate_command(CLI::App& app, const GlobalOptions& options);
 void add_ingest_command(CLI::App& app, const GlobalOptions& options);
 void add_motion_command(CLI::App& app, const GlobalOptions& options);
+void add_cook_command(CLI::App& app, const GlobalOptions& options);
+void add_kitchen_command(CLI::App& app, const GlobalOptions& options);
 
 // A command that needs the video, motion or LLM stack runs in its own executable beside foonkb,
 // foonkb-<name>, which foonkb executes git-style: those libraries load only when it runs.
@@ -39,6 +41,8 @@ struct HelperCommand {
 inline constexpr HelperCommand helper_commands[] = {
     {"plan", "Plan a recipe's targets (a file or a stored recipe's) in a kitchen, check it, write and merge it"},
     {"ingest", "Turn a subtitled cooking video into targets, a validated robot plan and new knowledge"},
+    {"kitchen", "Lay out a robot kitchen for a dish: its task tree's leaf objects in the storage regions"},
+    {"cook", "Cook a dish of the universe in a kitchen: tree, grounding, robot plan and human steps, merged"},
     {"motion", "Plan the arm motions of a task plan (a file or a stored recipe's; FCL collision model, RRT-Connect, straight lines) and write trajectories"},
 };
 // The summary of a helper command; `name` must be one of helper_commands.

@@ -14,7 +14,7 @@
 
 namespace foonkb::task {
 
-// schema: schemas::motion_library, schemas::environment, schemas::targets, schemas::plan, schemas::grounding or schemas::forms.
+// schema: schemas::motion_library, schemas::environment, schemas::targets, schemas::plan, schemas::grounding, schemas::forms or schemas::object_geometry.
 void check_schema(const nlohmann::json& document, const EmbeddedText& schema, const std::string& file);
 
 // A file of the data folder: $FOONKB_DATA_DIR/name, else the source tree's data/name.

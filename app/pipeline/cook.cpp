@@ -1,0 +1,509 @@
+#include "app/pipeline/cook.h"
+
+#include <algorithm>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "app/pipeline/work_files.h"
+#include "planner/task/environment.h"
+#include "planner/task/grounding.h"
+#include "planner/task/motion_library.h"
+#include "planner/task/robot_foon.h"
+#include "planner/task/validator.h"
+#include "planner/task/world.h"
+#include "src/graph/state_syntax.h"
+#include "src/model/content_hash.h"
+#include "src/model/error.h"
+#include "src/model/identity.h"
+
+namespace foonkb::pipeline {
+namespace {
+
+using nlohmann::ordered_json;
+
+// What a node's states say in the robot's vocabulary.
+struct GroundedNode {
+  std::optional<std::string> place;                 // canonical label of what holds or supports it
+  std::optional<std::vector<std::string>> contents;  // canonical labels ("empty": none)
+  std::map<std::string, std::string> declared;       // library attribute -> value
+};
+
+// "knife clean (in motion) + bread sliced": a unit side as the tree command prints it.
+std::string side_text(const Universe& universe, const std::vector<UnitEdge>& side) {
+  std::string text;
+  for (const UnitEdge& edge : side)
+    text += (text.empty() ? "" : " + ") + object_text(universe.objects[edge.object]) + (edge.in_motion ? " (in motion)" : "");
+  return text;
+}
+
+// Where a unit came from, for messages: its first occurrence in the store.
+struct UnitOrigin {
+  std::string file, recipe;
+  int line = 0;
+  std::string text() const { return recipe + (line ? " line " + std::to_string(line) : ""); }
+};
+
+class Cook {
+ public:
+  Cook(const CookRequest& request, const std::filesystem::path& database, Progress& progress)
+      : request_(request), database_(database), progress_(progress) {}
+  CookReport run();
+
+ private:
+  // One batch of consecutive robot units planned together, in the kitchen as it stood before it.
+  struct Segment {
+    task::Environment kitchen;
+    task::Targets targets;
+    task::Plan plan;
+    std::vector<size_t> steps;  // indices into report_.steps, one a scene
+  };
+
+  UnitOrigin origin_of(size_t unit);
+  GroundedNode ground(const ObjectNode& node, size_t unit);
+  void ground_unit(CookStep& step);
+  // The unit's change as targets on the kitchen's objects; `notes` gets what the kitchen cannot show.
+  std::vector<task::TargetState> change_of(size_t unit, std::vector<std::string>& notes);
+  void apply_as_done(const std::vector<task::TargetState>& change);
+  void plan_batch(const std::vector<size_t>& steps, const std::vector<std::vector<task::TargetState>>& changes);
+  bool try_plan(const std::vector<size_t>& steps, const std::vector<std::vector<task::TargetState>>& changes,
+                std::string& failure);
+  void make_human(CookStep& step, std::string reason);
+  std::string script_json() const;
+  std::string script_text() const;
+  Recipe script_recipe();
+
+  const CookRequest& request_;
+  const std::filesystem::path& database_;
+  Progress& progress_;
+  std::optional<task::MotionLibrary> library_;
+  std::optional<task::GroundingMap> grounding_;
+  std::unique_ptr<task::TaskPlanner> planner_;
+  std::optional<UniverseView> view_;
+  std::optional<Store> reader_;                      // for the units' origins
+  std::map<std::string, std::string> recipe_files_;  // source name -> path
+  task::Environment kitchen_;                        // as it stands now
+  std::string kitchen_file_;
+  std::vector<std::unique_ptr<Segment>> segments_;   // stable: each World points at its kitchen
+  std::vector<int> segment_of_;                      // per report step: its segment, -1 for a human step
+  CookReport report_;
+};
+
+UnitOrigin Cook::origin_of(size_t unit) {
+  UnitOrigin origin;
+  if (!reader_) reader_.emplace(Store::open(database_));
+  Store& store = *reader_;
+  if (const std::optional<StoredUnit> stored = store.unit(view_->universe().units[unit].id);
+      stored && !stored->occurrences.empty()) {
+    origin.recipe = stored->occurrences.front().first;
+    origin.line = stored->occurrences.front().second.line;
+  }
+  if (recipe_files_.empty())
+    for (const RecipeSummary& recipe : store.recipes()) recipe_files_.emplace(recipe.name, recipe.path);
+  if (auto found = recipe_files_.find(origin.recipe); found != recipe_files_.end()) origin.file = found->second;
+  if (origin.file.empty()) origin.file = origin.recipe;
+  return origin;
+}
+
+GroundedNode Cook::ground(const ObjectNode& node, size_t unit) {
+  GroundedNode grounded;
+  for (const State& state : node.states) {
+    const std::optional<task::StateGrounding> grounding = grounding_->ground_state(state);
+    if (!grounding) {
+      const UnitOrigin origin = origin_of(unit);
+      throw Error(ErrorKind::BadInput,
+                  "the grounding map " + grounding_->file() + " has no decision for the state \"" + state_text(state) +
+                      "\" of " + node.label + " (unit " + std::to_string(view_->universe().units[unit].id) + " of " +
+                      origin.recipe + ")",
+                  Location{.file = origin.file, .line = origin.line});
+    }
+    if (grounding->ignored() || grounding->values.empty()) continue;
+    if (grounding->attribute == "place") {
+      if (!grounded.place) grounded.place = grounding->values.front();
+    } else if (grounding->attribute == "contents") {
+      if (!grounded.contents) grounded.contents.emplace();
+      for (const std::string& item : grounding->values)
+        if (item != "empty") grounded.contents->push_back(item);
+    } else {
+      grounded.declared.emplace(grounding->attribute, grounding->values.front());
+    }
+  }
+  if (grounded.contents) std::sort(grounded.contents->begin(), grounded.contents->end());
+  return grounded;
+}
+
+void Cook::ground_unit(CookStep& step) {
+  const UniverseUnit& unit = view_->universe().units[step.unit];
+  const std::optional<task::MotionGrounding> motion = grounding_->ground_motion(unit.motion);
+  if (!motion) {
+    const UnitOrigin origin = origin_of(step.unit);
+    throw Error(ErrorKind::BadInput,
+                "the grounding map " + grounding_->file() + " has no decision for the motion \"" + unit.motion +
+                    "\" (unit " + std::to_string(unit.id) + " of " + origin.recipe + ")",
+                Location{.file = origin.file, .line = origin.line});
+  }
+  // Every state must have a decision, also of the nodes the robot's state cannot show.
+  for (const auto* side : {&unit.inputs, &unit.outputs})
+    for (const UnitEdge& edge : *side) ground(view_->universe().objects[edge.object], step.unit);
+  step.by_robot = motion->by_robot();
+  step.robot_motions = motion->robot_motions;
+  step.reason = motion->human_reason;
+}
+
+std::vector<task::TargetState> Cook::change_of(size_t unit_index, std::vector<std::string>& notes) {
+  const Universe& universe = view_->universe();
+  const UniverseUnit& unit = universe.units[unit_index];
+  std::vector<task::TargetState> change;
+  for (const UnitEdge& output : unit.outputs) {
+    const ObjectNode& node = universe.objects[output.object];
+    const std::string name = grounding_->canonical_object(node.label);
+    const task::EnvironmentObject* object = kitchen_.find_object(name);
+    if (!object) {
+      notes.push_back(node.label + " is no object of the kitchen: its states are not the robot's");
+      continue;
+    }
+    const GroundedNode after = ground(node, unit_index);
+    GroundedNode before;
+    for (const UnitEdge& input : unit.inputs)
+      if (grounding_->canonical_object(universe.objects[input.object].label) == name) {
+        before = ground(universe.objects[input.object], unit_index);
+        break;
+      }
+    task::TargetState target{object->name, {}, std::nullopt};
+    if (after.place && after.place != before.place && *after.place != name) {
+      const task::EnvironmentObject* holder = kitchen_.find_object(*after.place);
+      if (holder && holder->holds_things()) target.attributes.emplace_back("place", holder->name);
+      else if (const task::Region* region = kitchen_.find_region(*after.place)) target.attributes.emplace_back("place", region->name);
+      else notes.push_back(object->name + " in or on " + *after.place + ": that is no container of the kitchen");
+    }
+    if (after.contents && after.contents != before.contents) {
+      std::vector<std::string> contents;
+      bool all_known = object->holds_things();
+      for (const std::string& item : *after.contents)
+        if (const task::EnvironmentObject* thing = kitchen_.find_object(item); thing && item != name)
+          contents.push_back(thing->name);
+        else all_known = false;
+      if (all_known) target.contents = std::move(contents);
+      else notes.push_back(object->name + " " + state_text(State{"contains", *after.contents, "", -1}) + ": " +
+                           (object->holds_things() ? "not all of it is in the kitchen" : object->name + " holds nothing in the kitchen"));
+    }
+    for (const auto& [attribute, value] : after.declared) {
+      auto was = before.declared.find(attribute);
+      if (was != before.declared.end() && was->second == value) continue;
+      const task::AttributeSpec* spec = library_->find_attribute(attribute);
+      if (spec && std::find(spec->values.begin(), spec->values.end(), value) != spec->values.end())
+        target.attributes.emplace_back(spec->name, value);
+      else notes.push_back(object->name + " " + attribute + " " + value + ": not an attribute value of the library");
+    }
+    if (!target.attributes.empty() || target.contents) change.push_back(std::move(target));
+  }
+  return change;
+}
+
+void Cook::apply_as_done(const std::vector<task::TargetState>& change) {
+  const auto find = [&](const std::string& name) {
+    auto at = std::find_if(kitchen_.objects.begin(), kitchen_.objects.end(),
+                           [&](const task::EnvironmentObject& object) { return normalize_label(object.name) == normalize_label(name); });
+    return at == kitchen_.objects.end() ? nullptr : &*at;
+  };
+  // A move that would put a thing inside itself is left out, as a human would not do it either.
+  const auto inside = [&](const std::string& holder, const std::string& thing) {
+    for (const task::EnvironmentObject* at = find(holder); at; at = find(at->place))
+      if (normalize_label(at->name) == normalize_label(thing)) return true;
+    return false;
+  };
+  for (const task::TargetState& target : change) {
+    task::EnvironmentObject* object = find(target.object);
+    if (!object) continue;
+    for (const auto& [attribute, value] : target.attributes) {
+      if (attribute != "place") {
+        auto at = std::find_if(object->attributes.begin(), object->attributes.end(),
+                               [&](const auto& pair) { return pair.first == attribute; });
+        if (at != object->attributes.end()) at->second = value;
+        else object->attributes.emplace_back(attribute, value);
+      } else if (!inside(value, object->name)) {
+        object->place = value;
+        object->position.reset();
+      }
+    }
+    if (target.contents)
+      for (const std::string& item : *target.contents)
+        if (task::EnvironmentObject* thing = find(item); thing && !inside(object->name, item)) {
+          thing->place = object->name;
+          thing->position.reset();
+        }
+  }
+}
+
+void Cook::make_human(CookStep& step, std::string reason) {
+  step.by_robot = false;
+  step.reason = std::move(reason);
+  step.actions.clear();
+}
+
+bool Cook::try_plan(const std::vector<size_t>& steps, const std::vector<std::vector<task::TargetState>>& changes,
+                    std::string& failure) {
+  auto segment = std::make_unique<Segment>();
+  segment->kitchen = kitchen_;
+  segment->targets.recipe = report_.recipe;
+  segment->targets.file = kitchen_file_;
+  for (size_t i = 0; i < steps.size(); ++i) {
+    task::TargetScene scene;
+    scene.description = report_.steps[steps[i]].text;
+    scene.targets = changes[i];
+    segment->targets.scenes.push_back(std::move(scene));
+  }
+  const task::World world(*library_, segment->kitchen);
+  const task::PlannerOutcome outcome = planner_->plan(world, segment->targets);
+  if (!outcome.solved()) {
+    failure = outcome.failure;
+    return false;
+  }
+  // Whatever planned it, nothing leaves a use case unchecked.
+  const task::ValidationResult check = task::Validator(world).validate(outcome.plan);
+  if (!check.ok())
+    throw Error(ErrorKind::Failed, "the planner's plan does not hold: " + task::feedback_text(*check.failure),
+                Location{kitchen_file_});
+  segment->plan = outcome.plan;
+  segment->plan.recipe = report_.recipe;
+  segment->steps = steps;
+  for (const task::PlanStep& action : segment->plan.steps) {
+    const size_t scene = action.scene >= 1 ? static_cast<size_t>(action.scene) - 1 : 0;
+    report_.steps[steps[std::min(scene, steps.size() - 1)]].actions.push_back(action);
+  }
+  // The kitchen as the plan leaves it (kitchen_ and the segment's copy list the objects alike).
+  const std::vector<task::AttributeSpec>& declared = library_->attributes();
+  for (size_t i = 0; i < kitchen_.objects.size(); ++i) {
+    task::EnvironmentObject& object = kitchen_.objects[i];
+    const task::EnvironmentObject& before = segment->kitchen.objects[i];
+    const std::optional<task::EntityId> id = world.find(object.name);
+    if (!id || !world.is_object(*id)) continue;
+    object.place = world.name(world.place(check.final_state, *id));
+    if (object.place != before.place) object.position.reset();
+    object.attributes.clear();
+    for (size_t k = 0; k < declared.size(); ++k) {
+      const std::string& value = world.value_name(k, world.value(check.final_state, *id, k));
+      if (value != declared[k].values.front() || !task::Environment::attribute(before, declared[k].name).empty())
+        object.attributes.emplace_back(declared[k].name, value);
+    }
+  }
+  for (size_t step : steps) segment_of_[step] = static_cast<int>(segments_.size());
+  segments_.push_back(std::move(segment));
+  return true;
+}
+
+void Cook::plan_batch(const std::vector<size_t>& steps, const std::vector<std::vector<task::TargetState>>& changes) {
+  if (steps.empty()) return;
+  progress_.update("planning units " + std::to_string(steps.front() + 1) + "-" + std::to_string(steps.back() + 1) +
+                   " (" + planner_->name() + " planner)");
+  std::string failure;
+  if (try_plan(steps, changes, failure)) return;
+  // Together they fail: each alone, so that one unit the robot cannot reach does not take the others.
+  for (size_t i = 0; i < steps.size(); ++i) {
+    if (steps.size() > 1 && try_plan({steps[i]}, {changes[i]}, failure)) continue;
+    make_human(report_.steps[steps[i]], "the task planner found no robot plan: " + failure);
+    apply_as_done(changes[i]);
+  }
+}
+
+std::string Cook::script_json() const {
+  ordered_json script;
+  script["recipe"] = report_.recipe;
+  script["goal"] = object_text(dish_goal(request_.dish).node);
+  script["kitchen"] = kitchen_file_;
+  script["planner"] = planner_->name();
+  script["units"] = report_.steps.size();
+  script["robot_units"] = report_.robot_units;
+  script["human_units"] = report_.human_units;
+  script["steps"] = ordered_json::array();
+  for (size_t i = 0; i < report_.steps.size(); ++i) {
+    const CookStep& step = report_.steps[i];
+    ordered_json entry;
+    entry["unit"] = i + 1;
+    entry["unit_id"] = step.unit_id;
+    entry["motion"] = step.motion;
+    entry["origin"] = step.origin;
+    entry["by"] = step.by_robot ? "robot" : "human";
+    entry["foon"] = step.text;
+    if (step.by_robot) {
+      entry["robot_motions"] = step.robot_motions;
+      const task::Plan actions{report_.recipe, step.actions};
+      entry["actions"] = ordered_json::parse(task::plan_to_json(actions, *library_))["steps"];
+    } else {
+      entry["reason"] = step.reason;
+    }
+    script["steps"].push_back(std::move(entry));
+  }
+  script["notes"] = report_.notes;
+  return script.dump(2) + "\n";
+}
+
+std::string Cook::script_text() const {
+  std::string text = "# " + report_.recipe + ": " + std::to_string(report_.steps.size()) + " units, " +
+                     std::to_string(report_.robot_units) + " by the robot (" + std::to_string(report_.actions) +
+                     " actions), " + std::to_string(report_.human_units) + " by a human\n";
+  for (size_t i = 0; i < report_.steps.size(); ++i) {
+    const CookStep& step = report_.steps[i];
+    text += std::to_string(i + 1) + ". " + step.motion + " (" + (step.by_robot ? "robot" : "human") + ", " + step.origin + ")\n";
+    text += "   # " + step.text + "\n";
+    if (step.by_robot) {
+      const std::string actions = task::plan_to_text(task::Plan{report_.recipe, step.actions}, *library_);
+      for (size_t start = 0; start < actions.size();) {
+        size_t end = actions.find('\n', start);
+        if (end == std::string::npos) end = actions.size();
+        if (const std::string line = actions.substr(start, end - start); !line.empty() && line[0] != '#')
+          text += "   " + line + "\n";
+        start = end + 1;
+      }
+    } else {
+      text += "   human: " + step.reason + "\n";
+    }
+  }
+  return text;
+}
+
+Recipe Cook::script_recipe() {
+  const Universe& universe = view_->universe();
+  Recipe recipe;
+  const task::PlanProvenance provenance{kitchen_file_, planner_->name(), "", utc_now_iso8601()};
+  for (size_t i = 0; i < report_.steps.size();) {
+    if (segment_of_[i] >= 0) {
+      const Segment& segment = *segments_[segment_of_[i]];
+      const task::World world(*library_, segment.kitchen);
+      Recipe robot = task::plan_to_recipe(world, segment.plan, &segment.targets, provenance);
+      for (UnitOccurrence& occurrence : robot.units) recipe.units.push_back(std::move(occurrence));
+      i += segment.steps.size();
+      continue;
+    }
+    const UniverseUnit& unit = universe.units[report_.steps[i].unit];
+    UnitOccurrence occurrence;
+    for (const UnitEdge& edge : unit.inputs) occurrence.unit.inputs.push_back({universe.objects[edge.object], edge.in_motion, {}});
+    occurrence.unit.motion = unit.motion;
+    for (const UnitEdge& edge : unit.outputs) occurrence.unit.outputs.push_back({universe.objects[edge.object], edge.in_motion, {}});
+    recipe.units.push_back(std::move(occurrence));
+    ++i;
+  }
+  for (size_t i = 0; i < recipe.units.size(); ++i) recipe.units[i].span.position = static_cast<int>(i);
+
+  ordered_json details;
+  details["recipe"] = report_.recipe;
+  details["goal"] = object_text(dish_goal(request_.dish).node);
+  details["kitchen"] = kitchen_file_;
+  details["planner"] = planner_->name();
+  details["units"] = ordered_json::array();
+  for (const CookStep& step : report_.steps) details["units"].push_back(step.unit_id);
+  details["robot_units"] = report_.robot_units;
+  details["human_units"] = report_.human_units;
+  details["steps"] = report_.actions;
+  details["time"] = provenance.time;
+  recipe.source.kind = "plan";
+  recipe.source.name = report_.recipe;
+  recipe.source.path = request_.out.string();
+  recipe.source.content_hash = content_hash(report_.recipe + "\n" + script_text());
+  recipe.source.details_json = details.dump();
+  return recipe;
+}
+
+CookReport Cook::run() {
+  planner_ = make_task_planner(request_.planner, request_.planner_settings);
+  library_.emplace(task::MotionLibrary::load(request_.library.empty() ? task::default_motion_library_path() : request_.library));
+  grounding_.emplace(task::GroundingMap::load(
+      request_.grounding.empty() ? task::default_grounding_path() : request_.grounding, *library_));
+  kitchen_ = task::Environment::load(request_.environment, *library_);
+  kitchen_file_ = request_.environment.string();
+  report_.recipe = "cook " + normalize_label(request_.dish.goal) + " in " + (kitchen_.name.empty() ? kitchen_file_ : kitchen_.name);
+  report_.files = PlanFiles::beside(request_.out);
+  for (const std::string& form : kitchen_.inferred_forms()) report_.notes.push_back("form inferred: " + form);
+
+  // 1. The tree, from the recipes' starting items the kitchen has.
+  view_.emplace(UniverseView::read(database_));
+  const UniverseGraph& graph = view_->graph();
+  const Universe& universe = view_->universe();
+  std::set<std::string> kitchen_names;
+  for (const task::EnvironmentObject& object : kitchen_.objects) kitchen_names.insert(grounding_->canonical_object(object.name));
+  std::vector<ObjectNode> items;
+  const AvailableObjects starts = AvailableObjects::recipe_starts(graph);
+  for (size_t object : starts.objects())
+    if (kitchen_names.count(grounding_->canonical_object(universe.objects[object].label))) items.push_back(universe.objects[object]);
+  const AvailableObjects kitchen(graph, items);
+  progress_.update("retrieving the task tree");
+  try {
+    report_.tree = retrieve_dish_tree(graph, kitchen, request_.dish);
+  } catch (const Error& error) {
+    if (error.kind() != ErrorKind::NotFound || error.message().starts_with("the universe has")) throw;
+    throw Error(ErrorKind::NotFound, "in the kitchen " + kitchen_file_ + ": " + error.message(), error.where());
+  }
+  progress_.done("task tree: " + std::to_string(report_.tree.units.size()) + " units, " +
+                 std::to_string(report_.tree.from_kitchen.size()) + " object nodes from the kitchen");
+
+  // 2. Grounding, every unit before any planning.
+  for (size_t unit : report_.tree.units) {
+    CookStep step;
+    step.unit = unit;
+    step.unit_id = universe.units[unit].id;
+    step.motion = universe.units[unit].motion;
+    step.text = side_text(universe, universe.units[unit].inputs) + " -" + step.motion + "-> " +
+                side_text(universe, universe.units[unit].outputs);
+    step.origin = origin_of(unit).text();
+    ground_unit(step);
+    report_.steps.push_back(std::move(step));
+  }
+  segment_of_.assign(report_.steps.size(), -1);
+
+  // 3-4. Robot batches between human steps; a human step's change applied as if done.
+  std::vector<size_t> batch;
+  std::vector<std::vector<task::TargetState>> changes;
+  for (size_t i = 0; i < report_.steps.size(); ++i) {
+    CookStep& step = report_.steps[i];
+    std::vector<std::string> notes;
+    std::vector<task::TargetState> change = change_of(step.unit, notes);
+    for (const std::string& note : notes) report_.notes.push_back("unit " + std::to_string(i + 1) + ": " + note);
+    if (step.by_robot && change.empty())
+      make_human(step, "its change is not part of the robot's state (" +
+                           (notes.empty() ? std::string("nothing the kitchen shows changes") : notes.front()) + ")");
+    if (step.by_robot) {
+      batch.push_back(i);
+      changes.push_back(std::move(change));
+      continue;
+    }
+    plan_batch(batch, changes);
+    batch.clear();
+    changes.clear();
+    apply_as_done(change);
+  }
+  plan_batch(batch, changes);
+  for (const CookStep& step : report_.steps) {
+    (step.by_robot ? report_.robot_units : report_.human_units) += 1;
+    report_.actions += step.actions.size();
+  }
+  progress_.done("grounded: " + std::to_string(report_.robot_units) + " units by the robot (" +
+                 std::to_string(report_.actions) + " actions, every plan validated), " +
+                 std::to_string(report_.human_units) + " by a human");
+
+  // 5. Written and merged in one transaction.
+  const Recipe recipe = script_recipe();
+  const auto write_files = [&] {
+    write_text_file(report_.files.json, script_json());
+    write_text_file(report_.files.text, script_text());
+  };
+  if (!request_.merge) {
+    write_files();
+    return std::move(report_);
+  }
+  reader_.reset();
+  Store store = Store::open(database_);
+  store.transaction([&] {
+    report_.merged = store.merge(recipe);
+    write_files();
+  });
+  return std::move(report_);
+}
+
+}  // namespace
+
+CookReport cook(const CookRequest& request, const std::filesystem::path& database, Progress& progress) {
+  return Cook(request, database, progress).run();
+}
+
+}  // namespace foonkb::pipeline

@@ -1,0 +1,91 @@
+#include "app/pipeline/dish_tree.h"
+
+#include <algorithm>
+#include <set>
+
+#include "src/graph/state_syntax.h"
+#include "src/model/error.h"
+#include "src/model/identity.h"
+#include "src/store/store.h"
+
+namespace foonkb::pipeline {
+namespace {
+
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+UniverseView UniverseView::read(const std::filesystem::path& database) {
+  if (!std::filesystem::exists(database))
+    throw Error(ErrorKind::NotFound, "no knowledge base here (run foonkb import first)", Location{.file = database.string()});
+  UniverseView view;
+  view.universe_ = std::make_unique<Universe>(Store::open(database).universe());
+  view.graph_ = std::make_unique<UniverseGraph>(*view.universe_);
+  return view;
+}
+
+Goal dish_goal(const DishQuery& query) {
+  Goal goal{ObjectNode{normalize_label(query.goal)}, static_cast<ReferenceLevel>(query.level)};
+  if (goal.node.label.empty()) throw Error(ErrorKind::Usage, "--goal needs an object label");
+  for (const std::string& text : query.states) {
+    try {
+      goal.node.states.push_back(parse_state(text));
+    } catch (const Error& error) {
+      throw Error(ErrorKind::Usage, "--state: " + error.message());
+    }
+  }
+  canonicalize(goal.node);
+  return goal;
+}
+
+std::vector<std::string> closest_labels(const Universe& universe, const std::string& label, size_t count) {
+  std::set<std::string> labels;
+  for (const ObjectNode& node : universe.objects) labels.insert(node.label);
+  struct Candidate {
+    bool overlaps;  // one label contains the other
+    size_t distance;
+    std::string label;
+    bool operator<(const Candidate& other) const {
+      return std::tie(other.overlaps, distance, label) < std::tie(overlaps, other.distance, other.label);
+    }
+  };
+  std::vector<Candidate> candidates;
+  for (const std::string& known : labels)
+    candidates.push_back({known.find(label) != std::string::npos || label.find(known) != std::string::npos,
+                          edit_distance(known, label), known});
+  std::sort(candidates.begin(), candidates.end());
+  std::vector<std::string> closest;
+  for (size_t i = 0; i < candidates.size() && i < count; ++i) closest.push_back(candidates[i].label);
+  return closest;
+}
+
+std::vector<size_t> resolve_goal(const UniverseGraph& graph, const Goal& goal) {
+  std::vector<size_t> goals = graph.matching(goal.node, goal.level);
+  if (!goals.empty()) return goals;
+  std::string message = "the universe has no object node that satisfies the goal \"" + object_text(goal.node) + "\"";
+  const std::vector<std::string> closest = closest_labels(graph.universe(), goal.node.label, 5);
+  for (size_t i = 0; i < closest.size(); ++i) message += (i ? ", " : "; closest labels: ") + closest[i];
+  throw Error(ErrorKind::NotFound, message);
+}
+
+TaskTree retrieve_dish_tree(const UniverseGraph& graph, const AvailableObjects& kitchen, const DishQuery& query) {
+  const std::unique_ptr<RetrievalStrategy> strategy = make_retrieval_strategy(query.strategy);
+  const UnitCosts costs = query.costs.empty() ? UnitCosts() : UnitCosts::read_file(query.costs);
+  const std::vector<size_t> goals = resolve_goal(graph, dish_goal(query));
+  return retrieve_task_tree(graph, kitchen, costs, goals, *strategy);
+}
+
+}  // namespace foonkb::pipeline

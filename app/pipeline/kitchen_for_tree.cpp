@@ -1,0 +1,264 @@
+#include "app/pipeline/kitchen_for_tree.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "app/pipeline/work_files.h"
+#include "planner/task/json_input.h"
+#include "planner/task/physical_form.h"
+#include "src/model/error.h"
+#include "src/model/identity.h"
+
+namespace foonkb::pipeline {
+namespace {
+
+using task::EntityKind;
+using task::Vector3;
+
+constexpr double kGap = 0.01;   // between footprints, and the scan step
+constexpr double kEpsilon = 1e-9;
+
+struct Rectangle {
+  double x0, y0, x1, y1;
+  bool overlaps(const Rectangle& other) const {
+    return x0 < other.x1 + kGap - kEpsilon && other.x0 < x1 + kGap - kEpsilon && y0 < other.y1 + kGap - kEpsilon &&
+           other.y0 < y1 + kGap - kEpsilon;
+  }
+};
+
+Rectangle rectangle_at(const Vector3& position, const task::Geometry& geometry) {
+  const auto [width, depth] = task::footprint(geometry);
+  return {position[0] - width / 2, position[1] - depth / 2, position[0] + width / 2, position[1] + depth / 2};
+}
+
+// Regions by the hands that reach them: a storage region is reached by one hand, the shared one by all.
+struct RegionRoles {
+  std::string ingredients, utensils, shared;
+};
+
+RegionRoles region_roles(const task::Environment& base) {
+  RegionRoles roles;
+  std::vector<std::string> storage;
+  for (const task::Region& region : base.regions) {
+    size_t reached_by = 0;
+    for (const task::Hand& hand : base.hands)
+      if (!hand.reaches || std::find(hand.reaches->begin(), hand.reaches->end(), region.name) != hand.reaches->end())
+        ++reached_by;
+    if (reached_by == base.hands.size() && roles.shared.empty()) roles.shared = region.name;
+    else if (reached_by > 0) storage.push_back(region.name);
+  }
+  // In hand order: the first hand's storage takes the ingredients, the last one's the utensils.
+  const auto storage_of = [&](const task::Hand& hand) -> std::string {
+    for (const std::string& region : storage)
+      if (!hand.reaches || std::find(hand.reaches->begin(), hand.reaches->end(), region) != hand.reaches->end())
+        return region;
+    return "";
+  };
+  if (!base.hands.empty()) {
+    roles.ingredients = storage_of(base.hands.front());
+    roles.utensils = storage_of(base.hands.back());
+  }
+  if (roles.shared.empty() && !base.regions.empty()) roles.shared = base.regions.front().name;
+  if (roles.ingredients.empty()) roles.ingredients = roles.shared;
+  if (roles.utensils.empty()) roles.utensils = roles.ingredients;
+  return roles;
+}
+
+// The first free spot for `object` in `region` (scanned from the robot-side, left corner), or none.
+std::optional<Vector3> free_spot(const task::Region& region, const task::Geometry& geometry,
+                                 const std::vector<Rectangle>& taken) {
+  if (!region.center || !region.size) return std::nullopt;
+  const Vector3& center = *region.center;
+  const Vector3& size = *region.size;
+  const auto [width, depth] = task::footprint(geometry);
+  const double top = center[2] + size[2] / 2;
+  for (double y = center[1] - size[1] / 2 + depth / 2; y + depth / 2 <= center[1] + size[1] / 2 + kEpsilon; y += kGap)
+    for (double x = center[0] - size[0] / 2 + width / 2; x + width / 2 <= center[0] + size[0] / 2 + kEpsilon; x += kGap) {
+      const Vector3 position{std::round(x * 1000) / 1000, std::round(y * 1000) / 1000, top};
+      const Rectangle spot = rectangle_at(position, geometry);
+      if (std::none_of(taken.begin(), taken.end(), [&](const Rectangle& other) { return spot.overlaps(other); }))
+        return position;
+    }
+  return std::nullopt;
+}
+
+// One leaf object of the tree: the canonical label and what its nodes' states say.
+struct Leaf {
+  std::string name;
+  std::string place;                   // a related container's name, from "in"/"on"
+  std::vector<std::string> contents;   // from "contains"
+  std::vector<std::pair<std::string, std::string>> attributes;  // declared attributes, first value wins
+};
+
+std::vector<Leaf> leaves_of(const Universe& universe, const TaskTree& tree, const task::MotionLibrary& library,
+                            const task::GroundingMap& grounding) {
+  std::vector<Leaf> leaves;
+  std::map<std::string, size_t> by_name;
+  for (size_t index : tree.from_kitchen) {
+    const ObjectNode& node = universe.objects[index];
+    const std::string name = grounding.canonical_object(node.label);
+    auto [at, inserted] = by_name.emplace(name, leaves.size());
+    if (inserted) leaves.push_back(Leaf{name, "", {}, {}});
+    Leaf& leaf = leaves[at->second];
+    for (const State& state : node.states) {
+      const std::optional<task::StateGrounding> grounded = grounding.ground_state(state);
+      if (!grounded || grounded->ignored() || grounded->values.empty()) continue;
+      if (grounded->attribute == "place") {
+        if (leaf.place.empty() && grounded->values.front() != name) leaf.place = grounded->values.front();
+      } else if (grounded->attribute == "contents") {
+        for (const std::string& item : grounded->values)
+          if (item != "empty" && item != name &&
+              std::find(leaf.contents.begin(), leaf.contents.end(), item) == leaf.contents.end())
+            leaf.contents.push_back(item);
+      } else if (const task::AttributeSpec* spec = library.find_attribute(grounded->attribute)) {
+        const std::string& value = grounded->values.front();
+        const bool declared = std::find(spec->values.begin(), spec->values.end(), value) != spec->values.end();
+        const bool known = std::any_of(leaf.attributes.begin(), leaf.attributes.end(),
+                                       [&](const auto& attribute) { return attribute.first == spec->name; });
+        // A cut starting item is one graspable portion: the library's Pick takes only whole things.
+        if (declared && !known && !(spec->name == "status" && value == "cut")) leaf.attributes.emplace_back(spec->name, value);
+      }
+    }
+  }
+  return leaves;
+}
+
+}  // namespace
+
+std::filesystem::path default_base_environment_path() { return task::default_data_file("environments/dual_ur3e.json"); }
+
+GeneratedKitchen kitchen_for_tree(const Universe& universe, const TaskTree& tree, const task::Environment& base,
+                                  const task::MotionLibrary& library, const task::GroundingMap& grounding,
+                                  const task::ObjectClassTable& classes, const std::string& name) {
+  GeneratedKitchen result;
+  task::Environment& kitchen = result.environment;
+  kitchen.name = name;
+  kitchen.description = "Generated by foonkb kitchen from the task tree of " + name + ": its leaf objects laid out in " +
+                        (base.name.empty() ? base.file : base.name) + "'s storage regions, with that kitchen's fixtures.";
+  kitchen.regions = base.regions;
+  kitchen.hands = base.hands;
+  const RegionRoles roles = region_roles(base);
+
+  // Fixtures: what stands directly on the shared region of the base kitchen, kept as it is.
+  std::vector<Rectangle> taken;
+  for (const task::EnvironmentObject& object : base.objects) {
+    if (normalize_label(object.place) != normalize_label(roles.shared)) continue;
+    kitchen.objects.push_back(object);
+    if (object.position) taken.push_back(rectangle_at(*object.position, object.geometry));
+  }
+
+  const std::vector<Leaf> leaves = leaves_of(universe, tree, library, grounding);
+  std::map<std::string, size_t> index_of;  // normalised object name -> index in kitchen.objects
+  for (size_t i = 0; i < kitchen.objects.size(); ++i) index_of.emplace(normalize_label(kitchen.objects[i].name), i);
+  const size_t first_leaf = kitchen.objects.size();
+  for (const Leaf& leaf : leaves) {
+    if (index_of.count(leaf.name)) continue;  // a fixture of that name serves
+    const task::ObjectClass& object_class = classes.classify(leaf.name);
+    task::EnvironmentObject object;
+    object.name = leaf.name;
+    object.kind = object_class.kind;
+    object.use = object_class.use;
+    object.geometry = object_class.geometry;
+    object.form_inferred = true;  // Environment::parse infers it from the forms table
+    object.attributes = leaf.attributes;
+    index_of.emplace(normalize_label(leaf.name), kitchen.objects.size());
+    kitchen.objects.push_back(std::move(object));
+  }
+
+  // Places: a leaf's own "in"/"on" first, then the containers' contents; never into itself or a loop.
+  const auto holder = [&](const std::string& holder_name) -> task::EnvironmentObject* {
+    auto found = index_of.find(normalize_label(holder_name));
+    if (found == index_of.end()) return nullptr;
+    task::EnvironmentObject& object = kitchen.objects[found->second];
+    return object.holds_things() ? &object : nullptr;
+  };
+  const auto would_loop = [&](const task::EnvironmentObject& object, const std::string& into) {
+    for (std::string at = into; !at.empty();) {
+      if (normalize_label(at) == normalize_label(object.name)) return true;
+      auto found = index_of.find(normalize_label(at));
+      at = found == index_of.end() ? std::string() : kitchen.objects[found->second].place;
+    }
+    return false;
+  };
+  const auto put_into = [&](task::EnvironmentObject& object, const std::string& into) {
+    const task::EnvironmentObject* container = holder(into);
+    if (object.place.empty() && object.kind != EntityKind::Machine && container && !would_loop(object, container->name))
+      object.place = container->name;
+  };
+  for (const Leaf& leaf : leaves)
+    if (size_t at = index_of[normalize_label(leaf.name)]; at >= first_leaf && !leaf.place.empty())
+      put_into(kitchen.objects[at], leaf.place);
+  for (const Leaf& leaf : leaves)
+    for (const std::string& item : leaf.contents)
+      if (auto found = index_of.find(normalize_label(item)); found != index_of.end() && found->second >= first_leaf)
+        put_into(kitchen.objects[found->second], leaf.name);
+
+  // A loose liquid, powder or paste gets a vessel; everything else not inside something goes to its region.
+  const task::FormTable forms = task::FormTable::load(task::default_forms_path());
+  const size_t leaf_end = kitchen.objects.size();
+  for (size_t i = first_leaf; i < leaf_end; ++i) {
+    task::EnvironmentObject& object = kitchen.objects[i];
+    if (!object.place.empty()) continue;
+    if (object.kind == EntityKind::Ingredient && forms.form(object.name) != task::PhysicalForm::Solid) {
+      std::string vessel_name = object.name + " container";
+      if (!index_of.count(normalize_label(vessel_name))) {
+        const task::ObjectClass& vessel_class = classes.classify("container");
+        task::EnvironmentObject vessel;
+        vessel.name = vessel_name;
+        vessel.kind = EntityKind::Container;
+        vessel.geometry = vessel_class.geometry;
+        vessel.place = roles.ingredients;
+        object.place = vessel_name;
+        result.notes.push_back(object.name + " is a " + std::string(task::form_name(forms.form(object.name))) +
+                               ": it stands in a container of its own, " + vessel_name);
+        index_of.emplace(normalize_label(vessel_name), kitchen.objects.size());
+        kitchen.objects.push_back(std::move(vessel));  // invalidates `object`; nothing uses it below
+        continue;
+      }
+    }
+    object.place = object.kind == EntityKind::Machine    ? roles.shared
+                   : object.kind == EntityKind::Ingredient ? roles.ingredients
+                                                           : roles.utensils;
+  }
+
+  // Positions: the first free spot of each object's region, in order.
+  for (size_t i = first_leaf; i < kitchen.objects.size(); ++i) {
+    task::EnvironmentObject& object = kitchen.objects[i];
+    const task::Region* region = base.find_region(object.place);
+    if (!region) continue;  // inside a container
+    object.position = free_spot(*region, object.geometry, taken);
+    if (object.position) taken.push_back(rectangle_at(*object.position, object.geometry));
+    else result.notes.push_back(object.name + " has no free spot on " + region->name + ": its default slot");
+  }
+
+  // Checked as any kitchen file is: loads, places exist, attribute values are the library's.
+  result.environment = task::Environment::parse(kitchen.to_json(), name, library);
+  return result;
+}
+
+KitchenReport generate_kitchen(const KitchenRequest& request, const std::filesystem::path& database, Progress& progress) {
+  const task::MotionLibrary library =
+      task::MotionLibrary::load(request.library.empty() ? task::default_motion_library_path() : request.library);
+  const task::GroundingMap grounding =
+      task::GroundingMap::load(request.grounding.empty() ? task::default_grounding_path() : request.grounding, library);
+  const task::ObjectClassTable classes =
+      task::ObjectClassTable::load(request.classes.empty() ? task::default_object_geometry_path() : request.classes);
+  const task::Environment base =
+      task::Environment::load(request.base.empty() ? default_base_environment_path() : request.base, library);
+
+  const UniverseView view = UniverseView::read(database);
+  progress.update("retrieving the task tree");
+  KitchenReport report;
+  report.tree = retrieve_dish_tree(view.graph(), AvailableObjects::recipe_starts(view.graph()), request.dish);
+  progress.done("task tree: " + std::to_string(report.tree.units.size()) + " units, " +
+                std::to_string(report.tree.from_kitchen.size()) + " object nodes from the kitchen");
+  report.kitchen = kitchen_for_tree(view.universe(), report.tree, base, library, grounding, classes,
+                                    normalize_label(request.dish.goal) + " kitchen");
+  report.kitchen.environment.file = request.out.string();
+  for (const std::string& note : report.kitchen.notes) progress.done("note: " + note);
+  write_text_file(request.out, report.kitchen.environment.to_json().dump(2) + "\n");
+  return report;
+}
+
+}  // namespace foonkb::pipeline
