@@ -37,6 +37,23 @@ UniverseView UniverseView::read(const std::filesystem::path& database) {
   return view;
 }
 
+std::vector<size_t> foon_recipe_starts(const Universe& universe) {
+  std::vector<char> start(universe.objects.size(), 0);
+  for (const UniverseRecipe& recipe : universe.recipes) {
+    if (recipe.kind == "plan" || recipe.kind == "video") continue;
+    std::set<size_t> made;
+    for (size_t unit : recipe.units) {
+      for (const UnitEdge& input : universe.units[unit].inputs)
+        if (!made.count(input.object)) start[input.object] = 1;
+      for (const UnitEdge& output : universe.units[unit].outputs) made.insert(output.object);
+    }
+  }
+  std::vector<size_t> starts;
+  for (size_t object = 0; object < start.size(); ++object)
+    if (start[object]) starts.push_back(object);
+  return starts;
+}
+
 Goal dish_goal(const DishQuery& query) {
   Goal goal{ObjectNode{normalize_label(query.goal)}, static_cast<ReferenceLevel>(query.level)};
   if (goal.node.label.empty()) throw Error(ErrorKind::Usage, "--goal needs an object label");

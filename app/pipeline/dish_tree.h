@@ -39,6 +39,11 @@ class UniverseView {
 // The query's goal (canonical). Error(Usage) for an empty label or a state that does not parse.
 Goal dish_goal(const DishQuery& query);
 
+// What the recipes start from, as AvailableObjects::recipe_starts, over the recipes of FOON sources
+// only: a plan's or a video's robot-level units start from a robot's kitchen (hands, regions), and
+// a merged cook script would otherwise hand its own intermediate nodes to the next retrieval.
+std::vector<size_t> foon_recipe_starts(const Universe& universe);
+
 // The object nodes satisfying the goal, ascending. Error(NotFound) when there is none, naming up to
 // five labels of the universe closest to the goal's.
 std::vector<size_t> resolve_goal(const UniverseGraph& graph, const Goal& goal);

@@ -250,7 +250,9 @@ KitchenReport generate_kitchen(const KitchenRequest& request, const std::filesys
   const UniverseView view = UniverseView::read(database);
   progress.update("retrieving the task tree");
   KitchenReport report;
-  report.tree = retrieve_dish_tree(view.graph(), AvailableObjects::recipe_starts(view.graph()), request.dish);
+  std::vector<ObjectNode> starts;
+  for (size_t object : foon_recipe_starts(view.universe())) starts.push_back(view.universe().objects[object]);
+  report.tree = retrieve_dish_tree(view.graph(), AvailableObjects(view.graph(), starts), request.dish);
   progress.done("task tree: " + std::to_string(report.tree.units.size()) + " units, " +
                 std::to_string(report.tree.from_kitchen.size()) + " object nodes from the kitchen");
   report.kitchen = kitchen_for_tree(view.universe(), report.tree, base, library, grounding, classes,

@@ -1,5 +1,5 @@
 // kitchen_for_tree: a robot kitchen for a dish nobody wrote one for. The dish's task tree is
-// retrieved from the universe (the kitchen: the recipes' starting items, as `foonkb tree` does), and
+// retrieved from the universe (the kitchen: the FOON recipes' starting items, foon_recipe_starts), and
 // the tree's leaf objects (what it takes from the kitchen) are laid out in the robot's storage regions
 // of a base environment (by default the shipped dual-UR3e kitchen), whose regions, hands and fixtures
 // (the objects standing on a region every hand reaches: stove, cutting board) are kept:

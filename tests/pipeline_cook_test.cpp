@@ -1,0 +1,252 @@
+// cook and kitchen through the pipeline library and the command line: the corpus peanut butter and
+// jelly sandwich checked by hand, a motion the grounding map sends to the human (its effect applied
+// as if done, so the robot's next plan starts from it), a liquid that must be poured, and bad inputs
+// (an unknown goal, a kitchen missing a tree input, a motion the map cannot ground) with their exit
+// codes, messages and an unchanged database.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <fstream>
+
+#include "app/pipeline/cook.h"
+#include "app/pipeline/kitchen_for_tree.h"
+#include "planner/task/environment.h"
+#include "planner/task/motion_library.h"
+#include "planner/task/validator.h"
+#include "planner/task/world.h"
+#include "src/model/error.h"
+#include "src/store/store.h"
+#include "tests/support/commands.h"
+#include "tests/support/corpus.h"
+#include "tests/support/database_dump.h"
+#include "tests/support/project_files.h"
+#include "tests/support/scratch.h"
+
+using namespace foonkb;
+using test::contains;
+using test::quoted;
+using test::run_foonkb;
+
+namespace {
+
+// A cheese-and-water pot: the cheese is grated (the map sends grating to the human) into a bowl, the
+// water poured from its measuring cup into the pot, then the bowl's cheese poured in after it.
+constexpr const char* kCheesePot =
+    "O1\tcheese\t0\nS1\twhole\nO2\tgrater\t1\nS2\tclean\nO3\tbowl\t0\nS3\tempty\n"
+    "M1\tgrate\t0:01\t0:05\n"
+    "O1\tcheese\t0\nS4\tgrated\nS5\tin\t[bowl]\nO3\tbowl\t0\nS6\tcontains\t{cheese}\n//\n"
+    "O4\tmeasuring cup\t1\nS6\tcontains\t{water}\nO5\twater\t0\nS5\tin\t[measuring cup]\nO6\tpot\t0\nS3\tempty\n"
+    "M2\tpour\t0:06\t0:08\n"
+    "O6\tpot\t0\nS6\tcontains\t{water}\nO5\twater\t0\nS5\tin\t[pot]\n//\n"
+    "O3\tbowl\t1\nS6\tcontains\t{cheese}\nO1\tcheese\t0\nS4\tgrated\nS5\tin\t[bowl]\nO6\tpot\t0\nS6\tcontains\t{water}\n"
+    "M2\tpour\t0:09\t0:12\n"
+    "O6\tpot\t0\nS6\tcontains\t{cheese, water}\nO1\tcheese\t0\nS4\tgrated\nS5\tin\t[pot]\n//\n";
+
+const std::vector<std::string> kFullPot = {"contains{cheese, water}"};
+
+// A database in `folder` with the FOON text files imported by the command line, as a user does it.
+std::filesystem::path imported(const std::filesystem::path& folder, const std::vector<std::filesystem::path>& files) {
+  const std::filesystem::path database = folder / "kb.db";
+  std::string arguments = "import";
+  for (const auto& file : files) arguments += " " + quoted(file.string());
+  const test::CommandResult result = run_foonkb(folder, arguments, database.string());
+  INFO(result.output);
+  REQUIRE(result.exit_code == 0);
+  return database;
+}
+
+std::filesystem::path kitchen_for(const std::filesystem::path& database, const std::string& goal,
+                                  const std::vector<std::string>& states, const std::filesystem::path& out) {
+  pipeline::KitchenRequest request;
+  request.dish.goal = goal;
+  request.dish.states = states;
+  request.out = out;
+  pipeline::ProgressLog progress;
+  pipeline::generate_kitchen(request, database, progress);
+  return out;
+}
+
+pipeline::CookReport cook(const std::filesystem::path& database, const std::string& goal,
+                          const std::vector<std::string>& states, const std::filesystem::path& kitchen,
+                          const std::filesystem::path& out) {
+  pipeline::CookRequest request;
+  request.dish.goal = goal;
+  request.dish.states = states;
+  request.environment = kitchen;
+  request.out = out;
+  pipeline::ProgressLog progress;
+  return pipeline::cook(request, database, progress);
+}
+
+std::vector<std::string> motions_of(const pipeline::CookStep& step) {
+  std::vector<std::string> motions;
+  for (const task::PlanStep& action : step.actions) motions.push_back(action.motion);
+  return motions;
+}
+
+bool inside(const task::Region& region, const task::Vector3& position) {
+  for (size_t axis = 0; axis < 2; ++axis)
+    if (std::abs(position[axis] - (*region.center)[axis]) > (*region.size)[axis] / 2 + 1e-9) return false;
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("cook: the corpus peanut butter and jelly sandwich, its 4 units as read from the file") {
+  const auto folder = test::scratch_folder("pipeline_cook/sandwich");
+  const auto recipe = test::corpus_folder() / "0024-peanut_butter_and_jelly.txt";
+  const auto database = imported(folder, {recipe});
+
+  // The kitchen: the tree's leaves (bread, plate, the jar with the peanut butter and the jelly, the
+  // knife), each a thing of its class in the storage region of its kind, inside the region's box.
+  const auto library = task::MotionLibrary::load(task::default_motion_library_path());
+  const task::Environment kitchen = task::Environment::load(kitchen_for(database, "sandwich", {}, folder / "kitchen.json"), library);
+  for (const char* name : {"bread", "plate", "jar", "peanut butter", "jelly", "knife"}) REQUIRE(kitchen.find_object(name));
+  CHECK(kitchen.find_object("bread")->place == "Left storage");
+  CHECK(kitchen.find_object("plate")->place == "Right storage");
+  CHECK(kitchen.find_object("plate")->kind == task::EntityKind::Container);
+  CHECK(kitchen.find_object("knife")->kind == task::EntityKind::Tool);
+  CHECK(kitchen.find_object("knife")->use == "cut");
+  CHECK(kitchen.find_object("peanut butter")->place == "jar");
+  CHECK(kitchen.find_object("peanut butter")->form == task::PhysicalForm::Paste);
+  for (const task::EnvironmentObject& object : kitchen.objects)
+    if (const task::Region* region = kitchen.find_region(object.place)) {
+      INFO(object.name);
+      REQUIRE(object.position);
+      CHECK(inside(*region, *object.position));
+    }
+
+  const pipeline::CookReport report = cook(database, "sandwich", {}, folder / "kitchen.json", folder / "script.json");
+  REQUIRE(report.steps.size() == 4);
+  // 1 (line 1): bread and an empty plate, pick-and-place -> the bread on the plate: the robot. The
+  // plate stands where only the right hand reaches, the bread where only the left does: one of them
+  // goes to the Workspace first, so Pick, Pick, Place, Place (4 actions), the last putting the bread
+  // on the plate.
+  const pipeline::CookStep& place = report.steps[0];
+  CHECK(place.motion == "pick-and-place");
+  CHECK(place.origin == "0024-peanut_butter_and_jelly line 1");
+  REQUIRE(place.by_robot);
+  CHECK(place.robot_motions == std::vector<std::string>{"Place"});
+  const std::vector<std::string> motions = motions_of(place);
+  CHECK(motions.size() == 4);
+  CHECK(std::count(motions.begin(), motions.end(), "Pick") == 2);
+  CHECK(std::count(motions.begin(), motions.end(), "Place") == 2);
+  REQUIRE_FALSE(place.actions.empty());
+  CHECK(*place.actions.back().argument("object") == "bread");
+  CHECK(*place.actions.back().argument("location") == "plate");
+  // The robot's actions hold from the kitchen's start.
+  const task::World world(library, kitchen);
+  CHECK(task::Validator(world).validate(task::Plan{"sandwich", place.actions}).ok());
+
+  // 2 (line 12), 3 (line 27): spread the peanut butter, then the jelly, with the knife: what the
+  // spread changes (the bread "contains" them) is no place, content or attribute of the robot's
+  // kitchen, and the library may lack Spread altogether: a human step either way, with the reason.
+  for (size_t i : {1, 2}) {
+    const pipeline::CookStep& spread = report.steps[i];
+    CHECK(spread.motion == "spread");
+    CHECK_FALSE(spread.by_robot);
+    CHECK(spread.actions.empty());
+    CHECK((contains(spread.reason, "Spread") || contains(spread.reason, "not part of the robot's state")));
+  }
+  CHECK(report.steps[1].origin == "0024-peanut_butter_and_jelly line 12");
+  CHECK(contains(report.steps[1].text, "jar contains{peanut butter}"));
+  CHECK(contains(report.steps[1].text, "knife clean (in motion)"));
+  CHECK(report.steps[2].origin == "0024-peanut_butter_and_jelly line 27");
+  CHECK(contains(report.steps[2].text, "jelly in[jar]"));
+  // 4 (line 43): the bread becomes the sandwich, which is no object of the kitchen: a human step.
+  CHECK(report.steps[3].motion == "pick-and-place");
+  CHECK_FALSE(report.steps[3].by_robot);
+  CHECK(contains(report.steps[3].reason, "sandwich"));
+  CHECK(report.robot_units == 1);
+  CHECK(report.human_units == 3);
+  CHECK(report.actions == 4);
+
+  // The script, both forms, and the merge: one source of kind plan, once.
+  std::ifstream json(report.files.json);
+  const nlohmann::json script = nlohmann::json::parse(json);
+  REQUIRE(script["steps"].size() == 4);
+  CHECK(script["steps"][0]["by"] == "robot");
+  CHECK(script["steps"][0]["actions"].size() == 4);
+  CHECK(script["steps"][1]["by"] == "human");
+  CHECK(contains(script["steps"][1]["foon"].get<std::string>(), "spread"));
+  std::ifstream text_file(report.files.text);
+  const std::string text((std::istreambuf_iterator<char>(text_file)), std::istreambuf_iterator<char>());
+  CHECK(contains(text, "Place | bread | Left hand | plate"));
+  CHECK(contains(text, "human: "));
+  REQUIRE(report.merged);
+  CHECK_FALSE(report.merged->source_was_known);
+  CHECK(report.merged->units_seen == 4 + 3);  // 4 robot actions, 3 human units
+  const auto plans = Store::open(database).recipes();
+  CHECK(std::count_if(plans.begin(), plans.end(), [](const RecipeSummary& stored) { return stored.kind == "plan"; }) == 1);
+  const pipeline::CookReport again = cook(database, "sandwich", {}, folder / "kitchen.json", folder / "script.json");
+  REQUIRE(again.merged);
+  CHECK(again.merged->source_was_known);
+}
+
+TEST_CASE("cook: a motion the map sends to the human is a human step whose effect the robot's next plan starts from; a liquid is poured") {
+  const auto folder = test::scratch_folder("pipeline_cook/cheese_pot");
+  const auto database = imported(folder, {test::write_scratch_file("pipeline_cook/cheese_pot/cheese_pot.txt", kCheesePot)});
+  const auto kitchen_file = kitchen_for(database, "pot", kFullPot, folder / "kitchen.json");
+  const auto library = task::MotionLibrary::load(task::default_motion_library_path());
+  const task::Environment kitchen = task::Environment::load(kitchen_file, library);
+  REQUIRE(kitchen.find_object("water"));
+  CHECK(kitchen.find_object("water")->form == task::PhysicalForm::Liquid);
+  CHECK(kitchen.find_object("water")->place == "measuring cup");
+  CHECK(kitchen.find_object("bowl")->place == "Right storage");  // empty at the start
+
+  const pipeline::CookReport report = cook(database, "pot", kFullPot, kitchen_file, folder / "script.json");
+  REQUIRE(report.steps.size() == 3);
+  // Grating: the map's reason, the FOON unit kept.
+  CHECK(report.steps[0].motion == "grate");
+  CHECK_FALSE(report.steps[0].by_robot);
+  CHECK(contains(report.steps[0].reason, "grater"));
+  CHECK(contains(report.steps[0].text, "cheese grated in[bowl]"));
+  // The water is a liquid: it moves with its measuring cup, poured, never grasped.
+  REQUIRE(report.steps[1].by_robot);
+  const std::vector<std::string> water = motions_of(report.steps[1]);
+  CHECK(std::count(water.begin(), water.end(), "Pour") == 1);
+  for (const task::PlanStep& action : report.steps[1].actions) CHECK(*action.argument("object") != "water");
+  // The bowl holds the cheese only because the human's grating put it there: the robot pours it.
+  REQUIRE(report.steps[2].by_robot);
+  REQUIRE_FALSE(report.steps[2].actions.empty());
+  const task::PlanStep& pour = report.steps[2].actions.back();
+  CHECK(pour.motion == "Pour");
+  CHECK(*pour.argument("object") == "bowl");
+  CHECK(*pour.argument("to") == "pot");
+  // A grasp of the water is refused by the validator, naming the form.
+  const task::World world(library, kitchen);
+  const auto grasp = task::Validator(world).validate(
+      task::Plan{"water", {task::PlanStep{"Pick", {{"object", "water"}, {"hand", "Left hand"}, {"location", "measuring cup"}}}}});
+  REQUIRE_FALSE(grasp.ok());
+  CHECK(contains(grasp.failure->message + task::feedback_text(*grasp.failure), "liquid"));
+}
+
+TEST_CASE("cook: an unknown goal, a kitchen missing a tree input and a motion the map cannot ground fail with their exit codes and change nothing") {
+  const auto folder = test::scratch_folder("pipeline_cook/bad_inputs");
+  const auto levitate = test::write_scratch_file(
+      "pipeline_cook/bad_inputs/levitate.txt",
+      "O1\tcheese\t0\nS1\twhole\nM1\tlevitate\t0:01\t0:02\nO1\tcheese\t0\nS2\ton\t[plate]\n//\n");
+  const auto database = imported(folder, {test::write_scratch_file("pipeline_cook/bad_inputs/cheese_pot.txt", kCheesePot), levitate});
+  const auto kitchen_file = kitchen_for(database, "pot", kFullPot, folder / "kitchen.json");
+  const std::string before = test::database_dump(database);
+  const std::string db = database.string();
+
+  const auto unknown = run_foonkb(folder, "cook --goal 'cheese pott' --state 'contains{cheese}' --env " + quoted(kitchen_file.string()) + " --out a.json", db);
+  CHECK(unknown.exit_code == 3);
+  CHECK(contains(unknown.output, "no object node that satisfies the goal \"cheese pott contains{cheese}\""));
+  CHECK(contains(unknown.output, "closest labels: cheese, pot"));
+
+  const auto lacking = run_foonkb(folder, "cook --goal pot --state 'contains{cheese, water}' --env " + quoted(test::environment_file().string()) + " --out b.json", db);
+  CHECK(lacking.exit_code == 3);
+  CHECK(contains(lacking.output, "the kitchen lacks"));
+  CHECK(contains(lacking.output, "measuring cup contains{water}"));
+
+  const auto ungrounded = run_foonkb(folder, "cook --goal cheese --state 'on[plate]' --env " + quoted(kitchen_file.string()) +
+                                                 " --out c.json", db);
+  CHECK(ungrounded.exit_code == 2);
+  CHECK(contains(ungrounded.output, "no decision for the motion \"levitate\""));
+  CHECK(contains(ungrounded.output, levitate.string() + ":1:"));
+
+  CHECK(test::database_dump(database) == before);
+  for (const char* written : {"a.json", "b.json", "c.json", "c.txt"}) CHECK_FALSE(std::filesystem::exists(folder / written));
+}
