@@ -40,6 +40,7 @@ void add_kitchen_command(CLI::App& app, const GlobalOptions& global) {
                                                 "(default data/environments/dual_ur3e.json)");
   command->add_option("--library", request->library, "motion library JSON (default data/motion_library.json)");
   command->add_option("--grounding", request->grounding, "grounding map JSON (default data/grounding.json)");
+  command->add_option("--robot", request->robot, "robot JSON: where the arms stand (default data/robot/dual_ur3e.json)");
   command->add_option("--classes", request->classes, "object class table (default data/object_geometry.json)");
   command->callback([request, &global] { run(*request, global); });
 }

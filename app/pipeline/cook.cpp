@@ -11,6 +11,7 @@
 #include "planner/task/grounding.h"
 #include "planner/task/motion_library.h"
 #include "planner/task/robot_foon.h"
+#include "planner/task/stored_plan.h"
 #include "planner/task/validator.h"
 #include "planner/task/world.h"
 #include "src/graph/state_syntax.h"
@@ -83,6 +84,7 @@ class Cook {
   std::optional<UniverseView> view_;
   std::optional<Store> reader_;                      // for the units' origins
   std::map<std::string, std::string> recipe_files_;  // source name -> path
+  task::Environment initial_kitchen_;                // as the file has it
   task::Environment kitchen_;                        // as it stands now
   std::string kitchen_file_;
   std::vector<std::unique_ptr<Segment>> segments_;   // stable: each World points at its kitchen
@@ -386,21 +388,31 @@ Recipe Cook::script_recipe() {
   }
   for (size_t i = 0; i < recipe.units.size(); ++i) recipe.units[i].span.position = static_cast<int>(i);
 
+  // The stored plan (foonkb plans, plan --recipe, motion --recipe): the robot's actions in order,
+  // and the targets when one segment holds them all.
+  task::StoredPlan stored;
+  stored.recipe = report_.recipe;
+  stored.kitchen = task::kitchen_name(initial_kitchen_);
+  stored.kitchen_file = kitchen_file_;
+  stored.kitchen_hash = task::kitchen_hash(initial_kitchen_);
+  stored.planner = planner_->name();
+  stored.time = provenance.time;
+  stored.steps = report_.actions;
+  if (segments_.size() == 1) stored.targets = segments_.front()->targets.to_json();
+  task::Plan actions{report_.recipe, {}};
+  for (const CookStep& step : report_.steps) actions.steps.insert(actions.steps.end(), step.actions.begin(), step.actions.end());
+  stored.plan = nlohmann::json::parse(task::plan_to_json(actions, *library_));
   ordered_json details;
-  details["recipe"] = report_.recipe;
   details["goal"] = object_text(dish_goal(request_.dish).node);
-  details["kitchen"] = kitchen_file_;
-  details["planner"] = planner_->name();
+  task::write_stored_plan(details, stored);
   details["units"] = ordered_json::array();
   for (const CookStep& step : report_.steps) details["units"].push_back(step.unit_id);
   details["robot_units"] = report_.robot_units;
   details["human_units"] = report_.human_units;
-  details["steps"] = report_.actions;
-  details["time"] = provenance.time;
   recipe.source.kind = "plan";
   recipe.source.name = report_.recipe;
   recipe.source.path = request_.out.string();
-  recipe.source.content_hash = content_hash(report_.recipe + "\n" + script_text());
+  recipe.source.content_hash = content_hash(report_.recipe + "\n" + stored.kitchen_hash + "\n" + script_text());
   recipe.source.details_json = details.dump();
   return recipe;
 }
@@ -410,7 +422,8 @@ CookReport Cook::run() {
   library_.emplace(task::MotionLibrary::load(request_.library.empty() ? task::default_motion_library_path() : request_.library));
   grounding_.emplace(task::GroundingMap::load(
       request_.grounding.empty() ? task::default_grounding_path() : request_.grounding, *library_));
-  kitchen_ = task::Environment::load(request_.environment, *library_);
+  initial_kitchen_ = task::Environment::load(request_.environment, *library_);
+  kitchen_ = initial_kitchen_;
   kitchen_file_ = request_.environment.string();
   report_.recipe = "cook " + normalize_label(request_.dish.goal) + " in " + (kitchen_.name.empty() ? kitchen_file_ : kitchen_.name);
   report_.files = PlanFiles::beside(request_.out);

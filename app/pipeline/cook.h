@@ -14,10 +14,11 @@
 //    so the robot's next plan starts from there;
 // 5. the script (robot actions and human steps in the tree's order) is written as JSON and text, and
 //    merged into the universe in one transaction as one source of kind "plan": the robot's actions as
-//    robot-level units, the human steps as the FOON units they are, the realised units' ids in the
-//    source's details.
-// Motion planning is not part of cook: a robot segment starts where a human step left the kitchen,
-// which a plan file cannot say; the script names every robot action for `foonkb motion`.
+//    robot-level units, the human steps as the FOON units they are. The source's details keep the
+//    realised units' ids and the stored plan (task::StoredPlan: kitchen, planner, the robot's actions
+//    in order, and the targets when one robot segment holds them all), so `foonkb plans` lists it.
+// Motion planning is not part of cook: `foonkb motion --recipe NAME` moves the stored robot actions,
+// which hold from the kitchen's start as long as no human step before them changed what they touch.
 #pragma once
 
 #include <filesystem>

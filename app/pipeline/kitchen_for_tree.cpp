@@ -9,6 +9,7 @@
 #include "planner/task/physical_form.h"
 #include "src/model/error.h"
 #include "src/model/identity.h"
+#include "src/model/input_file.h"
 
 namespace foonkb::pipeline {
 namespace {
@@ -18,6 +19,9 @@ using task::Vector3;
 
 constexpr double kGap = 0.01;   // between footprints, and the scan step
 constexpr double kEpsilon = 1e-9;
+// A UR3e grasps from above between these distances of its base, in the table's plane: nearer, the
+// wrist folds into the shoulder; farther, the arm (0.5 m) is stretched out.
+constexpr double kNearestReach = 0.25, kFarthestReach = 0.45;
 
 struct Rectangle {
   double x0, y0, x1, y1;
@@ -65,9 +69,20 @@ RegionRoles region_roles(const task::Environment& base) {
   return roles;
 }
 
-// The first free spot for `object` in `region` (scanned from the robot-side, left corner), or none.
+
+// Is the spot within the reach band of an arm whose hand works in the region?
+bool within_reach(const Vector3& position, const std::vector<const ArmBase*>& arms) {
+  for (const ArmBase* arm : arms) {
+    const double distance = std::hypot(position[0] - arm->x, position[1] - arm->y);
+    if (distance >= kNearestReach && distance <= kFarthestReach) return true;
+  }
+  return arms.empty();
+}
+
+// The first free spot for `object` in `region` within reach (scanned from the robot-side, left
+// corner), or none.
 std::optional<Vector3> free_spot(const task::Region& region, const task::Geometry& geometry,
-                                 const std::vector<Rectangle>& taken) {
+                                 const std::vector<Rectangle>& taken, const std::vector<const ArmBase*>& arms) {
   if (!region.center || !region.size) return std::nullopt;
   const Vector3& center = *region.center;
   const Vector3& size = *region.size;
@@ -77,7 +92,7 @@ std::optional<Vector3> free_spot(const task::Region& region, const task::Geometr
     for (double x = center[0] - size[0] / 2 + width / 2; x + width / 2 <= center[0] + size[0] / 2 + kEpsilon; x += kGap) {
       const Vector3 position{std::round(x * 1000) / 1000, std::round(y * 1000) / 1000, top};
       const Rectangle spot = rectangle_at(position, geometry);
-      if (std::none_of(taken.begin(), taken.end(), [&](const Rectangle& other) { return spot.overlaps(other); }))
+      if (within_reach(position, arms) && std::none_of(taken.begin(), taken.end(), [&](const Rectangle& other) { return spot.overlaps(other); }))
         return position;
     }
   return std::nullopt;
@@ -126,11 +141,26 @@ std::vector<Leaf> leaves_of(const Universe& universe, const TaskTree& tree, cons
 
 }  // namespace
 
+std::vector<ArmBase> arm_bases(const std::filesystem::path& robot_file) {
+  const nlohmann::json robot = read_json_file(robot_file, "robot file");
+  std::vector<ArmBase> bases;
+  const nlohmann::json arms = robot.value("arms", nlohmann::json::array());
+  for (size_t i = 0; i < arms.size(); ++i) {
+    const nlohmann::json& position = arms[i].at("base").at("position");
+    if (!arms[i].contains("hand") || !position.is_array() || position.size() < 2)
+      throw Error(ErrorKind::BadInput, "an arm needs a hand and a base position", {robot_file.string(), 0, "/arms/" + std::to_string(i)});
+    bases.push_back({arms[i]["hand"].get<std::string>(), position[0].get<double>(), position[1].get<double>()});
+  }
+  return bases;
+}
+
 std::filesystem::path default_base_environment_path() { return task::default_data_file("environments/dual_ur3e.json"); }
+std::filesystem::path default_robot_path() { return task::default_data_file("robot/dual_ur3e.json"); }
 
 GeneratedKitchen kitchen_for_tree(const Universe& universe, const TaskTree& tree, const task::Environment& base,
                                   const task::MotionLibrary& library, const task::GroundingMap& grounding,
-                                  const task::ObjectClassTable& classes, const std::string& name) {
+                                  const task::ObjectClassTable& classes, const std::vector<ArmBase>& bases,
+                                  const std::string& name) {
   GeneratedKitchen result;
   task::Environment& kitchen = result.environment;
   kitchen.name = name;
@@ -227,7 +257,14 @@ GeneratedKitchen kitchen_for_tree(const Universe& universe, const TaskTree& tree
     task::EnvironmentObject& object = kitchen.objects[i];
     const task::Region* region = base.find_region(object.place);
     if (!region) continue;  // inside a container
-    object.position = free_spot(*region, object.geometry, taken);
+    std::vector<const ArmBase*> arms;
+    for (const ArmBase& arm : bases)
+      if (const task::Hand* hand = kitchen.find_hand(arm.hand);
+          hand && (!hand->reaches || std::any_of(hand->reaches->begin(), hand->reaches->end(), [&](const std::string& name) {
+                     return normalize_label(name) == normalize_label(region->name);
+                   })))
+        arms.push_back(&arm);
+    object.position = free_spot(*region, object.geometry, taken, arms);
     if (object.position) taken.push_back(rectangle_at(*object.position, object.geometry));
     else result.notes.push_back(object.name + " has no free spot on " + region->name + ": its default slot");
   }
@@ -256,6 +293,7 @@ KitchenReport generate_kitchen(const KitchenRequest& request, const std::filesys
   progress.done("task tree: " + std::to_string(report.tree.units.size()) + " units, " +
                 std::to_string(report.tree.from_kitchen.size()) + " object nodes from the kitchen");
   report.kitchen = kitchen_for_tree(view.universe(), report.tree, base, library, grounding, classes,
+                                    arm_bases(request.robot.empty() ? default_robot_path() : request.robot),
                                     normalize_label(request.dish.goal) + " kitchen");
   report.kitchen.environment.file = request.out.string();
   for (const std::string& note : report.kitchen.notes) progress.done("note: " + note);

@@ -13,8 +13,9 @@
 // - status values come from the grounded states; a leaf already cut is laid out as one graspable
 //   portion (status none), since the library picks only whole things;
 // - positions: the first free spot of the region, scanned in centimetre steps, with a centimetre
-//   between footprints, inside the region's box (so inside what its hands reach); an object that
-//   finds none keeps no position (a default slot, for the task planner) and a note says so.
+//   between footprints, inside the region's box and 0.25-0.45 m from the base of an arm whose hand
+//   works in the region (the arms' bases from the robot file); an object that finds none keeps no
+//   position (a default slot, for the task planner) and a note says so.
 // The result is checked by loading it as an Environment.
 #pragma once
 
@@ -37,6 +38,13 @@ struct KitchenRequest {
   std::filesystem::path library;    // empty: default_motion_library_path()
   std::filesystem::path grounding;  // empty: default_grounding_path()
   std::filesystem::path classes;    // the object class table; empty: default_object_geometry_path()
+  std::filesystem::path robot;      // where the arms stand; empty: data/robot/dual_ur3e.json
+};
+
+// Where an arm stands on the table (the robot file's arms[].base.position) and the hand it ends in.
+struct ArmBase {
+  std::string hand;
+  double x = 0, y = 0;
 };
 
 struct GeneratedKitchen {
@@ -52,13 +60,19 @@ struct KitchenReport {
 // The kitchen for `tree`'s leaf objects, from `base`'s regions, hands and fixtures; checked.
 GeneratedKitchen kitchen_for_tree(const Universe& universe, const TaskTree& tree, const task::Environment& base,
                                   const task::MotionLibrary& library, const task::GroundingMap& grounding,
-                                  const task::ObjectClassTable& classes, const std::string& name);
+                                  const task::ObjectClassTable& classes, const std::vector<ArmBase>& bases,
+                                  const std::string& name);
+
+// The arms of a robot file (data/robot/*.json). Throws Error(BadInput) naming the file for an arm
+// without a hand or a base position.
+std::vector<ArmBase> arm_bases(const std::filesystem::path& robot_file);
 
 // Retrieves the tree, lays out its kitchen and writes it to request.out. Throws Error: NotFound for
 // a missing database, a goal the universe lacks or no tree, BadInput for malformed data files.
 KitchenReport generate_kitchen(const KitchenRequest& request, const std::filesystem::path& database, Progress& progress);
 
-// data/environments/dual_ur3e.json, found like the other data files.
+// data/environments/dual_ur3e.json and data/robot/dual_ur3e.json, found like the other data files.
 std::filesystem::path default_base_environment_path();
+std::filesystem::path default_robot_path();
 
 }  // namespace foonkb::pipeline
