@@ -183,7 +183,7 @@ TEST_CASE("cook: the corpus peanut butter and jelly sandwich, its 4 units as rea
   CHECK(again.merged->source_was_known);
 }
 
-TEST_CASE("cook: a motion the map sends to the human is a human step whose effect the robot's next plan starts from; a liquid is poured") {
+TEST_CASE("cook: a motion the map sends to the human is a human step whose effect the robot's next plan starts from, and a liquid is poured") {
   const auto folder = test::scratch_folder("pipeline_cook/cheese_pot");
   const auto database = imported(folder, {test::write_scratch_file("pipeline_cook/cheese_pot/cheese_pot.txt", kCheesePot)});
   const auto kitchen_file = kitchen_for(database, "pot", kFullPot, folder / "kitchen.json");
