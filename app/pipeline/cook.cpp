@@ -436,7 +436,7 @@ CookReport Cook::run() {
   std::set<std::string> kitchen_names;
   for (const task::EnvironmentObject& object : kitchen_.objects) kitchen_names.insert(grounding_->canonical_object(object.name));
   std::vector<ObjectNode> items;
-  for (size_t object : foon_recipe_starts(universe))
+  for (size_t object : foon_recipe_starts(universe, resolve_goal(graph, dish_goal(request_.dish))))
     if (kitchen_names.count(grounding_->canonical_object(universe.objects[object].label))) items.push_back(universe.objects[object]);
   const AvailableObjects kitchen(graph, items);
   progress_.update("retrieving the task tree");

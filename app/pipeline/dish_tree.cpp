@@ -37,7 +37,7 @@ UniverseView UniverseView::read(const std::filesystem::path& database) {
   return view;
 }
 
-std::vector<size_t> foon_recipe_starts(const Universe& universe) {
+std::vector<size_t> foon_recipe_starts(const Universe& universe, const std::vector<size_t>& goals) {
   std::vector<char> start(universe.objects.size(), 0);
   for (const UniverseRecipe& recipe : universe.recipes) {
     if (recipe.kind == "plan" || recipe.kind == "video") continue;
@@ -50,7 +50,7 @@ std::vector<size_t> foon_recipe_starts(const Universe& universe) {
   }
   std::vector<size_t> starts;
   for (size_t object = 0; object < start.size(); ++object)
-    if (start[object]) starts.push_back(object);
+    if (start[object] && !std::binary_search(goals.begin(), goals.end(), object)) starts.push_back(object);
   return starts;
 }
 

@@ -42,7 +42,8 @@ Goal dish_goal(const DishQuery& query);
 // What the recipes start from, as AvailableObjects::recipe_starts, over the recipes of FOON sources
 // only: a plan's or a video's robot-level units start from a robot's kitchen (hands, regions), and
 // a merged cook script would otherwise hand its own intermediate nodes to the next retrieval.
-std::vector<size_t> foon_recipe_starts(const Universe& universe);
+// `goals` (ascending) are left out: a dish that another recipe starts from is still to be cooked.
+std::vector<size_t> foon_recipe_starts(const Universe& universe, const std::vector<size_t>& goals);
 
 // The object nodes satisfying the goal, ascending. Error(NotFound) when there is none, naming up to
 // five labels of the universe closest to the goal's.

@@ -288,7 +288,8 @@ KitchenReport generate_kitchen(const KitchenRequest& request, const std::filesys
   progress.update("retrieving the task tree");
   KitchenReport report;
   std::vector<ObjectNode> starts;
-  for (size_t object : foon_recipe_starts(view.universe())) starts.push_back(view.universe().objects[object]);
+  const std::vector<size_t> goals = resolve_goal(view.graph(), dish_goal(request.dish));
+  for (size_t object : foon_recipe_starts(view.universe(), goals)) starts.push_back(view.universe().objects[object]);
   report.tree = retrieve_dish_tree(view.graph(), AvailableObjects(view.graph(), starts), request.dish);
   progress.done("task tree: " + std::to_string(report.tree.units.size()) + " units, " +
                 std::to_string(report.tree.from_kitchen.size()) + " object nodes from the kitchen");
