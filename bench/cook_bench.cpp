@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
   CLI::App app{"cook every tagged final dish of the corpus in its generated kitchen"};
   std::string corpus = std::getenv("FOON_CORPUS_DIR") ? std::getenv("FOON_CORPUS_DIR") : "";
   std::string work = (std::filesystem::temp_directory_path() / "cook_bench").string();
-  size_t max_expansions = task::PlannerSettings{}.max_expansions;
+  size_t max_expansions = pipeline::CookRequest{}.planner_settings.offline.max_expansions;
   bool quiet = false;
   app.add_option("--corpus", corpus, "FOON corpus folder (default $FOON_CORPUS_DIR)");
   app.add_option("--work", work, "scratch folder for the database, kitchens and scripts");

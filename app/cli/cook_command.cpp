@@ -55,7 +55,8 @@ void add_cook_command(CLI::App& app, const GlobalOptions& global) {
       ->check(CLI::IsMember({2, 3}))
       ->capture_default_str();
   command->add_option("--planner", request.planner, "offline (default) or llm");
-  command->add_option("--max-expansions", request.planner_settings.offline.max_expansions, "offline search limit in states");
+  command->add_option("--max-expansions", request.planner_settings.offline.max_expansions, "offline search limit in states, per batch of robot units")
+      ->capture_default_str();
   command->add_option("--library", request.library, "motion library JSON (default data/motion_library.json)");
   command->add_option("--grounding", request.grounding, "grounding map JSON (default data/grounding.json)");
   command->add_flag("--no-merge", options->no_merge, "do not merge the script into the knowledge base");

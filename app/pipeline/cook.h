@@ -42,7 +42,13 @@ struct CookRequest {
   std::filesystem::path library;      // empty: default_motion_library_path()
   std::filesystem::path grounding;    // empty: default_grounding_path()
   std::string planner = "offline";    // a name of task_planner_names()
-  TaskPlannerSettings planner_settings;
+  // A unit the robot cannot reach must not hold the dish up for a million states: the offline search
+  // stops at 20,000 a batch (the corpus's plans need far fewer), and the unit becomes a human step.
+  TaskPlannerSettings planner_settings = [] {
+    TaskPlannerSettings settings;
+    settings.offline.max_expansions = 20'000;
+    return settings;
+  }();
   bool merge = true;                  // false: write the files, leave the knowledge base alone
 };
 
