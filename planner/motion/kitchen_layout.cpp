@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "planner/motion/arm.h"
 #include "planner/motion/region_grid.h"
 #include "src/model/error.h"
 
@@ -11,6 +12,7 @@ namespace {
 
 // Contents rest this far above a container's bottom face, inside it.
 constexpr double kContainerFloor = 0.005;
+constexpr double kPi = 3.14159265358979323846;
 // Footprints of fixed bodies are kept this far apart.
 constexpr double kSlotMargin = 0.01;
 
@@ -158,11 +160,16 @@ KitchenLayout KitchenLayout::from_environment(const task::Environment& environme
       }
     }
   }
-  // Objects in a hand hang centred below its TCP.
-  for (auto& object : kitchen.objects) {
-    for (const ArmModel& arm : robot.arms)
-      if (object.place == arm.hand && object.has_geometry) object.tool_to_object.translation() = Eigen::Vector3d(0, 0, object.shape.height() / 2);
-  }
+  // Objects in a hand hang upright and centred below its TCP (which points down, as in a top grasp),
+  // the arm at home, so a held thing is put down or poured as one the arm picked up.
+  for (const ArmModel& arm : robot.arms)
+    for (auto& object : kitchen.objects) {
+      if (object.place != arm.hand || !object.has_geometry) continue;
+      object.tool_to_object = Eigen::Isometry3d::Identity();
+      object.tool_to_object.linear() = Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()).toRotationMatrix();
+      object.tool_to_object.translation() = Eigen::Vector3d(0, 0, object.shape.height() / 2);
+      kitchen.move(object.name, Arm(arm).tool_pose(arm.home) * object.tool_to_object);
+    }
   return kitchen;
 }
 

@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "planner/motion/place_spots.h"
 #include "planner/motion/region_grid.h"
 
 namespace foonkb::motion {
@@ -66,11 +67,7 @@ PlacementResult PlacementSearch::find(const task::Plan& plan) const {
       bool reachable = true;
       double distance = 0;
       for (int a : arms) {
-        Arm arm(robot.arms[a]);
-        bool any = false;
-        for (const LineTarget& target : grasp_targets(moved, robot.arms[a].base.translation(), MotionPoseSettings{}))
-          any = any || (!arm.inverse(target.start, robot.arms[a].home).empty() && !arm.inverse(target.end, robot.arms[a].home).empty());
-        reachable = reachable && any;
+        reachable = reachable && reaches(robot, a, moved, moved.bottom(), false);
         distance += (centre - robot.arms[a].base.translation().head<2>()).norm();
       }
       if (reachable) ranked.push_back({distance, Eigen::Vector3d(centre.x(), centre.y(), object.bottom().z())});
@@ -86,13 +83,18 @@ PlacementResult PlacementSearch::find(const task::Plan& plan) const {
   };
   // Objects the failed step may be blamed on, in this order: the one it handles, the location of its
   // manipulation (where a grasped object stands, a pour's receiver, a release's or cut's support),
-  // the bodies the failure names as touching. Only objects standing on a region can move.
+  // the bodies the failure names as touching, and, when the location is a region (a release finding
+  // no free spot there), the objects that stand on it. Only objects standing on a region can move.
   auto blamed = [&](const KitchenLayout& kitchen, const StepMotion& failed) {
     std::vector<std::string> names{failed.object};
     const task::PlanStep& step = plan.steps[static_cast<std::size_t>(failed.step)];
+    const std::string* location = nullptr;
     if (const task::Motion* motion = planner_.library().find_motion(step.motion))
-      if (const std::string* location = role_value(*motion, step, motion->manipulation.location)) names.push_back(*location);
+      if ((location = role_value(*motion, step, motion->manipulation.location))) names.push_back(*location);
     if (failed.contact) names.insert(names.end(), {failed.contact->first, failed.contact->second});
+    if (location && kitchen.find_region(*location))
+      for (const KitchenObject& object : kitchen.objects)
+        if (object.place == *location) names.push_back(object.name);
     std::vector<std::string> result;
     for (const std::string& name : names)
       if (movable(kitchen, name) && std::find(result.begin(), result.end(), name) == result.end()) result.push_back(name);

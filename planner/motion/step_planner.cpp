@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "planner/motion/region_grid.h"
+#include "planner/motion/place_spots.h"
 #include "src/model/error.h"
 
 namespace foonkb::motion {
@@ -54,43 +54,6 @@ std::string where(const KitchenObject& object, const Eigen::Vector3d& base) {
 void set_allowed(CollisionScene& scene, const AllowedContacts& allowed) {
   scene.clear_allowed_contacts();
   for (const auto& [a, b] : allowed) scene.allow_contact(a, b);
-}
-
-// Bottom centres on a region for a placed object: its spot before the plan when that is in the
-// region, then free spots of the region grid (`spacing` apart) within reach of the placing arm
-// (`base`): first those that more arms reach (a thing put down on a shared region is usually handed
-// over), then nearest `base`.
-std::vector<Eigen::Vector3d> region_spots(const KitchenLayout& kitchen, const KitchenLayout& initial, const KitchenRegion& region,
-                                          const KitchenObject& held, const Eigen::Vector3d& base,
-                                          const std::vector<Eigen::Vector3d>& all_bases, double spacing) {
-  constexpr double kNearest = 0.2, kFarthest = 0.45;  // comfortable placing distances from an arm's base
-  auto within_reach = [&](const Eigen::Vector2d& centre, const Eigen::Vector3d& arm_base) {
-    const double distance = (centre - arm_base.head<2>()).norm();
-    return distance >= kNearest && distance <= kFarthest;
-  };
-  const double z = region.center.z() + region.size.z() / 2;
-  auto free = [&](const Eigen::Vector2d& centre) { return kitchen.footprint_free(held, centre); };
-  std::vector<Eigen::Vector3d> spots;
-  const KitchenObject* before = initial.find(held.name);
-  if (before && before->place == region.name && free(before->bottom().head<2>()))
-    spots.push_back(before->bottom());
-  struct Candidate {
-    long arms_reaching = 0;
-    double distance = 0;
-    Eigen::Vector3d bottom;
-  };
-  std::vector<Candidate> grid;
-  for (const Eigen::Vector2d& centre : region_grid(region, half_footprint(held.shape, held.pose), spacing)) {
-    if (!within_reach(centre, base) || !free(centre)) continue;
-    const long arms = std::count_if(all_bases.begin(), all_bases.end(),
-                                    [&](const Eigen::Vector3d& other) { return within_reach(centre, other); });
-    grid.push_back({arms, (centre - base.head<2>()).norm(), Eigen::Vector3d(centre.x(), centre.y(), z)});
-  }
-  std::stable_sort(grid.begin(), grid.end(), [](const Candidate& a, const Candidate& b) {
-    return a.arms_reaching != b.arms_reaching ? a.arms_reaching > b.arms_reaching : a.distance < b.distance;
-  });
-  for (std::size_t i = 0; i < grid.size() && spots.size() < 6; ++i) spots.push_back(grid[i].bottom);
-  return spots;
 }
 
 class StepAttempt {
@@ -304,9 +267,14 @@ StepMotion StepPlanner::plan(const task::Motion& library_motion, const task::Pla
       if (const KitchenRegion* region = kitchen.find_region(location)) {
         if (!region->has_geometry)
           throw Error(ErrorKind::BadInput, "region \"" + location + "\" has no geometry (center, size)", Location{kitchen.file, 0, "/regions"});
-        std::vector<Eigen::Vector3d> bases;
-        for (const auto& arm : robot_.arms) bases.push_back(arm.base.translation());
-        bottoms = region_spots(kitchen, initial, *region, object, attempt.base(), bases, settings_.place_spot_spacing);
+        PlaceSpotSettings spots;
+        spots.spacing = settings_.place_spot_spacing;
+        bottoms = place_spots(kitchen, initial, *region, object, robot_, motion.arm, spots, poses);
+        if (bottoms.empty()) {
+          motion.failure = "no free spot within reach for " + object.name + " on " + region->name + " (" + motion.hand + ")";
+          motion.planning_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+          return motion;
+        }
       } else {
         const KitchenObject& support = kitchen.solid(location);
         Eigen::Vector3d spot = support.pose.translation();

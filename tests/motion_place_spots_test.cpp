@@ -1,0 +1,143 @@
+// Putting things down on a region: a held thing gets a free spot there that its arm reaches. The
+// handover case: the right hand starts out holding the frying pan, the offline plan puts it down on
+// the Workspace first, and every step of the plan gets a motion; with no room on the Workspace the
+// step fails naming that. A region crowded so that its first grid spots are taken gives a spot that
+// is free and reachable, the same one every time.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <string>
+
+#include "planner/motion/arm.h"
+#include "planner/motion/motion_planner.h"
+#include "planner/motion/place_spots.h"
+#include "src/model/input_file.h"
+#include "planner/task/offline_planner.h"
+#include "tests/support/project_files.h"
+#include "tests/support/scratch.h"
+
+using namespace foonkb;
+using namespace foonkb::motion;
+using nlohmann::json;
+
+namespace {
+
+json& object_named(json& environment, const std::string& name) {
+  json& objects = environment["objects"];
+  auto found = std::find_if(objects.begin(), objects.end(), [&](const json& object) { return object["name"] == name; });
+  INFO("object " << name);
+  REQUIRE(found != objects.end());
+  return *found;
+}
+
+// The shipped kitchen with the frying pan in the right hand from the start; `stove` the stove's
+// position on the Workspace.
+std::string kitchen_with_pan_in_hand(const std::string& name, const std::vector<double>& stove) {
+  json environment = read_json_file(test::environment_file());
+  json& pan = object_named(environment, "frying pan");
+  pan["place"] = "Right hand";
+  pan.erase("position");
+  for (json& hand : environment["hands"])
+    if (hand["name"] == "Right hand") hand["holding"] = "frying pan";
+  object_named(environment, "stove")["position"] = {stove[0], stove[1], 0.01};
+  return test::write_scratch_file("motion/" + name, environment.dump(1)).string();
+}
+
+struct Handover {
+  task::MotionLibrary library = task::MotionLibrary::load(test::motion_library_file());
+  RobotModel robot = load_robot_model(default_robot_model_path());
+  task::Environment environment;
+  task::Plan plan;
+  explicit Handover(const std::string& file) : environment(task::Environment::load(file, library)) {
+    const task::World world(library, environment);
+    const task::PlanResult planned =
+        task::OfflinePlanner(world, task::Targets::load(test::targets_file("onion_salad"), library)).plan();
+    INFO(planned.reason);
+    REQUIRE(planned.solved());
+    plan = planned.plan;
+  }
+  // Index of the first step that handles the frying pan.
+  std::size_t first_pan_step() const {
+    for (std::size_t i = 0; i < plan.steps.size(); ++i)
+      for (const auto& [field, value] : plan.steps[i].arguments)
+        if (value == "frying pan") return i;
+    FAIL("no step handles the frying pan");
+    return 0;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("the right hand holding the frying pan puts it down on a free spot of the Workspace, and every step gets a motion") {
+  // The stove at the Workspace's left, so that the pan has room beside the cutting board.
+  Handover handover(kitchen_with_pan_in_hand("pan_in_hand_kitchen.json", {-0.16, 0.47}));
+  const task::PlanStep& put_down = handover.plan.steps[handover.first_pan_step()];
+  CHECK(put_down.motion == "Place");
+  CHECK(*put_down.argument("hand") == "Right hand");
+  CHECK(*put_down.argument("location") == "Workspace");
+
+  const MotionPlanner planner(handover.robot, handover.library, handover.environment, StepPlannerSettings{});
+  const PlanMotions motions = planner.plan(handover.plan);
+  REQUIRE(motions.steps.size() == handover.plan.steps.size());
+  for (const StepMotion& step : motions.steps) {
+    INFO("step " << step.step + 1 << " " << step.name << ": " << step.failure);
+    CHECK(step.solved);
+  }
+  CHECK(motions.solved());
+}
+
+TEST_CASE("with no room for the held frying pan on the Workspace, the put-down fails naming the missing spot") {
+  Handover handover(kitchen_with_pan_in_hand("pan_in_hand_full_workspace.json", {0.0, 0.43}));
+  const MotionPlanner planner(handover.robot, handover.library, handover.environment, StepPlannerSettings{});
+  const PlanMotions motions = planner.plan(handover.plan);
+  REQUIRE(!motions.solved());
+  const StepMotion& failed = motions.steps.back();
+  CHECK(static_cast<std::size_t>(failed.step) == handover.first_pan_step());
+  CHECK(failed.failure == "no free spot within reach for frying pan on Workspace (Right hand)");
+}
+
+TEST_CASE("a region whose first grid spots are taken gives the held thing a free spot its arm reaches") {
+  const task::MotionLibrary library = task::MotionLibrary::load(test::motion_library_file());
+  const RobotModel robot = load_robot_model(default_robot_model_path());
+  const task::Environment environment =
+      task::Environment::load(kitchen_with_pan_in_hand("pan_in_hand_crowded.json", {-0.16, 0.47}), library);
+  KitchenLayout kitchen = KitchenLayout::from_environment(environment, robot);
+  const int right = robot.arm_for_hand("Right hand");
+  const KitchenObject pan = *kitchen.find("frying pan");  // a copy: crates are added to the kitchen
+  const KitchenRegion workspace = *kitchen.find_region("Workspace");
+
+  // Crates on the spots the empty-handed search gives first, so that its best spots are taken.
+  const PlaceSpotSettings settings;
+  const std::vector<Eigen::Vector3d> first = place_spots(kitchen, kitchen, workspace, pan, robot, right, settings);
+  REQUIRE(first.size() >= 3);
+  int crates = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    KitchenObject crate;
+    crate.name = "crate " + std::to_string(i);
+    crate.kind = task::EntityKind::Container;
+    crate.shape = Shape::box(Eigen::Vector3d(0.1, 0.1, 0.05));
+    crate.has_geometry = true;
+    crate.place = "Workspace";
+    crate.pose.translation() = first[i] + Eigen::Vector3d(0, 0, 0.025);
+    if (!kitchen.footprint_free(crate, first[i].head<2>())) continue;
+    kitchen.objects.push_back(crate);
+    ++crates;
+  }
+  REQUIRE(crates >= 1);
+  CHECK(!kitchen.footprint_free(pan, first.front().head<2>()));  // the best spot is taken
+
+  const std::vector<Eigen::Vector3d> spots = place_spots(kitchen, kitchen, workspace, pan, robot, right, settings);
+  REQUIRE(!spots.empty());
+  CHECK(spots == place_spots(kitchen, kitchen, workspace, pan, robot, right, settings));  // deterministic
+  CHECK(spots.front() != first.front());
+  const Arm arm(robot.arms[right]);
+  for (const Eigen::Vector3d& spot : spots) {
+    INFO("spot " << spot.transpose());
+    CHECK(kitchen.footprint_free(pan, spot.head<2>()));
+    CHECK(std::abs(spot.z() - (workspace.center.z() + workspace.size.z() / 2)) < 1e-12);
+    // Some top-down place pose there, and the approach above it, has an inverse-kinematics solution.
+    const std::vector<LineTarget> targets = place_targets(pan, {spot}, MotionPoseSettings{});
+    CHECK(std::any_of(targets.begin(), targets.end(), [&](const LineTarget& target) {
+      return !arm.inverse(target.start, robot.arms[right].home).empty() && !arm.inverse(target.end, robot.arms[right].home).empty();
+    }));
+  }
+}
