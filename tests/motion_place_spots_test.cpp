@@ -2,13 +2,15 @@
 // handover case: the right hand starts out holding the frying pan, the offline plan puts it down on
 // the Workspace first, and every step of the plan gets a motion; with no room on the Workspace the
 // step fails naming that. A region crowded so that its first grid spots are taken gives a spot that
-// is free and reachable, the same one every time.
+// is free and reachable, the same one every time. The placement search makes room on a region where
+// a held thing finds none by moving the things that stand there.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <string>
 
 #include "planner/motion/arm.h"
 #include "planner/motion/motion_planner.h"
+#include "planner/motion/placement_search.h"
 #include "planner/motion/place_spots.h"
 #include "src/model/input_file.h"
 #include "planner/task/offline_planner.h"
@@ -47,10 +49,10 @@ struct Handover {
   RobotModel robot = load_robot_model(default_robot_model_path());
   task::Environment environment;
   task::Plan plan;
-  explicit Handover(const std::string& file) : environment(task::Environment::load(file, library)) {
+  Handover(const std::string& file, const std::string& recipe) : environment(task::Environment::load(file, library)) {
     const task::World world(library, environment);
     const task::PlanResult planned =
-        task::OfflinePlanner(world, task::Targets::load(test::targets_file("onion_salad"), library)).plan();
+        task::OfflinePlanner(world, task::Targets::load(test::targets_file(recipe), library)).plan();
     INFO(planned.reason);
     REQUIRE(planned.solved());
     plan = planned.plan;
@@ -69,7 +71,7 @@ struct Handover {
 
 TEST_CASE("the right hand holding the frying pan puts it down on a free spot of the Workspace, and every step gets a motion") {
   // The stove at the Workspace's left, so that the pan has room beside the cutting board.
-  Handover handover(kitchen_with_pan_in_hand("pan_in_hand_kitchen.json", {-0.16, 0.47}));
+  Handover handover(kitchen_with_pan_in_hand("pan_in_hand_kitchen.json", {-0.16, 0.47}), "onion_salad");
   const task::PlanStep& put_down = handover.plan.steps[handover.first_pan_step()];
   CHECK(put_down.motion == "Place");
   CHECK(*put_down.argument("hand") == "Right hand");
@@ -86,13 +88,32 @@ TEST_CASE("the right hand holding the frying pan puts it down on a free spot of 
 }
 
 TEST_CASE("with no room for the held frying pan on the Workspace, the put-down fails naming the missing spot") {
-  Handover handover(kitchen_with_pan_in_hand("pan_in_hand_full_workspace.json", {0.0, 0.43}));
+  Handover handover(kitchen_with_pan_in_hand("pan_in_hand_full_workspace.json", {0.0, 0.43}), "onion_salad");
   const MotionPlanner planner(handover.robot, handover.library, handover.environment, StepPlannerSettings{});
   const PlanMotions motions = planner.plan(handover.plan);
   REQUIRE(!motions.solved());
   const StepMotion& failed = motions.steps.back();
   CHECK(static_cast<std::size_t>(failed.step) == handover.first_pan_step());
   CHECK(failed.failure == "no free spot within reach for frying pan on Workspace (Right hand)");
+}
+
+TEST_CASE("the placement search makes room in the Right storage for the frying pan the right hand puts down there") {
+  // tomato_salad's plan puts the held pan down in the Right storage, where the utensils leave no room.
+  Handover handover(kitchen_with_pan_in_hand("pan_in_hand_storage.json", {0.0, 0.43}), "tomato_salad");
+  const task::PlanStep& put_down = handover.plan.steps[handover.first_pan_step()];
+  REQUIRE(put_down.motion == "Place");
+  REQUIRE(*put_down.argument("location") == "Right storage");
+  const MotionPlanner planner(handover.robot, handover.library, handover.environment, StepPlannerSettings{});
+  const PlanMotions as_given = planner.plan(handover.plan);
+  REQUIRE(!as_given.solved());
+  CHECK(as_given.steps.back().failure == "no free spot within reach for frying pan on Right storage (Right hand)");
+
+  const PlacementResult placed = PlacementSearch(planner, PlacementSettings{}).find(handover.plan);
+  INFO(placed.report);
+  REQUIRE(placed.found);
+  REQUIRE(!placed.moves.empty());
+  for (const PlacementMove& move : placed.moves) CHECK(placed.kitchen.find(move.object)->place == "Right storage");
+  CHECK(planner.plan(handover.plan, placed.kitchen).solved());
 }
 
 TEST_CASE("a region whose first grid spots are taken gives the held thing a free spot its arm reaches") {
