@@ -3,6 +3,7 @@
 // fails; planner names that do not exist refused before anything is read or written.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -48,6 +49,13 @@ TEST_CASE("plan_and_merge of a sample recipe merges one unit a step, and running
   CHECK(report.recipe == "tomato_salad");
   REQUIRE(report.outcome.plan.steps.size() == 9);
   CHECK_FALSE(report.transcript);
+  // The kitchen states no forms: the notes name the ones the forms table gave (data/forms.json:
+  // seasoning is a powder, rice granular).
+  auto noted = [&](const std::string& note) {
+    return std::find(report.outcome.notes.begin(), report.outcome.notes.end(), note) != report.outcome.notes.end();
+  };
+  CHECK(noted("form inferred: seasoning (powder)"));
+  CHECK(noted("form inferred: rice (granular)"));
 
   // The files: the plan as JSON and as text, both readable and holding from the kitchen's start.
   const auto library = task::MotionLibrary::load(task::default_motion_library_path());

@@ -38,6 +38,8 @@ PlanReport plan_and_merge(const PlanRequest& request, const std::filesystem::pat
   report.files = PlanFiles::beside(request.out);
   progress.update(std::string("planning (") + planner->name() + " planner)");
   report.outcome = planner->plan(world, targets);
+  // What the kitchen did not say and the forms table did: the plan holds only if these are right.
+  for (const std::string& form : environment.inferred_forms()) report.outcome.notes.push_back("form inferred: " + form);
   // The transcript is kept even when the planner failed: it is how one sees why.
   if (report.outcome.transcript) {
     report.transcript = request.transcript.empty() ? std::filesystem::path(request.out).replace_extension(".transcript.json")
