@@ -65,16 +65,22 @@ void read_objects(Store::Impl& impl, const LabelTable& object_labels, Universe& 
   });
   DenseIndex state_index;
   const std::vector<StoredState> states = read_states(impl, object_labels, state_index);
-  std::vector<std::vector<size_t>> states_of(universe.objects.size());
+  // Each state's rank in canonical (key) order, so that a node's states sort by integers.
+  std::vector<uint32_t> by_key(states.size()), rank(states.size());
+  std::iota(by_key.begin(), by_key.end(), 0u);
+  std::sort(by_key.begin(), by_key.end(), [&](uint32_t a, uint32_t b) { return states[a].key < states[b].key; });
+  for (uint32_t position = 0; position < by_key.size(); ++position) rank[by_key[position]] = position;
+  std::vector<std::pair<uint32_t, uint32_t>> object_states;  // object index, state rank
   impl.statement(sql::universe_object_states).rows([&](const sqlite::Statement& row) {
-    states_of[index[row.integer(0)]].push_back(state_index[row.integer(1)]);
+    object_states.emplace_back(static_cast<uint32_t>(index[row.integer(0)]),
+                               rank[state_index[row.integer(1)]]);
   });
-  for (size_t object = 0; object < universe.objects.size(); ++object) {
-    std::vector<size_t>& order = states_of[object];
-    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return states[a].key < states[b].key; });
-    std::vector<State>& node_states = universe.objects[object].states;
-    node_states.reserve(order.size());
-    for (size_t state : order) node_states.push_back(states[state].state);
+  std::sort(object_states.begin(), object_states.end());
+  for (size_t first = 0, last = 0; first < object_states.size(); first = last) {
+    while (last < object_states.size() && object_states[last].first == object_states[first].first) ++last;
+    std::vector<State>& node_states = universe.objects[object_states[first].first].states;
+    node_states.reserve(last - first);
+    for (size_t i = first; i < last; ++i) node_states.push_back(states[by_key[object_states[i].second]].state);
   }
 }
 
