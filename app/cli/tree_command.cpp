@@ -22,20 +22,6 @@ struct TreeOptions {
   int level = 3;
 };
 
-Goal parse_goal(const TreeOptions& options) {
-  Goal goal{ObjectNode{normalize_label(options.goal)}, static_cast<ReferenceLevel>(options.level)};
-  if (goal.node.label.empty()) throw Error(ErrorKind::Usage, "--goal needs an object label");
-  for (const std::string& text : options.states) {
-    try {
-      goal.node.states.push_back(parse_state(text));
-    } catch (const Error& error) {
-      throw Error(ErrorKind::Usage, "--state: " + error.message());
-    }
-  }
-  canonicalize(goal.node);
-  return goal;
-}
-
 std::string side_text(const Universe& universe, const std::vector<UnitEdge>& side) {
   std::string text;
   for (size_t i = 0; i < side.size(); ++i) {
@@ -63,7 +49,7 @@ void print_tree(std::ostream& out, const Universe& universe, const AvailableObje
 }
 
 void run(const GlobalOptions& global, const TreeOptions& options) {
-  const Goal goal = parse_goal(options);
+  const Goal goal = parse_goal(options.goal, options.states, options.level);
   const std::unique_ptr<RetrievalStrategy> strategy = make_retrieval_strategy(options.strategy);
   const UnitCosts costs = options.costs.empty() ? UnitCosts() : UnitCosts::read_file(options.costs);
   std::vector<ObjectNode> items;

@@ -6,27 +6,10 @@
 #include "src/graph/state_syntax.h"
 #include "src/model/error.h"
 #include "src/model/identity.h"
+#include "src/model/text.h"
 #include "src/store/store.h"
 
 namespace foonkb::pipeline {
-namespace {
-
-size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
-}  // namespace
 
 UniverseView UniverseView::read(const std::filesystem::path& database) {
   if (!std::filesystem::exists(database))
@@ -54,19 +37,7 @@ std::vector<size_t> foon_recipe_starts(const Universe& universe, const std::vect
   return starts;
 }
 
-Goal dish_goal(const DishQuery& query) {
-  Goal goal{ObjectNode{normalize_label(query.goal)}, static_cast<ReferenceLevel>(query.level)};
-  if (goal.node.label.empty()) throw Error(ErrorKind::Usage, "--goal needs an object label");
-  for (const std::string& text : query.states) {
-    try {
-      goal.node.states.push_back(parse_state(text));
-    } catch (const Error& error) {
-      throw Error(ErrorKind::Usage, "--state: " + error.message());
-    }
-  }
-  canonicalize(goal.node);
-  return goal;
-}
+Goal dish_goal(const DishQuery& query) { return parse_goal(query.goal, query.states, query.level); }
 
 std::vector<std::string> closest_labels(const Universe& universe, const std::string& label, size_t count) {
   std::set<std::string> labels;
@@ -82,7 +53,7 @@ std::vector<std::string> closest_labels(const Universe& universe, const std::str
   std::vector<Candidate> candidates;
   for (const std::string& known : labels)
     candidates.push_back({known.find(label) != std::string::npos || label.find(known) != std::string::npos,
-                          edit_distance(known, label), known});
+                          edit_distance(to_code_points(known), to_code_points(label)), known});
   std::sort(candidates.begin(), candidates.end());
   std::vector<std::string> closest;
   for (size_t i = 0; i < candidates.size() && i < count; ++i) closest.push_back(candidates[i].label);

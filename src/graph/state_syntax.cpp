@@ -53,6 +53,20 @@ State parse_state(std::string_view text, const Location& where) {
   return state;
 }
 
+Goal parse_goal(std::string_view label, const std::vector<std::string>& states, int level) {
+  Goal goal{ObjectNode{normalize_label(label)}, static_cast<ReferenceLevel>(level)};
+  if (goal.node.label.empty()) throw Error(ErrorKind::Usage, "--goal needs an object label");
+  for (const std::string& text : states) {
+    try {
+      goal.node.states.push_back(parse_state(text));
+    } catch (const Error& error) {
+      throw Error(ErrorKind::Usage, "--state: " + error.message());
+    }
+  }
+  canonicalize(goal.node);
+  return goal;
+}
+
 std::string state_text(const State& state) {
   std::string text = state.label;
   if (!state.ingredients.empty()) {
