@@ -17,6 +17,7 @@
 #include "tests/support/commands.h"
 #include "tests/support/files.h"
 #include "tests/support/project_files.h"
+#include "tests/support/sample_kitchen.h"
 #include "tests/support/scratch.h"
 
 using namespace foonkb;
@@ -40,14 +41,6 @@ Run run_motion(const std::string& arguments) {
 }
 
 std::filesystem::path scratch(const std::string& name) { return test::scratch_path("motion/" + name); }
-
-json& object_named(json& environment, const std::string& name) {
-  json& objects = environment["objects"];
-  auto found = std::find_if(objects.begin(), objects.end(), [&](const json& object) { return object["name"] == name; });
-  INFO("object " << name);
-  REQUIRE(found != objects.end());
-  return *found;
-}
 
 // The shipped kitchen with its Left storage moved to `center` and resized to `size`.
 json kitchen_with_left_storage(const std::vector<double>& center, const std::vector<double>& size) {
@@ -235,7 +228,7 @@ TEST_CASE("motion command: the salads get a motion for every step in the shipped
 TEST_CASE("motion command: a step without a motion is named in robot terms, exit 4, nothing written, placement search fixes it") {
   // The onion out in the far corner of an enlarged Left storage, beyond the left arm's reach.
   json environment = kitchen_with_left_storage({-0.55, 0.4, 0.005}, {0.4, 0.8, 0.01});
-  object_named(environment, "onion")["position"] = {-0.7, 0.75, 0.01};
+  test::object_named(environment, "onion")["position"] = {-0.7, 0.75, 0.01};
   const std::filesystem::path kitchen = scratch("far_onion.json"), plan = scratch("pick_onion.plan.txt"),
                               out = scratch("far_onion.traj.json");
   write_file(kitchen, environment.dump(1));
@@ -265,8 +258,8 @@ TEST_CASE("motion command: a step without a motion is named in robot terms, exit
 TEST_CASE("motion command: --find-placement moves two objects together when both block the plan") {
   // Onion and tomato both out in the far corner of an enlarged Left storage, beyond the left arm.
   json environment = kitchen_with_left_storage({-0.55, 0.4, 0.005}, {0.4, 0.8, 0.01});
-  object_named(environment, "onion")["position"] = {-0.7, 0.75, 0.01};
-  object_named(environment, "tomato")["position"] = {-0.7, 0.62, 0.01};
+  test::object_named(environment, "onion")["position"] = {-0.7, 0.75, 0.01};
+  test::object_named(environment, "tomato")["position"] = {-0.7, 0.62, 0.01};
   const std::filesystem::path kitchen = scratch("far_onion_and_tomato.json"), plan = scratch("onion_and_tomato.plan.txt"),
                               out = scratch("onion_and_tomato.traj.json"), again = scratch("onion_and_tomato.again.traj.json");
   write_file(kitchen, environment.dump(1));
@@ -299,13 +292,13 @@ TEST_CASE("motion command: --find-placement moves a body out of the way so the o
   // The Left storage cut down to a strip: its part within the left arm's reach is taken by the meat
   // tray and the rice bowl; the onion stands at the far end, out of reach.
   json environment = kitchen_with_left_storage({-0.45, 0.55, 0.005}, {0.2, 0.5, 0.01});
-  object_named(environment, "onion")["position"] = {-0.45, 0.74, 0.01};
-  object_named(environment, "meat tray")["position"] = {-0.45, 0.37, 0.01};
-  object_named(environment, "rice bowl")["position"] = {-0.45, 0.55, 0.01};
+  test::object_named(environment, "onion")["position"] = {-0.45, 0.74, 0.01};
+  test::object_named(environment, "meat tray")["position"] = {-0.45, 0.37, 0.01};
+  test::object_named(environment, "rice bowl")["position"] = {-0.45, 0.55, 0.01};
   // The rest stands aside, off the strip.
-  object_named(environment, "tomato")["position"] = {-0.68, 0.3, 0.01};
-  object_named(environment, "sauce cup")["position"] = {-0.68, 0.45, 0.01};
-  object_named(environment, "egg cup")["position"] = {-0.68, 0.6, 0.01};
+  test::object_named(environment, "tomato")["position"] = {-0.68, 0.3, 0.01};
+  test::object_named(environment, "sauce cup")["position"] = {-0.68, 0.45, 0.01};
+  test::object_named(environment, "egg cup")["position"] = {-0.68, 0.6, 0.01};
   const std::filesystem::path kitchen = scratch("packed_left_storage.json"), plan = scratch("packed_onion.plan.txt");
   write_file(kitchen, environment.dump(1));
   write_file(plan, "Pick | onion | Left hand | Left storage\nPlace | onion | Left hand | cutting board\n");
@@ -327,8 +320,8 @@ TEST_CASE("motion command: bad input names the file and the field, exit 2, nothi
 
   SECTION("a plan step whose object has no pose") {
     json environment = read_json(kEnvironment);
-    object_named(environment, "onion").erase("geometry");
-    object_named(environment, "onion").erase("position");
+    test::object_named(environment, "onion").erase("geometry");
+    test::object_named(environment, "onion").erase("position");
     const std::filesystem::path kitchen = scratch("onion_without_pose.json");
     write_file(kitchen, environment.dump(1));
     Run run = run_motion("--env " + quoted(kitchen.string()) + " --plan " + quoted(plan.string()) + " --out " +

@@ -15,6 +15,7 @@
 #include "src/model/input_file.h"
 #include "planner/task/offline_planner.h"
 #include "tests/support/project_files.h"
+#include "tests/support/sample_kitchen.h"
 #include "tests/support/scratch.h"
 
 using namespace foonkb;
@@ -23,24 +24,16 @@ using nlohmann::json;
 
 namespace {
 
-json& object_named(json& environment, const std::string& name) {
-  json& objects = environment["objects"];
-  auto found = std::find_if(objects.begin(), objects.end(), [&](const json& object) { return object["name"] == name; });
-  INFO("object " << name);
-  REQUIRE(found != objects.end());
-  return *found;
-}
-
 // The shipped kitchen with the frying pan in the right hand from the start; `stove` the stove's
 // position on the Workspace.
 std::string kitchen_with_pan_in_hand(const std::string& name, const std::vector<double>& stove) {
   json environment = read_json_file(test::environment_file());
-  json& pan = object_named(environment, "frying pan");
+  json& pan = test::object_named(environment, "frying pan");
   pan["place"] = "Right hand";
   pan.erase("position");
   for (json& hand : environment["hands"])
     if (hand["name"] == "Right hand") hand["holding"] = "frying pan";
-  object_named(environment, "stove")["position"] = {stove[0], stove[1], 0.01};
+  test::object_named(environment, "stove")["position"] = {stove[0], stove[1], 0.01};
   return test::write_scratch_file("motion/" + name, environment.dump(1)).string();
 }
 

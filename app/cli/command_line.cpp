@@ -44,6 +44,12 @@ int run_command_line(int argc, char** argv, const CommandRegistration& add_comma
   return 0;
 }
 
+std::string merged_line(const MergeReport& merged) {
+  return "merged: " + (merged.source_was_known ? std::string("already known, nothing added")
+                                               : std::to_string(merged.units_new) + " new units, " +
+                                                     std::to_string(merged.objects_new) + " new object nodes");
+}
+
 void exit_without_teardown() {
   std::cout.flush();
   std::cerr.flush();

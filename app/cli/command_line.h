@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "app/cli/command.h"
+#include "src/store/store.h"
 
 namespace foonkb::cli {
 
@@ -19,6 +20,9 @@ int run_command_line(int argc, char** argv, const CommandRegistration& add_comma
 // costs a tenth of a short command, and the system frees the memory at once. Only for a command
 // that has released every file and database it opened.
 [[noreturn]] void exit_without_teardown();
+
+// "merged: 3 new units, 5 new object nodes" or "merged: already known, nothing added".
+std::string merged_line(const MergeReport& merged);
 
 // The helper command argv names (its first argument that is not a global option), or nullptr.
 const HelperCommand* requested_helper(int argc, char** argv);

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/cli/command.h"
+#include "app/cli/command_line.h"
 #include "app/cli/terminal_progress.h"
 #include "app/pipeline/cook.h"
 
@@ -30,11 +31,7 @@ void run(const CookOptions& options, const GlobalOptions& global) {
   }
   for (const std::string& note : report.notes) std::cout << "note: " << note << "\n";
   std::cout << "wrote: " << report.files.json.string() << ", " << report.files.text.string() << "\n";
-  if (report.merged)
-    std::cout << "merged: " << (report.merged->source_was_known ? "already known, nothing added" :
-                                 std::to_string(report.merged->units_new) + " new units, " +
-                                     std::to_string(report.merged->objects_new) + " new object nodes")
-              << "\n";
+  if (report.merged) std::cout << merged_line(*report.merged) << "\n";
 }
 
 }  // namespace

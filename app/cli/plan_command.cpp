@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "app/cli/command.h"
+#include "app/cli/command_line.h"
 #include "app/cli/terminal_progress.h"
 #include "app/pipeline/plan_and_merge.h"
 #include "planner/llm/chat_client.h"
@@ -49,11 +50,7 @@ void run(const PlanOptions& options, const GlobalOptions& global) {
   for (const std::string& note : outcome.notes) std::cout << "note: " << note << "\n";
   std::cout << "wrote: " << report.files.json.string() << ", " << report.files.text.string()
             << (report.transcript ? ", " + report.transcript->string() : "") << "\n";
-  if (report.merged)
-    std::cout << "merged: " << (report.merged->source_was_known ? "already known, nothing added" :
-                                 std::to_string(report.merged->units_new) + " new units, " +
-                                     std::to_string(report.merged->objects_new) + " new object nodes")
-              << "\n";
+  if (report.merged) std::cout << merged_line(*report.merged) << "\n";
 }
 
 }  // namespace

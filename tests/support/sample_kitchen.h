@@ -3,6 +3,7 @@
 // sample recipes' targets (data/recipes/<name>/targets.json).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "planner/task/environment.h"
@@ -26,5 +27,9 @@ struct SampleKitchen {
   task::World world;
   task::Validator validator;
 };
+
+// The object called `name` in an environment document (for tests that edit a kitchen file); fails
+// the test when there is none.
+nlohmann::json& object_named(nlohmann::json& environment, const std::string& name);
 
 }  // namespace foonkb::test
