@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "planner/task/offline/explanations.h"
+#include "planner/task/offline/successors.h"
 #include "src/model/error.h"
 
 namespace foonkb::task::offline {
@@ -223,6 +224,25 @@ std::vector<CompiledScene> compile_targets(const World& world, const Targets& ta
   link_previous_targets(scenes);
   mark_repicks(world, relaxation, premises, scenes);
   return scenes;
+}
+
+std::vector<bool> projected_attributes(const World& world, const Targets& targets, const LibraryPremises& premises) {
+  const size_t attribute_count = world.library().attributes().size();
+  std::vector<bool> projected(attribute_count, false), wanted(attribute_count * 256, false);
+  for (size_t s = 0; s < targets.scenes.size(); ++s) {
+    if (!targets.scenes[s].relevant) continue;
+    for (const Check& check : compile_checks(world, targets, s))
+      if (check.attribute == AttributeCode::Declared) {
+        projected[check.declared] = true;
+        wanted[check.declared * 256 + check.value] = true;
+      }
+  }
+  const std::vector<bool> needed = needed_motions(world, premises.applies, std::move(wanted));
+  for (size_t m = 0; m < needed.size(); ++m)
+    if (needed[m])
+      for (const CompiledCondition& condition : world.motions()[m].conditions)
+        if (condition.attribute == AttributeCode::Declared) projected[condition.declared] = true;
+  return projected;
 }
 
 bool holds(const World& world, const WorldState& state, const Check& check) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/task/offline/library_premises.h"
 #include "planner/task/offline/relaxation.h"
 #include "planner/task/targets.h"
 #include "planner/task/world.h"
@@ -40,6 +41,11 @@ struct CompiledScene {
 // Error(BadInput) with the targets file and JSON path.
 std::vector<CompiledScene> compile_targets(const World& world, const Targets& targets, Relaxation& relaxation,
                                            const LibraryPremises& premises);
+
+// The declared attributes the relaxation must track for these targets: those a target wants, and
+// those a precondition of a needed motion (successors.h: needed_motions) reads. A lid no step and
+// no target cares about stays out, so it does not multiply every object's graph.
+std::vector<bool> projected_attributes(const World& world, const Targets& targets, const LibraryPremises& premises);
 
 bool holds(const World& world, const WorldState& state, const Check& check);
 bool all_hold(const World& world, const WorldState& state, const CompiledScene& scene);

@@ -26,16 +26,39 @@ bool needs_empty(const CompiledMotion& motion, uint8_t hand) {
   });
 }
 
-void check_moves(const World& world, LibraryPremises& premises) {
+// Whether some thing of this kitchen can fill every variable as its type and fixed use ask: a motion
+// that needs a tool the kitchen lacks never applies, so it cannot break a premise.
+bool applies_in_kitchen(const World& world, const CompiledMotion& motion) {
+  for (uint8_t v = 0; v < motion.variable_count; ++v) {
+    const bool fillable = std::any_of(motion.domains[v].begin(), motion.domains[v].end(), [&](EntityId candidate) {
+      return std::all_of(motion.conditions.begin(), motion.conditions.end(), [&](const CompiledCondition& condition) {
+        return condition.variable != v || condition.attribute != AttributeCode::Use || condition.op != ConditionOp::Equals ||
+               condition.operands[0].variable >= 0 || world.entities()[candidate].use == condition.operands[0].literal;
+      });
+    });
+    if (!fillable) return false;
+  }
+  return true;
+}
+
+std::vector<const CompiledMotion*> applicable_motions(const World& world, const std::vector<bool>& applies) {
+  std::vector<const CompiledMotion*> motions;
+  for (size_t m = 0; m < world.motions().size(); ++m)
+    if (applies[m]) motions.push_back(&world.motions()[m]);
+  return motions;
+}
+
+void check_moves(const World& world, const std::vector<const CompiledMotion*>& motions, LibraryPremises& premises) {
   auto literal_kind_is = [&](EntityId literal, EntityKind kind) {
     return literal != kNoEntity && world.entities()[literal].kind == kind;
   };
-  for (const CompiledMotion& motion : world.motions())
-    for (const CompiledEffect& effect : motion.effects)
+  for (const CompiledMotion* applicable : motions)
+    for (const CompiledEffect& effect : applicable->effects)
       if (effect.on_contents && effect.attribute == AttributeCode::Place)
-        premises.contents_move_from_hand = premises.contents_move_from_hand && needs_held(motion, effect.variable);
+        premises.contents_move_from_hand = premises.contents_move_from_hand && needs_held(*applicable, effect.variable);
   premises.pour_needs_pick = premises.contents_move_from_hand;
-  for (const CompiledMotion& motion : world.motions())
+  for (const CompiledMotion* applicable : motions) {
+    const CompiledMotion& motion = *applicable;
     for (const CompiledEffect& effect : motion.effects) {
       if (effect.variable != motion.effects.front().variable) premises.one_variable_a_motion = false;
       if (effect.attribute != AttributeCode::Place) continue;
@@ -60,13 +83,15 @@ void check_moves(const World& world, LibraryPremises& premises) {
       if ((motion.kinds[into] & kind_bit(EntityKind::Hand)) == 0) continue;
       premises.one_thing_a_hand = premises.one_thing_a_hand && needs_empty(motion, into);
     }
+  }
 }
 
-void find_stir_values(const World& world, LibraryPremises& premises) {
+void find_stir_values(const World& world, const std::vector<const CompiledMotion*>& motions, LibraryPremises& premises) {
   const auto& attributes = world.library().attributes();
   premises.stir_value.resize(attributes.size());
   for (size_t a = 0; a < attributes.size(); ++a) premises.stir_value[a].assign(attributes[a].values.size(), true);
-  for (const CompiledMotion& motion : world.motions()) {
+  for (const CompiledMotion* applicable : motions) {
+    const CompiledMotion& motion = *applicable;
     const bool stir = motion.effects.size() == 1 && motion.effects.front().on_contents &&
                       motion.effects.front().attribute == AttributeCode::Declared;
     for (const CompiledEffect& effect : motion.effects) {
@@ -91,7 +116,7 @@ uint16_t held_tool_use(const CompiledMotion& motion) {
   return use;
 }
 
-void find_tool_uses(const World& world, LibraryPremises& premises) {
+void find_tool_uses(const World& world, const std::vector<const CompiledMotion*>& motions, LibraryPremises& premises) {
   const auto& attributes = world.library().attributes();
   premises.tool_use_for_value.resize(attributes.size());
   for (size_t a = 0; a < attributes.size(); ++a) {
@@ -99,7 +124,8 @@ void find_tool_uses(const World& world, LibraryPremises& premises) {
     uses.assign(attributes[a].values.size(), 0);
     for (size_t v = 0; v < attributes[a].values.size(); ++v) {
       std::optional<uint16_t> agreed;
-      for (const CompiledMotion& motion : world.motions()) {
+      for (const CompiledMotion* applicable : motions) {
+        const CompiledMotion& motion = *applicable;
         const bool sets = std::any_of(motion.effects.begin(), motion.effects.end(), [&](const CompiledEffect& effect) {
           return effect.attribute == AttributeCode::Declared && effect.declared == a && effect.value.variable < 0 &&
                  effect.value.literal == v;
@@ -119,9 +145,11 @@ void find_tool_uses(const World& world, LibraryPremises& premises) {
 
 LibraryPremises check_premises(const World& world) {
   LibraryPremises premises;
-  check_moves(world, premises);
-  find_stir_values(world, premises);
-  find_tool_uses(world, premises);
+  for (const CompiledMotion& motion : world.motions()) premises.applies.push_back(applies_in_kitchen(world, motion));
+  const std::vector<const CompiledMotion*> motions = applicable_motions(world, premises.applies);
+  check_moves(world, motions, premises);
+  find_stir_values(world, motions, premises);
+  find_tool_uses(world, motions, premises);
   return premises;
 }
 

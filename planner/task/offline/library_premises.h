@@ -11,6 +11,9 @@
 namespace foonkb::task::offline {
 
 struct LibraryPremises {
+  // Per motion of the world: some thing of this kitchen fits each variable's type and fixed use
+  // (no ladle, no Scoop). The premises below are over these motions only.
+  std::vector<bool> applies;
   // Every motion that moves a container's contents needs the container in a hand (Pour), so a
   // sealed object's container must be picked up: an action none of the object's distances counts.
   bool contents_move_from_hand = true;
@@ -37,6 +40,7 @@ struct LibraryPremises {
   bool is_tool_use(uint16_t use) const { return use < tool_use.size() && tool_use[use]; }
 };
 
+// Over the motions this kitchen can apply: one that needs a thing of a use no thing has is left out.
 LibraryPremises check_premises(const World& world);
 
 }  // namespace foonkb::task::offline

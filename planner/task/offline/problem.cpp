@@ -17,7 +17,7 @@ Problem::Problem(const World& world, const Targets& targets, PlannerSettings set
       targets(targets),
       settings(settings),
       premises(check_premises(world)),
-      relaxation(world, premises),
+      relaxation(world, premises, projected_attributes(world, targets, premises)),
       hands(hands_of(world)),
       scenes(compile_targets(world, targets, relaxation, premises)),
       successors(world),

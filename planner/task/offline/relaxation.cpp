@@ -10,10 +10,13 @@
 
 namespace foonkb::task::offline {
 
-Relaxation::Relaxation(const World& world, const LibraryPremises& premises) : world_(&world), premises_(&premises) {
+Relaxation::Relaxation(const World& world, const LibraryPremises& premises, std::vector<bool> projected)
+    : world_(&world), premises_(&premises), projected_(std::move(projected)) {
   const auto& attributes = world.library().attributes();
-  value_multipliers_.assign(attributes.size(), 1);
+  projected_.resize(attributes.size(), true);
+  value_multipliers_.assign(attributes.size(), 0);
   for (size_t a = attributes.size(); a-- > 0;) {
+    if (!projected_[a]) continue;
     value_multipliers_[a] = value_combinations_;
     value_combinations_ *= attributes[a].values.size();
   }
@@ -37,6 +40,7 @@ size_t Relaxation::abstract_node(const WorldState& state, size_t object) const {
 }
 
 uint16_t Relaxation::value_at(size_t node, size_t declared) const {
+  if (!projected_[declared]) return 0;
   return static_cast<uint16_t>(node / value_multipliers_[declared] % world_->library().attributes()[declared].values.size());
 }
 
@@ -124,6 +128,7 @@ void Relaxation::add_motion_edges(size_t object, const CompiledMotion& motion, s
           if (condition.variable == v) {
             uint16_t actual = 0;
             if (condition.attribute == AttributeCode::Place) actual = place;
+            else if (condition.attribute == AttributeCode::Declared && !projected_[condition.declared]) continue;
             else if (condition.attribute == AttributeCode::Declared) actual = values[condition.declared];
             else if (condition.attribute == AttributeCode::Type) actual = static_cast<uint16_t>(me.kind);
             else if (condition.attribute == AttributeCode::Use) actual = me.use;
@@ -160,7 +165,7 @@ void Relaxation::add_motion_edges(size_t object, const CompiledMotion& motion, s
       for (const CompiledEffect& effect : motion.effects) {
         if (effect.variable != v || effect.on_contents != bool(as_content)) continue;
         if (effect.attribute == AttributeCode::Declared) {
-          next_values[effect.declared] = effect.value.literal;
+          if (projected_[effect.declared]) next_values[effect.declared] = effect.value.literal;
           continue;
         }
         places.clear();

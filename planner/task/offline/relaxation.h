@@ -48,8 +48,11 @@ struct ObjectGoal {
 
 class Relaxation {
  public:
-  // Throws Error(BadInput) when the kitchen has too many attribute values for 16-bit nodes.
-  Relaxation(const World& world, const LibraryPremises& premises);
+  // Projects each object onto its place and the declared attributes marked in `projected` (per
+  // attribute of the library); conditions and effects on the others are dropped, which keeps
+  // every distance a lower bound. Throws Error(BadInput) when the projected values are too many for
+  // 16-bit nodes.
+  Relaxation(const World& world, const LibraryPremises& premises, std::vector<bool> projected);
 
   // An abstract node: the object's place * value_combinations() + its values' mixed-radix index.
   size_t abstract_node(const WorldState& state, size_t object) const;
@@ -86,8 +89,9 @@ class Relaxation {
 
   const World* world_;
   const LibraryPremises* premises_;
+  std::vector<bool> projected_;  // per declared attribute
   size_t value_combinations_ = 1;
-  std::vector<size_t> value_multipliers_;
+  std::vector<size_t> value_multipliers_;  // 0 for an attribute not projected
   std::vector<EntityId> pour_containers_;
   std::vector<uint32_t> pour_container_bit_;  // per entity: its bit in forced_pours, or 0
   // Per object, per abstract node: the edges into it; empty for untargeted objects.

@@ -81,6 +81,7 @@ std::vector<SuccessorGenerator::BindStep> SuccessorGenerator::plan_binding(const
 void SuccessorGenerator::generate(const WorldState& state, const Relevance& relevance, std::vector<Action>& actions) const {
   actions.clear();
   for (size_t m = 0; m < world_->motions().size(); ++m) {
+    if (!relevance.motions[m]) continue;
     Action action;
     action.motion = static_cast<uint16_t>(m);
     bind(state, relevance, m, 0, action, actions);
@@ -131,6 +132,39 @@ void SuccessorGenerator::bind(const WorldState& state, const Relevance& relevanc
   }
 }
 
+std::vector<bool> needed_motions(const World& world, const std::vector<bool>& applies, std::vector<bool> accepted) {
+  const auto& motions = world.motions();
+  const auto& attributes = world.library().attributes();
+  auto accept_all_but = [&](size_t attribute, int except) {
+    for (size_t v = 0; v < attributes[attribute].values.size(); ++v)
+      if (static_cast<int>(v) != except) accepted[attribute * 256 + v] = true;
+  };
+  std::vector<bool> needed(motions.size(), false);
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (size_t m = 0; m < motions.size(); ++m) {
+      if (needed[m] || !applies[m]) continue;
+      needed[m] = std::any_of(motions[m].effects.begin(), motions[m].effects.end(), [&](const CompiledEffect& effect) {
+        return effect.attribute != AttributeCode::Declared || effect.value.variable >= 0 ||
+               accepted[effect.declared * 256 + effect.value.literal];
+      });
+      if (!needed[m]) continue;
+      grew = true;
+      for (const CompiledCondition& condition : motions[m].conditions) {
+        if (condition.attribute != AttributeCode::Declared) continue;
+        const bool literal = std::all_of(condition.operands.begin(), condition.operands.begin() + condition.operand_count,
+                                         [](const CompiledOperand& operand) { return operand.variable < 0; });
+        if (!literal) accept_all_but(condition.declared, -1);
+        else if (condition.op == ConditionOp::NotEquals) accept_all_but(condition.declared, condition.operands[0].literal);
+        else
+          for (uint8_t o = 0; o < condition.operand_count; ++o) accepted[condition.declared * 256 + condition.operands[o].literal] = true;
+      }
+    }
+  }
+  return needed;
+}
+
+
 Relevance relevant_things(const Problem& problem, const WorldState& state, size_t first) {
   const World& world = problem.world;
   const size_t count = world.entities().size();
@@ -145,14 +179,11 @@ Relevance relevant_things(const Problem& problem, const WorldState& state, size_
       if (check.attribute == AttributeCode::Declared) wanted_values[check.declared * 256 + check.value] = true;
       for (EntityId member : check.members) any[member] = true;
     }
-  // A motion is needed when it moves things or sets a value some target wants; the things its
-  // use conditions ask for, and the machines it works on, take part.
-  for (const CompiledMotion& motion : world.motions()) {
-    const bool needed = std::any_of(motion.effects.begin(), motion.effects.end(), [&](const CompiledEffect& effect) {
-      return effect.attribute == AttributeCode::Place ||
-             (effect.value.variable < 0 && wanted_values[effect.declared * 256 + effect.value.literal]);
-    });
-    if (!needed) continue;
+  relevance.motions = needed_motions(world, problem.premises.applies, wanted_values);
+  // The things a needed motion's use conditions ask for, and the machines it works on, take part.
+  for (size_t m = 0; m < world.motions().size(); ++m) {
+    if (!relevance.motions[m]) continue;
+    const CompiledMotion& motion = world.motions()[m];
     const bool sets_values = std::any_of(motion.effects.begin(), motion.effects.end(),
                                          [](const CompiledEffect& effect) { return effect.attribute == AttributeCode::Declared; });
     for (const CompiledCondition& condition : motion.conditions)

@@ -15,12 +15,22 @@ struct Problem;
 // sets a place to them) also skip all but the non-dominated free regions.
 struct Relevance {
   std::vector<bool> any, destination;
+  std::vector<bool> motions;  // per motion of the world: needed
 };
 
 // Relevance for the scenes from `first` (index into Problem::scenes) on, in `state`: the targets'
 // objects and places, what holds them, what is in a hand, the tools and containers whose use a
-// needed motion demands, and the machines of motions that set a wanted value.
+// needed motion demands, and the machines of motions that set a wanted value. A motion is needed
+// when it moves things, sets a value a target wants, or sets a value a needed motion's precondition
+// accepts; the others (a lid no step cares about) are never tried, and leaving them out of a plan
+// keeps every other step valid.
 Relevance relevant_things(const Problem& problem, const WorldState& state, size_t first);
+
+// The motions (of those that apply in the kitchen, LibraryPremises::applies) that move things or
+// set a value in `accepted` (per attribute * 256 + value: a value some target wants), closed under
+// "sets a value that a needed motion's precondition accepts": a motion outside it sets only values
+// nothing needed accepts, so no plan is longer without its steps.
+std::vector<bool> needed_motions(const World& world, const std::vector<bool>& applies, std::vector<bool> accepted);
 
 class SuccessorGenerator {
  public:
