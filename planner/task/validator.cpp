@@ -165,7 +165,10 @@ std::vector<Mismatch> Validator::mismatches(const WorldState& state, const Actio
     std::vector<std::string> options;
     for (uint8_t i = 0; i < condition.operand_count; ++i) options.push_back(operand_text(condition.operands[i]));
     std::string expected = condition.op == ConditionOp::OneOf ? "one of " + join(options, ", ") : options.front();
-    if (condition.op == ConditionOp::NotEquals) expected = "not " + expected;
+    const bool negated = condition.op == ConditionOp::NotEquals;
+    // "must not be X": the negation goes before the verb, the expected value keeps its "not".
+    const std::string must_be = negated ? " must not be " : " must be ";
+    if (negated) expected = "not " + expected;
     std::string actual, text;
     switch (condition.attribute) {
       case AttributeCode::Holding: {
@@ -222,17 +225,17 @@ std::vector<Mismatch> Validator::mismatches(const WorldState& state, const Actio
       }
       case AttributeCode::Type:
         actual = std::string(kind_name(world.entities()[node].kind));
-        text = node_name + " must be " + article(expected) + "; it is " + article(actual);
+        text = node_name + must_be + article(negated ? options.front() : expected) + "; it is " + article(actual);
         break;
       case AttributeCode::Use: {
         const std::string& use = world.use_name(world.entities()[node].use);
         actual = use.empty() ? "none" : use;
-        text = node_name + " must be for " + expected + "; it is for " + actual;
+        text = node_name + must_be + "for " + (negated ? options.front() : expected) + "; it is for " + actual;
         break;
       }
       case AttributeCode::Declared:
         actual = world.value_name(condition.declared, world.value(state, node, condition.declared));
-        text = node_name + " must be " + expected + "; it is " + actual;
+        text = node_name + must_be + (negated ? options.front() : expected) + "; it is " + actual;
         break;
     }
     result.push_back(Mismatch{node_name, motion.variables[condition.variable].name, source.attribute, expected, actual,
