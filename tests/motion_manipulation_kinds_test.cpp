@@ -120,3 +120,28 @@ TEST_CASE("a motion library whose manipulation is missing, of an unknown kind or
     CHECK_THAT(error.message(), Catch::Contains("?object may be bound to things that cannot be the hand"));
   }
 }
+
+TEST_CASE("a press moves the empty gripper down onto the machine and back: Turn on and Turn off of the stove") {
+  const task::MotionLibrary library = task::MotionLibrary::load(test::motion_library_file());
+  REQUIRE(library.find_motion("Turn on")->manipulation.kind == task::ManipulationKind::Press);
+  const task::Environment environment = task::Environment::load(test::environment_file(), library);
+  const task::Plan plan = task::parse_plan_text("Turn on | stove | Left hand\nTurn off | stove | Right hand\n", "press_plan", library);
+  const motion::RobotModel robot = motion::load_robot_model(motion::default_robot_model_path());
+  const motion::MotionPlanner planner(robot, library, environment, motion::StepPlannerSettings{});
+  const motion::PlanMotions motions = planner.plan(plan);
+  REQUIRE(motions.steps.size() == 2);
+  for (const motion::StepMotion& step : motions.steps) {
+    INFO("step " << step.step + 1 << " " << step.name << ": " << step.failure);
+    REQUIRE(step.solved);
+    // Transfer, press, release, return: the gripper may touch the stove on the way down only.
+    REQUIRE(step.phases.size() == 4);
+    CHECK(step.phases[1].name == "press");
+    CHECK(step.phases[1].straight_line);
+    CHECK(step.phases[2].name == "release");
+    CHECK(step.phases[1].attach_after.empty());
+    bool touches_stove = false;
+    for (const auto& [first, second] : step.phases[1].allowed_contacts) touches_stove = touches_stove || second == "stove";
+    CHECK(touches_stove);
+  }
+  CHECK(motions.steps[0].arm != motions.steps[1].arm);
+}

@@ -133,4 +133,15 @@ std::vector<LineTarget> stroke_targets(const KitchenObject& tool, const Eigen::V
   return targets;
 }
 
+std::vector<LineTarget> press_targets(const KitchenObject& object, const MotionPoseSettings& settings) {
+  const Eigen::Vector3d centre = object.pose.translation();
+  std::vector<LineTarget> targets;
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Matrix3d rotation = top_down(k * kPi / 2);
+    targets.push_back({pose(rotation, {centre.x(), centre.y(), object.top() + settings.press_start_height}),
+                       pose(rotation, {centre.x(), centre.y(), object.top() - settings.press_depth})});
+  }
+  return targets;
+}
+
 }  // namespace foonkb::motion

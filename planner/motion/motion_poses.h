@@ -20,6 +20,8 @@
 //            touch the support.
 //   Stir     the held tool, from the same height, goes straight down until its bottom is 10 mm below
 //            the container's top, and back up; it may touch the container.
+//   Press    the empty gripper, top-down 40 mm above the object's top (a machine's switch, a lid's
+//            knob), goes straight down until its TCP is 5 mm into it, and back up; it may touch it.
 #pragma once
 
 #include <vector>
@@ -38,6 +40,8 @@ struct MotionPoseSettings {
   double cut_start_height = 0.04;   // tool bottom above the object before a cut or stir stroke
   double stroke_floor = 0.005;      // tool bottom above the support at the end of a cut
   double mix_floor = 0.01;          // tool bottom below the container's top at the end of a stir
+  double press_start_height = 0.04; // TCP above the object's top before a press
+  double press_depth = 0.005;       // TCP below the object's top at the end of a press
 };
 
 // A straight-line move to do after the transfer: from `start` (the transfer's goal) to `end`.
@@ -59,5 +63,8 @@ std::vector<LineTarget> pour_targets(const KitchenObject& held, const KitchenObj
 // A vertical stroke of the held tool's bottom from `top_height` down to `bottom_height` over `point`.
 std::vector<LineTarget> stroke_targets(const KitchenObject& tool, const Eigen::Vector3d& point, double top_height,
                                        double bottom_height);
+
+// A vertical press of the empty gripper's TCP onto the top of `object`, in four yaws.
+std::vector<LineTarget> press_targets(const KitchenObject& object, const MotionPoseSettings& settings);
 
 }  // namespace foonkb::motion

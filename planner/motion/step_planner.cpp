@@ -320,6 +320,18 @@ StepMotion StepPlanner::plan(const task::Motion& library_motion, const task::Pla
       manipulation.out_name = "stroke up";
       break;
     }
+    case task::ManipulationKind::Press: {
+      if (const KitchenObject* object = attempt.held_object())
+        throw Error(ErrorKind::BadInput, motion.hand + " holds " + object->name + ": a press needs the empty gripper",
+                    Location{"", step.line, field(roles.hand), index});
+      const KitchenObject& target = kitchen.solid(motion.object);
+      manipulation.targets = press_targets(target, poses);
+      manipulation.target_description = "the " + lower_name + " pose over " + target.name + where(target, attempt.base());
+      manipulation.in_name = "press";
+      manipulation.out_name = "release";
+      manipulation.allowed = {{gripper, target.name}};
+      break;
+    }
   }
 
   std::vector<JointVector> joints_before = joints;

@@ -32,7 +32,7 @@ constexpr BuiltIn kBuiltIns[] = {
     {"reaches", kind_bit(EntityKind::Hand), false, "is fixed by the environment"},
 };
 
-constexpr std::string_view kManipulationNames[] = {"grasp", "release", "pour", "cut", "stir"};
+constexpr std::string_view kManipulationNames[] = {"grasp", "release", "pour", "cut", "stir", "press"};
 
 ManipulationKind parse_manipulation_kind(const std::string& name, const std::string& file, const std::string& path) {
   for (size_t kind = 0; kind < std::size(kManipulationNames); ++kind)
@@ -200,7 +200,7 @@ std::string_view kind_name(EntityKind kind) { return kKindNames[static_cast<int>
 
 std::string_view manipulation_name(ManipulationKind kind) { return kManipulationNames[static_cast<int>(kind)]; }
 
-bool takes_location(ManipulationKind kind) { return kind != ManipulationKind::Stir; }
+bool takes_location(ManipulationKind kind) { return kind != ManipulationKind::Stir && kind != ManipulationKind::Press; }
 
 int Motion::variable_index(std::string_view name) const {
   if (name.starts_with("?")) name.remove_prefix(1);

@@ -82,7 +82,9 @@ struct Effect {
 //   Pour     tips the held container `object` over the container `location`, which receives its contents
 //   Cut      strokes the held tool down through `object` to just above `location`, the support it lies on
 //   Stir     dips the held tool into the container `object` and draws it back out
-enum class ManipulationKind : uint8_t { Grasp, Release, Pour, Cut, Stir };
+//   Press    moves the empty gripper down onto the top of `object` (a machine's switch, a lid's knob)
+//            and back up
+enum class ManipulationKind : uint8_t { Grasp, Release, Pour, Cut, Stir, Press };
 std::string_view manipulation_name(ManipulationKind kind);  // "grasp", "release", ...
 // Does the kind act on a `location` besides its object?
 bool takes_location(ManipulationKind kind);
