@@ -37,8 +37,9 @@ std::string kitchen_with_pan_in_hand(const std::string& name, const std::vector<
   return test::write_scratch_file("motion/" + name, environment.dump(1)).string();
 }
 
+// With the paper's six motions, whose onion salad plan puts the held pan down on the Workspace.
 struct Handover {
-  task::MotionLibrary library = task::MotionLibrary::load(test::motion_library_file());
+  task::MotionLibrary library = test::library_with(test::kPaperMotions);
   RobotModel robot = load_robot_model(default_robot_model_path());
   task::Environment environment;
   task::Plan plan;

@@ -1,5 +1,5 @@
 // Error injection: each recipe's planned (correct) plan gets one seeded fault; an oracle written
-// here from the six motions' rules, independent of the library compiler and the validator, says
+// here from the rules of the motions this kitchen can use (data/motion_library.json's descriptions), independent of the library compiler and the validator, says
 // whether and where the faulted plan breaks; the validator must agree on every trial.
 #include <catch2/catch.hpp>
 
@@ -25,7 +25,7 @@ namespace {
 
 // The kitchen as plain strings, read straight from the environment file.
 struct OracleKitchen {
-  std::map<std::string, std::string> kind, use, place, status;
+  std::map<std::string, std::string> kind, use, place, status, power, lid;
   std::map<std::string, std::set<std::string>> reached;  // per hand: the regions it works in
 
   explicit OracleKitchen(const std::string& file) {
@@ -45,6 +45,9 @@ struct OracleKitchen {
       use[name] = object.value("use", "");
       place[name] = object["place"];
       status[name] = object.value("status", "none");
+      const nlohmann::json attributes = object.value("attributes", nlohmann::json::object());
+      power[name] = attributes.value("power", "off");
+      lid[name] = attributes.value("lid", "none");
     }
   }
   bool is(const std::string& name, std::initializer_list<const char*> kinds) const {
@@ -99,6 +102,29 @@ struct OracleKitchen {
       for_contents(object, [&](const std::string& inside) { place[inside] = to; });
       return true;
     }
+    // Switches and lids: the empty hand at a machine (or a container's lid).
+    if (step.motion == "Turn on" || step.motion == "Turn off" || step.motion == "Open" || step.motion == "Close") {
+      const bool switches = step.motion == "Turn on" || step.motion == "Turn off";
+      if (!is(object, switches ? std::initializer_list<const char*>{"machine"} : std::initializer_list<const char*>{"container", "machine"}) ||
+          !empty_hand(hand) || !reaches(hand, object))
+        return false;
+      if (step.motion == "Turn on" && power[object] == "on") return false;
+      if (step.motion == "Turn off" && power[object] != "on") return false;
+      if (step.motion == "Open" && lid[object] != "closed") return false;
+      if (step.motion == "Close" && lid[object] == "closed") return false;
+      if (switches) power[object] = step.motion == "Turn on" ? "on" : "off";
+      else lid[object] = step.motion == "Open" ? "open" : "closed";
+      return true;
+    }
+    if (step.motion == "Crack") {
+      const std::string to = arg("to");
+      if (!is(object, {"ingredient"}) || !is(to, {"container"}) || !holds(hand, object) || !reaches(hand, to) ||
+          (status[object] != "whole" && status[object] != "raw"))
+        return false;
+      place[object] = to;
+      status[object] = "cracked";
+      return true;
+    }
     const std::string tool = arg("tool");
     if (!is(tool, {"tool"}) || !holds(hand, tool) || object == tool) return false;
     if (step.motion == "Cut") {
@@ -112,6 +138,11 @@ struct OracleKitchen {
     if (!is(object, {"container"}) || !has_contents(object)) return false;
     if (step.motion == "Mix") {
       if (use[tool] != "mix" || use[object] != "mix in" || !reaches(hand, object)) return false;
+      for_contents(object, [&](const std::string& inside) { status[inside] = "mixed"; });
+      return true;
+    }
+    if (step.motion == "Stir") {
+      if (use[tool] != "stir" || !reaches(hand, object)) return false;
       for_contents(object, [&](const std::string& inside) { status[inside] = "mixed"; });
       return true;
     }

@@ -161,20 +161,25 @@ TEST_CASE("motions ground to the library's motions or to the human with the reas
 
 TEST_CASE("a planned motion the library lacks is the human's until the library has it") {
   MotionLibrary library = MotionLibrary::load(test::motion_library_file());
+  REQUIRE(library.find_motion("Peel"));
+  REQUIRE_FALSE(library.find_motion("Juggle"));
   const std::string map = R"({"format": "foonkb-grounding/1",
-    "planned_motions": [{"name": "Peel", "description": "peel with a held peeler"}],
-    "motions": [{"labels": ["peel"], "robot": "Peel"}, {"labels": ["slice"], "robot": "cut"}],
+    "planned_motions": [{"name": "Juggle", "description": "keep three things in the air"},
+                        {"name": "Peel", "description": "peel with a held peeler"}],
+    "motions": [{"labels": ["juggle"], "robot": "Juggle"}, {"labels": ["peel"], "robot": "Peel"},
+                {"labels": ["slice"], "robot": "cut"}],
     "states": [], "objects": []})";
   const GroundingMap grounding = GroundingMap::parse(nlohmann::json::parse(map), "planned.json", library);
+  const std::optional<MotionGrounding> juggle = grounding.ground_motion("juggle");
+  REQUIRE(juggle);
+  CHECK_FALSE(juggle->by_robot());
+  CHECK_THAT(juggle->human_reason, Catch::Contains("has no Juggle motion"));
+  CHECK(juggle->planned_motion == "Juggle");
+  // Once the library has it, the planned motion is the robot's.
   const std::optional<MotionGrounding> peel = grounding.ground_motion("peel");
   REQUIRE(peel);
-  if (library.find_motion("Peel")) {
-    CHECK(peel->robot_motions == std::vector<std::string>{library.find_motion("Peel")->name});
-  } else {
-    CHECK_FALSE(peel->by_robot());
-    CHECK_THAT(peel->human_reason, Catch::Contains("has no Peel motion"));
-    CHECK(peel->planned_motion == "Peel");
-  }
+  CHECK(peel->robot_motions == std::vector<std::string>{"Peel"});
+  CHECK(peel->planned_motion.empty());
   // The library's own spelling of the motion.
   CHECK(grounding.ground_motion("slice")->robot_motions == std::vector<std::string>{"Cut"});
 }

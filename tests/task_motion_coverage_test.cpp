@@ -41,6 +41,40 @@ const std::string kSauceCupToRight = "Pick | sauce cup | Left hand | Left storag
 const std::string kChopsticksToLeft = "Pick | chopsticks | Right hand | Right storage\nPlace | chopsticks | Right hand | Workspace\n"
                                       "Pick | chopsticks | Left hand | Workspace\n";
 
+// Things the shipped kitchen lacks, added for the motions that need them: a ladle, a peeler, a
+// turner and a butter knife; a salt shaker, a jam jar, a pot with its lid on; a whole duck egg
+// and bread (no status stated: none).
+const char* const kExtraObjects = R"([
+  {"name": "ladle", "type": "tool", "use": "scoop", "place": "Right storage"},
+  {"name": "peeler", "type": "tool", "use": "peel", "place": "Right storage"},
+  {"name": "turner", "type": "tool", "use": "flip", "place": "Right storage"},
+  {"name": "butter knife", "type": "tool", "use": "spread", "place": "Right storage"},
+  {"name": "pot", "type": "container", "place": "Right storage", "attributes": {"lid": "closed"}},
+  {"name": "salt shaker", "type": "container", "use": "sprinkle", "place": "Left storage", "contents": ["salt"]},
+  {"name": "salt", "type": "ingredient", "place": "salt shaker"},
+  {"name": "jam jar", "type": "container", "place": "Left storage", "contents": ["jam"]},
+  {"name": "jam", "type": "ingredient", "place": "jam jar"},
+  {"name": "duck egg", "type": "ingredient", "place": "Left storage", "status": "whole"},
+  {"name": "bread", "type": "ingredient", "place": "Left storage"}
+])";
+const std::string kBowlOnWorkspace = "Pick | bowl | Right hand | Right storage\nPlace | bowl | Right hand | Workspace\n";
+const std::string kSpatulaToLeft = "Pick | spatula | Right hand | Right storage\nPlace | spatula | Right hand | Workspace\n"
+                                   "Pick | spatula | Left hand | Workspace\n";
+const std::string kLadleToLeft = "Pick | ladle | Right hand | Right storage\nPlace | ladle | Right hand | Workspace\n"
+                                 "Pick | ladle | Left hand | Workspace\n";
+// The sauce in the bowl, which stays in the Right storage.
+const std::string kSauceInStoredBowl = kSauceCupToRight + "Pour | sauce cup | Right hand | bowl\nPlace | sauce cup | Right hand | Workspace\n";
+const std::string kBoardToLeft = "Pick | cutting board | Left hand | Workspace\nPlace | cutting board | Left hand | Left storage\n";
+const std::string kBreadOnBoard = "Pick | bread | Left hand | Left storage\nPlace | bread | Left hand | cutting board\n";
+const std::string kJamOnWorkspace = "Pick | jam jar | Left hand | Left storage\nPlace | jam jar | Left hand | Workspace\n";
+const std::string kLadle = "Pick | ladle | Right hand | Right storage\n";
+const std::string kPeeler = "Pick | peeler | Right hand | Right storage\n";
+const std::string kTurner = "Pick | turner | Right hand | Right storage\n";
+const std::string kButterKnife = "Pick | butter knife | Right hand | Right storage\n";
+const std::string kShaker = "Pick | salt shaker | Left hand | Left storage\n";
+const std::string kLeftReach = "Left hand cannot reach Right storage (where ";
+const std::string kRightReach = "Right hand cannot reach Left storage (where ";
+
 const std::vector<Instance> kInstances = {
     {"", "Pick | knife | Right hand | Right storage", ""},
     {"Pick | chopsticks | Right hand | Right storage", "Pick | knife | Right hand | Right storage",
@@ -100,6 +134,91 @@ const std::vector<Instance> kInstances = {
      "Cook | frying pan | Left hand | spatula | stove",
      "Left hand cannot reach Right storage (where stove is); it reaches Left storage, Workspace",
      {{"stove", "Right storage"}}},
+
+    {kSauceInBowl + kSpatula, "Stir | bowl | Right hand | spatula", ""},
+    {kSauceInBowl + kSpatula, "Stir | bowl | Left hand | spatula", "Left hand must hold spatula; it holds sauce cup"},
+    {kSauceInStoredBowl + kSpatulaToLeft, "Stir | bowl | Left hand | spatula",
+     kLeftReach + "bowl is); it reaches Left storage, Workspace"},
+    {kSauceInBowl + kKnife, "Stir | bowl | Right hand | knife", "knife must be for stir; it is for cut"},
+    {kSpatula, "Stir | bowl | Right hand | spatula", "bowl must not be empty; it is empty"},
+
+    {kSauceInBowl + kLadle, "Scoop | bowl | Right hand | ladle | cutting board", ""},
+    {kSauceInBowl + kLadle, "Scoop | bowl | Left hand | ladle | cutting board", "Left hand must hold ladle; it holds sauce cup"},
+    {kSauceInStoredBowl + kLadleToLeft, "Scoop | bowl | Left hand | ladle | cutting board",
+     kLeftReach + "bowl is); it reaches Left storage, Workspace"},
+    {kSauceInBowl + kLadle, "Scoop | bowl | Right hand | ladle | egg cup",
+     kRightReach + "egg cup is); it reaches Right storage, Workspace"},
+    {kSauceInBowl + kKnife, "Scoop | bowl | Right hand | knife | cutting board", "knife must be for scoop; it is for cut"},
+    {kLadle, "Scoop | bowl | Right hand | ladle | cutting board", "bowl must not be empty; it is empty"},
+
+    {kShaker, "Sprinkle | salt shaker | Left hand | cutting board", ""},
+    {kShaker, "Sprinkle | salt shaker | Right hand | cutting board", "Right hand must hold salt shaker; it is empty"},
+    {kShaker, "Sprinkle | salt shaker | Left hand | plate", kLeftReach + "plate is); it reaches Left storage, Workspace"},
+    {"Pick | sauce cup | Left hand | Left storage", "Sprinkle | sauce cup | Left hand | cutting board",
+     "sauce cup must be for sprinkle; it is for none"},
+    {kShaker + "Sprinkle | salt shaker | Left hand | cutting board", "Sprinkle | salt shaker | Left hand | cutting board",
+     "salt shaker must not be empty; it is empty"},
+
+    {"", "Open | pot | Right hand", ""},
+    {kKnife, "Open | pot | Right hand", "Right hand must be empty; it holds knife"},
+    {"", "Open | pot | Left hand", kLeftReach + "pot is); it reaches Left storage, Workspace"},
+    {"Open | pot | Right hand", "Open | pot | Right hand", "pot must be closed; it is open"},
+
+    {"Open | pot | Right hand", "Close | pot | Right hand", ""},
+    {"Open | pot | Right hand\n" + kKnife, "Close | pot | Right hand", "Right hand must be empty; it holds knife"},
+    {"Open | pot | Right hand", "Close | pot | Left hand", kLeftReach + "pot is); it reaches Left storage, Workspace"},
+    {"", "Close | pot | Right hand", "pot must not be closed; it is closed"},
+
+    {"", "Turn on | stove | Left hand", ""},
+    {"Pick | onion | Left hand | Left storage", "Turn on | stove | Left hand", "Left hand must be empty; it holds onion"},
+    {"", "Turn on | stove | Left hand", kLeftReach + "stove is); it reaches Left storage, Workspace", {{"stove", "Right storage"}}},
+    {"Turn on | stove | Left hand", "Turn on | stove | Left hand", "stove must not be on; it is on"},
+
+    {"Turn on | stove | Left hand", "Turn off | stove | Left hand", ""},
+    {"Turn on | stove | Left hand\nPick | onion | Left hand | Left storage", "Turn off | stove | Left hand",
+     "Left hand must be empty; it holds onion"},
+    {"Turn on | stove | Right hand", "Turn off | stove | Left hand", kLeftReach + "stove is); it reaches Left storage, Workspace",
+     {{"stove", "Right storage"}}},
+    {"", "Turn off | stove | Left hand", "stove must be on; it is off"},
+
+    {kOnionOnBoard + kPeeler, "Peel | onion | Right hand | peeler | cutting board", ""},
+    {kOnionOnBoard + kPeeler, "Peel | onion | Left hand | peeler | cutting board", "Left hand must hold peeler; it is empty"},
+    {kBoardToLeft + kOnionOnBoard + kPeeler, "Peel | onion | Right hand | peeler | cutting board",
+     kRightReach + "cutting board is); it reaches Right storage, Workspace"},
+    {kOnionOnBoard + kKnife, "Peel | onion | Right hand | knife | cutting board", "knife must be for peel; it is for cut"},
+    {kPanOnStove + "Pick | onion | Left hand | Left storage\nPlace | onion | Left hand | frying pan\n" + kPeeler,
+     "Peel | onion | Right hand | peeler | frying pan", "frying pan must be for cut on; it is for none"},
+    {kPeeler, "Peel | onion | Right hand | peeler | cutting board", "onion must be in cutting board; it is in Left storage"},
+    {kOnionOnBoard + kPeeler + "Peel | onion | Right hand | peeler | cutting board", "Peel | onion | Right hand | peeler | cutting board",
+     "onion must be whole; it is peeled"},
+
+    {kBowlOnWorkspace + "Pick | duck egg | Left hand | Left storage", "Crack | duck egg | Left hand | bowl", ""},
+    {kBowlOnWorkspace + "Pick | duck egg | Left hand | Left storage", "Crack | duck egg | Right hand | bowl",
+     "Right hand must hold duck egg; it is empty"},
+    {"Pick | duck egg | Left hand | Left storage", "Crack | duck egg | Left hand | bowl",
+     kLeftReach + "bowl is); it reaches Left storage, Workspace"},
+    {kBowlOnWorkspace + "Pick | bread | Left hand | Left storage", "Crack | bread | Left hand | bowl",
+     "bread must be one of whole, raw; it is none"},
+
+    {kOnionOnBoard + kTurner, "Flip | onion | Right hand | turner | cutting board", ""},
+    {kOnionOnBoard + kTurner, "Flip | onion | Left hand | turner | cutting board", "Left hand must hold turner; it is empty"},
+    {kBoardToLeft + kOnionOnBoard + kTurner, "Flip | onion | Right hand | turner | cutting board",
+     kRightReach + "cutting board is); it reaches Right storage, Workspace"},
+    {kOnionOnBoard + kKnife, "Flip | onion | Right hand | knife | cutting board", "knife must be for flip; it is for cut"},
+    {kTurner, "Flip | onion | Right hand | turner | cutting board", "onion must be in cutting board; it is in Left storage"},
+    {kOnionOnBoard + kTurner + "Flip | onion | Right hand | turner | cutting board", "Flip | onion | Right hand | turner | cutting board",
+     "onion must not be turned; it is turned"},
+
+    {kJamOnWorkspace + kBreadOnBoard + kButterKnife, "Spread | jam jar | Right hand | butter knife | bread", ""},
+    {kJamOnWorkspace + kBreadOnBoard + kButterKnife, "Spread | jam jar | Left hand | butter knife | bread",
+     "Left hand must hold butter knife; it is empty"},
+    {kBreadOnBoard + kButterKnife, "Spread | jam jar | Right hand | butter knife | bread",
+     kRightReach + "jam jar is); it reaches Right storage, Workspace"},
+    {kJamOnWorkspace + kButterKnife, "Spread | jam jar | Right hand | butter knife | bread",
+     kRightReach + "bread is); it reaches Right storage, Workspace"},
+    {kJamOnWorkspace + kBreadOnBoard + kKnife, "Spread | jam jar | Right hand | knife | bread", "knife must be for spread; it is for cut"},
+    {kJamOnWorkspace + kBreadOnBoard + kButterKnife + "Spread | jam jar | Right hand | butter knife | bread",
+     "Spread | jam jar | Right hand | butter knife | bread", "jam jar must not be empty; it is empty"},
 };
 
 }  // namespace
@@ -107,7 +226,8 @@ const std::vector<Instance> kInstances = {
 TEST_CASE("every motion has a passing instance and every precondition an instance breaking exactly it") {
   const MotionLibrary library = MotionLibrary::load(foonkb::test::motion_library_file());
   const std::string kitchen_file = foonkb::test::environment_file().string();
-  const nlohmann::json kitchen = foonkb::read_json_file(kitchen_file);
+  nlohmann::json kitchen = foonkb::read_json_file(kitchen_file);
+  for (const nlohmann::json& extra : nlohmann::json::parse(kExtraObjects)) kitchen["objects"].push_back(extra);
   std::set<std::string> passing, broken;
   for (const Instance& instance : kInstances) {
     INFO(instance.prefix << instance.step);

@@ -22,7 +22,7 @@ namespace {
 const std::vector<std::string> kRecipes = {"gyudon", "beef_stir_fry", "onion_salad", "scrambled_egg", "tomato_salad"};
 // The default planner's plan length for each sample recipe (README, "Task planning").
 const std::map<std::string, size_t> kPlanSteps = {
-    {"gyudon", 29}, {"beef_stir_fry", 9}, {"onion_salad", 17}, {"scrambled_egg", 17}, {"tomato_salad", 9}};
+    {"gyudon", 27}, {"beef_stir_fry", 9}, {"onion_salad", 17}, {"scrambled_egg", 15}, {"tomato_salad", 9}};
 
 using Kitchen = test::SampleKitchen;
 
@@ -86,10 +86,10 @@ TEST_CASE("gyudon: the plan adds the onion cutting the video never shows") {
     if (step.motion == "Cut") CHECK(step.scene == 4);
 }
 
-TEST_CASE("gyudon: a 29-step plan exists, so no bound may prove the planner's longer plan shortest") {
+TEST_CASE("six motions, gyudon: a 29-step plan exists, so no bound may prove the planner's longer plan shortest") {
   // The seasoning is mixed first, while the hands are free, so the spatula stays in the right hand
   // from the first Cook to the second: 29 steps, where lookahead's scene by scene plan takes 31.
-  Kitchen k;
+  Kitchen k(test::kPaperMotions);
   const Targets targets = k.recipe("gyudon");
   const Plan plan = parse_plan_text(
       "Pick | bowl | Right hand | Right storage\n"
@@ -152,8 +152,8 @@ TEST_CASE("gyudon: a 29-step plan exists, so no bound may prove the planner's lo
   CHECK(longer.fewest_possible <= plan.steps.size());
 }
 
-TEST_CASE("gyudon: the default planner shortens lookahead's 31 steps to 29 from the spatula's first pick") {
-  Kitchen k;
+TEST_CASE("six motions, gyudon: the default planner shortens lookahead's 31 steps to 29 from the spatula's first pick") {
+  Kitchen k(test::kPaperMotions);
   const Targets targets = k.recipe("gyudon");
   const PlanResult lookahead = OfflinePlanner(k.world, targets, mode(PlannerSettings::Mode::Lookahead)).plan();
   REQUIRE(lookahead.solved());
@@ -176,7 +176,7 @@ TEST_CASE("gyudon: the default planner shortens lookahead's 31 steps to 29 from 
   CHECK(shortest.fewest_possible > 0);
   CHECK(shortest.fewest_possible < 29);
 
-  Kitchen again;
+  Kitchen again(test::kPaperMotions);
   CHECK(plan_to_json(OfflinePlanner(again.world, again.recipe("gyudon")).plan().plan, again.library) ==
         plan_to_json(shortest.plan, k.library));
 
@@ -209,8 +209,8 @@ TEST_CASE("the greedy trap: greedy parks the onion in the sauce cup and fails, l
   CHECK(k.world.name(k.world.place(end, onion)) == "plate");
 }
 
-TEST_CASE("joint search agrees with lookahead on beef stir fry and scrambled egg, and beats it on tomato salad") {
-  Kitchen k;
+TEST_CASE("six motions: joint search agrees with lookahead on beef stir fry and scrambled egg, and beats it on tomato salad") {
+  Kitchen k(test::kPaperMotions);
   for (const std::string name : {"beef_stir_fry", "scrambled_egg", "tomato_salad"}) {
     INFO(name);
     const Targets targets = k.recipe(name);
@@ -260,8 +260,9 @@ TEST_CASE("the default planner's plans: valid, as short as joint search's, and p
     CHECK(joint.plan.steps.size() == shortest.plan.steps.size());
     if (name == "tomato_salad") CHECK(shortest.plan.steps.size() == 9);
   }
-  // The greedy trap's 17 steps of lookahead are proven shortest too.
-  const PlanResult onion = OfflinePlanner(k.world, k.recipe("onion_salad")).plan();
+  // With the paper's six motions, the greedy trap's 17 steps of lookahead are proven shortest too.
+  const Kitchen paper(test::kPaperMotions);
+  const PlanResult onion = OfflinePlanner(paper.world, paper.recipe("onion_salad")).plan();
   REQUIRE(onion.solved());
   CHECK((onion.status == PlanStatus::ProvenShortest));
   CHECK(onion.plan.steps.size() == 17);
@@ -284,8 +285,8 @@ TEST_CASE("the weighted searches after the proof leave every sample recipe's pla
   }
 }
 
-TEST_CASE("a proof search cut short keeps the lookahead plan and says it is not proven shortest") {
-  Kitchen k;
+TEST_CASE("six motions: a proof search cut short keeps the lookahead plan and says it is not proven shortest") {
+  Kitchen k(test::kPaperMotions);
   const Targets targets = k.recipe("onion_salad");
   PlannerSettings settings;
   settings.proof_expansions = 10;  // the proof needs about 800
@@ -402,8 +403,8 @@ TEST_CASE("a container's own pick may also pour out what is in it: the heuristic
   }
 }
 
-TEST_CASE("stirs counted by windows of scenes: one Cook serves windows that overlap, not those that do not") {
-  Kitchen k;
+TEST_CASE("six motions: stirs counted by windows of scenes: one Cook serves windows that overlap, not those that do not") {
+  Kitchen k(test::kPaperMotions);
   struct Case {
     const char* json;
     size_t fewest, cooks;
@@ -483,4 +484,42 @@ TEST_CASE("a value that a pour also sets is no stir value: a pour that cooks cou
     CHECK(has_step(result.plan, "PourCook | meat tray | Left hand | frying pan | stove", library));
     CHECK(Validator(world).validate(result.plan).ok());
   }
+}
+
+TEST_CASE("Stir mixes with the spatula that Cook needs next: scrambled egg in 15 steps, proven, no chopsticks") {
+  // With the paper's six motions the egg is beaten with the chopsticks (Mix in the bowl) and the
+  // spatula picked later for the Cook: 17 steps. Stir beats it with the spatula, which stays in the
+  // right hand for the Cook: the chopsticks' pick and put go.
+  Kitchen k;
+  const PlanResult result = OfflinePlanner(k.world, k.recipe("scrambled_egg")).plan();
+  REQUIRE(result.solved());
+  CHECK((result.status == PlanStatus::ProvenShortest));
+  CHECK(result.plan.steps.size() == 15);
+  CHECK(has_step(result.plan, "Stir | ", k.library));
+  CHECK(has_step(result.plan, "| spatula", k.library));
+  CHECK_FALSE(has_step(result.plan, "chopsticks", k.library));
+  CHECK(k.validator.validate(result.plan).ok());
+  const Kitchen paper(test::kPaperMotions);
+  CHECK(OfflinePlanner(paper.world, paper.recipe("scrambled_egg")).plan().plan.steps.size() == 17);
+}
+
+TEST_CASE("a motion that needs a tool the kitchen lacks leaves the bounds as they are") {
+  // Scoop and Spread move a container's contents with a held tool, the container itself in no
+  // hand: in a kitchen with a ladle they break the premise that contents leave only from a hand.
+  // This kitchen has no ladle, no butter knife, no peeler, turner or shaker, so the shipped
+  // library's bound is that of the motions the kitchen can use.
+  const Kitchen shipped;
+  const Kitchen usable({"Pick", "Place", "Pour", "Cut", "Mix", "Cook", "Stir", "Open", "Close", "Turn on", "Turn off", "Crack"});
+  for (const std::string& name : kRecipes) {
+    INFO(name);
+    CHECK(start_bound(shipped.world, shipped.recipe(name)) == start_bound(usable.world, usable.recipe(name)));
+  }
+  // With a ladle in the kitchen the premise is broken and the bound falls back: never above the
+  // usable library's.
+  nlohmann::json kitchen = test::read_json(test::environment_file());
+  kitchen["objects"].push_back(nlohmann::json{{"name", "ladle"}, {"type", "tool"}, {"use", "scoop"}, {"place", "Right storage"}});
+  const Environment with_ladle = Environment::parse(kitchen, "with_ladle.json", shipped.library);
+  const World world(shipped.library, with_ladle);
+  const Targets gyudon = Targets::load(test::targets_file("gyudon"), shipped.library);
+  CHECK(start_bound(world, gyudon) < start_bound(usable.world, usable.recipe("gyudon")));
 }

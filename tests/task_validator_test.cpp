@@ -26,7 +26,7 @@ TEST_CASE("names, types and arity errors are failures of their own kind") {
     REQUIRE_FALSE(result.ok());
     return *result.failure;
   };
-  CHECK(failure_of(R"({"steps":[{"motion":"Stir","object":"bowl"}]})").kind == FailureKind::UnknownMotion);
+  CHECK(failure_of(R"({"steps":[{"motion":"Knead","object":"bowl"}]})").kind == FailureKind::UnknownMotion);
   CHECK(failure_of(R"({"steps":[{"motion":"Pick","object":"spoon","hand":"Right hand","location":"Right storage"}]})").kind ==
         FailureKind::UnknownName);
   CHECK(failure_of(R"({"steps":[{"motion":"Pick","object":"knife","hand":"Right hand"}]})").kind == FailureKind::BadArguments);
@@ -132,23 +132,23 @@ TEST_CASE("a hand's reach names regions of the kitchen, and absent reaches every
 
 TEST_CASE("a motion added to the library file is validated without code changes") {
   std::string text = read_file(test::motion_library_file());
-  const std::string stir = R"({"name": "Turn on", "variables": [{"name": "?object", "type": "machine"}, {"name": "?hand", "type": "hand"}],
-      "inputs": [{"node": "?hand", "require": {"holding": "empty"}}, {"node": "?object", "require": {"power": "off"}}],
-      "outputs": [{"node": "?object", "set": {"power": "on"}}],
-      "manipulation": {"kind": "stir", "hand": "?hand", "object": "?object"}},
-    )";  // the validator reads no manipulation kind; the schema requires one
+  const std::string lock = R"({"name": "Lock", "variables": [{"name": "?object", "type": "machine"}, {"name": "?hand", "type": "hand"}],
+      "inputs": [{"node": "?hand", "require": {"holding": "empty"}}, {"node": "?object", "require": {"lock": "unlocked"}}],
+      "outputs": [{"node": "?object", "set": {"lock": "locked"}}],
+      "manipulation": {"kind": "press", "hand": "?hand", "object": "?object"}},
+    )";
   text.replace(text.find(R"({
-      "name": "Pick")"), 0, stir);
-  text.replace(text.find(R"("attributes": [)") + 15, 0, R"({"name": "power", "values": ["off", "on"]},)");
-  MotionLibrary library = MotionLibrary::load(test::write_scratch_file("library_turn_on.json", text));
-  REQUIRE(library.find_motion("turn on"));
+      "name": "Pick")"), 0, lock);
+  text.replace(text.find(R"("attributes": [)") + 15, 0, R"({"name": "lock", "values": ["unlocked", "locked"]},)");
+  MotionLibrary library = MotionLibrary::load(test::write_scratch_file("library_lock.json", text));
+  REQUIRE(library.find_motion("lock"));
   Environment environment = Environment::load(test::environment_file(), library);
   World world(library, environment);
   Validator validator(world);
-  Plan plan = parse_plan_text("Turn on | stove | Left hand\n", "t", library);
+  Plan plan = parse_plan_text("Lock | stove | Left hand\n", "t", library);
   CHECK(validator.validate(plan).ok());
-  plan = parse_plan_text("Turn on | stove | Left hand\nTurn on | stove | Right hand\n", "t", library);
+  plan = parse_plan_text("Lock | stove | Left hand\nLock | stove | Right hand\n", "t", library);
   ValidationResult twice = validator.validate(plan);
   REQUIRE_FALSE(twice.ok());
-  CHECK(twice.failure->mismatches.at(0).text == "stove must be off; it is on");
+  CHECK(twice.failure->mismatches.at(0).text == "stove must be unlocked; it is locked");
 }

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "planner/task/environment.h"
 #include "planner/task/motion_library.h"
@@ -14,8 +15,17 @@
 
 namespace foonkb::test {
 
+// The six motions of the paper's robot (Pick, Place, Pour, Cut, Mix, Cook): the tests of the
+// planner's search behaviour on the sample recipes are written for this library.
+extern const std::vector<std::string> kPaperMotions;
+
+// The shipped motion library with only the named motions.
+task::MotionLibrary library_with(const std::vector<std::string>& motions);
+
 struct SampleKitchen {
   SampleKitchen();
+  // The shipped library with only the named motions.
+  explicit SampleKitchen(const std::vector<std::string>& motions);
   // The world and the validator refer to the members before them.
   SampleKitchen(const SampleKitchen&) = delete;
   SampleKitchen& operator=(const SampleKitchen&) = delete;
@@ -26,6 +36,9 @@ struct SampleKitchen {
   task::Environment environment;
   task::World world;
   task::Validator validator;
+
+ private:
+  explicit SampleKitchen(task::MotionLibrary motions);
 };
 
 // The object called `name` in an environment document (for tests that edit a kitchen file); fails
