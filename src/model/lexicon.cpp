@@ -23,7 +23,7 @@ std::vector<LexiconEntry> read_entries(const nlohmann::json& document, const std
     if (!item.is_object() || !item.contains("name") || !item["name"].is_string())
       throw Error(ErrorKind::BadInput, "an entry needs a string \"name\"", {file, 0, path});
     LexiconEntry entry{item["name"].get<std::string>(), item.value("status", std::string()),
-                       item.value("prepared", std::string())};
+                       item.value("kind", std::string()), {}};
     for (const std::string language : {"eng", "jpn"}) {
       if (!item.contains(language)) continue;
       if (!item[language].is_array())
@@ -55,12 +55,79 @@ bool word_start(const std::u32string& text, size_t at) {
   return at == 0 || text[at - 1] == U' ' || is_cjk(text[at - 1]) || is_cjk(text[at]);
 }
 
-// Best match of `synonym` in `text`: exact occurrences at a word start first, else approximate.
+bool one_of(char32_t c, std::u32string_view set) { return set.find(c) != std::u32string_view::npos; }
+
+// A Japanese verb in dictionary form as the stem its conjugations share and the kana that may
+// follow the stem (empty: anything may, as after an ichidan stem or a noun of a する verb).
+struct VerbForm {
+  std::u32string stem, next;
+};
+
+std::optional<VerbForm> verb_form(const std::u32string& word) {
+  if (word.size() < 2 || !std::all_of(word.begin(), word.end(), is_cjk)) return std::nullopt;
+  if (word.size() > 2 && word.compare(word.size() - 2, 2, U"する") == 0) return VerbForm{word.substr(0, word.size() - 2), U""};
+  // Godan endings and the kana of their conjugations (masu stem, te/ta form, negative, potential).
+  static const std::vector<std::pair<char32_t, std::u32string_view>> godan = {
+      {U'く', U"かきくけこい"}, {U'ぐ', U"がぎぐげごい"}, {U'す', U"さしすせそ"}, {U'つ', U"たちつてとっ"},
+      {U'ぬ', U"なにぬねのん"}, {U'ぶ', U"ばびぶべぼん"}, {U'む', U"まみむめもん"}, {U'う', U"わいうえおっ"}};
+  const char32_t last = word.back();
+  const std::u32string stem = word.substr(0, word.size() - 1);
+  for (const auto& [ending, next] : godan)
+    if (last == ending) return VerbForm{stem, std::u32string(next)};
+  if (last != U'る') return std::nullopt;
+  // An e- or i-row kana before る is an ichidan stem (入れ, 混ぜ, 加え); after a kanji it may be either
+  // kind (切る godan, 煮る ichidan), so both kinds' continuations are accepted.
+  if (one_of(stem.back(), U"いきぎしじちぢにひびぴみりえけげせぜてでねへべぺめれ")) return VerbForm{stem, U""};
+  return VerbForm{stem, U"らりるれろってたまなよず"};
+}
+
+// Latin words of the comparable text with their offsets.
+struct Word {
+  std::string stem;
+  size_t position;
+};
+
+std::vector<Word> latin_words(const std::u32string& text) {
+  std::vector<Word> words;
+  for (size_t at = 0; at < text.size();) {
+    if (text[at] == U' ' || is_cjk(text[at])) {
+      ++at;
+      continue;
+    }
+    size_t end = at;
+    while (end < text.size() && text[end] != U' ' && !is_cjk(text[end])) ++end;
+    words.push_back({english_stem(to_utf8(text.substr(at, end - at))), at});
+    at = end;
+  }
+  return words;
+}
+
+// Best match of `synonym` in `text`: an exact occurrence first (by stems for Latin words, with
+// conjugation for a Japanese verb), else an approximate one.
 bool find_synonym(const std::u32string& synonym, const std::u32string& text, size_t& position, double& score) {
-  for (size_t at = text.find(synonym); at != std::u32string::npos; at = text.find(synonym, at + 1)) {
-    if (word_start(text, at)) {
+  const bool cjk = std::any_of(synonym.begin(), synonym.end(), is_cjk);
+  if (cjk) {
+    if (const auto verb = verb_form(synonym)) {
+      for (size_t at = text.find(verb->stem); at != std::u32string::npos; at = text.find(verb->stem, at + 1)) {
+        const size_t after = at + verb->stem.size();
+        if (verb->next.empty() || (after < text.size() && one_of(text[after], verb->next))) {
+          position = at, score = 1.0;
+          return true;
+        }
+      }
+    } else if (const size_t at = text.find(synonym); at != std::u32string::npos) {
       position = at, score = 1.0;
       return true;
+    }
+  } else {
+    const std::vector<Word> pattern = latin_words(synonym), words = latin_words(text);
+    for (size_t at = 0; !pattern.empty() && at + pattern.size() <= words.size(); ++at) {
+      bool same = true;
+      for (size_t k = 0; k < pattern.size() && same; ++k) same = words[at + k].stem == pattern[k].stem;
+      if (same) {
+        position = words[at].position, score = 1.0;
+        return true;
+      }
     }
   }
   const double needed = required_score(synonym);
@@ -99,12 +166,15 @@ std::vector<TermMatch> match(const std::vector<LexiconEntry>& entries, std::stri
     }
     if (best) found.push_back(*best);
   }
-  // Longer matches hide shorter ones they contain.
+  // Longer matches hide shorter ones they contain, and exact matches approximate ones they overlap
+  // ("コンロ" is the stove, not corn one edit away).
   std::vector<TermMatch> result;
   for (const Candidate& candidate : found) {
     const bool hidden = std::any_of(found.begin(), found.end(), [&](const Candidate& other) {
-      return other.length > candidate.length && other.match.position <= candidate.match.position &&
-             candidate.match.position + candidate.length <= other.match.position + other.length;
+      const size_t begin = candidate.match.position, end = begin + candidate.length;
+      const size_t other_begin = other.match.position, other_end = other_begin + other.length;
+      if (other.length > candidate.length && other_begin <= begin && end <= other_end) return true;
+      return other.match.score >= 1.0 && candidate.match.score < 1.0 && other_begin < end && begin < other_end;
     });
     if (!hidden) result.push_back(candidate.match);
   }
@@ -115,13 +185,13 @@ std::vector<TermMatch> match(const std::vector<LexiconEntry>& entries, std::stri
 
 }  // namespace
 
+Lexicon::Lexicon(std::vector<LexiconEntry> actions, std::vector<LexiconEntry> objects)
+    : actions_(std::move(actions)), objects_(std::move(objects)) {}
+
 Lexicon Lexicon::load(const std::filesystem::path& file) {
   const std::string name = file.string();
   const nlohmann::json document = read_json_file(file, "lexicon");
-  Lexicon lexicon;
-  lexicon.actions_ = read_entries(document, "actions", name);
-  lexicon.objects_ = read_entries(document, "objects", name);
-  return lexicon;
+  return Lexicon(read_entries(document, "actions", name), read_entries(document, "objects", name));
 }
 
 std::vector<TermMatch> Lexicon::actions(std::string_view text) const { return match(actions_, text); }
@@ -146,6 +216,43 @@ const LexiconEntry* Lexicon::find_action(std::string_view name) const {
   for (const LexiconEntry& entry : actions_)
     if (entry.name == name) return &entry;
   return nullptr;
+}
+
+const LexiconEntry* Lexicon::find_object(std::string_view name) const {
+  for (const LexiconEntry& entry : objects_)
+    if (entry.name == name) return &entry;
+  return nullptr;
+}
+
+std::string english_stem(std::string_view word) {
+  std::string stem(word);
+  const auto ends = [&](std::string_view suffix) {
+    return stem.size() > suffix.size() && stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  const auto drop = [&](size_t count) { stem.erase(stem.size() - count); };
+  const auto vowel = [](char c) { return c == 'a' || c == 'e' || c == 'i' || c == 'o' || c == 'u'; };
+  const auto strip_suffix = [&] {
+    if (stem.size() <= 3) return;  // "red", "bus": no suffix to lose
+    if (ends("ies") || ends("ied")) {
+      drop(3);
+      stem += 'y';
+    } else if (ends("sses")) {
+      drop(2);
+    } else if (ends("es") && std::string_view("sxzho").find(stem[stem.size() - 3]) != std::string_view::npos) {
+      drop(2);
+    } else if (ends("s") && !ends("ss") && !ends("us") && !ends("is")) {
+      drop(1);
+    } else if (ends("ing") && stem.size() >= 6) {
+      drop(3);
+    } else if (ends("ed") && stem.size() >= 5) {
+      drop(2);
+    }
+  };
+  strip_suffix();
+  // "chopp" and "chop", "slic" and "slice" meet.
+  if (stem.size() >= 3 && stem.back() == stem[stem.size() - 2] && !vowel(stem.back())) drop(1);
+  if (stem.size() > 3 && stem.back() == 'e') drop(1);
+  return stem;
 }
 
 }  // namespace foonkb
