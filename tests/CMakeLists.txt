@@ -51,7 +51,7 @@ set(export_layers foonkb_exporters foonkb_importers foonkb_store Boost::graph)  
 set(cli_layers foonkb_model foonkb_sqlite)  # runs the binary; checks the database it writes
 set(task_layers foonkb_task foonkb_importers foonkb_sqlite)  # recipes to ground; the database the binary writes
 set(llm_layers foonkb_llm foonkb_task foonkb_sqlite)  # and the database the binary writes
-set(perception_layers foonkb_perception foonkb_video foonkb_llm foonkb_task)
+set(perception_layers foonkb_perception foonkb_video foonkb_llm foonkb_task foonkb_importers foonkb_store)  # the corpus as a universe
 set(motion_layers foonkb_motion foonkb_task)
 set(video_layers foonkb_video foonkb_task foonkb_store)
 set(pipeline_layers foonkb_pipeline foonkb_task foonkb_store)

@@ -5,12 +5,15 @@
 #include "app/pipeline/plan_delivery.h"
 #include "app/pipeline/work_files.h"
 #include "importers/video/video_scenes.h"
+#include "planner/perception/kitchen_lexicon.h"
 #include "planner/perception/lexicon_targets.h"
 #include "planner/perception/llm_targets.h"
+#include "planner/perception/universe_preparations.h"
 #include "planner/task/environment.h"
 #include "planner/task/motion_library.h"
 #include "planner/task/world.h"
 #include "src/model/error.h"
+#include "src/store/store.h"
 
 namespace foonkb::pipeline {
 
@@ -52,6 +55,25 @@ void describe_video_source(Source& source, const video::VideoScenes& scenes, con
   source.details_json = details.dump();
 }
 
+// The targets with the statuses the universe's units put their ingredients into containers in (the
+// cut onion a video never shows being cut), each one noted; unchanged without a database.
+task::Targets with_universe_preparations(const task::Targets& targets, const std::filesystem::path& database,
+                                         const task::MotionLibrary& library, const task::GroundingMap& grounding,
+                                         const task::Environment& environment, Progress& progress) {
+  // Store::open would create a missing file; a universe that does not exist yet has nothing to say.
+  if (!std::filesystem::exists(database)) return targets;
+  const Universe universe = Store::open(database).universe();
+  const task::Targets completed =
+      perception::with_preparations(targets, perception::UniversePreparations(universe, grounding), environment, library);
+  for (size_t i = 0; i < targets.scenes.size(); ++i)
+    for (size_t j = 0; j < targets.scenes[i].targets.size(); ++j)
+      if (completed.scenes[i].targets[j].attributes.size() > targets.scenes[i].targets[j].attributes.size())
+        progress.done("note: scene " + std::to_string(i + 1) + ": " + completed.scenes[i].targets[j].object +
+                      " goes in " + completed.scenes[i].targets[j].attributes.back().second +
+                      ", as the universe's units put it into containers");
+  return completed;
+}
+
 }  // namespace
 
 IngestReport ingest_video(const IngestRequest& request, const std::filesystem::path& database, Progress& progress) {
@@ -60,7 +82,10 @@ IngestReport ingest_video(const IngestRequest& request, const std::filesystem::p
   const auto library = task::MotionLibrary::load(request.library.empty() ? task::default_motion_library_path()
                                                                          : request.library);
   const auto environment = task::Environment::load(request.environment, library);
-  const auto lexicon = Lexicon::load(request.lexicon.empty() ? default_lexicon_path() : request.lexicon);
+  const auto grounding = task::GroundingMap::load(task::default_grounding_path(), library);
+  // The general cooking words with the grounding map's labels and the kitchen's own objects.
+  const auto lexicon = perception::kitchen_lexicon(
+      Lexicon::load(request.lexicon.empty() ? default_lexicon_path() : request.lexicon), grounding, environment);
   std::optional<llm::ChatClient> client;
   if (request.target_llm) client.emplace(*request.target_llm);  // Error(Usage) when the URL or the model is missing
 
@@ -117,7 +142,8 @@ IngestReport ingest_video(const IngestRequest& request, const std::filesystem::p
   const std::filesystem::path targets_file = report.work / "targets.json";
   write_text_file(targets_file, estimated.targets.to_json().dump(2) + "\n");
   // Read back through the planner's own reader: the file we hand on passes its schema and checks.
-  const task::Targets targets = task::Targets::load(targets_file, library);
+  const task::Targets estimated_targets = task::Targets::load(targets_file, library);
+  const task::Targets targets = with_universe_preparations(estimated_targets, database, library, grounding, environment, progress);
   report.scenes = targets.scenes.size();
   for (const task::TargetScene& scene : targets.scenes) report.targets += scene.targets.size();
   progress.done("targets " + std::to_string(report.targets) + " object states over " + std::to_string(report.scenes) +

@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 
+#include "planner/perception/kitchen_lexicon.h"
 #include "src/model/text.h"
 
 namespace foonkb::perception {
@@ -85,12 +86,12 @@ class SceneGrounding {
     const std::u32string text = comparable(scene.subtitle);
     const std::vector<Role> object_roles = roles(text, scene.objects);
     for (size_t i = 0; i < scene.objects.size(); ++i) {
-      const task::EnvironmentObject* object = environment_.find_object(scene.objects[i].name);
-      if (!object) {
+      const auto objects = kitchen_objects_for(scene.objects[i].name, lexicon_, environment_);
+      if (objects.empty())
         note("'" + scene.objects[i].synonym + "' (" + scene.objects[i].name + ") is not in the kitchen " + environment_.name);
-        continue;
-      }
-      mentions_.push_back({object, object_roles[i]});
+      for (const task::EnvironmentObject* object : objects)
+        if (std::none_of(mentions_.begin(), mentions_.end(), [&](const Mention& m) { return m.object == object; }))
+          mentions_.push_back({object, object_roles[i]});
     }
     for (const TermMatch& action : scene.actions) apply(action.name);
     std::vector<task::TargetState> targets;
@@ -144,6 +145,15 @@ class SceneGrounding {
     return "";
   }
 
+  // Where mixing or cooking happens: the destination, else a container named as what is worked
+  // on ("heat the pot"; "fry the garlic ina skillet", where OCR lost the preposition's space).
+  std::string working_container() const {
+    if (std::string where = destination(); !where.empty()) return where;
+    for (const task::EnvironmentObject* object : with_role(Role::Patient))
+      if (object->kind == task::EntityKind::Container) return object->name;
+    return "";
+  }
+
   void apply(const std::string& action) {
     const std::vector<const task::EnvironmentObject*> patients = with_role(Role::Patient);
     const auto ingredients = [&] {
@@ -158,7 +168,8 @@ class SceneGrounding {
       for (const std::string& name : ingredients()) set_status(name, status);
       if (ingredients().empty()) note("Cut names no ingredient");
     } else if (action == "Mix") {
-      const std::string where = destination();
+      // "Dissolve the miso in the soup": no kitchen object named as the place is the cooking vessel.
+      const std::string where = working_container().empty() ? kitchen_.vessel : working_container();
       for (const std::string& name : ingredients()) {
         if (!where.empty()) set_place(name, where);
         set_status(name, status);
@@ -167,7 +178,7 @@ class SceneGrounding {
     } else if (action == "Pour" || action == "Place") {
       place_into(patients);
     } else if (action == "Cook") {
-      const std::string where = destination();
+      const std::string where = working_container();
       if (!where.empty() && environment_.find_object(where)->kind == task::EntityKind::Container) kitchen_.vessel = where;
       for (const std::string& name : ingredients()) {
         if (!kitchen_.vessel.empty() && kitchen_.place[name] != kitchen_.vessel) set_place(name, kitchen_.vessel);
@@ -204,13 +215,6 @@ class SceneGrounding {
     for (const auto* object : moved) {
       set_place(object->name, where);
       if (target->kind == task::EntityKind::Machine && object->kind == task::EntityKind::Container) kitchen_.vessel = object->name;
-      // An ingredient goes into the cooking vessel prepared (an onion cut), even if unseen.
-      const bool into_vessel = where == kitchen_.vessel;
-      for (const LexiconEntry& entry : lexicon_.object_entries()) {
-        if (entry.name != object->name || entry.prepared.empty() || !into_vessel) continue;
-        const std::string current = kitchen_.status[object->name];
-        if (current.empty() || current == "whole" || current == "raw") set_status(object->name, entry.prepared);
-      }
     }
   }
 

@@ -238,6 +238,15 @@ std::string GroundingMap::canonical_object(std::string_view label) const {
   return normalized;
 }
 
+std::vector<std::string> GroundingMap::object_synonyms(std::string_view label) const {
+  const std::string group = canonical_object(label);
+  std::vector<std::string> synonyms;
+  for (const auto& [synonym, canonical] : canonical_objects_)
+    if (canonical == group) synonyms.push_back(synonym);
+  if (synonyms.empty()) synonyms.push_back(group);
+  return synonyms;
+}
+
 std::filesystem::path default_grounding_path() {
   if (const char* path = std::getenv("FOONKB_GROUNDING"); path && *path) return path;
   return default_data_file("grounding.json");

@@ -65,6 +65,12 @@ class GroundingMap {
   // The synonym group's label (also for a plural synonym), else the normalised label itself.
   std::string canonical_object(std::string_view label) const;
 
+  // The labels entries of the map name (not those only a rule reduces), for vocabularies built on it.
+  const std::map<std::string, MotionGrounding, std::less<>>& motion_entries() const { return motions_; }
+  // Every synonym of the group `label` is in (the label itself included), normalised; {label} alone
+  // when no group holds it.
+  std::vector<std::string> object_synonyms(std::string_view label) const;
+
  private:
   // A state entry applies to states of one shape, or of any.
   enum Shape : uint8_t { AnyShape, Related, Ingredients, Bare, kShapes };
