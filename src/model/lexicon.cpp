@@ -106,8 +106,11 @@ std::vector<Word> latin_words(const std::u32string& text) {
 // conjugation for a Japanese verb), else an approximate one.
 bool find_synonym(const std::u32string& synonym, const std::u32string& text, size_t& position, double& score) {
   const bool cjk = std::any_of(synonym.begin(), synonym.end(), is_cjk);
+  // A verb's conjugations share its stem, which is also what an OCR slip is measured against.
+  const std::optional<VerbForm> verb = cjk ? verb_form(synonym) : std::nullopt;
+  const std::u32string& approximate = verb ? verb->stem : synonym;
   if (cjk) {
-    if (const auto verb = verb_form(synonym)) {
+    if (verb) {
       for (size_t at = text.find(verb->stem); at != std::u32string::npos; at = text.find(verb->stem, at + 1)) {
         const size_t after = at + verb->stem.size();
         if (verb->next.empty() || (after < text.size() && one_of(text[after], verb->next))) {
@@ -130,15 +133,15 @@ bool find_synonym(const std::u32string& synonym, const std::u32string& text, siz
       }
     }
   }
-  const double needed = required_score(synonym);
+  const double needed = required_score(approximate);
   if (needed >= 1.0) return false;
   // Slide a window a little longer than the synonym and keep the best-scoring place.
   double best = 0;
   size_t best_at = 0;
-  const size_t window = synonym.size() + 1;
+  const size_t window = approximate.size() + 1;
   for (size_t at = 0; at < text.size(); ++at) {
-    if (!word_start(text, at) || text[at] != synonym[0]) continue;
-    const double value = substring_similarity(synonym, std::u32string_view(text).substr(at, window));
+    if (!word_start(text, at) || text[at] != approximate[0]) continue;
+    const double value = substring_similarity(approximate, std::u32string_view(text).substr(at, window));
     if (value > best) best = value, best_at = at;
   }
   if (best < needed) return false;
