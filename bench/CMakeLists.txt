@@ -7,6 +7,7 @@ set(plan_bench_layers foonkb_pipeline foonkb_llm foonkb_task)
 set(retrieval_bench_layers foonkb_graph foonkb_importers foonkb_store)
 set(store_ceiling_layers foonkb_store)
 set(video_bench_layers foonkb_video)
+set(ingest_bench_layers foonkb_perception foonkb_video foonkb_task)
 
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(source IN LISTS bench_sources)
