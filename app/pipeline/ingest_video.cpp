@@ -65,12 +65,18 @@ task::Targets with_universe_preparations(const task::Targets& targets, const std
   const Universe universe = Store::open(database).universe();
   const task::Targets completed =
       perception::with_preparations(targets, perception::UniversePreparations(universe, grounding), environment, library);
-  for (size_t i = 0; i < targets.scenes.size(); ++i)
-    for (size_t j = 0; j < targets.scenes[i].targets.size(); ++j)
-      if (completed.scenes[i].targets[j].attributes.size() > targets.scenes[i].targets[j].attributes.size())
-        progress.done("note: scene " + std::to_string(i + 1) + ": " + completed.scenes[i].targets[j].object +
-                      " goes in " + completed.scenes[i].targets[j].attributes.back().second +
-                      ", as the universe's units put it into containers");
+  for (size_t i = 0; i < targets.scenes.size(); ++i) {
+    for (size_t j = 0; j < targets.scenes[i].targets.size(); ++j) {
+      const task::TargetState& target = completed.scenes[i].targets[j];
+      if (target.attributes.size() == targets.scenes[i].targets[j].attributes.size()) continue;
+      std::string place;
+      for (const auto& [attribute, value] : target.attributes)
+        if (attribute == "place") place = value;
+      // with_preparations adds the status last.
+      progress.done("note: scene " + std::to_string(i + 1) + ": " + target.object + " goes into " + place + " " +
+                    target.attributes.back().second + ", as the universe's units put it there");
+    }
+  }
   return completed;
 }
 

@@ -49,7 +49,7 @@ UniversePreparations::UniversePreparations(const Universe& universe, const task:
 std::string UniversePreparations::status_going_in(std::string_view label, std::string_view container) const {
   const Key key{grounding_.canonical_object(label), grounding_.canonical_object(container)};
   const auto total = units_.find(key);
-  if (total == units_.end() || total->second < 2) return "";
+  if (total == units_.end()) return "";
   for (const auto& [status, count] : statuses_.at(key))
     if (2 * count > total->second) return status;
   return "";

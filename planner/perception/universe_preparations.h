@@ -24,7 +24,7 @@ class UniversePreparations {
   UniversePreparations(const Universe& universe, const task::GroundingMap& grounding);
 
   // The status more than half of the units that put `label` into `container` give it, counting
-  // only units whose input has a status; "" when fewer than two units do, or no status has a majority.
+  // only units whose input has a status; "" when no unit does, or no status has a majority.
   std::string status_going_in(std::string_view label, std::string_view container) const;
 
  private:
