@@ -8,9 +8,21 @@
 namespace foonkb {
 
 void write_output_file(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write) {
+  StagedFiles files;
+  files.write(path, write);
+  files.commit();
+}
+
+StagedFiles::~StagedFiles() {
+  std::error_code ignored;
+  for (const Staged& file : staged_) std::filesystem::remove(file.temporary, ignored);
+}
+
+void StagedFiles::write(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write) {
   std::filesystem::path temporary = path;
   temporary += ".partial";
   const Location where{.file = path.string()};
+  std::error_code ignored;
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw Error(ErrorKind::Failed, "cannot write the file", where);
@@ -18,21 +30,30 @@ void write_output_file(const std::filesystem::path& path, const std::function<vo
       write(out);
     } catch (...) {
       out.close();
-      std::filesystem::remove(temporary);
+      std::filesystem::remove(temporary, ignored);
       throw;
     }
     out.flush();
     if (!out) {
       out.close();
-      std::filesystem::remove(temporary);
+      std::filesystem::remove(temporary, ignored);
       throw Error(ErrorKind::Failed, "writing the file failed", where);
     }
   }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::filesystem::remove(temporary);
-    throw Error(ErrorKind::Failed, "cannot replace the file: " + error.message(), where);
+  staged_.push_back({path, temporary});
+}
+
+void StagedFiles::write(const std::filesystem::path& path, const std::string& text) {
+  write(path, [&](std::ostream& out) { out << text; });
+}
+
+void StagedFiles::commit() {
+  while (!staged_.empty()) {
+    const Staged file = staged_.front();
+    std::error_code error;
+    std::filesystem::rename(file.temporary, file.target, error);
+    if (error) throw Error(ErrorKind::Failed, "cannot replace the file: " + error.message(), {.file = file.target.string()});
+    staged_.erase(staged_.begin());
   }
 }
 

@@ -6,6 +6,8 @@
 #include "src/model/error.h"
 #include "src/model/identity.h"
 #include "src/model/input_file.h"
+#include "src/model/input_text.h"
+#include "src/model/text.h"
 
 namespace foonkb {
 namespace {
@@ -29,11 +31,21 @@ std::string text_of(const json& value, const std::string& path, bool required) {
   throw BadField{path, required ? "expected a string" : "expected a string or null"};
 }
 
-std::vector<std::string> texts_of(const json& value, const std::string& path) {
+// `text` when it passes the model's label rules (src/model/input_text.h), at `path` otherwise.
+std::string checked(std::string text, LabelRole role, const std::string& path) {
+  if (auto problem = label_problem(text, role)) throw BadField{path, "expected a label the FOON formats can hold, found " + *problem};
+  return text;
+}
+
+std::string label_of(const json& value, LabelRole role, const std::string& path, bool required) {
+  return checked(text_of(value, path, required), role, path);
+}
+
+std::vector<std::string> labels_of(const json& value, LabelRole role, const std::string& path) {
   std::vector<std::string> texts;
   if (value.is_null()) return texts;
   if (!value.is_array()) throw BadField{path, "expected a list of strings"};
-  for (size_t i = 0; i < value.size(); ++i) texts.push_back(text_of(value[i], path + "/" + std::to_string(i), true));
+  for (size_t i = 0; i < value.size(); ++i) texts.push_back(label_of(value[i], role, path + "/" + std::to_string(i), true));
   return texts;
 }
 
@@ -46,8 +58,7 @@ State& state_named(ObjectNode& node, const std::string& label) {
 UnitObject node_of(const json& value, const std::string& path) {
   if (!value.is_object()) throw BadField{path, "expected an object node {\"label\", \"states\", ...}"};
   UnitObject object;
-  object.node.label = text_of(member(value, "label"), path + "/label", true);
-  if (normalize_label(object.node.label).empty()) throw BadField{path + "/label", "expected a non-empty label"};
+  object.node.label = label_of(member(value, "label"), LabelRole::Object, path + "/label", true);
   const json& states = member(value, "states");
   if (!states.is_null() && !states.is_array()) throw BadField{path + "/states", "expected a list of states"};
   bool lossless = false;
@@ -55,30 +66,33 @@ UnitObject node_of(const json& value, const std::string& path) {
     const std::string at = path + "/states/" + std::to_string(i);
     const json& state = states[i];
     if (state.is_string()) {
-      object.node.states.push_back(State{state.get<std::string>()});
+      object.node.states.push_back(State{checked(state.get<std::string>(), LabelRole::State, at)});
     } else if (state.is_object()) {
       lossless = true;
-      object.node.states.push_back(State{text_of(member(state, "state"), at + "/state", true),
-                                         texts_of(member(state, "ingredients"), at + "/ingredients"),
-                                         text_of(member(state, "related"), at + "/related", false)});
+      object.node.states.push_back(State{label_of(member(state, "state"), LabelRole::State, at + "/state", true),
+                                         labels_of(member(state, "ingredients"), LabelRole::Ingredient, at + "/ingredients"),
+                                         label_of(member(state, "related"), LabelRole::Related, at + "/related", false)});
+      if (!trim(object.node.states.back().related).empty() && normalize_label(object.node.states.back().label) == "contains")
+        throw BadField{at + "/related", "a 'contains' state has ingredients, not a related object (FOON text reads [...] after 'contains' as ingredients)"};
     } else {
       throw BadField{at, "expected a state: a string or {\"state\", \"ingredients\", \"related\"}"};
     }
   }
   if (!lossless) {
-    std::vector<std::string> ingredients = texts_of(member(value, "ingredients"), path + "/ingredients");
+    std::vector<std::string> ingredients = labels_of(member(value, "ingredients"), LabelRole::Ingredient, path + "/ingredients");
     if (!ingredients.empty()) {
       auto& list = state_named(object.node, "contains").ingredients;
       list.insert(list.end(), ingredients.begin(), ingredients.end());
     }
-    std::string container = text_of(member(value, "container"), path + "/container", false);
+    std::string container = label_of(member(value, "container"), LabelRole::Related, path + "/container", false);
     if (!normalize_label(container).empty()) state_named(object.node, "in").related = container;
   }
   const json& in_motion = member(value, "in_motion");
   if (!in_motion.is_null() && !in_motion.is_boolean()) throw BadField{path + "/in_motion", "expected true or false"};
   object.in_motion = in_motion.is_boolean() && in_motion.get<bool>();
   const json& tag = member(value, "category_tag");
-  if (tag.is_string() || tag.is_number_integer()) object.category_tag = tag.is_string() ? tag.get<std::string>() : tag.dump();
+  if (tag.is_string() || tag.is_number_integer())
+    object.category_tag = checked(tag.is_string() ? tag.get<std::string>() : tag.dump(), LabelRole::Object, path + "/category_tag");
   else if (!tag.is_null()) throw BadField{path + "/category_tag", "expected a string or an integer"};
   return object;
 }
@@ -96,8 +110,7 @@ FunctionalUnit unit_of(const json& value, const std::string& path) {
   if (!value.is_object()) throw BadField{path, "expected a unit {\"input_nodes\", \"motion_node\", \"output_nodes\"}"};
   FunctionalUnit unit;
   unit.inputs = nodes_of(value, "input_nodes", path);
-  unit.motion = text_of(member(value, "motion_node"), path + "/motion_node", true);
-  if (normalize_label(unit.motion).empty()) throw BadField{path + "/motion_node", "expected a non-empty motion label"};
+  unit.motion = label_of(member(value, "motion_node"), LabelRole::Motion, path + "/motion_node", true);
   unit.outputs = nodes_of(value, "output_nodes", path);
   return unit;
 }

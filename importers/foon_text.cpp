@@ -9,13 +9,16 @@
 //   structural errors name file:line and what was expected.
 #include "importers/foon_text.h"
 
-#include <vector>
+#include <cstdint>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "importers/foon_time.h"
 #include "importers/recipe_reader.h"
 #include "src/model/error.h"
 #include "src/model/identity.h"
+#include "src/model/input_limits.h"
+#include "src/model/input_text.h"
 #include "src/model/text.h"
 
 namespace foonkb {
@@ -32,37 +35,33 @@ std::vector<std::string_view> split(std::string_view text, char separator) {
   }
 }
 
-// Offset of the first byte that is not well-formed UTF-8, or npos.
-size_t invalid_utf8_at(std::string_view text) {
-  size_t i = 0;
-  while (i < text.size()) {
-    const auto byte = static_cast<unsigned char>(text[i]);
-    size_t length = byte < 0x80 ? 1 : (byte >> 5) == 0x6 ? 2 : (byte >> 4) == 0xe ? 3 : (byte >> 3) == 0x1e ? 4 : 0;
-    if (length == 0 || (length == 2 && byte < 0xc2) || i + length > text.size()) return i;
-    for (size_t k = 1; k < length; ++k)
-      if ((static_cast<unsigned char>(text[i + k]) & 0xc0) != 0x80) return i;
-    i += length;
-  }
-  return std::string_view::npos;
-}
-
 // A structural error in the current unit.
 struct BadUnit {
   int line;
   std::string message;
 };
 
-// The dataset id after the line kind letter: "O48" -> 48; "O" alone -> -1.
+// The dataset id after the line kind letter: "O48" -> 48; "O" alone -> -1. An id past
+// limits::kDatasetId is refused: it would wrap.
 int foon_id(std::string_view field, int line) {
-  int id = 0;
+  std::int64_t id = 0;
   if (field.size() == 1) return -1;
   for (char c : field.substr(1)) {
     if (c < '0' || c > '9')
       throw BadUnit{line, "expected '" + std::string(1, field[0]) + "<number>' at the start of the line, found '" +
-                              std::string(field) + "'"};
+                              std::string(field.substr(0, 40)) + "'"};
     id = id * 10 + (c - '0');
+    if (id > limits::kDatasetId)
+      throw BadUnit{line, "the id " + std::string(field.substr(0, 40)) + (field.size() > 40 ? "..." : "") +
+                              " is out of range (at most " + std::to_string(limits::kDatasetId) + ")"};
   }
-  return id;
+  return static_cast<int>(id);
+}
+
+// A label the importer keeps must pass the model's rules (src/model/input_text.h).
+std::string checked_label(std::string_view text, LabelRole role, const char* what, int line) {
+  if (auto problem = label_problem(text, role)) throw BadUnit{line, std::string(what) + ": " + *problem};
+  return std::string(trim(text));
 }
 
 // The {..} and [..] groups after a state label.
@@ -86,10 +85,11 @@ void parse_state_groups(std::string_view rest, State& state, int line) {
       throw BadUnit{line, std::string("unbalanced brackets: '") + open + "' without '" + close + "'"};
     const std::string_view inside = rest.substr(i + 1, end - i - 1);
     if (open == '{' || contains) {
-      for (std::string_view ingredient : split(inside, ',')) state.ingredients.emplace_back(trim(ingredient));
+      for (std::string_view ingredient : split(inside, ','))
+        state.ingredients.push_back(checked_label(ingredient, LabelRole::Ingredient, "ingredient", line));
     } else {
       if (had_related) throw BadUnit{line, "a state has one related object, found a second [...]"};
-      state.related = std::string(trim(inside));
+      state.related = checked_label(inside, LabelRole::Related, "related object", line);
       had_related = true;
     }
     i = end + 1;
@@ -146,8 +146,7 @@ class Parser {
   void warn(int line, const std::string& text) { result_.recipe.warnings.push_back(file_ + ":" + std::to_string(line) + ": " + text); }
 
   void line(std::string_view text, int number) {
-    if (size_t bad = invalid_utf8_at(text); bad != std::string_view::npos)
-      throw BadUnit{number, "the file is not UTF-8: invalid byte at column " + std::to_string(bad + 1)};
+    if (auto problem = line_problem(text)) throw BadUnit{number, problem->message};
     if (trim(text).empty()) return;
     if (text.substr(0, 2) == "//") {
       if (skipping_) {
@@ -188,7 +187,7 @@ class Parser {
     if (fields.size() < 3 || trim(fields[1]).empty())
       throw BadUnit{number, "expected 'O<id> TAB label TAB in-motion flag (0 or 1)'"};
     if (fields.size() > 4) throw BadUnit{number, "an O line has at most 4 fields (id, label, in-motion flag, category tag)"};
-    object.node.label = std::string(trim(fields[1]));
+    object.node.label = checked_label(fields[1], LabelRole::Object, "object label", number);
     // "00" occurs in the corpus: the flag is read as a number, which must be 0 or 1.
     const std::string_view flag = trim(fields[2]);
     const size_t digits = flag.find_first_not_of('0');
@@ -196,7 +195,7 @@ class Parser {
     if (flag.empty() || flag.find_first_not_of("01") != std::string_view::npos || value.size() > 1)
       throw BadUnit{number, "expected the in-motion flag 0 or 1, found '" + std::string(flag) + "'"};
     object.in_motion = value == "1";
-    if (fields.size() == 4) object.category_tag = std::string(trim(fields[3]));
+    if (fields.size() == 4) object.category_tag = checked_label(fields[3], LabelRole::Object, "category tag", number);
     auto& side = unit_.has_motion ? unit_.occurrence.unit.outputs : unit_.occurrence.unit.inputs;
     side.push_back(std::move(object));
     unit_.has_object = true;
@@ -216,8 +215,8 @@ class Parser {
       rest = std::string(label.substr(bracket));
       label = label.substr(0, bracket);
     }
-    state.label = std::string(trim(label));
-    if (state.label.empty()) throw BadUnit{number, "expected 'S<id> TAB state label'"};
+    if (trim(label).empty()) throw BadUnit{number, "expected 'S<id> TAB state label'"};
+    state.label = checked_label(label, LabelRole::State, "state label", number);
     for (size_t f = 2; f < fields.size(); ++f) (rest += '\t') += fields[f];
     parse_state_groups(rest, state, number);
     auto& side = unit_.has_motion ? unit_.occurrence.unit.outputs : unit_.occurrence.unit.inputs;
@@ -232,7 +231,7 @@ class Parser {
     unit.motion_foon_id = foon_id(fields[0], number);
     if (fields.size() < 2 || trim(fields[1]).empty() || fields.size() > 4)
       throw BadUnit{number, "expected 'M<id> TAB motion label [TAB start TAB end]'"};
-    unit.motion = std::string(trim(fields[1]));
+    unit.motion = checked_label(fields[1], LabelRole::Motion, "motion label", number);
     UnitSpan& span = unit_.occurrence.span;
     span.start_raw = fields.size() > 2 ? std::string(trim(fields[2])) : "";
     span.end_raw = fields.size() > 3 ? std::string(trim(fields[3])) : "";

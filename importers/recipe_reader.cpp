@@ -12,6 +12,14 @@ ReadResult read_recipe_with(ParseRecipe parse, std::string kind, const std::file
                             const ReadOptions& options) {
   const std::string bytes = read_file(path, "recipe file");
   ReadResult result = parse(bytes, path.string(), options);
+  // A recipe of no unit would be recorded as a source with nothing in it.
+  if (result.recipe.units.empty())
+    throw Error(ErrorKind::BadInput,
+                result.skipped_units.empty()
+                    ? "no functional unit: the file is empty or holds only blank lines and comments"
+                    : "no functional unit left: all " + std::to_string(result.skipped_units.size()) +
+                          " were left out (first: " + result.skipped_units.front() + ")",
+                {path.string()});
   Source& source = result.recipe.source;
   source.kind = std::move(kind);
   source.name = path.stem().string();

@@ -29,7 +29,7 @@ ReadResult read_recipe_file(const std::filesystem::path& path, const ReadOptions
 using ParseRecipe = ReadResult (*)(std::string_view bytes, const std::string& file, const ReadOptions& options);
 
 // Reads `path` whole and parses it with `parse`; the source gets `kind`, the file's stem as name,
-// its path and the content hash of its bytes.
+// its path and the content hash of its bytes. A file that yields no unit is refused (BadInput).
 ReadResult read_recipe_with(ParseRecipe parse, std::string kind, const std::filesystem::path& path,
                             const ReadOptions& options);
 

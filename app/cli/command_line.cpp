@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -29,6 +30,15 @@ int run_command_line(int argc, char** argv, const CommandRegistration& add_comma
   app.require_subcommand(1);
   GlobalOptions options;
   app.add_option("--db", options.database, "SQLite knowledge base (default $FOONKB_DB or ./foonkb.db)");
+  // A second writer waits for the universe, saying so, instead of failing at once.
+  const auto wait_for = [](double seconds) {
+    Store::wait_when_busy({std::chrono::milliseconds(static_cast<long long>(seconds * 1000)),
+                           [](const std::string& message) { std::cerr << "foonkb: " << message << "\n"; }});
+  };
+  wait_for(60);
+  app.add_option_function<double>("--wait", wait_for,
+                                  "seconds to wait for a universe another process is writing (default 60)")
+      ->check(CLI::NonNegativeNumber);
   try {
     add_commands(app, options);
     app.parse(argc, argv);
@@ -63,11 +73,11 @@ void exit_without_teardown() {
 const HelperCommand* requested_helper(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string_view argument = argv[i];
-    if (argument == "--db") {
+    if (argument == "--db" || argument == "--wait") {
       ++i;  // its value
       continue;
     }
-    if (argument.starts_with("--db=")) continue;
+    if (argument.starts_with("--db=") || argument.starts_with("--wait=")) continue;
     if (argument.starts_with("-")) return nullptr;  // --help, or an option CLI11 will refuse
     for (const HelperCommand& helper : helper_commands)
       if (helper.name == argument) return &helper;

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "app/pipeline/work_files.h"
+#include "exporters/output_file.h"
 #include "planner/task/environment.h"
 #include "planner/task/grounding.h"
 #include "planner/task/motion_library.h"
@@ -493,22 +494,18 @@ CookReport Cook::run() {
                  std::to_string(report_.actions) + " actions, every plan validated), " +
                  std::to_string(report_.human_units) + " by a human");
 
-  // 5. Written and merged in one transaction.
+  // 5. The files under temporary names, the merge committed, then the files renamed: a failed write
+  // leaves the database as it was.
   const Recipe recipe = script_recipe();
-  const auto write_files = [&] {
-    write_text_file(report_.files.json, script_json());
-    write_text_file(report_.files.text, script_text());
-  };
-  if (!request_.merge) {
-    write_files();
-    return std::move(report_);
+  StagedFiles staged;
+  staged.write(report_.files.json, script_json());
+  staged.write(report_.files.text, script_text());
+  if (request_.merge) {
+    reader_.reset();
+    Store store = Store::open(database_);
+    store.transaction([&] { report_.merged = store.merge(recipe); });
   }
-  reader_.reset();
-  Store store = Store::open(database_);
-  store.transaction([&] {
-    report_.merged = store.merge(recipe);
-    write_files();
-  });
+  staged.commit();
   return std::move(report_);
 }
 

@@ -2,7 +2,7 @@
 
 #include <utility>
 
-#include "app/pipeline/work_files.h"
+#include "exporters/output_file.h"
 #include "planner/task/validator.h"
 #include "src/model/error.h"
 
@@ -28,19 +28,15 @@ DeliveredPlan deliver_plan(const task::World& world, const task::Targets& target
 
   DeliveredPlan delivered{task::plan_to_recipe(world, plan, &targets, provenance), std::nullopt};
   if (describe_source) describe_source(delivered.recipe.source);
-  const auto write_files = [&] {
-    write_text_file(files.json, task::plan_to_json(plan, world.library()));
-    write_text_file(files.text, task::plan_to_text(plan, world.library()));
-  };
-  if (!database) {
-    write_files();
-    return delivered;
+  // The files first, under temporary names; then the database; then the names.
+  StagedFiles staged;
+  staged.write(files.json, task::plan_to_json(plan, world.library()));
+  staged.write(files.text, task::plan_to_text(plan, world.library()));
+  if (database) {
+    Store store = Store::open(*database);
+    store.transaction([&] { delivered.merged = store.merge(delivered.recipe); });
   }
-  Store store = Store::open(*database);
-  store.transaction([&] {
-    delivered.merged = store.merge(delivered.recipe);
-    write_files();
-  });
+  staged.commit();
   return delivered;
 }
 

@@ -1,6 +1,7 @@
 // What every use case does with the plan a planner found: check every step, turn the plan into
 // robot-level FOON, write the plan files and merge the recipe into the knowledge base. The files
-// are written inside the merge's transaction, so a failed write leaves nothing merged.
+// are written under temporary names first, the merge is committed, then they are renamed: a failed
+// write leaves nothing merged.
 #pragma once
 
 #include <filesystem>

@@ -20,8 +20,20 @@ std::string environment(const char* name) {
   return value ? value : "";
 }
 
-std::size_t append_to_string(char* data, std::size_t size, std::size_t count, void* target) {
-  static_cast<std::string*>(target)->append(data, size * count);
+// The body as it arrives, up to the cap: past it the transfer stops (curl reports a write error).
+struct BoundedBody {
+  std::string bytes;
+  std::size_t cap = 0;
+  bool over = false;
+};
+
+std::size_t append_bounded(char* data, std::size_t size, std::size_t count, void* target) {
+  auto& body = *static_cast<BoundedBody*>(target);
+  if (body.bytes.size() + size * count > body.cap) {
+    body.over = true;
+    return 0;
+  }
+  body.bytes.append(data, size * count);
   return size * count;
 }
 
@@ -66,6 +78,8 @@ json ChatSettings::describe() const {
           {"connect_timeout_ms", connect_timeout.count()},
           {"total_timeout_ms", total_timeout.count()},
           {"max_retries", max_retries},
+          {"max_reply_bytes", max_reply_bytes},
+          {"max_echo_bytes", max_echo_bytes},
           {"initial_backoff_ms", initial_backoff.count()},
           {"backoff_factor", backoff_factor},
           {"max_backoff_ms", max_backoff.count()}};
@@ -73,6 +87,13 @@ json ChatSettings::describe() const {
 
 ChatMessage ChatMessage::system(std::string text) { return {"system", {{ContentPart::Kind::Text, std::move(text)}}}; }
 ChatMessage ChatMessage::user(std::string text) { return {"user", {{ContentPart::Kind::Text, std::move(text)}}}; }
+std::string bounded_echo(const std::string& reply, std::size_t max_bytes) {
+  if (reply.size() <= max_bytes) return reply;
+  std::size_t end = max_bytes;
+  while (end > 0 && (static_cast<unsigned char>(reply[end]) & 0xC0) == 0x80) --end;  // a whole code point
+  return reply.substr(0, end) + "\n[... " + std::to_string(reply.size() - end) + " more bytes of the reply cut]";
+}
+
 ChatMessage ChatMessage::assistant(std::string text) {
   return {"assistant", {{ContentPart::Kind::Text, std::move(text)}}};
 }
@@ -110,6 +131,7 @@ struct Attempt {
   std::string curl_message;
   long status = 0;
   std::string body;
+  bool body_over_cap = false;
   std::chrono::milliseconds retry_after{0};
 };
 
@@ -189,14 +211,20 @@ ChatReply ChatClient::complete(const ChatRequest& request) {
     curl_easy_setopt(curl, CURLOPT_POST, 1L);
     curl_easy_setopt(curl, CURLOPT_POSTFIELDS, body.data());
     curl_easy_setopt(curl, CURLOPT_POSTFIELDSIZE_LARGE, static_cast<curl_off_t>(body.size()));
-    curl_easy_setopt(curl, CURLOPT_WRITEFUNCTION, &append_to_string);
-    curl_easy_setopt(curl, CURLOPT_WRITEDATA, &attempt.body);
+    BoundedBody received{{}, settings_.max_reply_bytes, false};
+    curl_easy_setopt(curl, CURLOPT_WRITEFUNCTION, &append_bounded);
+    curl_easy_setopt(curl, CURLOPT_WRITEDATA, &received);
     curl_easy_setopt(curl, CURLOPT_CONNECTTIMEOUT_MS, static_cast<long>(settings_.connect_timeout.count()));
     curl_easy_setopt(curl, CURLOPT_TIMEOUT_MS, static_cast<long>(settings_.total_timeout.count()));
     curl_easy_setopt(curl, CURLOPT_NOSIGNAL, 1L);  // timeouts without SIGALRM, safe in threads
     curl_easy_setopt(curl, CURLOPT_ERRORBUFFER, curl_error);
-    curl_easy_setopt(curl, CURLOPT_ACCEPT_ENCODING, "");
+    // No Accept-Encoding: the body arrives as sent and counts against the cap as it is. A server
+    // that compresses anyway sends bytes that are no JSON, refused below; nothing is inflated.
     attempt.code = curl_easy_perform(curl);
+    // Servers may echo the key ("Incorrect API key provided: sk-..."): it is gone before anything
+    // reads the body, so no reply, error or transcript holds it.
+    attempt.body = redact(std::move(received.bytes), settings_.api_key);
+    attempt.body_over_cap = received.over;
     attempt.curl_message = *curl_error ? curl_error : curl_easy_strerror(attempt.code);
     curl_easy_getinfo(curl, CURLINFO_RESPONSE_CODE, &attempt.status);
     curl_off_t retry_after = 0;
@@ -215,7 +243,10 @@ ChatReply ChatClient::complete(const ChatRequest& request) {
     const std::string tries = attempt_number == 1 ? "" : " after " + std::to_string(attempt_number) + " attempts";
     bool transient;
     std::string failure;
-    if (attempt.code == CURLE_OPERATION_TIMEDOUT) {
+    if (attempt.body_over_cap) {
+      throw Error(ErrorKind::Failed, where + "the reply is larger than the limit of " +
+                                         std::to_string(settings_.max_reply_bytes) + " bytes (max_reply_bytes)" + tries);
+    } else if (attempt.code == CURLE_OPERATION_TIMEDOUT) {
       throw Error(ErrorKind::Failed, where + "no answer within the timeout (connect " +
                                          std::to_string(settings_.connect_timeout.count()) + " ms, total " +
                                          std::to_string(settings_.total_timeout.count()) + " ms)" + tries);

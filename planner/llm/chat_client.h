@@ -3,11 +3,14 @@
 // user messages (user content may mix text and images as data URLs) and, optionally, a JSON Schema
 // the reply must follow (`response_format` of type json_schema, strict). 429 and 5xx answers and
 // refused connections are retried a bounded number of times with exponential backoff; a timeout is
-// not retried (a stalled model would only stall again). The API key goes into the Authorization
-// header and nowhere else: not into errors, request bodies, descriptions or transcripts.
+// not retried (a stalled model would only stall again). A reply body is capped in size and taken
+// as sent (no compression is asked for, none is inflated). The API key goes into the Authorization
+// header and nowhere else: not into errors, request bodies, descriptions or transcripts; where a
+// server echoes it, the reply holds "[api key]" instead.
 #pragma once
 
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -30,6 +33,10 @@ struct ChatSettings {
   std::chrono::milliseconds initial_backoff{1'000};  // wait before the first retry
   double backoff_factor = 2.0;
   std::chrono::milliseconds max_backoff{30'000};  // also caps a server's Retry-After
+  // A reply body past this many bytes is refused as it arrives (a runaway or hostile server).
+  std::size_t max_reply_bytes = 4u << 20;
+  // What of a reply goes back to the model in the next round (bounded_echo).
+  std::size_t max_echo_bytes = 64u << 10;
 
   // Fills base_url, model and api_key from FOONKB_LLM_URL, FOONKB_LLM_MODEL and FOONKB_LLM_API_KEY
   // where they are empty.
@@ -54,6 +61,10 @@ struct ChatMessage {
   static ChatMessage assistant(std::string text);
   ChatMessage& add_image(std::string url);
 };
+
+// `reply` as the assistant message of the next round: its first `max_bytes` (whole code points) and
+// a note of how much was cut, so that a huge malformed reply does not grow every later request.
+std::string bounded_echo(const std::string& reply, std::size_t max_bytes);
 
 // "data:<mime>;base64,<bytes in base64>", for an image part.
 std::string data_url(const std::string& mime_type, const std::string& bytes);

@@ -6,6 +6,7 @@
 #include "planner/llm/reply_schemas.h"
 #include "planner/task/validator.h"
 #include "src/model/error.h"
+#include "src/model/input_file.h"
 #include "src/model/text.h"
 
 namespace foonkb::llm {
@@ -22,11 +23,10 @@ std::variant<std::vector<task::PlanStep>, std::string> parse_reply(const std::st
                                                                      const task::MotionLibrary& library) {
   json reply;
   try {
-    reply = json::parse(content);
-  } catch (const json::parse_error& error) {
-    std::string message = error.what();
-    if (auto colon = message.find("] "); colon != std::string::npos) message = message.substr(colon + 2);
-    return "the reply is not JSON (" + message + ")";
+    // The one JSON reader (src/model/input_file.h): UTF-8, control characters, depth, numbers.
+    reply = parse_json(content, "LLM reply");
+  } catch (const Error& error) {
+    return "the reply is not JSON (" + describe(error.where()) + error.message() + ")";
   }
   auto violations = JsonSchema::embedded(schemas::llm_plan_reply).validate(reply);
   if (!violations.empty()) {
@@ -232,7 +232,7 @@ LlmPlanResult LlmPlanner::plan() {
     report.per_round.push_back(std::move(round_report));
     report.rounds = round;
     first_new_message = request.messages.size() + 1;  // the next round records the feedback, not this reply again
-    request.messages.push_back(ChatMessage::assistant(reply.content));
+    request.messages.push_back(ChatMessage::assistant(bounded_echo(reply.content, client_->settings().max_echo_bytes)));
     request.messages.push_back(ChatMessage::user(feedback));
   }
   report.llm_steps = result.plan.steps.size();

@@ -92,12 +92,8 @@ std::string LlmTargetEstimator::user_prompt(const VideoInput& scenes, size_t sce
 }
 
 std::vector<task::TargetState> LlmTargetEstimator::parse_reply(const std::string& content, bool& relevant) const {
-  nlohmann::json reply;
-  try {
-    reply = nlohmann::json::parse(content);
-  } catch (const nlohmann::json::parse_error& error) {
-    throw Error(ErrorKind::BadInput, std::string("the reply is not JSON: ") + error.what(), {"LLM reply"});
-  }
+  // The one JSON reader (src/model/input_file.h): UTF-8, control characters, depth, numbers.
+  const nlohmann::json reply = parse_json(content, "LLM reply");
   schema_.require_valid(reply, "LLM reply");
   relevant = reply["relevant"].get<bool>();
   const task::AttributeSpec* status = library_.find_attribute("status");
@@ -177,7 +173,7 @@ EstimatedTargets LlmTargetEstimator::estimate(const VideoInput& scenes, const st
         accepted = true;
       } catch (const Error& error) {
         entry["verdict"] = std::string("refused: ") + error.what();
-        request.messages.push_back(llm::ChatMessage::assistant(reply.content));
+        request.messages.push_back(llm::ChatMessage::assistant(llm::bounded_echo(reply.content, client_.settings().max_echo_bytes)));
         request.messages.push_back(llm::ChatMessage::user(
             std::string("Your reply was refused: ") + error.what() +
             ". Answer again with one JSON object that follows the schema, using only the kitchen's names."));

@@ -5,6 +5,8 @@
 #include "planner/task/json_input.h"
 #include "planner/task/motion_library.h"
 #include "src/model/error.h"
+#include "src/model/input_file.h"
+#include "src/model/input_text.h"
 #include "src/model/text.h"
 
 namespace foonkb::task {
@@ -34,8 +36,13 @@ const std::string* PlanStep::argument(std::string_view name) const {
 Plan read_plan(const std::filesystem::path& file, const MotionLibrary& library) {
   const std::string text = read_file(file, "plan file");
   std::string_view start = trim(text);
-  if (!start.empty() && start.front() == '{') return parse_plan_json(text, file.string(), library);
-  return parse_plan_text(text, file.string(), library);
+  const bool json = !start.empty() && start.front() == '{';
+  if (!json) require_clean_lines(text, file.string());
+  Plan plan = json ? parse_plan_json(text, file.string(), library) : parse_plan_text(text, file.string(), library);
+  // An empty, blank or CR-only file is no plan; "holds: 0 steps" would hide that.
+  if (plan.steps.empty())
+    throw Error(ErrorKind::BadInput, "the plan has no step (the file is empty or holds only comments)", {file.string()});
+  return plan;
 }
 
 Plan parse_plan_json(std::string_view text, const std::string& file, const MotionLibrary& library) {

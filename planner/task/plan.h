@@ -34,7 +34,7 @@ struct Plan {
 };
 
 // Reads either form (JSON when the first non-blank character is '{'); Error(BadInput) with the
-// file and the JSON path or line of a malformed step.
+// file and the JSON path or line of a malformed step, and for a plan of no step.
 Plan read_plan(const std::filesystem::path& file, const MotionLibrary& library);
 Plan parse_plan_json(std::string_view text, const std::string& file, const MotionLibrary& library);
 Plan parse_plan_text(std::string_view text, const std::string& file, const MotionLibrary& library);

@@ -2,13 +2,99 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "src/model/error.h"
+#include "src/model/input_limits.h"
+#include "src/model/input_text.h"
 
 namespace foonkb {
+namespace {
+
+using nlohmann::json;
+
+// Follows the parser's events to know the JSON path of the value being read, and refuses what no
+// input may hold: nesting past the depth limit, numbers past the range, strings with control
+// characters. nlohmann's own errors are thrown from inside the parse, so the path is known then too.
+class JsonPathTracker {
+ public:
+  explicit JsonPathTracker(const std::string& file) : file_(file) {}
+
+  bool see(json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+      case json::parse_event_t::array_start:
+        if (frames_.size() >= static_cast<size_t>(limits::kJsonDepth))
+          fail("nested deeper than the limit of " + std::to_string(limits::kJsonDepth) + " arrays and objects");
+        frames_.push_back({event == json::parse_event_t::array_start, 0, {}});
+        break;
+      case json::parse_event_t::key:
+        frames_.back().key = parsed.get<std::string>();
+        if (auto problem = json_string_problem(frames_.back().key)) fail("a key: " + *problem);
+        break;
+      case json::parse_event_t::value:
+        check_value(parsed);
+        advance();
+        break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        frames_.pop_back();
+        advance();
+        break;
+    }
+    return true;
+  }
+
+  // "/units/3/label": where the parser is.
+  std::string path() const {
+    std::string path;
+    for (const Frame& frame : frames_) {
+      if (frame.array) {
+        path += "/" + std::to_string(frame.index);
+        continue;
+      }
+      std::string token;
+      for (char c : frame.key) token += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
+      path += "/" + token;
+    }
+    return path.empty() ? "/" : path;
+  }
+
+  [[noreturn]] void fail(const std::string& message) const {
+    throw Error(ErrorKind::BadInput, "JSON value refused: " + message, Location{.file = file_, .field = path()});
+  }
+
+ private:
+  struct Frame {
+    bool array;
+    size_t index;
+    std::string key;
+  };
+
+  void check_value(const json& value) const {
+    const auto out_of_range = [](double magnitude) { return !(magnitude <= limits::kJsonNumber); };
+    if ((value.is_number_float() && out_of_range(std::fabs(value.get<double>()))) ||
+        (value.is_number_unsigned() && value.get<std::uint64_t>() > static_cast<std::uint64_t>(limits::kJsonNumber)) ||
+        (value.is_number_integer() && !value.is_number_unsigned() &&
+         out_of_range(std::fabs(static_cast<double>(value.get<std::int64_t>())))))
+      fail("the number " + value.dump() + " is outside the range of +-1e15");
+    if (value.is_string())
+      if (auto problem = json_string_problem(value.get_ref<const std::string&>())) fail(*problem);
+  }
+
+  void advance() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+  }
+
+  const std::string& file_;
+  std::vector<Frame> frames_;
+};
+
+}  // namespace
 
 std::string read_file(const std::filesystem::path& path, std::string_view what) {
   const Location file{.file = path.string()};
@@ -18,6 +104,11 @@ std::string read_file(const std::filesystem::path& path, std::string_view what) 
   if (std::filesystem::is_directory(path, ignored)) throw Error(ErrorKind::NotFound, cannot + ": it is a folder", file);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(ErrorKind::NotFound, cannot + ": " + std::strerror(errno), file);
+  if (const auto size = std::filesystem::file_size(path, ignored); !ignored && size > limits::kFileBytes)
+    throw Error(ErrorKind::BadInput,
+                "the " + std::string(what) + " has " + std::to_string(size) + " bytes, more than the limit of " +
+                    std::to_string(limits::kFileBytes),
+                file);
   std::ostringstream bytes;
   bytes << in.rdbuf();
   if (in.bad()) throw Error(ErrorKind::Failed, cannot + ": " + std::strerror(errno), file);
@@ -25,19 +116,22 @@ std::string read_file(const std::filesystem::path& path, std::string_view what) 
 }
 
 nlohmann::json parse_json(std::string_view text, const std::string& file) {
+  JsonPathTracker tracker(file);
   try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& error) {
+    return json::parse(text, [&](int, json::parse_event_t event, json& parsed) { return tracker.see(event, parsed); });
+  } catch (const json::parse_error& error) {
     // error.byte is 1-based: the lines before the offending byte.
     const size_t end = std::min(error.byte, text.size());
     const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + (end > 0 ? end - 1 : 0), '\n'));
     std::string reason = error.what();
     // "[json.exception.parse_error.101] parse error at line 3, column 5: ...": keep from "parse error".
     if (const size_t bracket = reason.find("] "); bracket != std::string::npos) reason.erase(0, bracket + 2);
-    throw Error(ErrorKind::BadInput, "not valid JSON: " + reason, Location{.file = file, .line = line});
-  } catch (const nlohmann::json::out_of_range& error) {
+    throw Error(ErrorKind::BadInput, "not valid JSON: " + reason, Location{.file = file, .line = line, .field = tracker.path()});
+  } catch (const json::out_of_range& error) {
     // A number too large for a double (1e400): no value can use it.
-    throw Error(ErrorKind::BadInput, std::string("not a finite number: ") + error.what(), Location{.file = file});
+    std::string reason = error.what();
+    if (const size_t bracket = reason.find("] "); bracket != std::string::npos) reason.erase(0, bracket + 2);
+    tracker.fail(reason + ", outside the range of +-1e15");
   }
 }
 

@@ -11,11 +11,14 @@
 namespace foonkb {
 
 // The file's bytes. Error(NotFound) when it cannot be opened (missing, a folder, no permission),
-// Error(Failed) when reading it fails part way.
+// Error(Failed) when reading it fails part way, Error(BadInput) when it is larger than limits::kFileBytes.
 std::string read_file(const std::filesystem::path& path, std::string_view what = "file");
 
-// `text` as JSON. Error(BadInput) at `file` and the line of the parse error, the message giving
-// nlohmann's reason with its line and column; a number too large for a double is refused too.
+// `text` as JSON: the one place every JSON input (files and LLM replies) is parsed. Error(BadInput)
+// at `file`, the line of a syntax error and the JSON path of the value being read, the message giving
+// nlohmann's reason with its line and column. Refused too, with their path: nesting past
+// limits::kJsonDepth, a number past limits::kJsonNumber (1e400 included), a string with NUL or
+// another control character.
 nlohmann::json parse_json(std::string_view text, const std::string& file);
 
 // read_file, then parse_json.

@@ -4,12 +4,12 @@
 #include <cmath>
 #include <map>
 #include <mutex>
-#include <regex>
 #include <unordered_map>
 #include <unordered_set>
 
 #include "src/model/error.h"
 #include "src/model/input_file.h"
+#include "src/model/pattern.h"
 
 namespace foonkb {
 
@@ -96,7 +96,7 @@ bool is_multiple(const json& value, const json& divisor) {
 // (stable: the document never changes after compiling).
 struct CompiledTables {
   bool ref_siblings_apply = false;
-  std::unordered_map<const json*, std::regex> patterns;  // "pattern" nodes and patternProperties values
+  std::unordered_map<const json*, Pattern> patterns;  // "pattern" nodes and patternProperties values
   std::unordered_map<const json*, const json*> refs;     // "$ref" node -> target schema
 };
 
@@ -111,10 +111,10 @@ struct JsonSchema::Compiled : CompiledTables {
     throw Error(ErrorKind::BadInput, "invalid schema: " + message, Location{name, 0, schema_path});
   }
 
-  std::regex make_regex(const std::string& pattern, const std::string& schema_path) const {
+  Pattern compile_pattern(const std::string& pattern, const std::string& schema_path) const {
     try {
-      return std::regex(pattern, std::regex::ECMAScript);
-    } catch (const std::regex_error& error) {
+      return Pattern(pattern);
+    } catch (const std::invalid_argument& error) {
       fail(schema_path, "pattern \"" + pattern + "\" is not a valid regular expression: " + error.what());
     }
   }
@@ -158,11 +158,11 @@ struct JsonSchema::Compiled : CompiledTables {
         compile(target, value.get<std::string>().substr(1));
       } else if (keyword == "pattern") {
         if (!value.is_string()) fail(here, "pattern must be a string");
-        patterns.emplace(&value, make_regex(value.get<std::string>(), here));
+        patterns.emplace(&value, compile_pattern(value.get<std::string>(), here));
       } else if (keyword == "patternProperties") {
         compile_members(value, here);
         for (const auto& [pattern, subschema] : value.items())
-          patterns.emplace(&subschema, make_regex(pattern, here + pointer_token(pattern)));
+          patterns.emplace(&subschema, compile_pattern(pattern, here + pointer_token(pattern)));
       } else if (keyword == "properties" || keyword == "definitions" || keyword == "$defs" ||
                  keyword == "dependentSchemas") {
         compile_members(value, here);
@@ -283,7 +283,7 @@ void Checker::check_object(const json& schema, const json& value, const std::str
     }
     if (pattern_properties != schema.end()) {
       for (const auto& [pattern, subschema] : pattern_properties->items()) {
-        if (std::regex_search(key, compiled_.patterns.at(&subschema))) {
+        if (compiled_.patterns.at(&subschema).search(key)) {
           described = true;
           check(subschema, member, here, out, depth + 1);
         }
@@ -382,7 +382,7 @@ void Checker::check_scalar(const json& schema, const json& value, const std::str
     if (auto maximum = schema.find("maxLength"); maximum != schema.end() && length > maximum->get<double>())
       out.push_back({path, "must be at most " + maximum->dump() + " characters long"});
     if (auto pattern = schema.find("pattern"); pattern != schema.end() &&
-                                                !std::regex_search(text, compiled_.patterns.at(&*pattern)))
+                                                !compiled_.patterns.at(&*pattern).search(text))
       out.push_back({path, show(value) + " does not match the pattern " + pattern->dump()});
   }
 }

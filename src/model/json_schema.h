@@ -5,7 +5,7 @@
 // dependentSchemas. Keywords: type, enum, const, properties, patternProperties, additionalProperties,
 // required, dependencies, propertyNames, min/maxProperties, items (one schema or an array),
 // additionalItems, contains, min/maxItems, uniqueItems, minimum, maximum, exclusiveMinimum,
-// exclusiveMaximum, multipleOf, min/maxLength (code points), pattern (ECMAScript std::regex, unanchored),
+// exclusiveMaximum, multipleOf, min/maxLength (code points), pattern (src/model/pattern.h: the ECMAScript subset, unanchored, linear time),
 // allOf, anyOf, oneOf, not, if/then/else, boolean schemas, and $ref to this document ("#",
 // "#/$defs/x", "#/definitions/x", any JSON pointer). Under draft-07 a $ref hides its sibling keywords;
 // under a 2019-09/2020-12 "$schema" they apply too. Not supported: remote $ref, $id-based resolution,

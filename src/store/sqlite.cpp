@@ -1,8 +1,36 @@
 #include "src/store/sqlite.h"
 
+#include <thread>
+
 #include "src/model/error.h"
 
 namespace foonkb::sqlite {
+
+struct Database::Waiting {
+  BusyWait wait;
+  std::chrono::steady_clock::time_point began;
+  std::string file;
+
+  // SQLite's busy handler: `count` is 0 at the first retry of one wait. Non-zero: try again.
+  static int retry(void* self, int count) {
+    auto& waiting = *static_cast<Waiting*>(self);
+    const auto now = std::chrono::steady_clock::now();
+    if (count == 0) {
+      waiting.began = now;
+      if (waiting.wait.notice)
+        waiting.wait.notice("the universe " + waiting.file + " is busy (another process is writing it): waiting up to " +
+                            std::to_string(waiting.wait.limit.count() / 1000) + " s for it (--wait SECONDS)");
+    }
+    if (now - waiting.began >= waiting.wait.limit) return 0;
+    std::this_thread::sleep_for(std::chrono::milliseconds(count < 10 ? 5 : 50));
+    return 1;
+  }
+};
+
+void Database::wait_when_busy(BusyWait wait) {
+  waiting_ = std::make_shared<Waiting>(Waiting{std::move(wait), {}, path_.string()});
+  sqlite3_busy_handler(handle(), &Waiting::retry, waiting_.get());
+}
 
 Database Database::open(const std::filesystem::path& path) {
   sqlite3* raw = nullptr;
@@ -21,6 +49,11 @@ void Database::fail(int code, std::string_view what) const {
   int primary = code & 0xff;
   if (primary == SQLITE_NOTADB || primary == SQLITE_CORRUPT)
     throw Error(ErrorKind::BadInput, std::string("not a usable foonkb database: ") + detail, {path_.string()});
+  if (primary == SQLITE_BUSY && waiting_)
+    throw Error(ErrorKind::Failed,
+                "the universe stayed busy (another process is writing it) for the whole wait of " +
+                    std::to_string(waiting_->wait.limit.count() / 1000) + " s; nothing was changed (--wait SECONDS waits longer)",
+                {path_.string()});
   throw Error(ErrorKind::Failed,
               "SQLite failed in " + std::string(what) + ": " + detail + " (code " + std::to_string(code) + ")",
               {path_.string()});

@@ -13,12 +13,16 @@
 #include <string_view>
 
 #include "src/model/embedded_text.h"
+#include "src/store/busy_wait.h"
 
 namespace foonkb::sqlite {
 
 class Database {
  public:
   static Database open(const std::filesystem::path& path);
+
+  // Replaces SQLite's busy timeout with `wait`; a lock held longer fails with Error(Failed) saying so.
+  void wait_when_busy(BusyWait wait);
 
   sqlite3* handle() const { return handle_.get(); }
   const std::filesystem::path& path() const { return path_; }
@@ -34,6 +38,8 @@ class Database {
   struct Closer {
     void operator()(sqlite3* handle) const { sqlite3_close_v2(handle); }
   };
+  struct Waiting;  // the busy handler's state, at a stable address
+  std::shared_ptr<Waiting> waiting_;  // declared before handle_: the connection closes first
   std::unique_ptr<sqlite3, Closer> handle_;
   std::filesystem::path path_;
 };

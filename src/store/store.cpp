@@ -13,6 +13,7 @@
 
 #include "src/model/error.h"
 #include "src/model/identity.h"
+#include "src/model/input_text.h"
 #include "src/store/store_impl.h"
 
 namespace foonkb {
@@ -30,6 +31,27 @@ int64_t expected_schema_version() {
   }
   if (version <= 0) throw Error(ErrorKind::Failed, "schema.sql does not set PRAGMA user_version");
   return version;
+}
+
+void refuse_other_version(int64_t version, const std::string& file) {
+  const int64_t expected = expected_schema_version();
+  if (version != 0 && version != expected)
+    throw Error(ErrorKind::BadInput,
+                "database schema version " + std::to_string(version) + ", but this foonkb reads version " +
+                    std::to_string(expected) + " only; use a database made by this version",
+                {file});
+}
+
+// Another program's SQLite file, or a foonkb database of another version: refused by reading its
+// header and schema table only.
+void refuse_foreign_database(Store::Impl& impl) {
+  const std::string file = impl.database.path().string();
+  const int64_t version = impl.statement(sql::schema_version).find_integer().value_or(0);
+  const int64_t tables = impl.statement(sql::table_count).find_integer().value_or(0);
+  if (version == 0 && tables > 0)
+    throw Error(ErrorKind::BadInput, "not a foonkb database: it has " + std::to_string(tables) + " tables but no schema version",
+                {file});
+  refuse_other_version(version, file);
 }
 
 void check_or_create_schema(Store::Impl& impl) {
@@ -56,11 +78,7 @@ void check_or_create_schema(Store::Impl& impl) {
       throw;
     }
   }
-  if (version != expected)
-    throw Error(ErrorKind::BadInput,
-                "database schema version " + std::to_string(version) + ", but this foonkb reads version " +
-                    std::to_string(expected) + " only; use a database made by this version",
-                {file});
+  refuse_other_version(version, file);
 }
 
 // The explicit indexes by name, with their CREATE statements.
@@ -144,9 +162,23 @@ Store::Store(Store&&) noexcept = default;
 Store& Store::operator=(Store&&) noexcept = default;
 Store::~Store() = default;
 
+namespace {
+
+BusyWait& process_busy_wait() {
+  static BusyWait wait;
+  return wait;
+}
+
+}  // namespace
+
+void Store::wait_when_busy(BusyWait wait) { process_busy_wait() = std::move(wait); }
+
 Store Store::open(const std::filesystem::path& path) {
   auto impl = std::make_unique<Impl>(sqlite::Database::open(path));
-  sqlite3_busy_timeout(impl->database.handle(), 10000);
+  impl->database.wait_when_busy(process_busy_wait());
+  // Read-only first: connection_setup switches the file to WAL, which must not happen to a file
+  // that is refused.
+  refuse_foreign_database(*impl);
   impl->execute(sql::connection_setup);
   check_or_create_schema(*impl);
   return Store(std::move(impl));
@@ -333,6 +365,9 @@ class Merger {
 MergeReport Store::merge(const Recipe& recipe) {
   Impl& impl = *impl_;
   MergeReport report;
+  // The last guard: what the FOON text export could not write back never enters the universe.
+  if (auto problem = recipe_label_problem(recipe))
+    throw Error(ErrorKind::BadInput, "not merged: " + *problem, {recipe.source.path});
   if (impl.depth == 0) {
     transaction([&] { report = merge(recipe); });
     return report;

@@ -14,6 +14,7 @@
 
 #include "src/model/foon.h"
 #include "src/model/universe.h"
+#include "src/store/busy_wait.h"
 
 namespace foonkb {
 
@@ -71,8 +72,12 @@ struct SearchHit {
 
 class Store {
  public:
-  // Opens (creating when missing) the database at `path`.
+  // Opens (creating when missing) the database at `path`. A file that is not a foonkb database of
+  // this version is refused (BadInput) before anything in it changes.
   static Store open(const std::filesystem::path& path);
+  // How every Store opened from now on waits for a universe another process is writing (the CLI
+  // sets it from --wait); by default 60 s, silently.
+  static void wait_when_busy(BusyWait wait);
   Store(Store&&) noexcept;
   Store& operator=(Store&&) noexcept;
   ~Store();
@@ -83,6 +88,7 @@ class Store {
 
   // Adds what the universe lacks of `recipe` and records the source and its occurrences.
   // The recipe's values need not be canonical. Call inside transaction() (else it opens one).
+  // Error(BadInput) when a label breaks src/model/input_text.h's rules: nothing is merged.
   MergeReport merge(const Recipe& recipe);
 
   StoreStats stats(size_t top = 10);
