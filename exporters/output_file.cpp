@@ -23,6 +23,8 @@ void StagedFiles::write(const std::filesystem::path& path, const std::function<v
   temporary += ".partial";
   const Location where{.file = path.string()};
   std::error_code ignored;
+  // What would make the rename fail is found now, before a database is committed on the strength of it.
+  if (std::filesystem::is_directory(path, ignored)) throw Error(ErrorKind::Failed, "cannot write the file: a folder is in its place", where);
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw Error(ErrorKind::Failed, "cannot write the file", where);

@@ -409,3 +409,37 @@ TEST_CASE("the transcript has prompts, replies and verdicts, and never the API k
   CHECK(transcript["result"]["solved"] == true);
   CHECK(transcript["response_format"]["json_schema"]["name"] == "plan_reply");
 }
+
+TEST_CASE("a server that echoes the key in a reply: the transcript and the next round hold '[api key]'") {
+  OpenAiTestServer server;
+  const std::string key = "sk-echoed-secret-7";
+  server.enqueue(OpenAiTestServer::assistant("I saw your key " + key + ", here is no plan"));
+  server.enqueue(OpenAiTestServer::assistant(reply_with(kitchen().correct.steps)));
+  llm::ChatSettings settings = server.client_settings();
+  settings.api_key = key;
+  llm::LlmPlanResult result = run(server, {}, settings);
+  CHECK(result.report.solved);
+  CHECK(result.transcript.dump().find(key) == std::string::npos);
+  CHECK(result.transcript["rounds"][0]["reply"] == "I saw your key [api key], here is no plan");
+  const auto requests = server.requests();
+  REQUIRE(requests.size() == 2);
+  CHECK(requests[1].body.find(key) == std::string::npos);
+}
+
+TEST_CASE("a huge malformed reply goes back to the model cut to max_echo_bytes, so requests do not grow") {
+  OpenAiTestServer server;
+  const std::string garbage(3'000'000, 'x');  // under the reply cap, far over the echo cap
+  server.enqueue(OpenAiTestServer::assistant(garbage));
+  server.enqueue(OpenAiTestServer::assistant(reply_with(kitchen().correct.steps)));
+  llm::LlmPlanResult result = run(server);
+  CHECK(result.report.solved);
+  const auto requests = server.requests();
+  REQUIRE(requests.size() == 2);
+  CHECK(requests[1].body.size() < requests[0].body.size() + 2 * llm::ChatSettings{}.max_echo_bytes);
+  const json second = requests[1].json();
+  const std::string echoed = second["messages"][2]["content"].is_string()
+                                 ? second["messages"][2]["content"].get<std::string>()
+                                 : second["messages"][2]["content"][0]["text"].get<std::string>();
+  CHECK(echoed.size() < llm::ChatSettings{}.max_echo_bytes + 100);
+  CHECK(echoed.find("more bytes of the reply cut]") != std::string::npos);
+}
