@@ -71,7 +71,7 @@ TEST_CASE("import refuses numbers past the range and dataset ids that would wrap
   const auto folder = test::scratch_folder("cli_hostile_numbers");
   check_refused(folder, {
       {"overflow.json", R"([{"input_nodes": [{"label": "onion", "category_tag": 1e400}], "motion_node": "cut", "output_nodes": [{"label": "onion"}]}])",
-       "overflow.json: /0/input_nodes/0/category_tag: JSON value refused: number overflow parsing '1e400'"},
+       "overflow.json: /0/input_nodes/0/category_tag: JSON value refused: not a finite number: number overflow parsing '1e400'"},
       {"huge.json", R"([{"input_nodes": [{"label": "onion", "category_tag": 1e308}], "motion_node": "cut", "output_nodes": [{"label": "onion"}]}])",
        "huge.json: /0/input_nodes/0/category_tag: JSON value refused: the number"},
       {"object_id.txt", "O4294967297\tonion\t0\nM4\tcut\nO1\tonion\t0\n//\n", "object_id.txt:1: the id O4294967297 is out of range"},

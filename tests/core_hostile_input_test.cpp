@@ -78,14 +78,14 @@ TEST_CASE("parse_json names the file and JSON path of every refusal, and the lim
     CHECK(error.where().file == "in.json");
     return error.where().field + " " + error.message();
   };
-  CHECK(where(R"({"a": [1, 2, 1e400]})") == "/a/2 JSON value refused: number overflow parsing '1e400', outside the range of +-1e15");
+  CHECK(where(R"({"a": [1, 2, 1e400]})") == "/a/2 JSON value refused: not a finite number: number overflow parsing '1e400' (the range is +-1e15)");
   CHECK(where(R"({"a": {"b/c": -1e308}})") == "/a/b~1c JSON value refused: the number -1e+308 is outside the range of +-1e15");
   CHECK(where(R"([18446744073709551615])") == "/0 JSON value refused: the number 18446744073709551615 is outside the range of +-1e15");
   CHECK(where(R"({"label": "a\u0000b"})").rfind("/label JSON value refused: a string with NUL", 0) == 0);
   CHECK(where(R"({"a\u001bb": 1})").rfind("/a\x1b" "b JSON value refused: a key", 0) == 0);
   CHECK(where(std::string(limits::kJsonDepth + 1, '[') + std::string(limits::kJsonDepth + 1, ']'))
             .find("nested deeper than the limit of 64") != std::string::npos);
-  CHECK(where(R"({"a": [1, }])").rfind("/a/1 not valid JSON", 0) == 0);
+  CHECK(where(R"({"a": [1, }])").rfind(" not valid JSON: parse error at line 1", 0) == 0);
   // At the limits themselves, accepted.
   CHECK(parse_json(std::string(limits::kJsonDepth, '[') + std::string(limits::kJsonDepth, ']'), "ok.json").is_array());
   CHECK(parse_json("[1e15, -1e15, \"tab\\tand\\nline\"]", "ok.json").size() == 3);
@@ -105,7 +105,7 @@ TEST_CASE("line_problem and require_clean_lines refuse what no line-oriented inp
   CHECK_NOTHROW(require_clean_lines("a\r\nb\nc", "f.txt"));
   const Error lone_cr = error_of([] { require_clean_lines("a\nb\rc\n", "f.txt"); });
   CHECK(lone_cr.where().line == 2);
-  CHECK(lone_cr.message().find("carriage return without a line feed") == 0);
+  CHECK(lone_cr.message().find("a carriage return without a line feed at column 2") == 0);
 }
 
 TEST_CASE("label_problem accepts exactly what the FOON text export writes back") {

@@ -370,7 +370,7 @@ TEST_CASE("motion command: bad input names the file and the field, exit 2, nothi
                          quoted(file.string()) + " --out " + quoted(out.string()));
     INFO(run.output);
     CHECK(run.exit_code == 2);
-    CHECK_THAT(run.output, Catch::Contains("robot_infinite_yaw.json: not a finite number"));
+    CHECK_THAT(run.output, Catch::Contains("robot_infinite_yaw.json: /arms/0/base/rpy/2: JSON value refused: not a finite number"));
   }
   CHECK_FALSE(std::filesystem::exists(out));
 }

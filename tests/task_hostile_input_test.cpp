@@ -50,7 +50,7 @@ TEST_CASE("numbers past the range and nesting past the depth in the planner's in
   const auto folder = test::scratch_folder("task_hostile_numbers");
   const std::string kitchen = test::read_file(kKitchen);
   for (const auto& [number, message] : std::vector<std::pair<std::string, std::string>>{
-           {"1e400", "number overflow parsing '1e400'"}, {"1e308", "outside the range of +-1e15"}}) {
+           {"1e400", "not a finite number: number overflow parsing '1e400'"}, {"1e308", "the number 1e+308 is outside the range of +-1e15"}}) {
     test::write_file(folder / "kitchen.json", replaced(kitchen, "\"center\": [-0.48", "\"center\": [" + number));
     const auto result = run_foonkb(folder, "plan --no-merge --env kitchen.json --targets '" + kTargets + "' --out plan.json");
     INFO(result.output);
@@ -69,10 +69,12 @@ TEST_CASE("numbers past the range and nesting past the depth in the planner's in
 TEST_CASE("a motion library variable of 50,000 characters is refused by the schema's pattern, no crash") {
   const auto folder = test::scratch_folder("task_hostile_long_variable");
   const std::string library = test::read_file(kLibrary);
-  const size_t variable = library.find("\"?");
+  const std::string name = "\"name\": \"?";
+  const size_t variable = library.find(name);
   REQUIRE(variable != std::string::npos);
-  // "?a...a!" breaks ^\?[A-Za-z_][A-Za-z0-9_]*$ only at its last character: the matcher walks all of it.
-  test::write_file(folder / "library.json", std::string(library).insert(variable + 2, std::string(50000, 'a') + "!"));
+  // "?a...aobject!" breaks ^\?[A-Za-z_][A-Za-z0-9_]*$ only at its last character: the matcher walks all of it.
+  test::write_file(folder / "library.json", std::string(library).insert(variable + name.size(), std::string(50000, 'a')).insert(
+                                                variable + name.size() + 50000 + 6, "!"));
   const auto result = run_foonkb(folder, "plan --no-merge --library library.json --env '" + kKitchen + "' --targets '" +
                                              kTargets + "' --out plan.json");
   INFO(result.output.substr(0, 2000));

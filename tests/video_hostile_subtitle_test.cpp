@@ -42,25 +42,25 @@ TEST_CASE("an SRT timing line of 30,000 digits is a bad timestamp, not a crash")
   CHECK(read_subtitle_file(spaces).size() == 1);
 }
 
-TEST_CASE("a subtitle line of '<' and 40,000 characters keeps its text; closed markup goes") {
+TEST_CASE("a subtitle line of '<' and 40,000 characters keeps its text, closed markup goes") {
   const auto file = write("markup.srt", "1\n00:00:02,000 --> 00:00:04,000\n<" + std::string(40000, 'a') + "\n<i>cut</i> <b it\n");
   const auto cues = read_subtitle_file(file);
   REQUIRE(cues.size() == 1);
   CHECK(cues[0].text == "<" + std::string(40000, 'a') + " cut <b it");
 }
 
-TEST_CASE("a VTT cue with 60 kB of settings is read; 65 kB is past the line limit, refused with its line") {
+TEST_CASE("a VTT cue with 60 kB of settings is read, with 66 kB it is past the line limit and refused with its line") {
   const auto settings = [](size_t bytes) { return " " + std::string(bytes, 'x'); };
   const auto long_settings = write("settings.vtt", "WEBVTT\n\n00:01.000 --> 00:02.000" + settings(60000) + "\nhello\n");
   const auto cues = read_subtitle_file(long_settings);
   REQUIRE(cues.size() == 1);
   CHECK(cues[0].text == "hello");
-  const auto too_long = write("too_long.vtt", "WEBVTT\n\n00:01.000 --> 00:02.000" + settings(65000) + "\nhello\n");
+  const auto too_long = write("too_long.vtt", "WEBVTT\n\n00:01.000 --> 00:02.000" + settings(66000) + "\nhello\n");
   CHECK(refusal(too_long, 3).find("longer than the limit of 65536") != std::string::npos);
 }
 
 TEST_CASE("subtitles with CR-only line ends, NUL or invalid UTF-8 are refused with the line") {
-  CHECK(refusal(write("cr.srt", "1\r00:00:01,000 --> 00:00:02,000\rhi\r"), 1).find("carriage return without a line feed") == 0);
+  CHECK(refusal(write("cr.srt", "1\r00:00:01,000 --> 00:00:02,000\rhi\r"), 1).find("a carriage return without a line feed") == 0);
   CHECK(refusal(write("nul.srt", std::string("1\n00:00:01,000 --> 00:00:02,000\nh\0i\n", 36)), 3).find("control character 0x00") == 0);
   CHECK(refusal(write("surrogate.srt", "1\n00:00:01,000 --> 00:00:02,000\nh\xED\xA0\x80i\n"), 3).find("not UTF-8") != std::string::npos);
 }

@@ -93,7 +93,12 @@ std::string LlmTargetEstimator::user_prompt(const VideoInput& scenes, size_t sce
 
 std::vector<task::TargetState> LlmTargetEstimator::parse_reply(const std::string& content, bool& relevant) const {
   // The one JSON reader (src/model/input_file.h): UTF-8, control characters, depth, numbers.
-  const nlohmann::json reply = parse_json(content, "LLM reply");
+  nlohmann::json reply;
+  try {
+    reply = parse_json(content, "LLM reply");
+  } catch (const Error& error) {
+    throw Error(ErrorKind::BadInput, "the reply is not JSON: " + describe(error.where()) + error.message(), {"LLM reply"});
+  }
   schema_.require_valid(reply, "LLM reply");
   relevant = reply["relevant"].get<bool>();
   const task::AttributeSpec* status = library_.find_attribute("status");

@@ -57,6 +57,7 @@ class JsonPathTracker {
         path += "/" + std::to_string(frame.index);
         continue;
       }
+      if (frame.key.empty() && &frame == &frames_.back()) continue;  // an object before its first key
       std::string token;
       for (char c : frame.key) token += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
       path += "/" + token;
@@ -126,12 +127,12 @@ nlohmann::json parse_json(std::string_view text, const std::string& file) {
     std::string reason = error.what();
     // "[json.exception.parse_error.101] parse error at line 3, column 5: ...": keep from "parse error".
     if (const size_t bracket = reason.find("] "); bracket != std::string::npos) reason.erase(0, bracket + 2);
-    throw Error(ErrorKind::BadInput, "not valid JSON: " + reason, Location{.file = file, .line = line, .field = tracker.path()});
+    throw Error(ErrorKind::BadInput, "not valid JSON: " + reason, Location{.file = file, .line = line});
   } catch (const json::out_of_range& error) {
     // A number too large for a double (1e400): no value can use it.
     std::string reason = error.what();
     if (const size_t bracket = reason.find("] "); bracket != std::string::npos) reason.erase(0, bracket + 2);
-    tracker.fail(reason + ", outside the range of +-1e15");
+    tracker.fail("not a finite number: " + reason + " (the range is +-1e15)");
   }
 }
 

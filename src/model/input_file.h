@@ -15,8 +15,8 @@ namespace foonkb {
 std::string read_file(const std::filesystem::path& path, std::string_view what = "file");
 
 // `text` as JSON: the one place every JSON input (files and LLM replies) is parsed. Error(BadInput)
-// at `file`, the line of a syntax error and the JSON path of the value being read, the message giving
-// nlohmann's reason with its line and column. Refused too, with their path: nesting past
+// at `file` and the line of a syntax error, the message giving
+// nlohmann's reason with its line and column. Refused with the JSON path of the value: nesting past
 // limits::kJsonDepth, a number past limits::kJsonNumber (1e400 included), a string with NUL or
 // another control character.
 nlohmann::json parse_json(std::string_view text, const std::string& file);

@@ -31,8 +31,7 @@ std::string hex_byte(unsigned char byte) {
 
 std::optional<TextProblem> line_problem(std::string_view line) {
   if (const size_t bad = invalid_utf8_offset(line); bad != std::string_view::npos)
-    return TextProblem{bad + 1, "the file is not UTF-8: invalid byte at column " + std::to_string(bad + 1) +
-                                    " (overlong forms, surrogates and code points past U+10FFFF are not UTF-8)"};
+    return TextProblem{bad + 1, "the file is not UTF-8: invalid byte at column " + std::to_string(bad + 1)};
   if (const size_t cr = line.find('\r'); cr != std::string_view::npos)
     return TextProblem{cr + 1, "a carriage return without a line feed at column " + std::to_string(cr + 1) +
                                    ": lines must end in LF or CRLF"};
