@@ -1,6 +1,6 @@
 // A failing machine and concurrent users through the foonkb binary (issue 14): kill -9 at random
-// moments of a large import leaves an intact database holding the previous universe exactly (or
-// the complete import); readers during an import see the universe before or after it, never part
+// moments of a large import leaves an intact database holding the previous universe exactly (an
+// import that finished first holds all of it); readers during an import see the universe before or after it, never part
 // of it; two writers at once both finish, the second waiting for the first.
 #include <catch2/catch.hpp>
 
@@ -95,7 +95,6 @@ TEST_CASE("kill -9 at random moments of a large import: the database is intact w
   std::filesystem::copy_file(folder / "kb.db", folder / "timing.db");
   REQUIRE(run_foonkb(folder, "--db timing.db import large.txt").exit_code == 0);
   const auto whole = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - started);
-  const std::string complete = test::database_dump(folder / "timing.db");
 
   std::mt19937 random(14);
   int killed = 0;
@@ -108,10 +107,12 @@ TEST_CASE("kill -9 at random moments of a large import: the database is intact w
     killed += status == 128 + SIGKILL ? 1 : 0;
     INFO("attempt " << attempt << " killed after " << delay.count() << " ms of " << whole.count() << ", status " << status);
     CHECK(integrity_of(folder / "kb.db") == "ok;");
-    const std::string after = test::database_dump(folder / "kb.db");
-    const bool previous = after == before;
-    CHECK((previous || after == complete));
-    if (!previous) break;  // it finished before the kill: nothing more to kill
+    if (status != 128 + SIGKILL) {  // it finished before the kill: the whole import is there
+      CHECK(status == 0);
+      CHECK(units_in(folder) == 20 + 60000);
+      break;
+    }
+    CHECK(test::database_dump(folder / "kb.db") == before);
   }
   CHECK(killed >= 1);
 }
