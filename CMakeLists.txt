@@ -16,6 +16,16 @@ add_library(foonkb_warnings INTERFACE)
 target_compile_options(foonkb_warnings INTERFACE -Wall -Wextra -Werror -Wno-missing-field-initializers
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
+# Fuzzing (tests/fuzz, bench/fuzz): every target built with the sanitizers libFuzzer needs.
+option(FOONKB_FUZZ "Build tests/fuzz as libFuzzer targets, everything with ASan and UBSan (needs clang++)" OFF)
+if(FOONKB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FOONKB_FUZZ needs clang++ (-DCMAKE_CXX_COMPILER=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(SQLite3 REQUIRED)
 # foonkb_sqlite: SQLite linked statically when the archive is there (Debian's libsqlite3-dev ships
 # it): a command then spends no start-up time relocating and binding the shared library.

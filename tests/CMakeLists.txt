@@ -81,3 +81,6 @@ add_executable(foonkb_layer_check layers/layer_check.cpp)
 target_link_libraries(foonkb_layer_check PRIVATE foonkb_warnings)
 add_test(NAME "layers: every include between folders is an allowed edge"
   COMMAND foonkb_layer_check ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/layers/allowed_edges.txt)
+
+# Fuzz targets (tests/fuzz): replayed over their seeds here, libFuzzer targets with FOONKB_FUZZ=ON.
+add_subdirectory(fuzz)

@@ -107,12 +107,11 @@ TEST_CASE("kill -9 at random moments of a large import: the database is intact w
     killed += status == 128 + SIGKILL ? 1 : 0;
     INFO("attempt " << attempt << " killed after " << delay.count() << " ms of " << whole.count() << ", status " << status);
     CHECK(integrity_of(folder / "kb.db") == "ok;");
-    if (status != 128 + SIGKILL) {  // it finished before the kill: the whole import is there
-      CHECK(status == 0);
-      CHECK(units_in(folder) == 20 + 60000);
-      break;
-    }
-    CHECK(test::database_dump(folder / "kb.db") == before);
+    CHECK((status == 0 || status == 128 + SIGKILL));
+    if (test::database_dump(folder / "kb.db") == before) continue;
+    // Otherwise the import committed before the kill (or finished): then all of it is there.
+    CHECK(units_in(folder) == 20 + 60000);
+    break;
   }
   CHECK(killed >= 1);
 }
