@@ -163,3 +163,16 @@ TEST_CASE("a second writer waits for the busy universe, saying so, up to --wait"
   CHECK(contains(waited_for.output, "waiting up to 30 s"));
   CHECK(test::database_dump(folder / "kb.db") != before);
 }
+
+TEST_CASE("a file past the size limit is refused before it is read") {
+  const auto folder = test::scratch_folder("cli_hostile_file_size");
+  REQUIRE(run_foonkb(folder, "--db kb.db import " + test::write_file(folder / "good.txt", kGood).string()).exit_code == 0);
+  const std::string before = test::database_dump(folder / "kb.db");
+  test::write_file(folder / "huge.txt", kGood);
+  std::filesystem::resize_file(folder / "huge.txt", (256u << 20) + 1);  // sparse: no 256 MiB written
+  const auto result = run_foonkb(folder, "--db kb.db import huge.txt");
+  INFO(result.output);
+  CHECK(result.exit_code == 2);
+  CHECK(contains(result.output, "huge.txt: the recipe file has 268435457 bytes, more than the limit of 268435456"));
+  CHECK(test::database_dump(folder / "kb.db") == before);
+}
