@@ -1,6 +1,6 @@
 # Benchmarks: bench/<name>.cpp -> <name>, each printing one line per figure; flags parsed with CLI11.
 # Each links the layers it measures, and nothing else.
-set(cook_bench_layers foonkb_pipeline foonkb_graph foonkb_importers foonkb_task foonkb_store)
+set(cook_bench_layers foonkb_pipeline foonkb_motion foonkb_graph foonkb_importers foonkb_task foonkb_store)
 set(import_bench_layers foonkb_importers foonkb_store)
 set(motion_bench_layers foonkb_motion foonkb_task foonkb_store)
 set(plan_bench_layers foonkb_pipeline foonkb_llm foonkb_task)

@@ -3,9 +3,12 @@
 // nothing merged). Per goal: tree units, robot units, human units, plan steps, whether every robot
 // plan was validated, and the time of each stage (kitchen, cook); then the totals: goals with a
 // script, the share of tree units done by the robot, end-to-end time p50/p95, and a count per reason
-// of every failure and every human step. Motion planning is not part of cook (motion --recipe), so no
-// step here has a motion. Run from the project root; the corpus from --corpus or $FOON_CORPUS_DIR.
-// Usage: cook_bench [--corpus DIR] [--work DIR] [--max-expansions N] [--quiet]
+// of every failure and every human step. Then, as `motion` would (cook itself leaves motion out),
+// every robot segment is motion-planned in the kitchen as it stood before it: the steps with a
+// motion, the goals whose chain is complete (a script, every robot step with a motion) and the
+// first failure's reason per kind. Run from the project root; the corpus from --corpus or
+// $FOON_CORPUS_DIR.
+// Usage: cook_bench [--corpus DIR] [--work DIR] [--max-expansions N] [--no-motion] [--quiet]
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -20,6 +23,7 @@
 #include "app/pipeline/kitchen_for_tree.h"
 #include "bench/measure.h"
 #include "importers/recipe_reader.h"
+#include "planner/motion/motion_planner.h"
 #include "src/graph/state_syntax.h"
 #include "src/model/error.h"
 #include "src/store/store.h"
@@ -45,10 +49,11 @@ int main(int argc, char** argv) {
   std::string corpus = std::getenv("FOON_CORPUS_DIR") ? std::getenv("FOON_CORPUS_DIR") : "";
   std::string work = (std::filesystem::temp_directory_path() / "cook_bench").string();
   size_t max_expansions = pipeline::CookRequest{}.planner_settings.offline.max_expansions;
-  bool quiet = false;
+  bool quiet = false, no_motion = false;
   app.add_option("--corpus", corpus, "FOON corpus folder (default $FOON_CORPUS_DIR)");
   app.add_option("--work", work, "scratch folder for the database, kitchens and scripts");
   app.add_option("--max-expansions", max_expansions, "offline search limit in states");
+  app.add_flag("--no-motion", no_motion, "skip motion planning");
   app.add_flag("--quiet", quiet, "totals only");
   CLI11_PARSE(app, argc, argv);
   if (corpus.empty()) {
@@ -90,9 +95,12 @@ int main(int argc, char** argv) {
       }
   }
 
+  const task::MotionLibrary library = task::MotionLibrary::load(task::default_motion_library_path());
+  const motion::RobotModel robot = motion::load_robot_model(motion::default_robot_model_path());
   size_t scripted = 0, all_units = 0, robot_units = 0, human_units = 0, actions = 0, robot_complete = 0;
-  std::vector<double> kitchen_times, cook_times, total_times;
-  std::map<std::string, size_t> failures, human_reasons;
+  size_t moved_steps = 0, complete_chains = 0;
+  std::vector<double> kitchen_times, cook_times, motion_times, total_times;
+  std::map<std::string, size_t> failures, human_reasons, motion_failures;
   if (!quiet) std::printf("%-44s %5s %5s %5s %6s %9s %9s %9s  %s\n", "goal", "units", "robot", "human", "steps", "validated",
                           "kitchen_s", "cook_s", "result");
   for (size_t i = 0; i < goals.size(); ++i) {
@@ -124,6 +132,25 @@ int main(int argc, char** argv) {
       if (report.robot_units > 0) ++robot_complete;
       for (const pipeline::CookStep& step : report.steps)
         if (!step.by_robot) ++human_reasons[reason_kind(step.reason)];
+      // Each segment from its own kitchen: a human step before it may have moved things.
+      bool chain = !no_motion;
+      const auto motion_start = Clock::now();
+      for (const pipeline::RobotSegment& segment : no_motion ? std::vector<pipeline::RobotSegment>{} : report.segments) {
+        try {
+          const motion::MotionPlanner planner(robot, library, segment.kitchen, motion::StepPlannerSettings{});
+          const motion::PlanMotions motions = planner.plan(segment.plan);
+          for (const motion::StepMotion& step : motions.steps) moved_steps += step.solved ? 1 : 0;
+          if (!motions.solved()) {
+            chain = false;
+            ++motion_failures[reason_kind(motions.steps.back().failure)];
+          }
+        } catch (const Error& error) {
+          chain = false;
+          ++motion_failures[reason_kind(error.message())];
+        }
+      }
+      if (!no_motion) motion_times.push_back(seconds_since(motion_start));
+      complete_chains += chain ? 1 : 0;
       total_times.push_back(seconds_since(start));
       kitchen_times.push_back(kitchen_seconds);
       cook_times.push_back(cook_seconds);
@@ -147,14 +174,23 @@ int main(int argc, char** argv) {
   std::printf("goals with at least one robot unit: %zu\n", robot_complete);
   std::printf("tree units: %zu, by the robot: %zu (%.1f %%), by a human: %zu\n", all_units, robot_units,
               all_units ? 100.0 * static_cast<double>(robot_units) / static_cast<double>(all_units) : 0.0, human_units);
-  std::printf("robot plan steps: %zu; steps with a motion: not measured (cook leaves motion to motion --recipe)\n", actions);
+  if (no_motion) {
+    std::printf("robot plan steps: %zu; steps with a motion: not measured (--no-motion)\n", actions);
+  } else {
+    std::printf("robot plan steps: %zu; steps with a motion: %zu (%.1f %%)\n", actions, moved_steps,
+                actions ? 100.0 * static_cast<double>(moved_steps) / static_cast<double>(actions) : 0.0);
+    std::printf("goals completing the chain (script, every robot step with a motion): %zu (%.1f %%)\n", complete_chains,
+                goals.empty() ? 0.0 : 100.0 * static_cast<double>(complete_chains) / static_cast<double>(goals.size()));
+  }
   if (!total_times.empty()) {
     std::printf("end-to-end s per goal: p50 %.3f, p95 %.3f, max %.3f\n", percentile(total_times, 0.5),
                 percentile(total_times, 0.95), *std::max_element(total_times.begin(), total_times.end()));
   }
   if (!kitchen_times.empty())
-    std::printf("stage s p50: kitchen %.3f, cook %.3f\n", percentile(kitchen_times, 0.5), percentile(cook_times, 0.5));
+    std::printf("stage s p50: kitchen %.3f, cook %.3f, motion %.3f\n", percentile(kitchen_times, 0.5),
+                percentile(cook_times, 0.5), motion_times.empty() ? 0.0 : percentile(motion_times, 0.5));
   for (const auto& [reason, count] : failures) std::printf("failure: %zu x %s\n", count, reason.c_str());
   for (const auto& [reason, count] : human_reasons) std::printf("human step: %zu x %s\n", count, reason.c_str());
+  for (const auto& [reason, count] : motion_failures) std::printf("motion failure: %zu x %s\n", count, reason.c_str());
   return 0;
 }

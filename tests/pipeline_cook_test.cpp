@@ -19,6 +19,7 @@
 #include "tests/support/commands.h"
 #include "tests/support/corpus.h"
 #include "tests/support/database_dump.h"
+#include "tests/support/files.h"
 #include "tests/support/project_files.h"
 #include "tests/support/scratch.h"
 
@@ -249,4 +250,45 @@ TEST_CASE("cook: an unknown goal, a kitchen missing a tree input and a motion th
 
   CHECK(test::database_dump(database) == before);
   for (const char* written : {"a.json", "b.json", "c.json", "c.txt"}) CHECK_FALSE(std::filesystem::exists(folder / written));
+}
+
+TEST_CASE("kitchen: what finds no free spot within reach stands on a counter behind the table that no hand reaches") {
+  // One unit with eight machines besides the bread: the Workspace, which holds the stove and the
+  // cutting board, has no room within reach for another, the storage regions for a few; the rest
+  // must go somewhere the planners know of.
+  const auto folder = test::scratch_folder("kitchen_counter");
+  std::string unit = "O1\tbread\t0\nS1\twhole\n";
+  const std::vector<std::string> machines = {"oven", "microwave", "grill", "toaster", "refrigerator", "blender", "rice cooker", "kettle"};
+  for (size_t i = 0; i < machines.size(); ++i) unit += "O" + std::to_string(i + 2) + "\t" + machines[i] + "\t1\nS2\tclean\n";
+  unit += "M1\ttoast\t0:01\t0:05\nO1\tbread\t0\nS3\ttoasted\n//\n";
+  test::write_file(folder / "machines.txt", unit);
+  const std::filesystem::path database = imported(folder, {folder / "machines.txt"});
+  const std::filesystem::path file = kitchen_for(database, "bread", {"toasted"}, folder / "kitchen.json");
+  const task::MotionLibrary library = task::MotionLibrary::load(test::motion_library_file());
+  const task::Environment kitchen = task::Environment::load(file, library);
+
+  const task::Region* counter = kitchen.find_region("Back counter");
+  REQUIRE(counter);
+  double far_edge = 0;
+  for (const task::Region& region : kitchen.regions)
+    if (&region != counter) far_edge = std::max(far_edge, (*region.center)[1] + (*region.size)[1] / 2);
+  CHECK((*counter->center)[1] - (*counter->size)[1] / 2 > far_edge);
+  for (const task::Hand& hand : kitchen.hands) {
+    REQUIRE(hand.reaches);
+    CHECK(std::find(hand.reaches->begin(), hand.reaches->end(), "Back counter") == hand.reaches->end());
+  }
+  size_t on_counter = 0, reached = 0;
+  for (const std::string& machine : machines) {
+    const task::EnvironmentObject* object = kitchen.find_object(machine);
+    REQUIRE(object);
+    INFO(machine << " on " << object->place);
+    REQUIRE(object->position);  // every machine has a spot: on the Workspace or on the counter
+    const task::Region* region = kitchen.find_region(object->place);
+    REQUIRE(region);
+    CHECK(inside(*region, *object->position));
+    on_counter += region == counter ? 1 : 0;
+    reached += region != counter ? 1 : 0;
+  }
+  CHECK(on_counter > 0);
+  CHECK(reached > 0);
 }

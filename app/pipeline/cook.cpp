@@ -486,6 +486,7 @@ CookReport Cook::run() {
     apply_as_done(change);
   }
   plan_batch(batch, changes);
+  for (const auto& segment : segments_) report_.segments.push_back(RobotSegment{segment->kitchen, segment->plan});
   for (const CookStep& step : report_.steps) {
     (step.by_robot ? report_.robot_units : report_.human_units) += 1;
     report_.actions += step.actions.size();

@@ -30,6 +30,7 @@
 #include "app/pipeline/plan_delivery.h"
 #include "app/pipeline/progress.h"
 #include "app/pipeline/task_planners.h"
+#include "planner/task/environment.h"
 #include "planner/task/plan.h"
 #include "src/store/store.h"
 
@@ -65,10 +66,17 @@ struct CookStep {
   std::vector<task::PlanStep> actions;     // a robot unit's plan steps
 };
 
+// One batch of the robot's units as planned: the kitchen as it stood before it and the plan.
+struct RobotSegment {
+  task::Environment kitchen;
+  task::Plan plan;
+};
+
 struct CookReport {
   std::string recipe;              // the script's name: "cook sandwich in sandwich kitchen"
   TaskTree tree;
   std::vector<CookStep> steps;     // in the tree's order
+  std::vector<RobotSegment> segments;  // the robot's plans in the tree's order, for motion planning
   size_t robot_units = 0, human_units = 0, actions = 0;
   std::vector<std::string> notes;  // one line each: targets the robot's state cannot show, inferred forms
   PlanFiles files;

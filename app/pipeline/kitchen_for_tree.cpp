@@ -22,6 +22,7 @@ constexpr double kEpsilon = 1e-9;
 // A UR3e grasps from above between these distances of its base, in the table's plane: nearer, the
 // wrist folds into the shoulder; farther, the arm (0.5 m) is stretched out.
 constexpr double kNearestReach = 0.25, kFarthestReach = 0.45;
+constexpr const char* kCounterName = "Back counter";
 
 struct Rectangle {
   double x0, y0, x1, y1;
@@ -96,6 +97,27 @@ std::optional<Vector3> free_spot(const task::Region& region, const task::Geometr
         return position;
     }
   return std::nullopt;
+}
+
+// A counter behind the regions (beyond their far edge, as wide as they are together, 0.5 m deep),
+// for what finds no spot on them.
+task::Region counter_behind(const std::vector<task::Region>& regions) {
+  double x0 = 0, x1 = 0, far = 0, top = 0;
+  bool first = true;
+  for (const task::Region& region : regions) {
+    if (!region.center || !region.size) continue;
+    const Vector3& center = *region.center;
+    const Vector3& size = *region.size;
+    x0 = first ? center[0] - size[0] / 2 : std::min(x0, center[0] - size[0] / 2);
+    x1 = first ? center[0] + size[0] / 2 : std::max(x1, center[0] + size[0] / 2);
+    far = first ? center[1] + size[1] / 2 : std::max(far, center[1] + size[1] / 2);
+    top = first ? center[2] : std::max(top, center[2]);
+    first = false;
+  }
+  if (first) x1 = 1.0;
+  constexpr double kDepth = 0.5, kApart = 0.1;
+  const auto mm = [](double metres) { return std::round(metres * 1000) / 1000; };
+  return task::Region{kCounterName, Vector3{mm((x0 + x1) / 2), mm(far + kApart + kDepth / 2), top}, Vector3{mm(x1 - x0), kDepth, 0.01}};
 }
 
 // One leaf object of the tree: the canonical label and what its nodes' states say.
@@ -252,21 +274,53 @@ GeneratedKitchen kitchen_for_tree(const Universe& universe, const TaskTree& tree
                                                            : roles.utensils;
   }
 
-  // Positions: the first free spot of each object's region, in order.
-  for (size_t i = first_leaf; i < kitchen.objects.size(); ++i) {
-    task::EnvironmentObject& object = kitchen.objects[i];
-    const task::Region* region = base.find_region(object.place);
-    if (!region) continue;  // inside a container
+  // Positions: the first free spot of each object's region, in order; else of the shared region,
+  // else of another region a hand works in. What fits in none stands on a counter behind them that no
+  // hand reaches, so the task planner sees it out of reach instead of the motion planner finding no
+  // room for it.
+  const auto arms_for = [&](const task::Region& region) {
     std::vector<const ArmBase*> arms;
     for (const ArmBase& arm : bases)
       if (const task::Hand* hand = kitchen.find_hand(arm.hand);
-          hand && (!hand->reaches || std::any_of(hand->reaches->begin(), hand->reaches->end(), [&](const std::string& name) {
-                     return normalize_label(name) == normalize_label(region->name);
+          hand && (!hand->reaches || std::any_of(hand->reaches->begin(), hand->reaches->end(), [&](const std::string& reached) {
+                     return normalize_label(reached) == normalize_label(region.name);
                    })))
         arms.push_back(&arm);
-    object.position = free_spot(*region, object.geometry, taken, arms);
+    return arms;
+  };
+  std::optional<task::Region> counter;
+  for (size_t i = first_leaf; i < kitchen.objects.size(); ++i) {
+    task::EnvironmentObject& object = kitchen.objects[i];
+    const task::Region* own = base.find_region(object.place);
+    if (!own) continue;  // inside a container
+    std::vector<const task::Region*> candidates{own};
+    if (const task::Region* shared = base.find_region(roles.shared); shared && shared != own) candidates.push_back(shared);
+    for (const task::Region& region : base.regions)
+      if (std::find(candidates.begin(), candidates.end(), &region) == candidates.end() && !arms_for(region).empty())
+        candidates.push_back(&region);
+    for (const task::Region* region : candidates)
+      if ((object.position = free_spot(*region, object.geometry, taken, arms_for(*region)))) {
+        object.place = region->name;
+        break;
+      }
+    if (!object.position) {
+      if (!counter) counter = counter_behind(base.regions);
+      object.position = free_spot(*counter, object.geometry, taken, {});
+      object.place = counter->name;
+    }
+    if (object.place != own->name)
+      result.notes.push_back(object.name + " has no free spot on " + own->name + ": it stands on " + object.place +
+                             (counter && object.place == counter->name ? ", which no hand reaches" : ""));
     if (object.position) taken.push_back(rectangle_at(*object.position, object.geometry));
-    else result.notes.push_back(object.name + " has no free spot on " + region->name + ": its default slot");
+  }
+  if (counter) {
+    // Every hand keeps the regions it had: the counter is reached by none.
+    for (task::Hand& hand : kitchen.hands)
+      if (!hand.reaches) {
+        hand.reaches.emplace();
+        for (const task::Region& region : base.regions) hand.reaches->push_back(region.name);
+      }
+    kitchen.regions.push_back(*counter);
   }
 
   // Checked as any kitchen file is: loads, places exist, attribute values are the library's.

@@ -190,7 +190,8 @@ std::vector<std::string> KitchenLayout::footprint_blockers(const KitchenObject& 
 void KitchenLayout::fill_scene(CollisionScene& scene, const RobotModel& robot) const {
   Eigen::Isometry3d table = Eigen::Isometry3d::Identity();
   table.translation() = table_center;
-  scene.add_fixed("table", Shape::box(table_size), table);
+  // In parentheses, as no kitchen object is named so: a FOON kitchen may have an object "table".
+  scene.add_fixed("(table)", Shape::box(table_size), table);
   for (const auto& object : objects)
     if (is_fixed_body(object)) scene.add_fixed(object.name, object.shape, object.pose);
   for (std::size_t a = 0; a < robot.arms.size(); ++a)
