@@ -162,12 +162,20 @@ TEST_CASE("a correct reply is accepted in one round, and the request carries the
   CHECK(system.find("FOON") != std::string::npos);
   CHECK(system.find("Think step by step") != std::string::npos);
   CHECK(system.find("Constraints") != std::string::npos);
+  // The parts come from data/prompts/plan.json: role-play and the output format besides the rest.
+  json prompt_file = json::parse(test::read_file(test::data_file("prompts/plan.json")));
+  CHECK(system.find(prompt_file["system"]["role"].get<std::string>()) != std::string::npos);
+  CHECK(system.find(prompt_file["system"]["output_format"].get<std::string>()) != std::string::npos);
+  CHECK(system.find("5. " + prompt_file["system"]["thought_process"][4].get<std::string>()) != std::string::npos);
   std::string user = body["messages"][1]["content"];
   CHECK(user.find("- Pick(?object: ingredient or container or tool, ?hand: hand") != std::string::npos);
   CHECK(user.find("- onion (ingredient): place Left storage, status whole") != std::string::npos);
   CHECK(user.find("Scene 4") != std::string::npos);
   CHECK(user.find("onion: place frying pan, status cut") != std::string::npos);
-  CHECK(user.find("Example") != std::string::npos);
+  REQUIRE(prompt_file["few_shot"].size() >= 2);
+  for (const json& example : prompt_file["few_shot"]) CHECK(user.find(example["reply"].dump()) != std::string::npos);
+  // The examples are other kitchens: no example names a thing only the recipe's kitchen has.
+  for (const json& example : prompt_file["few_shot"]) CHECK(example["kitchen"].get<std::string>().find("beef") == std::string::npos);
   json schema = llm::response_format_schema(llm::schemas::llm_plan_reply);
   CHECK(user.find(schema.dump(2)) != std::string::npos);  // the schema pasted into the prompt
   CHECK(body["response_format"]["type"] == "json_schema");

@@ -2,10 +2,13 @@
 
 #include <sstream>
 
+#include "planner/task/json_input.h"
+#include "src/model/input_file.h"
 #include "src/model/text.h"
 
 namespace foonkb::llm {
 
+using nlohmann::json;
 using task::EntityKind;
 
 namespace {
@@ -44,40 +47,70 @@ std::string effect_text(const task::Motion& motion, const task::Effect& effect) 
          operand_text(motion, effect.value);
 }
 
-// A worked example in a different kitchen, in the reply format, so the model sees the argument
-// order, the scene numbers and the hand discipline (free a hand before picking again).
-const char* kFewShotExample = R"(Example (a different kitchen, for the format only):
-Kitchen: Left hand holds nothing; Right hand holds nothing; carrot (ingredient) in Left storage, status whole;
-cutting board (container) in Workspace; knife (tool to cut with) in Right storage; spatula (tool to stir with)
-in Right storage; stove (machine) in Workspace; pot (container) on stove.
-Targets: scene 1: carrot status cut. Scene 2: carrot in pot, status cooked.
-Reply:
-{"thoughts": "Scene 1: the carrot must lie on the cutting board and be cut with the knife held in the right hand; the knife goes back so the hand is free. Scene 2: pour the board's contents into the pot on the stove and cook with the spatula.",
- "steps": [
-  {"scene": 1, "motion": "Pick", "arguments": ["carrot", "Left hand", "Left storage"]},
-  {"scene": 1, "motion": "Place", "arguments": ["carrot", "Left hand", "cutting board"]},
-  {"scene": 1, "motion": "Pick", "arguments": ["knife", "Right hand", "Right storage"]},
-  {"scene": 1, "motion": "Cut", "arguments": ["carrot", "Right hand", "knife", "cutting board"]},
-  {"scene": 1, "motion": "Place", "arguments": ["knife", "Right hand", "Right storage"]},
-  {"scene": 2, "motion": "Pick", "arguments": ["cutting board", "Left hand", "Workspace"]},
-  {"scene": 2, "motion": "Pour", "arguments": ["cutting board", "Left hand", "pot"]},
-  {"scene": 2, "motion": "Place", "arguments": ["cutting board", "Left hand", "Workspace"]},
-  {"scene": 2, "motion": "Pick", "arguments": ["spatula", "Right hand", "Right storage"]},
-  {"scene": 2, "motion": "Cook", "arguments": ["pot", "Right hand", "spatula", "stove"]}]})";
+// Every part the prompt uses, checked when the file is read so a broken file fails naming the part.
+json load_prompt_data() {
+  const std::filesystem::path path = task::default_data_file("prompts/plan.json");
+  const std::string file = path.string();
+  json data = read_json_file(path, "LLM planner prompt file");
+  auto require = [&](const json& parent, const std::string& base, const char* key, bool list) -> const json& {
+    const std::string where = task::json_path(base, key);
+    if (!parent.is_object() || !parent.contains(key)) task::fail(file, where, "missing");
+    const json& value = parent[key];
+    if (list ? !value.is_array() : !value.is_string()) task::fail(file, where, list ? "must be a list" : "must be text");
+    if (list)
+      for (size_t i = 0; i < value.size(); ++i)
+        if (!value[i].is_string()) task::fail(file, task::json_path(where, i), "must be text");
+    return value;
+  };
+  if (!data.contains("system") || !data.contains("user")) task::fail(file, "", "needs \"system\" and \"user\"");
+  for (const char* key : {"background", "role", "task", "output_format"}) require(data["system"], "/system", key, false);
+  for (const char* key : {"thought_process", "constraints"}) require(data["system"], "/system", key, true);
+  for (const char* key : {"actions", "attributes", "targets", "examples", "schema", "request"})
+    require(data["user"], "/user", key, false);
+  if (!data.contains("few_shot") || !data["few_shot"].is_array()) task::fail(file, "/few_shot", "must be a list");
+  for (size_t i = 0; i < data["few_shot"].size(); ++i) {
+    const json& example = data["few_shot"][i];
+    const std::string base = task::json_path("/few_shot", i);
+    require(example, base, "kitchen", false);
+    require(example, base, "targets", false);
+    if (!example.contains("reply") || !example["reply"].is_object()) task::fail(file, base + "/reply", "must be an object");
+  }
+  return data;
+}
+
+// data/prompts/plan.json ($FOONKB_DATA_DIR/prompts/plan.json), read once.
+const json& prompt_data() {
+  static const json data = load_prompt_data();
+  return data;
+}
+
+std::string numbered(const json& lines) {
+  std::string text;
+  for (size_t i = 0; i < lines.size(); ++i) text += std::to_string(i + 1) + ". " + lines[i].get<std::string>() + "\n";
+  return text;
+}
+
+std::string bulleted(const json& lines) {
+  std::string text;
+  for (const json& line : lines) text += "- " + line.get<std::string>() + "\n";
+  return text;
+}
+
+// Worked examples in other kitchens, in the reply format, so the model sees the argument order,
+// the scene numbers and the hand discipline (free a hand before picking again).
+std::string few_shot_examples() {
+  const json& data = prompt_data();
+  std::string text = data["user"]["examples"].get<std::string>();
+  const json& examples = data["few_shot"];
+  for (size_t i = 0; i < examples.size(); ++i)
+    text += "\nExample " + std::to_string(i + 1) + ":\nKitchen: " + examples[i]["kitchen"].get<std::string>() +
+            "\nTargets: " + examples[i]["targets"].get<std::string>() + "\nReply:\n" + examples[i]["reply"].dump() + "\n";
+  return text;
+}
 
 }  // namespace
 
-std::string foon_background() {
-  return "Background: a FOON (functional object-oriented network) describes cooking as functional units. "
-         "A functional unit has input object nodes (objects in given states), one motion node (what is done) "
-         "and output object nodes (the same objects in their new states). An object node names an object "
-         "and its attributes: where it is (place), what a hand holds, what a container contains, and its "
-         "cooking status (whole, cut, mixed, cooked ...). A dual-arm robot executes cooking tasks as a "
-         "sequence of functional units. Its motions are functional units with variables such as ?object, "
-         "?hand and ?location: an action binds every variable to a thing in the kitchen, the input nodes "
-         "then say what must hold before the action (preconditions) and the output nodes what holds after "
-         "it (effects).";
-}
+std::string foon_background() { return prompt_data()["system"]["background"].get<std::string>(); }
 
 std::string describe_motions(const task::MotionLibrary& library) {
   std::ostringstream text;
@@ -159,38 +192,21 @@ std::string describe_targets(const task::Targets& targets) {
 
 PlanPrompt plan_prompt(const task::World& world, const task::Targets& targets, const nlohmann::json& reply_schema) {
   PlanPrompt prompt;
-  prompt.system = foon_background() +
-                  "\n\nTask: you plan for this robot. You get the allowed actions, the objects of the kitchen "
-                  "with their attributes, and a recipe as scenes, each with the object states that must hold "
-                  "at the end of that scene (what the cooking video shows). Give the sequence of actions that "
-                  "reaches the targets of every scene, scene by scene in order. Add the actions the video does "
-                  "not show but the targets need (an ingredient that must be cut is cut first)."
-                  "\n\nThink step by step:\n"
-                  "1. For the next scene, compare each target with the current state of its object.\n"
-                  "2. For each difference, choose the motion whose effects make the target true.\n"
-                  "3. Check that motion's requirements in the current state; if one does not hold, first add "
-                  "the actions that make it hold (free a hand by placing what it holds, pick the tool, move "
-                  "the ingredient where the motion needs it).\n"
-                  "4. Apply each action's effects to the state before choosing the next one.\n"
-                  "5. Look at the later scenes too: do not leave an object where a later scene needs a "
-                  "container or a hand to be free, and do not mix or cook something a later scene needs unmixed.\n"
-                  "\nConstraints:\n"
-                  "- Use only the allowed motions, with exactly as many arguments as the motion has variables, "
-                  "in the order the motion lists them, each argument the exact name of a hand, region or "
-                  "object of the kitchen, of the kind the variable requires.\n"
-                  "- A hand holds at most one thing; Pick needs an empty hand; a tool is used while held.\n"
-                  "- Every requirement of an action must hold when the action runs.\n"
-                  "- Number each action with the scene it works towards (scenes are numbered from 1 as listed).\n"
-                  "- Answer with one JSON object that follows the reply schema, and nothing else.";
+  const json& system = prompt_data()["system"];
+  prompt.system = foon_background() + "\n\n" + system["role"].get<std::string>() + "\n\n" +
+                  system["task"].get<std::string>() + "\n\nThink step by step:\n" + numbered(system["thought_process"]) +
+                  "\nConstraints:\n" + bulleted(system["constraints"]) + "\n" + system["output_format"].get<std::string>();
 
+  const json& parts = prompt_data()["user"];
+  std::string targets_heading = parts["targets"].get<std::string>();
+  if (auto slot = targets_heading.find("{recipe}"); slot != std::string::npos)
+    targets_heading.replace(slot, 8, targets.title.empty() ? targets.recipe : targets.title);
   std::ostringstream user;
-  user << "Allowed actions (motion(variables) with what each requires and changes):\n"
-       << describe_motions(world.library()) << "\nThe kitchen now (object attributes):\n"
-       << describe_kitchen(world, world.initial_state()) << "\nRecipe \""
-       << (targets.title.empty() ? targets.recipe : targets.title) << "\", targets per scene:\n"
-       << describe_targets(targets) << "\n"
-       << kFewShotExample << "\n\nReply schema (JSON Schema):\n"
-       << reply_schema.dump(2) << "\n\nNow give the actions for the recipe above, from the kitchen as it is now.";
+  user << parts["actions"].get<std::string>() << "\n"
+       << describe_motions(world.library()) << "\n" << parts["attributes"].get<std::string>() << "\n"
+       << describe_kitchen(world, world.initial_state()) << "\n" << targets_heading << "\n"
+       << describe_targets(targets) << "\n" << few_shot_examples() << "\n" << parts["schema"].get<std::string>() << "\n"
+       << reply_schema.dump(2) << "\n\n" << parts["request"].get<std::string>();
   prompt.user = user.str();
   return prompt;
 }

@@ -1,7 +1,9 @@
-// The prompts of the LLM planner, after the paper: a system message (background on FOON, the task,
-// a step-by-step thought process, constraints) and a user message (the allowed actions from the
-// motion library, the object attributes from the environment, the targets per scene, few-shot
-// examples, and the reply schema pasted in). The pieces are separate functions so that other
+// The prompts of the LLM planner, after the paper: a system message (background on FOON, role-play,
+// the task, a step-by-step thought process, constraints, the output format) and a user message (the
+// allowed actions from the motion library, the object attributes from the environment, the
+// subtitles and targets per scene, few-shot examples, and the reply schema pasted in). The words
+// and the examples are data (data/prompts/plan.json, or $FOONKB_DATA_DIR/prompts/plan.json); a
+// broken file throws Error(BadInput) naming the part. The pieces are separate functions so that other
 // prompts (target estimation from video) reuse the background and the kitchen description.
 #pragma once
 
