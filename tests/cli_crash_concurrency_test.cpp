@@ -4,6 +4,8 @@
 // of it; two writers at once both finish, the second waiting for the first.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include <signal.h>
 #include <sqlite3.h>
 #include <sys/wait.h>
@@ -96,10 +98,16 @@ TEST_CASE("kill -9 at random moments of a large import: the database is intact w
   REQUIRE(run_foonkb(folder, "--db timing.db import large.txt").exit_code == 0);
   const auto whole = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - started);
 
+  // Random moments, earliest first: an import that outruns its kill (the machine's speed drifts)
+  // ends the attempts, so the kills before it must be the early ones.
   std::mt19937 random(14);
+  std::vector<long> delays;
+  for (int attempt = 0; attempt < 7; ++attempt)
+    delays.push_back(std::uniform_int_distribution<long>(5, std::max<long>(10, whole.count() * 8 / 10))(random));
+  std::sort(delays.begin(), delays.end());
   int killed = 0;
   for (int attempt = 0; attempt < 7; ++attempt) {
-    const auto delay = std::chrono::milliseconds(std::uniform_int_distribution<long>(5, std::max<long>(10, whole.count() * 8 / 10))(random));
+    const auto delay = std::chrono::milliseconds(delays[attempt]);
     const pid_t child = start_foonkb(folder, {"--db", "kb.db", "import", "large.txt"});
     std::this_thread::sleep_for(delay);
     kill(child, SIGKILL);
