@@ -8,7 +8,8 @@
 -- tables and named queries can move to PostgreSQL (INSERT ... ON CONFLICT works in both).
 
 -- Vocabularies. Object labels also name ingredients and related objects.
--- foon_id: the dataset's numeric O/S/M id, first one seen (an attribute, never identity).
+-- foon_id: the dataset's numeric O/S/M id, from the first source that gives one (an attribute, never
+-- identity); a label first met without one (an ingredient, a related object) gets it later.
 CREATE TABLE object_label (
   id      INTEGER PRIMARY KEY,
   label   TEXT NOT NULL,
@@ -114,4 +115,4 @@ CREATE TABLE occurrence (
 ) WITHOUT ROWID;
 CREATE INDEX occurrence_by_unit ON occurrence(unit_id);
 
-PRAGMA user_version = 2;
+PRAGMA user_version = 3;

@@ -3,7 +3,8 @@
 //                      "in_motion": true}],
 //     "motion_node": "pick-and-place",
 //     "output_nodes": [{"label": "sandwich", "states": [...], "category_tag": "4"}]}]
-// "in_motion" is written when true and "category_tag" when set; importers/foon_json.h reads it back.
+// "in_motion" is written when true, "category_tag" when set, and the dataset ids ("foon_id" of a
+// node or state, "motion_foon_id" of a unit) when known; importers/foon_json.h reads it back.
 #pragma once
 
 #include <ostream>

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "importers/foon_api_json.h"
 #include "importers/recipe_reader.h"
 #include "src/model/error.h"
 #include "src/model/identity.h"
@@ -49,6 +50,14 @@ std::vector<std::string> labels_of(const json& value, LabelRole role, const std:
   return texts;
 }
 
+// A dataset id ("foon_id", "motion_foon_id"): -1 when absent.
+int foon_id_of(const json& value, const std::string& path) {
+  if (value.is_null()) return -1;
+  if (!value.is_number_integer() || value.get<int64_t>() < 0 || value.get<int64_t>() > 1'000'000'000)
+    throw BadField{path, "expected a dataset id (a number from 0)"};
+  return value.get<int>();
+}
+
 State& state_named(ObjectNode& node, const std::string& label) {
   for (State& state : node.states)
     if (normalize_label(state.label) == label) return state;
@@ -59,6 +68,7 @@ UnitObject node_of(const json& value, const std::string& path) {
   if (!value.is_object()) throw BadField{path, "expected an object node {\"label\", \"states\", ...}"};
   UnitObject object;
   object.node.label = label_of(member(value, "label"), LabelRole::Object, path + "/label", true);
+  object.node.foon_id = foon_id_of(member(value, "foon_id"), path + "/foon_id");
   const json& states = member(value, "states");
   if (!states.is_null() && !states.is_array()) throw BadField{path + "/states", "expected a list of states"};
   bool lossless = false;
@@ -71,7 +81,8 @@ UnitObject node_of(const json& value, const std::string& path) {
       lossless = true;
       object.node.states.push_back(State{label_of(member(state, "state"), LabelRole::State, at + "/state", true),
                                          labels_of(member(state, "ingredients"), LabelRole::Ingredient, at + "/ingredients"),
-                                         label_of(member(state, "related"), LabelRole::Related, at + "/related", false)});
+                                         label_of(member(state, "related"), LabelRole::Related, at + "/related", false),
+                                         foon_id_of(member(state, "foon_id"), at + "/foon_id")});
       if (!trim(object.node.states.back().related).empty() && normalize_label(object.node.states.back().label) == "contains")
         throw BadField{at + "/related", "a 'contains' state has ingredients, not a related object (FOON text reads [...] after 'contains' as ingredients)"};
     } else {
@@ -111,6 +122,7 @@ FunctionalUnit unit_of(const json& value, const std::string& path) {
   FunctionalUnit unit;
   unit.inputs = nodes_of(value, "input_nodes", path);
   unit.motion = label_of(member(value, "motion_node"), LabelRole::Motion, path + "/motion_node", true);
+  unit.motion_foon_id = foon_id_of(member(value, "motion_foon_id"), path + "/motion_foon_id");
   unit.outputs = nodes_of(value, "output_nodes", path);
   return unit;
 }
@@ -119,6 +131,7 @@ FunctionalUnit unit_of(const json& value, const std::string& path) {
 
 ReadResult parse_foon_json(std::string_view bytes, const std::string& file, const ReadOptions& options) {
   json document = parse_json(bytes, file);
+  if (document.is_object() && document.contains("functional_units")) return parse_foon_api_json(document, file, options);
   std::string root;
   if (document.is_object() && document.contains("units")) {
     document = document["units"];

@@ -1,1 +1,1 @@
-SELECT id, label FROM motion_label;
+SELECT id, label, foon_id FROM motion_label;

@@ -106,7 +106,7 @@ TEST_CASE("FOON text output is the dataset format and reads back to the same uni
   std::stringstream text;
   write_foon_text(text, original);
   CHECK_THAT(text.str(), Catch::StartsWith("O0\tbread\t1\nS0\tsliced\nO1\tplate\t0\nS1\tempty\nM0\tpick-and-place\t0:53\t0:55\n"));
-  CHECK_THAT(text.str(), Catch::Contains("\tmixed\n") && Catch::Contains("S3\tcontains\t{milk, salt, sauce}\n"));
+  CHECK_THAT(text.str(), Catch::Contains("\tmixed\n") && Catch::Contains("S3\tcontains\t{milk,salt,sauce}\n"));
   CHECK_THAT(text.str(), Catch::Contains("\t0\t4\n"));
   CHECK_THAT(text.str(), Catch::Contains("M1\tpour \"quickly\"\tAssumed\tAssumed\n"));
   const Recipe back = parse_foon_text(text.str(), "awkward.txt").recipe;

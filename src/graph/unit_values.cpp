@@ -21,7 +21,7 @@ Recipe units_as_recipe(const Universe& universe, const std::vector<size_t>& unit
   recipe.units.reserve(units.size());
   for (size_t unit_index : units) {
     const UniverseUnit& unit = universe.units[unit_index];
-    FunctionalUnit values{.motion = unit.motion};
+    FunctionalUnit values{.motion = unit.motion, .motion_foon_id = unit.motion_foon_id};
     for (const UnitEdge& input : unit.inputs) values.inputs.push_back({universe.objects[input.object], input.in_motion});
     for (const UnitEdge& output : unit.outputs) {
       UnitObject object{universe.objects[output.object], output.in_motion};
@@ -54,7 +54,7 @@ Universe universe_of(const Recipe& recipe) {
     canonicalize(unit);
     auto [found, inserted] = unit_index.emplace(unit_key(unit), universe.units.size());
     if (inserted) {
-      UniverseUnit& added = universe.units.emplace_back(UniverseUnit{.motion = unit.motion});
+      UniverseUnit& added = universe.units.emplace_back(UniverseUnit{.motion = unit.motion, .motion_foon_id = unit.motion_foon_id});
       for (const UnitObject& input : unit.inputs) added.inputs.push_back({object_of(input), input.in_motion});
       for (const UnitObject& output : unit.outputs) {
         const size_t object = object_of(output);

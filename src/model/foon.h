@@ -61,6 +61,12 @@ struct Source {
   std::string details_json;  // kind-specific facts as a JSON object text (duration, planner, model...)
 };
 
+// The first dataset id free in each vocabulary. A writer gives a value without a dataset id one from
+// here on, so that no id it writes means something else in the sources the ids came from.
+struct NextFoonIds {
+  int object = 0, state = 0, motion = 0;
+};
+
 struct Recipe {
   Source source;
   std::vector<UnitOccurrence> units;

@@ -19,6 +19,7 @@ struct UniverseUnit {
   int64_t id = 0;
   std::string motion;
   std::vector<UnitEdge> inputs, outputs;
+  int motion_foon_id = -1;  // attribute: the dataset's M id
 };
 
 struct RecipeGoal {

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <charconv>
 #include <map>
+#include <unordered_set>
 
 #include "src/model/error.h"
 #include "src/model/identity.h"
@@ -246,24 +247,36 @@ int64_t find_or_insert(Store::Impl& impl, Store::Impl::Cache& cache, const std::
 
 struct Vocabulary {
   Store::Impl::Cache Store::Impl::*cache;
+  std::unordered_set<int64_t> Store::Impl::*with_foon_id;
   const EmbeddedText& find;
   const EmbeddedText& insert;
+  const EmbeddedText& fill_foon_id;
 };
-constexpr Vocabulary kObjectLabels{&Store::Impl::object_labels, sql::object_label_find, sql::object_label_insert};
-constexpr Vocabulary kStateLabels{&Store::Impl::state_labels, sql::state_label_find, sql::state_label_insert};
-constexpr Vocabulary kMotionLabels{&Store::Impl::motion_labels, sql::motion_label_find, sql::motion_label_insert};
+constexpr Vocabulary kObjectLabels{&Store::Impl::object_labels, &Store::Impl::object_labels_with_foon_id,
+                                   sql::object_label_find, sql::object_label_insert, sql::object_label_foon_id_fill};
+constexpr Vocabulary kStateLabels{&Store::Impl::state_labels, &Store::Impl::state_labels_with_foon_id,
+                                  sql::state_label_find, sql::state_label_insert, sql::state_label_foon_id_fill};
+constexpr Vocabulary kMotionLabels{&Store::Impl::motion_labels, &Store::Impl::motion_labels_with_foon_id,
+                                   sql::motion_label_find, sql::motion_label_insert, sql::motion_label_foon_id_fill};
 
 class Merger {
  public:
   Merger(Store::Impl& impl, MergeReport& report) : impl_(impl), report_(report) {}
 
+  // The label's row; a dataset id fills the row's when it has none yet (the first one given wins).
   int64_t label_id(const Vocabulary& vocabulary, const std::string& label, int foon_id) {
-    return find_or_insert(impl_, impl_.*vocabulary.cache, label, vocabulary.find, [&] {
+    auto& with_foon_id = impl_.*vocabulary.with_foon_id;
+    const int64_t id = find_or_insert(impl_, impl_.*vocabulary.cache, label, vocabulary.find, [&] {
       auto& insert = impl_.statement(vocabulary.insert).start().bind(1, label);
       if (foon_id >= 0) insert.bind(2, int64_t{foon_id});
       insert.run();
-      return impl_.database.last_insert_id();
+      const int64_t inserted = impl_.database.last_insert_id();
+      if (foon_id >= 0) with_foon_id.insert(inserted);
+      return inserted;
     });
+    if (foon_id >= 0 && with_foon_id.insert(id).second)
+      impl_.statement(vocabulary.fill_foon_id).start().bind(1, id).bind(2, int64_t{foon_id}).run();
+    return id;
   }
 
   int64_t state_id(const State& state) {

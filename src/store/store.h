@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "src/model/foon.h"
@@ -93,13 +94,17 @@ class Store {
 
   StoreStats stats(size_t top = 10);
   std::vector<RecipeSummary> recipes();
-  std::optional<Recipe> recipe(std::string_view name);  // units in source order, canonical
+  // Units in source order, canonical; of several sources so named, the newest (of `kind` when given).
+  std::optional<Recipe> recipe(std::string_view name, std::string_view kind = "");
   std::vector<SourceRecord> sources();                   // oldest first
   std::vector<SourceRecord> sources(std::string_view name);  // those of one recipe name, oldest first
   std::optional<StoredUnit> unit(int64_t id);
   std::optional<StoredObject> object(int64_t id);
   std::vector<SearchHit> search(std::string_view text);
   Universe universe();
+  NextFoonIds next_foon_ids();
+  // Each unit's first occurrence (by source, then position), by unit id.
+  std::unordered_map<int64_t, UnitSpan> first_spans();
 
   struct Impl;  // opaque; named here so that src/store's own helpers can use it
 

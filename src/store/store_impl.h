@@ -3,6 +3,7 @@
 #pragma once
 
 #include <map>
+#include <unordered_set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -45,6 +46,7 @@ struct Store::Impl {
 
   void drop_caches() {
     for (auto* cache : {&object_labels, &state_labels, &motion_labels, &states, &objects, &units}) cache->clear();
+    for (auto* known : {&object_labels_with_foon_id, &state_labels_with_foon_id, &motion_labels_with_foon_id}) known->clear();
     caches_complete = false;
   }
 
@@ -53,6 +55,9 @@ struct Store::Impl {
   sqlite::Database database;  // declared first: destroyed after the statements
   std::map<std::string_view, sqlite::Statement> statements;  // by query name
   Cache object_labels, state_labels, motion_labels, states, objects, units;
+  // Label rows whose dataset id is known to be set: a label first met without one (an ingredient,
+  // a related object, a robot-level value) gets it from the first source that gives it.
+  std::unordered_set<int64_t> object_labels_with_foon_id, state_labels_with_foon_id, motion_labels_with_foon_id;
   bool caches_complete = false;  // the caches hold every row: a miss means "not in the database"
   // CREATE statements of the indexes dropped for a bulk merge into an empty database (store.cpp):
   // built again before the transaction commits, or at once when the caches stop being complete.

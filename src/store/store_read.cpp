@@ -89,12 +89,12 @@ SourceRecord source_from_row(const sqlite::Statement& row) {
 
 }  // namespace
 
-std::optional<Recipe> Store::recipe(std::string_view name) {
+std::optional<Recipe> Store::recipe(std::string_view name, std::string_view kind) {
   Impl& impl = *impl_;
   return impl.read_snapshot([&]() -> std::optional<Recipe> {
     std::optional<Recipe> recipe;
     int64_t source_id = 0;
-    impl.statement(sql::source_by_name).start().bind(1, name).rows([&](const sqlite::Statement& row) {
+    impl.statement(sql::source_by_name).start().bind(1, name).bind(2, kind).rows([&](const sqlite::Statement& row) {
       source_id = row.integer(0);
       recipe = Recipe{Source{row.text(1), row.text(2), row.text(3), row.text(4), row.text(5)}};
     });
@@ -207,6 +207,26 @@ std::vector<RecipeSummary> Store::recipes() {
       recipes[index[row.integer(0)]].goals.push_back(row.text(1));
     });
     return recipes;
+  });
+}
+
+NextFoonIds Store::next_foon_ids() {
+  Impl& impl = *impl_;
+  return impl.read_snapshot([&] {
+    NextFoonIds next;
+    impl.statement(sql::foon_ids_next).rows([&](const sqlite::Statement& row) {
+      next = NextFoonIds{static_cast<int>(row.integer(0)), static_cast<int>(row.integer(1)), static_cast<int>(row.integer(2))};
+    });
+    return next;
+  });
+}
+
+std::unordered_map<int64_t, UnitSpan> Store::first_spans() {
+  Impl& impl = *impl_;
+  return impl.read_snapshot([&] {
+    std::unordered_map<int64_t, UnitSpan> spans;
+    impl.statement(sql::unit_spans_all).rows([&](const sqlite::Statement& row) { spans.emplace(row.integer(0), span_from_row(row, 1)); });
+    return spans;
   });
 }
 

@@ -85,10 +85,11 @@ void read_objects(Store::Impl& impl, const LabelTable& object_labels, Universe& 
 }
 
 void read_units(Store::Impl& impl, const DenseIndex& object_index, Universe& universe, DenseIndex& index) {
-  const LabelTable motion_labels(impl, sql::universe_motion_labels, false);
+  const LabelTable motion_labels(impl, sql::universe_motion_labels, true);
   impl.statement(sql::universe_units).rows([&](const sqlite::Statement& row) {
     index.add(row.integer(0), universe.units.size());
-    universe.units.push_back(UniverseUnit{row.integer(0), motion_labels[row.integer(1)].text});
+    const Label& motion = motion_labels[row.integer(1)];
+    universe.units.push_back(UniverseUnit{row.integer(0), motion.text, {}, {}, motion.foon_id});
   });
   impl.statement(sql::universe_unit_objects).rows([&](const sqlite::Statement& row) {
     UniverseUnit& unit = universe.units[index[row.integer(0)]];
