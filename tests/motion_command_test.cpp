@@ -151,7 +151,8 @@ TEST_CASE("motion command: every gyudon step gets a motion, the trajectory repla
   CHECK_THAT(run.output, Catch::Contains("step 31  Pour frying pan") && Catch::Contains("Left hand"));
 
   JointTrajectory trajectory = trajectory_from_json(read_json(out.string()), out.string());
-  // The ROS JointTrajectory layout: 12 prefixed joints, every point with all of them.
+  read_trajectory_segments(read_json(trajectory_segments_path(out)), trajectory_segments_path(out).string(), trajectory);
+  // The ROS JointTrajectory message: 12 prefixed joints, every point with all of them.
   REQUIRE(trajectory.joint_names.size() == 12);
   CHECK(trajectory.joint_names.front() == "left_shoulder_pan_joint");
   CHECK(trajectory.joint_names.back() == "right_wrist_3_joint");
@@ -162,34 +163,35 @@ TEST_CASE("motion command: every gyudon step gets a motion, the trajectory repla
   for (std::size_t s = 1; s < trajectory.segments.size(); ++s)
     CHECK(trajectory.segments[s].first_point == trajectory.segments[s - 1].last_point);
 
-  // Time runs forward; no joint beyond its limits of position and speed, nor of acceleration measured
-  // over the 0.1 s sample period (a waypoint of a straight line is a corner of the sampled path, so
-  // closer points would see its turn as a jump).
+  // Differentiating the output: time runs forward, no two points closer than the 8 ms controller
+  // period, no joint beyond its limits of position and speed, nor of acceleration measured as the
+  // velocity change between neighbouring points, nor of speed measured as the position change.
   RobotModel robot = load_robot_model(kRobot);
   auto limit = [&](std::size_t j, const JointVector ArmModel::*field) {
     return (robot.arms[j / kArmJoints].*field)[static_cast<int>(j % kArmJoints)];
   };
-  double worst_speed = 0, worst_acceleration = 0;
-  std::size_t window_end = 0;
+  double worst_speed = 0, worst_acceleration = 0, worst_position_speed = 0, closest = INFINITY;
   for (std::size_t p = 0; p < trajectory.points.size(); ++p) {
     const TrajectoryPoint& point = trajectory.points[p];
     REQUIRE(point.positions.size() == 12);
-    if (p > 0) REQUIRE(point.time >= trajectory.points[p - 1].time);
-    window_end = std::max(window_end, p + 1);
-    while (window_end < trajectory.points.size() && trajectory.points[window_end].time - point.time < 0.1 - 1e-9)
-      ++window_end;
+    const TrajectoryPoint* before = p > 0 ? &trajectory.points[p - 1] : nullptr;
+    if (before) closest = std::min(closest, point.time - before->time);
     for (std::size_t j = 0; j < 12; ++j) {
       CHECK(point.positions[j] >= limit(j, &ArmModel::lower) - 1e-9);
       CHECK(point.positions[j] <= limit(j, &ArmModel::upper) + 1e-9);
       worst_speed = std::max(worst_speed, std::abs(point.velocities[j]) / limit(j, &ArmModel::max_velocity));
-      if (window_end >= trajectory.points.size()) continue;
-      const TrajectoryPoint& later = trajectory.points[window_end];
-      worst_acceleration = std::max(worst_acceleration, std::abs(later.velocities[j] - point.velocities[j]) /
-                                                            (later.time - point.time) / limit(j, &ArmModel::max_acceleration));
+      if (!before) continue;
+      const double dt = point.time - before->time;
+      worst_acceleration = std::max(worst_acceleration, std::abs(point.velocities[j] - before->velocities[j]) / dt /
+                                                            limit(j, &ArmModel::max_acceleration));
+      worst_position_speed = std::max(worst_position_speed, std::abs(point.positions[j] - before->positions[j]) / dt /
+                                                                limit(j, &ArmModel::max_velocity));
     }
   }
+  CHECK(closest >= 0.008 - 1e-9);
+  CHECK(worst_position_speed <= 1 + 1e-6);
   CHECK(worst_speed <= 1 + 1e-9);
-  CHECK(worst_acceleration <= 1 + 1e-6);
+  CHECK(worst_acceleration <= 1 + 1e-6);  // nanosecond rounding of the times
   // The last point rests.
   for (double velocity : trajectory.points.back().velocities) CHECK(velocity == 0);
 

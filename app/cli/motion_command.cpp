@@ -1,8 +1,8 @@
 // foonkb motion: plans the robot motions of a task plan (a file, or the steps a stored recipe keeps
 // in the knowledge base) in a kitchen (dual UR3e), prints one line a
 // step (motion, arm, planning time, path length, or the failure in robot terms), and writes the
-// trajectory (JSON in the ROS JointTrajectory layout, optionally CSV) only when every step has a
-// motion. --find-placement first searches initial object placements that make every step feasible.
+// trajectory (a ROS JointTrajectory message, its segments beside it, on request one message per arm,
+// optionally CSV) only when every step has a motion. --find-placement first searches initial object placements that make every step feasible.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -26,7 +26,9 @@ struct MotionOptions {
   std::string environment, plan, recipe, out, csv, robot, library;
   unsigned seed = 1;
   double time_limit = 2.0;
-  bool find_placement = false;
+  double min_point_spacing = motion::TrajectorySettings{}.min_point_spacing;
+  bool find_placement = false, per_arm = false;
+  int ros = 2;
 };
 
 void print_steps(const motion::PlanMotions& motions, const task::Plan& plan) {
@@ -86,14 +88,24 @@ void run(const MotionOptions& options, const GlobalOptions& global) {
     throw Error(ErrorKind::Failed, std::to_string(plan.steps.size() - solved) + " of " + std::to_string(plan.steps.size()) +
                                        " steps have no motion; nothing written");
   }
-  motion::JointTrajectory trajectory = motion::build_trajectory(robot, motions.initial_joints, motions.steps, {});
+  motion::TrajectorySettings timing;
+  timing.min_point_spacing = options.min_point_spacing;
+  motion::JointTrajectory trajectory = motion::build_trajectory(robot, motions.initial_joints, motions.steps, timing);
   double total = 0;
   for (const auto& step : motions.steps) total += step.planning_seconds;
   std::printf("%zu steps planned in %.1f ms; trajectory %.1f s, %zu points\n", motions.steps.size(), total * 1000,
               trajectory.points.empty() ? 0.0 : trajectory.points.back().time, trajectory.points.size());
+  auto write_json = [](const std::filesystem::path& file, const nlohmann::json& document) {
+    pipeline::write_text_file(file, document.dump(1) + "\n");
+    std::printf("wrote %s\n", file.string().c_str());
+  };
+  const motion::RosVersion ros = options.ros == 1 ? motion::RosVersion::Ros1 : motion::RosVersion::Ros2;
   if (!options.out.empty()) {
-    pipeline::write_text_file(options.out, motion::trajectory_to_json(trajectory).dump(1) + "\n");
-    std::printf("wrote %s\n", options.out.c_str());
+    write_json(options.out, motion::trajectory_to_json(trajectory, "", ros));
+    write_json(motion::trajectory_segments_path(options.out), motion::trajectory_segments_to_json(trajectory));
+    if (options.per_arm)
+      for (const motion::ArmModel& arm : robot.arms)
+        write_json(motion::trajectory_arm_path(options.out, arm.name), motion::trajectory_to_json(trajectory, arm.joint_prefix, ros));
   }
   if (!options.csv.empty()) {
     pipeline::write_text_file(options.csv, motion::trajectory_to_csv(trajectory));
@@ -111,7 +123,18 @@ void add_motion_command(CLI::App& app, const GlobalOptions& global) {
   CLI::Option* plan = command->add_option("--plan", options->plan, "task plan, JSON or text form");
   command->add_option("--recipe", options->recipe, "a stored recipe whose plan the knowledge base keeps (see foonkb plans)")
       ->excludes(plan);
-  command->add_option("--out", options->out, "trajectory JSON (ROS JointTrajectory layout) to write");
+  CLI::Option* out = command->add_option(
+      "--out", options->out, "trajectory to write: a ROS JointTrajectory message X.json, its segments in X.segments.json");
+  command->add_flag("--per-arm", options->per_arm, "also one JointTrajectory message per arm, X.left.json and X.right.json")
+      ->needs(out);
+  command->add_option("--ros", options->ros, "ROS version of the messages: 2 (time as {sec, nanosec}) or 1 ({secs, nsecs})")
+      ->capture_default_str()
+      ->check(CLI::IsMember({1, 2}))
+      ->needs(out);
+  command->add_option("--min-point-spacing", options->min_point_spacing,
+                      "seconds: no trajectory point closer to the one before (a controller period)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   command->add_option("--csv", options->csv, "trajectory CSV to write");
   command->add_option("--seed", options->seed, "random seed of the sampling planner (same seed, same output)")->capture_default_str();
   command->add_option("--time-limit", options->time_limit, "seconds per RRT-Connect query")->capture_default_str()->check(CLI::PositiveNumber);

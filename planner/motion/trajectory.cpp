@@ -41,6 +41,22 @@ struct Trapezoid {
   }
 };
 
+// A point of one arm's profile, its time from the profile's start.
+struct Sample {
+  double time = 0;
+  JointVector positions, velocities;
+};
+
+// The largest |velocity change| / time between neighbouring samples, as a share of the joint's limit.
+double acceleration_ratio(const std::vector<Sample>& samples, const ArmModel& model) {
+  double worst = 0;
+  for (std::size_t k = 1; k < samples.size(); ++k)
+    for (int j = 0; j < kArmJoints; ++j)
+      worst = std::max(worst, std::abs(samples[k].velocities[j] - samples[k - 1].velocities[j]) /
+                                  (samples[k].time - samples[k - 1].time) / model.max_acceleration[j]);
+  return worst;
+}
+
 class Builder {
  public:
   Builder(const RobotModel& robot, const std::vector<JointVector>& initial, const TrajectorySettings& settings)
@@ -61,7 +77,10 @@ class Builder {
     trajectory_.points.push_back(std::move(point));
   }
 
-  // One synchronised trapezoid through all of `path`, sampled at the waypoints and every period.
+  // One synchronised trapezoid through all of `path`, sampled as sample() says, slowed down (the
+  // whole profile time-scaled) until the velocity change between any two neighbouring points is
+  // within each joint's acceleration limit: a straight line turns at its waypoints, and a point next
+  // to a waypoint sees that turn as a step in velocity.
   void profile(int arm, const std::vector<JointVector>& path) {
     const ArmModel& model = robot_.arms[arm];
     std::vector<double> along{0};
@@ -94,23 +113,45 @@ class Builder {
       }
     }
     Trapezoid trapezoid(along.back(), speed, acceleration);
-    std::vector<double> times;
-    for (double s : along) times.push_back(trapezoid.time_of(s));
-    for (double t = settings_.sample_period; t < trapezoid.duration; t += settings_.sample_period) times.push_back(t);
-    std::sort(times.begin(), times.end());
-    times.erase(std::unique(times.begin(), times.end(), [](double a, double b) { return b - a < 1e-6; }), times.end());
-    times.back() = trapezoid.duration;
+    // Slowing by a factor k divides speeds by k and accelerations by k squared, and stretches time by k.
+    auto slowed = [&](double k) { return Trapezoid(along.back(), trapezoid.speed / k, trapezoid.acceleration / (k * k)); };
+    if (trapezoid.duration < settings_.min_point_spacing) trapezoid = slowed(settings_.min_point_spacing / trapezoid.duration * (1 + 1e-9));
+    std::vector<Sample> samples = sample(trapezoid, along, path);
+    for (int round = 0; round < 40; ++round) {
+      const double ratio = acceleration_ratio(samples, model);
+      if (ratio <= 1) break;
+      trapezoid = slowed(std::sqrt(ratio) * 1.01);
+      samples = sample(trapezoid, along, path);
+    }
     const double start = trajectory_.points.empty() ? 0 : trajectory_.points.back().time;
+    for (std::size_t k = 1; k < samples.size(); ++k) add_point(arm, samples[k].positions, samples[k].velocities, start + samples[k].time);
+  }
+
+  // The profile's points: its start (at rest), every waypoint and every sample period, then its
+  // end; a point closer than the minimum spacing to the one before it (or to the end) is left out.
+  std::vector<Sample> sample(const Trapezoid& trapezoid, const std::vector<double>& along,
+                             const std::vector<JointVector>& path) const {
+    std::vector<double> candidates;
+    for (std::size_t i = 1; i + 1 < along.size(); ++i) candidates.push_back(trapezoid.time_of(along[i]));
+    for (double t = settings_.sample_period; t < trapezoid.duration; t += settings_.sample_period) candidates.push_back(t);
+    std::sort(candidates.begin(), candidates.end());
+    std::vector<double> times{0};
+    for (double t : candidates)
+      if (t - times.back() >= settings_.min_point_spacing && trapezoid.duration - t >= settings_.min_point_spacing) times.push_back(t);
+    times.push_back(trapezoid.duration);
+    std::vector<Sample> samples{{0, path.front(), JointVector::Zero()}};
     std::size_t segment = 0;
     for (std::size_t k = 1; k < times.size(); ++k) {
       auto [s, rate] = trapezoid.at(times[k]);
-      if (k + 1 == times.size()) s = along.back();
+      const bool last = k + 1 == times.size();
+      if (last) s = along.back();
       while (segment + 2 < along.size() && s > along[segment + 1]) ++segment;
       double length = along[segment + 1] - along[segment];
       JointVector direction = length > 0 ? JointVector((path[segment + 1] - path[segment]) / length) : JointVector::Zero();
-      JointVector positions = k + 1 == times.size() ? path.back() : JointVector(path[segment] + direction * (s - along[segment]));
-      add_point(arm, positions, direction * rate, start + times[k]);
+      JointVector positions = last ? path.back() : JointVector(path[segment] + direction * (s - along[segment]));
+      samples.push_back({times[k], positions, last ? JointVector::Zero() : JointVector(direction * rate)});
     }
+    return samples;
   }
 
   void step(const StepMotion& motion) {
@@ -163,10 +204,56 @@ JointTrajectory build_trajectory(const RobotModel& robot, const std::vector<Join
   return builder.trajectory_;
 }
 
-nlohmann::json trajectory_to_json(const JointTrajectory& trajectory) {
-  nlohmann::json points = nlohmann::json::array();
-  for (const TrajectoryPoint& point : trajectory.points)
-    points.push_back({{"positions", point.positions}, {"velocities", point.velocities}, {"time_from_start", point.time}});
+namespace {
+
+// The names of a time's two fields: builtin_interfaces (ROS 2) or the genpy built-ins (ROS 1).
+std::pair<const char*, const char*> time_fields(RosVersion ros) {
+  return ros == RosVersion::Ros2 ? std::pair{"sec", "nanosec"} : std::pair{"secs", "nsecs"};
+}
+
+// Whole seconds and nanoseconds, the nanoseconds rounded.
+nlohmann::json ros_time(double seconds, RosVersion ros) {
+  auto nanoseconds = static_cast<int64_t>(std::llround(seconds * 1e9));
+  const auto [sec, nanosec] = time_fields(ros);
+  return {{sec, nanoseconds / 1'000'000'000}, {nanosec, nanoseconds % 1'000'000'000}};
+}
+
+double seconds_of(const JsonField& duration) {
+  const auto [sec_key, nanosec_key] = time_fields(duration.has("secs") ? RosVersion::Ros1 : RosVersion::Ros2);
+  const double sec = duration.at(sec_key).number(), nanosec = duration.at(nanosec_key).number();
+  if (sec < 0 || sec != std::floor(sec)) duration.at(sec_key).fail("expected whole seconds from 0");
+  if (nanosec < 0 || nanosec >= 1e9 || nanosec != std::floor(nanosec))
+    duration.at(nanosec_key).fail("expected nanoseconds, 0 to 999999999");
+  return sec + nanosec * 1e-9;
+}
+
+}  // namespace
+
+nlohmann::json trajectory_to_json(const JointTrajectory& trajectory, const std::string& joint_prefix, RosVersion ros) {
+  std::vector<std::size_t> columns;
+  for (std::size_t j = 0; j < trajectory.joint_names.size(); ++j)
+    if (trajectory.joint_names[j].rfind(joint_prefix, 0) == 0) columns.push_back(j);
+  if (columns.empty()) throw Error(ErrorKind::NotFound, "no joint of the trajectory is named " + joint_prefix + "...");
+  nlohmann::json names = nlohmann::json::array(), points = nlohmann::json::array();
+  for (std::size_t j : columns) names.push_back(trajectory.joint_names[j]);
+  for (const TrajectoryPoint& point : trajectory.points) {
+    nlohmann::json positions = nlohmann::json::array(), velocities = nlohmann::json::array();
+    for (std::size_t j : columns) {
+      positions.push_back(point.positions[j]);
+      velocities.push_back(point.velocities[j]);
+    }
+    points.push_back({{"positions", positions},
+                      {"velocities", velocities},
+                      {"accelerations", nlohmann::json::array()},
+                      {"effort", nlohmann::json::array()},
+                      {"time_from_start", ros_time(point.time, ros)}});
+  }
+  return {{"header", {{"stamp", ros_time(0, ros)}, {"frame_id", "world"}}},
+          {"joint_names", names},
+          {"points", points}};
+}
+
+nlohmann::json trajectory_segments_to_json(const JointTrajectory& trajectory) {
   nlohmann::json segments = nlohmann::json::array();
   for (const TrajectorySegment& segment : trajectory.segments) {
     nlohmann::json phases = nlohmann::json::array();
@@ -191,14 +278,11 @@ nlohmann::json trajectory_to_json(const JointTrajectory& trajectory) {
                         {"end_time", trajectory.points[segment.last_point].time},
                         {"phases", phases}});
   }
-  return {{"header", {{"frame_id", "world"}}},
-          {"joint_names", trajectory.joint_names},
-          {"points", points},
-          {"segments", segments}};
+  return {{"segments", segments}};
 }
 
-JointTrajectory trajectory_from_json(const nlohmann::json& document, const std::string& file) {
-  JsonField root{document, file, ""};
+JointTrajectory trajectory_from_json(const nlohmann::json& message, const std::string& file) {
+  JsonField root{message, file, ""};
   JointTrajectory trajectory;
   JsonField names = root.at("joint_names");
   for (std::size_t i = 0; i < names.size(); ++i) trajectory.joint_names.push_back(names.at(i).text());
@@ -206,7 +290,7 @@ JointTrajectory trajectory_from_json(const nlohmann::json& document, const std::
   for (std::size_t i = 0; i < points.size(); ++i) {
     JsonField entry = points.at(i);
     TrajectoryPoint point;
-    point.time = entry.at("time_from_start").number();
+    point.time = seconds_of(entry.at("time_from_start"));
     for (const char* key : {"positions", "velocities"}) {
       JsonField values = entry.at(key);
       if (values.size() != trajectory.joint_names.size()) values.fail("expected one value per joint name");
@@ -215,6 +299,11 @@ JointTrajectory trajectory_from_json(const nlohmann::json& document, const std::
     }
     trajectory.points.push_back(std::move(point));
   }
+  return trajectory;
+}
+
+void read_trajectory_segments(const nlohmann::json& document, const std::string& file, JointTrajectory& trajectory) {
+  JsonField root{document, file, ""};
   auto index = [&](const JsonField& field) {
     double value = field.number();
     if (value < 0 || value >= static_cast<double>(trajectory.points.size()) || value != std::floor(value))
@@ -248,7 +337,16 @@ JointTrajectory trajectory_from_json(const nlohmann::json& document, const std::
     }
     trajectory.segments.push_back(segment);
   }
-  return trajectory;
+}
+
+std::filesystem::path trajectory_segments_path(const std::filesystem::path& trajectory_file) {
+  std::filesystem::path path = trajectory_file;
+  return path.replace_extension(".segments.json");
+}
+
+std::filesystem::path trajectory_arm_path(const std::filesystem::path& trajectory_file, const std::string& arm) {
+  std::filesystem::path path = trajectory_file;
+  return path.replace_extension("." + arm + ".json");
 }
 
 std::string trajectory_to_csv(const JointTrajectory& trajectory) {
