@@ -122,7 +122,7 @@ TEST_CASE("stats, recipes, show and search, not found is exit 3") {
   CHECK(contains(stats.output, "recipes         4\nunits           20\noccurrences     20\nobject nodes    56\n"));
   CHECK(contains(stats.output, "most used objects (units):\n       6  frying pan\n"));
   auto recipes = run_foonkb(folder, "--db kb.db recipes");
-  CHECK(contains(recipes.output, "peanut_butter_sandwich\tfoon-text\t3 units\tgoal sandwich|contains{peanut butter}|on[plate]\n"));
+  CHECK(contains(recipes.output, "peanut_butter_sandwich\tfoon-text\t3 units\tgoal --goal sandwich --state 'contains{peanut butter}' --state 'on[plate]'\n"));
   auto recipe = run_foonkb(folder, "--db kb.db show recipe peanut_butter_sandwich");
   CHECK(recipe.exit_code == 0);
   CHECK(contains(recipe.output, "#2, line 13, 0:06 - 0:15: spread\n"));
@@ -149,21 +149,24 @@ TEST_CASE("stats, recipes, show and search, not found is exit 3") {
   CHECK(run_foonkb(folder, "--db kb.db show unit x").exit_code == 1);  // usage
   for (const char* command : {"import", "stats", "recipes", "show", "search"})
     CHECK(run_foonkb(folder, std::string(command) + " --help").exit_code == 0);
-  // FOONKB_DB names the database when --db does not; without either it is ./foonkb.db.
+  // FOONKB_DB names the database when --db does not; without either it is ./foonkb.db, which a
+  // command that only reads never creates.
   CHECK(contains(run_foonkb(folder, "recipes", "kb.db").output, "peanut_butter_sandwich\t"));
-  CHECK(contains(run_foonkb(folder, "stats").output, "recipes         0\n"));
-  CHECK(std::filesystem::exists(folder / "foonkb.db"));
+  const auto none = run_foonkb(folder, "stats");
+  CHECK(none.exit_code == 3);
+  CHECK(contains(none.output, "foonkb.db: no knowledge base here"));
+  CHECK_FALSE(std::filesystem::exists(folder / "foonkb.db"));
 }
 
 TEST_CASE("a database of another schema version is refused with exit 2") {
   const auto folder = test::scratch_folder("cli_kb_version");
-  REQUIRE(run_foonkb(folder, "--db kb.db stats").exit_code == 0);
+  REQUIRE(run_foonkb(folder, "--db kb.db import '" + test::project_recipe("peanut_butter_sandwich").string() + "'").exit_code == 0);
   sqlite3* db = nullptr;
   sqlite3_open((folder / "kb.db").string().c_str(), &db);
   sqlite3_exec(db, "PRAGMA user_version = 7", nullptr, nullptr, nullptr);
   sqlite3_close(db);
   auto result = run_foonkb(folder, "--db kb.db stats");
   CHECK(result.exit_code == 2);
-  CHECK(contains(result.output, "kb.db: database schema version 7, but this foonkb reads version 2"));
+  CHECK(contains(result.output, "kb.db: database schema version 7, but this foonkb reads version 3"));
   CHECK(run_foonkb(folder, "--db kb.db import '" + test::project_recipe("gyudon").string() + "'").exit_code == 2);
 }

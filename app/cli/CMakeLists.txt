@@ -3,17 +3,19 @@
 # or LLM stack (command.h), so that the other commands load none of those libraries.
 add_library(foonkb_cli STATIC command_line.cpp terminal_progress.cpp)
 target_link_libraries(foonkb_cli PUBLIC CLI11::CLI11 PRIVATE foonkb_model foonkb_exporters foonkb_warnings)
+# On command_line.cpp alone: a definition of the whole target would be baked into the shared precompiled header.
+set_source_files_properties(command_line.cpp PROPERTIES COMPILE_DEFINITIONS FOONKB_VERSION="${PROJECT_VERSION}")
 foonkb_precompile_headers(foonkb_cli <CLI/CLI.hpp>)  # the executables and the benchmarks reuse it
 
 # Every command file instantiates the same few hundred CLI11 functions, and at -O3 compiling them
 # is most of each file's time, so each executable compiles as unity sources: foonkb's as two of
 # about equal cost, so that neither core waits on the other.
 add_executable(foonkb main.cpp import_command.cpp stats_command.cpp recipes_command.cpp plans_command.cpp
-  show_command.cpp search_command.cpp tree_command.cpp export_command.cpp validate_command.cpp)
+  show_command.cpp search_command.cpp tree_command.cpp export_command.cpp validate_command.cpp json_output.cpp)
 target_link_libraries(foonkb PRIVATE foonkb_cli foonkb_store foonkb_graph foonkb_importers foonkb_exporters
   foonkb_task foonkb_model foonkb_warnings)
 set_source_files_properties(main.cpp import_command.cpp stats_command.cpp recipes_command.cpp plans_command.cpp
-  show_command.cpp PROPERTIES UNITY_GROUP records)
+  show_command.cpp json_output.cpp PROPERTIES UNITY_GROUP records)
 set_source_files_properties(search_command.cpp tree_command.cpp export_command.cpp validate_command.cpp
   PROPERTIES UNITY_GROUP retrieval)
 set_target_properties(foonkb PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
@@ -36,3 +38,4 @@ foonkb_helper(ingest LINK foonkb_pipeline foonkb_video foonkb_perception foonkb_
 foonkb_helper(kitchen LINK foonkb_pipeline foonkb_graph foonkb_task foonkb_store foonkb_model)
 foonkb_helper(cook LINK foonkb_pipeline foonkb_graph foonkb_task foonkb_store foonkb_model)
 foonkb_helper(motion LINK foonkb_pipeline foonkb_motion foonkb_task foonkb_store foonkb_model)
+foonkb_helper(robot LINK foonkb_pipeline foonkb_motion foonkb_model)

@@ -14,6 +14,9 @@ namespace foonkb::cli {
 struct GlobalOptions {
   std::string database;  // --db, else $FOONKB_DB, else foonkb.db in the working directory
   std::filesystem::path database_path() const;
+  // database_path() for a command that only reads: Error(NotFound) naming the path when there is no
+  // file, so that a mistyped path never becomes a new empty database.
+  std::filesystem::path existing_database() const;
 };
 
 void add_import_command(CLI::App& app, const GlobalOptions& options);
@@ -30,6 +33,7 @@ void add_ingest_command(CLI::App& app, const GlobalOptions& options);
 void add_motion_command(CLI::App& app, const GlobalOptions& options);
 void add_cook_command(CLI::App& app, const GlobalOptions& options);
 void add_kitchen_command(CLI::App& app, const GlobalOptions& options);
+void add_robot_command(CLI::App& app, const GlobalOptions& options);
 
 // A command that needs the video, motion or LLM stack runs in its own executable beside foonkb,
 // foonkb-<name>, which foonkb executes git-style: those libraries load only when it runs.
@@ -44,6 +48,7 @@ inline constexpr HelperCommand helper_commands[] = {
     {"kitchen", "Lay out a robot kitchen for a dish: its task tree's leaf objects in the storage regions"},
     {"cook", "Cook a dish of the universe in a kitchen: tree, grounding, robot plan and human steps, merged"},
     {"motion", "Plan the arm motions of a task plan (a file or a stored recipe's; FCL collision model, RRT-Connect, straight lines) and write trajectories"},
+    {"robot", "Write the robot model the motion planner uses as URDF, for RViz and MoveIt"},
 };
 // The summary of a helper command; `name` must be one of helper_commands.
 std::string helper_summary(std::string_view name);

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
@@ -9,6 +10,7 @@
 #include <iostream>
 
 #include "src/model/error.h"
+#include "src/model/text.h"
 
 namespace foonkb::cli {
 
@@ -19,15 +21,97 @@ std::filesystem::path GlobalOptions::database_path() const {
   return "foonkb.db";
 }
 
+std::filesystem::path GlobalOptions::existing_database() const {
+  const std::filesystem::path path = database_path();
+  if (!std::filesystem::exists(path))
+    throw Error(ErrorKind::NotFound, "no knowledge base here (run foonkb import first, or name one with --db)",
+                Location{.file = path.string()});
+  return path;
+}
+
 std::string helper_summary(std::string_view name) {
   for (const HelperCommand& helper : helper_commands)
     if (helper.name == name) return std::string(helper.summary);
   throw Error(ErrorKind::Failed, "no helper command '" + std::string(name) + "'");
 }
 
+namespace {
+
+// The candidate nearest to `word` by edit distance, when it is near enough to be a typing slip.
+std::string closest(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  size_t best_distance = std::max<size_t>(2, word.size() / 3) + 1;
+  for (const std::string& candidate : candidates) {
+    const size_t distance = edit_distance(to_code_points(word), to_code_points(candidate));
+    if (distance < best_distance) best = candidate, best_distance = distance;
+  }
+  return best;
+}
+
+std::string did_you_mean(const std::string& suggestion) {
+  return suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?";
+}
+
+const CLI::Option* option_named(const CLI::App* app, const std::string& name) {
+  for (; app; app = app->get_parent())
+    if (const CLI::Option* option = app->get_option_no_throw(name)) return option;
+  return nullptr;
+}
+
+// Where argv names a command ("foonkb imprt", "foonkb show units 42"), the word must be one of the
+// commands there: else Error(Usage) names it and the closest command.
+void check_command_words(CLI::App& app, int argc, char** argv) {
+  CLI::App* current = &app;
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word == "--") return;
+    if (word.size() > 1 && word[0] == '-') {
+      const CLI::Option* option = word.find('=') == std::string::npos ? option_named(current, word) : nullptr;
+      if (option && option->get_items_expected_max() > 0) ++i;  // its value
+      continue;
+    }
+    const std::vector<CLI::App*> commands = current->get_subcommands([](CLI::App*) { return true; });
+    if (commands.empty()) return;
+    CLI::App* named = nullptr;
+    std::vector<std::string> names;
+    for (CLI::App* command : commands) {
+      if (command->check_name(word)) named = command;
+      names.push_back(command->get_name());
+    }
+    if (!named) {
+      const std::string where = current == &app ? "" : " of '" + current->get_name() + "'";
+      throw Error(ErrorKind::Usage, "unknown command '" + word + "'" + where + did_you_mean(closest(word, names)) +
+                                        " (see --help)");
+    }
+    current = named;
+  }
+}
+
+// The message of an option no command knows, with the closest option of the command given.
+std::string unknown_options(CLI::App& app) {
+  CLI::App* command = &app;
+  for (std::vector<CLI::App*> chosen; !(chosen = command->get_subcommands()).empty();) command = chosen.front();
+  std::vector<std::string> names;
+  for (const CLI::App* at = command; at; at = at->get_parent())
+    for (const CLI::Option* option : at->get_options())
+      for (const std::string& name : option->get_lnames()) names.push_back("--" + name);
+  std::string message;
+  for (const std::string& word : app.remaining(true)) {
+    if (word.size() < 2 || word[0] != '-') continue;
+    message += (message.empty() ? "" : "; ") + ("unknown option '" + word.substr(0, word.find('=')) + "'") +
+               (command == &app ? "" : " for '" + command->get_name() + "'") +
+               did_you_mean(closest(word.substr(0, word.find('=')), names));
+  }
+  return message;
+}
+
+}  // namespace
+
 int run_command_line(int argc, char** argv, const CommandRegistration& add_commands) {
   CLI::App app{"foonkb: a FOON knowledge base and task/motion planner for robot cooking"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", "foonkb " FOONKB_VERSION);
+  app.fallthrough();  // a global option (--db) after the command too
   GlobalOptions options;
   app.add_option("--db", options.database, "SQLite knowledge base (default $FOONKB_DB or ./foonkb.db)");
   // A second writer waits for the universe, saying so, instead of failing at once.
@@ -41,7 +125,12 @@ int run_command_line(int argc, char** argv, const CommandRegistration& add_comma
       ->check(CLI::NonNegativeNumber);
   try {
     add_commands(app, options);
+    check_command_words(app, argc, argv);
     app.parse(argc, argv);
+  } catch (const CLI::ExtrasError& error) {
+    const std::string unknown = unknown_options(app);
+    std::cerr << "foonkb: " << (unknown.empty() ? std::string(error.what()) : unknown) << " (see --help)\n";
+    return static_cast<int>(ErrorKind::Usage);
   } catch (const CLI::ParseError& error) {
     return app.exit(error) == 0 ? 0 : static_cast<int>(ErrorKind::Usage);
   } catch (const Error& error) {
@@ -52,6 +141,22 @@ int run_command_line(int argc, char** argv, const CommandRegistration& add_comma
     return static_cast<int>(ErrorKind::Failed);
   }
   return 0;
+}
+
+Recipe chosen_recipe(Store& store, const std::string& name, const std::string& kind) {
+  std::optional<Recipe> recipe = store.recipe(name, kind);
+  if (!recipe)
+    throw Error(ErrorKind::NotFound, "no recipe named '" + name + "'" + (kind.empty() ? "" : " of kind " + kind) + " (see foonkb recipes)");
+  std::vector<std::string> kinds;
+  for (const SourceRecord& record : store.sources(name))
+    if (kind.empty() || record.source.kind == kind) kinds.push_back(record.source.kind);
+  if (kinds.size() > 1) {
+    std::string listed;
+    for (const std::string& each : kinds) listed += (listed.empty() ? "" : ", ") + each;
+    std::cerr << "foonkb: warning: " << kinds.size() << " sources are named '" << name << "' (" << listed
+              << "); this is the newest, of kind " << recipe->source.kind << " (choose one with --kind)\n";
+  }
+  return std::move(*recipe);
 }
 
 std::string merged_line(const MergeReport& merged) {

@@ -21,6 +21,11 @@ int run_command_line(int argc, char** argv, const CommandRegistration& add_comma
 // that has released every file and database it opened.
 [[noreturn]] void exit_without_teardown();
 
+// The recipe `name` (of `kind` when not empty), Error(NotFound) when there is none; when several
+// sources carry the name, a warning on the standard error lists their kinds and says which one
+// this is and how to choose another (--kind).
+Recipe chosen_recipe(Store& store, const std::string& name, const std::string& kind);
+
 // "merged: 3 new units, 5 new object nodes" or "merged: already known, nothing added".
 std::string merged_line(const MergeReport& merged);
 

@@ -83,7 +83,7 @@ void run_import(const GlobalOptions& global, const ImportOptions& options) {
 void add_import_command(CLI::App& app, const GlobalOptions& global) {
   auto options = std::make_shared<ImportOptions>();
   CLI::App* command = app.add_subcommand("import", "Import FOON recipes (.txt text, .json JSON) into the universe");
-  command->add_option("files", options->files, "FOON recipe files")->required()->check(CLI::ExistingFile);
+  command->add_option("files", options->files, "FOON recipe files")->required();  // a missing one: NotFound, as everywhere
   command->add_flag("--keep-going", options->keep_going, "Commit the good files, report each bad one (exit 2)");
   command->add_flag("--skip-bad-units", options->skip_bad_units,
                     "Leave out units with structural errors, import the rest of the file, list each one skipped");

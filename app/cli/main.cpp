@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     add_validate_command(app, options);
     list_helper(app, "ingest");
     list_helper(app, "motion");
+    list_helper(app, "robot");
     list_helper(app, "kitchen");
     list_helper(app, "cook");
   });

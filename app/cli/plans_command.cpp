@@ -36,7 +36,7 @@ void add_plans_command(CLI::App& app, const GlobalOptions& global) {
   CLI::App* command = app.add_subcommand(
       "plans", "List the stored plans: recipe, kitchen, planner, steps, source kind, date (tab-separated)");
   command->add_flag("--json", *as_json, "a JSON array instead");
-  command->callback([as_json, &global] { print_plans(global.database_path(), *as_json); });
+  command->callback([as_json, &global] { print_plans(global.existing_database(), *as_json); });
 }
 
 }  // namespace foonkb::cli

@@ -5,6 +5,7 @@
 #include "exporters/foon_json_exporter.h"
 #include "exporters/output_file.h"
 #include "app/cli/command.h"
+#include "app/cli/json_output.h"
 #include "app/cli/command_line.h"
 #include "src/graph/retrieval.h"
 #include "src/graph/state_syntax.h"
@@ -20,6 +21,7 @@ struct TreeOptions {
   std::vector<std::string> states;
   std::string kitchen, costs, strategy = "optimal", out;
   int level = 3;
+  bool json = false;
 };
 
 std::string side_text(const Universe& universe, const std::vector<UnitEdge>& side) {
@@ -48,6 +50,26 @@ void print_tree(std::ostream& out, const Universe& universe, const AvailableObje
       << " object nodes from the kitchen\n";
 }
 
+Json tree_json(const Universe& universe, const Goal& goal, const TaskTree& tree) {
+  Json steps = Json::array();
+  for (size_t unit_index : tree.units) {
+    const UniverseUnit& unit = universe.units[unit_index];
+    auto side = [&](const std::vector<UnitEdge>& edges) {
+      Json nodes = Json::array();
+      for (const UnitEdge& edge : edges) {
+        Json node = object_json(universe.objects[edge.object]);
+        node["in_motion"] = edge.in_motion;
+        nodes.push_back(std::move(node));
+      }
+      return nodes;
+    };
+    steps.push_back({{"unit", unit.id}, {"motion", unit.motion}, {"inputs", side(unit.inputs)}, {"outputs", side(unit.outputs)}});
+  }
+  return {{"goal", object_json(goal.node)}, {"level", static_cast<int>(goal.level)},
+          {"makes", object_json(universe.objects[tree.goal])}, {"strategy", tree.strategy}, {"steps", std::move(steps)},
+          {"cost", tree.cost}, {"from_kitchen", tree.from_kitchen.size()}};
+}
+
 void run(const GlobalOptions& global, const TreeOptions& options) {
   const Goal goal = parse_goal(options.goal, options.states, options.level);
   const std::unique_ptr<RetrievalStrategy> strategy = make_retrieval_strategy(options.strategy);
@@ -67,10 +89,11 @@ void run(const GlobalOptions& global, const TreeOptions& options) {
               << "\" in the universe; ignored\n";
 
   const TaskTree tree = retrieve_task_tree(graph, kitchen, costs, goal, *strategy);
-  print_tree(std::cout, universe, kitchen, options.kitchen.empty(), goal, tree);
+  if (options.json) print_json(tree_json(universe, goal, tree));
+  else print_tree(std::cout, universe, kitchen, options.kitchen.empty(), goal, tree);
   if (!options.out.empty()) {
     write_output_file(options.out, [&](std::ostream& out) { write_foon_json(out, recipe_of(universe, tree)); });
-    std::cout << "wrote " << options.out << "\n";
+    if (!options.json) std::cout << "wrote " << options.out << "\n";
   }
   exit_without_teardown();
 }
@@ -93,6 +116,7 @@ void add_tree_command(CLI::App& app, const GlobalOptions& global) {
       ->check(CLI::IsMember({2, 3}))
       ->capture_default_str();
   command->add_option("--out", options->out, "Also write the tree as FOON JSON to this file");
+  command->add_flag("--json", options->json, "Print the tree as one JSON object instead of text");
   command->callback([options, &global] { run(global, *options); });
 }
 

@@ -52,6 +52,7 @@ void read_joints(const JsonField& joints, ArmModel& arm) {
     if (arm.lower[i] >= arm.upper[i]) joint.fail("lower limit must be below the upper limit");
     arm.max_velocity[i] = joint.at("max_velocity").positive_number();
     arm.max_acceleration[i] = joint.at("max_acceleration").positive_number();
+    if (joint.has("max_effort")) arm.max_effort[i] = joint.at("max_effort").positive_number();
   }
   if (joints.size() > kArmJoints) joints.at(kArmJoints).fail("a UR arm has 6 joints; this is a 7th");
 }

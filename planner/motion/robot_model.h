@@ -44,6 +44,7 @@ struct ArmModel {
   DenavitHartenberg dh;
   std::array<std::string, kArmJoints> joint_names;  // without the prefix: "shoulder_pan_joint", ...
   JointVector lower, upper, max_velocity, max_acceleration;
+  JointVector max_effort = JointVector::Zero();  // N m, optional in the file; only the URDF uses it
   JointVector home;  // where the arm rests before the plan and between uses
   std::vector<LinkCapsule> links;  // from the base outwards; neighbours in this list are adjacent
   Gripper gripper;

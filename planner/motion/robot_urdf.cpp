@@ -1,0 +1,105 @@
+#include "planner/motion/robot_urdf.h"
+
+#include <cstdio>
+#include <sstream>
+
+namespace foonkb::motion {
+namespace {
+
+std::string numbers(const Eigen::Vector3d& v) {
+  char text[96];
+  std::snprintf(text, sizeof text, "%.9g %.9g %.9g", v.x() + 0.0, v.y() + 0.0, v.z() + 0.0);  // + 0.0: no "-0"
+  return text;
+}
+
+// <origin> of a transform: xyz and URDF's fixed-axis roll-pitch-yaw (R = Rz(yaw) Ry(pitch) Rx(roll)).
+std::string origin(const Eigen::Isometry3d& pose) {
+  const Eigen::Matrix3d r = pose.linear();
+  const double pitch = std::atan2(-r(2, 0), std::hypot(r(0, 0), r(1, 0)));
+  double roll, yaw;
+  if (std::hypot(r(0, 0), r(1, 0)) > 1e-9) {
+    roll = std::atan2(r(2, 1), r(2, 2));
+    yaw = std::atan2(r(1, 0), r(0, 0));
+  } else {  // gimbal lock: all the turn about z
+    roll = 0;
+    yaw = std::atan2(-r(0, 1), r(1, 1));
+  }
+  return "<origin xyz=\"" + numbers(pose.translation()) + "\" rpy=\"" + numbers({roll, pitch, yaw}) + "\"/>";
+}
+
+// The fixed part of DH step i (1-based): Tz(d_i) Tx(a_i) Rx(alpha_i).
+Eigen::Isometry3d dh_offset(const DenavitHartenberg& dh, int i) {
+  return Eigen::Isometry3d(Eigen::Translation3d(0, 0, dh.d[i - 1]) * Eigen::Translation3d(dh.a[i - 1], 0, 0) *
+                           Eigen::AngleAxisd(dh.alpha[i - 1], Eigen::Vector3d::UnitX()));
+}
+
+// Visual and collision elements of the same geometry.
+void both(std::ostream& out, const Eigen::Isometry3d& pose, const std::string& geometry) {
+  for (const char* element : {"visual", "collision"})
+    out << "    <" << element << ">" << origin(pose) << "<geometry>" << geometry << "</geometry></" << element << ">\n";
+}
+
+void capsule(std::ostream& out, const Eigen::Isometry3d& frame, const LinkCapsule& link) {
+  const std::string sphere = "<sphere radius=\"" + std::to_string(link.radius) + "\"/>";
+  const Eigen::Vector3d axis = link.to - link.from;
+  if (axis.norm() > 1e-9) {
+    Eigen::Isometry3d middle = Eigen::Isometry3d::Identity();
+    middle.translation() = (link.from + link.to) / 2;
+    middle.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+    both(out, frame * middle,
+         "<cylinder radius=\"" + std::to_string(link.radius) + "\" length=\"" + std::to_string(axis.norm()) + "\"/>");
+  }
+  for (const Eigen::Vector3d& end : {link.from, link.to}) both(out, frame * Eigen::Translation3d(end), sphere);
+}
+
+void arm_chain(std::ostream& out, const ArmModel& arm) {
+  const std::string& p = arm.joint_prefix;
+  // links[i]: the URDF link holding DH frame i-1 turned by joint i (links[0] the base, DH frame 0).
+  std::vector<std::string> links{p + "base_link"};
+  for (int i = 1; i <= kArmJoints; ++i) links.push_back(p + arm.joint_names[i - 1].substr(0, arm.joint_names[i - 1].size() - 6) + "_link");
+  auto link = [&](int index, auto&& body) {
+    out << "  <link name=\"" << links[index] << "\">\n";
+    body();
+    out << "  </link>\n";
+  };
+  // A capsule in DH frame f lies in links[f] (f >= 1: after that link's fixed DH offset).
+  for (int index = 0; index <= kArmJoints; ++index)
+    link(index, [&] {
+      const Eigen::Isometry3d frame = index == 0 ? Eigen::Isometry3d::Identity() : dh_offset(arm.dh, index);
+      for (const LinkCapsule& capsule_link : arm.links)
+        if (capsule_link.frame == index) capsule(out, frame, capsule_link);
+      if (index == kArmJoints) {
+        Eigen::Isometry3d box = frame;
+        box.translate(arm.gripper.box_center);
+        both(out, box, "<box size=\"" + numbers(arm.gripper.box_size) + "\"/>");
+      }
+    });
+  out << "  <link name=\"" << p << "flange\"/>\n  <link name=\"" << p << "tool0\"/>\n";
+  out << "  <joint name=\"" << p << "base_joint\" type=\"fixed\"><parent link=\"world\"/><child link=\"" << links[0]
+      << "\"/>" << origin(arm.base) << "</joint>\n";
+  for (int i = 1; i <= kArmJoints; ++i) {
+    const Eigen::Isometry3d offset = i == 1 ? Eigen::Isometry3d::Identity() : dh_offset(arm.dh, i - 1);
+    char limit[160];
+    std::snprintf(limit, sizeof limit, "<limit lower=\"%.9g\" upper=\"%.9g\" velocity=\"%.9g\" effort=\"%.9g\"/>",
+                  arm.lower[i - 1], arm.upper[i - 1], arm.max_velocity[i - 1], arm.max_effort[i - 1]);
+    out << "  <joint name=\"" << p << arm.joint_names[i - 1] << "\" type=\"revolute\"><parent link=\"" << links[i - 1]
+        << "\"/><child link=\"" << links[i] << "\"/>" << origin(offset) << "<axis xyz=\"0 0 1\"/>" << limit << "</joint>\n";
+  }
+  out << "  <joint name=\"" << p << "flange_joint\" type=\"fixed\"><parent link=\"" << links[kArmJoints] << "\"/><child link=\"" << p
+      << "flange\"/>" << origin(dh_offset(arm.dh, kArmJoints)) << "</joint>\n";
+  out << "  <joint name=\"" << p << "tool0_joint\" type=\"fixed\"><parent link=\"" << p << "flange\"/><child link=\"" << p
+      << "tool0\"/>" << origin(arm.gripper.tool_center_point) << "</joint>\n";
+}
+
+}  // namespace
+
+std::string robot_urdf(const RobotModel& robot) {
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\"?>\n<!-- Generated by foonkb robot --urdf from the robot model file (data/robot/*.json). -->\n";
+  out << "<robot name=\"" << robot.name << "\">\n  <link name=\"world\"/>\n";
+  for (const ArmModel& arm : robot.arms) arm_chain(out, arm);
+  out << "</robot>\n";
+  return out.str();
+}
+
+}  // namespace foonkb::motion
