@@ -55,7 +55,7 @@ TEST_CASE("command line: --version, the closest command or option for a typo, --
   CHECK(run_foonkb(folder, "show recipe gyudon --db kb.db").exit_code == 0);
 }
 
-TEST_CASE("command line: read-only commands never create a database; a missing input file is exit 3 for every command") {
+TEST_CASE("command line: read-only commands never create a database, and a missing input file is exit 3 for every command") {
   const auto folder = test::scratch_folder("cli_command_line_missing");
   for (const char* command : {"stats", "recipes", "plans", "search bread", "show unit 1", "show recipe x", "tree --goal sandwich",
                               "export --format dot"}) {
@@ -78,7 +78,7 @@ TEST_CASE("command line: read-only commands never create a database; a missing i
   }
 }
 
-TEST_CASE("command line: --json on stats, recipes, search, show and tree; recipes names goals as tree takes them") {
+TEST_CASE("command line: --json on stats, recipes, search, show and tree, and recipes names goals as tree takes them") {
   const auto folder = imported_folder("cli_command_line_json");
   auto json_of = [&](const std::string& command) {
     const auto result = run_foonkb(folder, "--db kb.db " + command);

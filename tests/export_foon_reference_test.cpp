@@ -4,6 +4,8 @@
 // recipe and merging the export with its original must add nothing.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <map>
 #include <optional>
@@ -191,11 +193,12 @@ std::ostream& operator<<(std::ostream& out, const Counts& counts) {
   return out << counts.units << " units, " << counts.objects << " objects";
 }
 
-// The corpus imported once into a scratch database shared by the tests of this file.
+// The corpus imported once per test process (CTest runs each test case in its own, some at once:
+// each gets a folder named after its process).
 const std::filesystem::path& corpus_database() {
   static const std::filesystem::path database = [] {
     const auto corpus = corpus_folder();
-    const auto folder = scratch_folder("export_foon_reference");
+    const auto folder = scratch_folder("export_foon_reference/" + std::to_string(::getpid()));
     std::string files;
     for (const auto& file : corpus_files(corpus)) files += " " + quoted(file.string());
     const auto imported = run_foonkb(folder, "import --quiet --skip-bad-units" + files, (folder / "kb.db").string());
@@ -333,9 +336,9 @@ TEST_CASE("the store keeps every corpus object's dataset id, also for labels fir
   CHECK(store.next_foon_ids().object == largest + 1);
 }
 
-TEST_CASE("the universe export keeps the corpus's motion ids and times; new labels get ids above the corpus's") {
+TEST_CASE("the universe export keeps the corpus's motion ids and times, and new labels get ids above the corpus's") {
   // A plain FOON JSON recipe (no ids, as a planner writes one) beside the corpus, in a copy of its database.
-  const auto folder = scratch_folder("export_foon_reference_universe");
+  const auto folder = scratch_folder("export_foon_reference_universe/" + std::to_string(::getpid()));
   std::filesystem::copy_file(corpus_database(), folder / "kb.db");
   write_file(folder / "robot.json", R"([{"input_nodes": [{"label": "left hand empty", "states": ["gripper free"]},
       {"label": "heavy cream", "states": ["in[carton]"]}], "motion_node": "pick",

@@ -125,7 +125,7 @@ TEST_CASE("a new file gets the schema, another schema version is refused naming 
     const std::string text = error.what();
     CHECK(text.find(path.string()) == 0);
     CHECK(text.find("version 99") != std::string::npos);
-    CHECK(text.find("reads version 2") != std::string::npos);
+    CHECK(text.find("reads version 3") != std::string::npos);
   }
   // Not a database at all, and a database of something else.
   const auto junk = test::write_file(folder / "junk.db", std::string(4096, 'x'));

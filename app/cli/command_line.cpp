@@ -127,11 +127,12 @@ int run_command_line(int argc, char** argv, const CommandRegistration& add_comma
     add_commands(app, options);
     check_command_words(app, argc, argv);
     app.parse(argc, argv);
-  } catch (const CLI::ExtrasError& error) {
-    const std::string unknown = unknown_options(app);
-    std::cerr << "foonkb: " << (unknown.empty() ? std::string(error.what()) : unknown) << " (see --help)\n";
-    return static_cast<int>(ErrorKind::Usage);
   } catch (const CLI::ParseError& error) {
+    // An unknown option explains the failure better than what its absence made CLI11 miss.
+    if (const std::string unknown = error.get_exit_code() != 0 ? unknown_options(app) : ""; !unknown.empty()) {
+      std::cerr << "foonkb: " << unknown << " (see --help)\n";
+      return static_cast<int>(ErrorKind::Usage);
+    }
     return app.exit(error) == 0 ? 0 : static_cast<int>(ErrorKind::Usage);
   } catch (const Error& error) {
     std::cerr << "foonkb: " << error.what() << "\n";
