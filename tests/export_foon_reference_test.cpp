@@ -341,8 +341,8 @@ TEST_CASE("the universe export keeps the corpus's motion ids and times, and new 
   const auto folder = scratch_folder("export_foon_reference_universe/" + std::to_string(::getpid()));
   std::filesystem::copy_file(corpus_database(), folder / "kb.db");
   write_file(folder / "robot.json", R"([{"input_nodes": [{"label": "left hand empty", "states": ["gripper free"]},
-      {"label": "heavy cream", "states": ["in[carton]"]}], "motion_node": "pick",
-      "output_nodes": [{"label": "heavy cream", "states": ["in[left hand]"]}]}])");
+      {"label": "heavy cream", "states": [{"state": "in", "related": "carton"}]}], "motion_node": "pick",
+      "output_nodes": [{"label": "heavy cream", "states": [{"state": "in", "related": "left hand"}]}]}])");
   const auto imported = run_foonkb(folder, "import robot.json", (folder / "kb.db").string());
   INFO(imported.output);
   REQUIRE(imported.exit_code == 0);
