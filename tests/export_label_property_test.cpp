@@ -16,6 +16,7 @@
 #include "src/model/identity.h"
 #include "src/store/store.h"
 #include "tests/support/scratch.h"
+#include "tests/support/universes.h"
 
 using namespace foonkb;
 using nlohmann::json;
@@ -80,24 +81,7 @@ json generated_node(Labels& labels, Expectation& expected) {
   return {{"label", label}, {"states", states}};
 }
 
-struct UniverseKeys {
-  std::set<std::string> objects, units;
-  bool operator==(const UniverseKeys&) const = default;
-};
-
-UniverseKeys keys_of(Store& store) {
-  const Universe universe = store.universe();
-  UniverseKeys keys;
-  for (const ObjectNode& node : universe.objects) keys.objects.insert(object_key(node));
-  for (const UniverseUnit& stored : universe.units) {
-    FunctionalUnit unit;
-    unit.motion = stored.motion;
-    for (const UnitEdge& edge : stored.inputs) unit.inputs.push_back({universe.objects[edge.object], edge.in_motion});
-    for (const UnitEdge& edge : stored.outputs) unit.outputs.push_back({universe.objects[edge.object], edge.in_motion});
-    keys.units.insert(unit_key(unit));
-  }
-  return keys;
-}
+test::UniverseKeys keys_of(Store& store) { return test::universe_keys(store.universe()); }
 
 ReadResult named(ReadResult read, const std::string& name, const std::string& bytes) {
   read.recipe.source.name = name;

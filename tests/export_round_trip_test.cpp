@@ -9,28 +9,21 @@
 #include "tests/support/commands.h"
 #include "tests/support/corpus.h"
 #include "tests/support/scratch.h"
+#include "tests/support/universes.h"
 
 using namespace foonkb;
 
 namespace {
 
 struct UniverseKeys {
-  std::set<std::string> objects, units;
+  test::UniverseKeys nodes_and_units;
   std::set<std::pair<std::string, size_t>> recipes;  // name, unit occurrences
 };
 
 UniverseKeys keys_of(const std::filesystem::path& database) {
   Store store = Store::open(database);
   const Universe universe = store.universe();
-  UniverseKeys keys;
-  for (const ObjectNode& node : universe.objects) keys.objects.insert(object_key(node));
-  for (const UniverseUnit& stored : universe.units) {
-    FunctionalUnit unit;
-    unit.motion = stored.motion;
-    for (const UnitEdge& edge : stored.inputs) unit.inputs.push_back({universe.objects[edge.object], edge.in_motion});
-    for (const UnitEdge& edge : stored.outputs) unit.outputs.push_back({universe.objects[edge.object], edge.in_motion});
-    keys.units.insert(unit_key(unit));
-  }
+  UniverseKeys keys{test::universe_keys(universe), {}};
   for (const UniverseRecipe& recipe : universe.recipes) keys.recipes.insert({recipe.name, recipe.units.size()});
   return keys;
 }
@@ -69,9 +62,9 @@ TEST_CASE("corpus round trip: export each recipe as FOON text, import into a fre
   REQUIRE(reimported.exit_code == 0);
 
   const UniverseKeys copy = keys_of(second);
-  CHECK(copy.objects.size() == original.objects.size());
-  CHECK(copy.units.size() == original.units.size());
-  CHECK(copy.objects == original.objects);
-  CHECK(copy.units == original.units);
+  CHECK(copy.nodes_and_units.objects.size() == original.nodes_and_units.objects.size());
+  CHECK(copy.nodes_and_units.units.size() == original.nodes_and_units.units.size());
+  CHECK(copy.nodes_and_units.objects == original.nodes_and_units.objects);
+  CHECK(copy.nodes_and_units.units == original.nodes_and_units.units);
   CHECK(copy.recipes == original.recipes);
 }

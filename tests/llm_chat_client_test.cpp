@@ -9,26 +9,13 @@
 using namespace foonkb;
 using namespace foonkb::llm;
 using foonkb::test::OpenAiTestServer;
+using foonkb::test::failure_of;
+using foonkb::test::hello;
 using nlohmann::json;
 
 namespace {
 
-ChatRequest hello() {
-  ChatRequest request;
-  request.messages = {ChatMessage::system("You are a test."), ChatMessage::user("Say hi.")};
-  return request;
-}
 
-std::string failure_of(ChatClient& client, const ChatRequest& request) {
-  try {
-    client.complete(request);
-  } catch (const Error& error) {
-    CHECK(error.kind() == ErrorKind::Failed);
-    return error.what();
-  }
-  FAIL("the request did not fail");
-  return "";
-}
 
 }  // namespace
 

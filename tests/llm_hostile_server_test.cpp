@@ -15,25 +15,12 @@
 using namespace foonkb;
 using namespace foonkb::llm;
 using foonkb::test::OpenAiTestServer;
+using foonkb::test::failure_of;
+using foonkb::test::hello;
 
 namespace {
 
-ChatRequest hello() {
-  ChatRequest request;
-  request.messages = {ChatMessage::system("You are a test."), ChatMessage::user("Say hi.")};
-  return request;
-}
 
-std::string failure_of(ChatClient& client) {
-  try {
-    client.complete(hello());
-  } catch (const Error& error) {
-    CHECK(error.kind() == ErrorKind::Failed);
-    return error.what();
-  }
-  FAIL("the request did not fail");
-  return "";
-}
 
 }  // namespace
 
@@ -44,14 +31,14 @@ TEST_CASE("a reply larger than max_reply_bytes is refused as it arrives") {
   settings.max_retries = 0;
   ChatClient client(settings);
   const auto started = std::chrono::steady_clock::now();
-  const std::string failure = failure_of(client);
+  const std::string failure = failure_of(client, hello());
   CHECK(std::chrono::steady_clock::now() - started < std::chrono::seconds(10));
   CHECK(failure.find("the reply is larger than the limit of 4194304 bytes") != std::string::npos);
 
   server.enqueue(OpenAiTestServer::assistant(std::string(1000, 'y')));
   settings.max_reply_bytes = 500;
   ChatClient small(settings);
-  CHECK(failure_of(small).find("larger than the limit of 500 bytes") != std::string::npos);
+  CHECK(failure_of(small, hello()).find("larger than the limit of 500 bytes") != std::string::npos);
 }
 
 TEST_CASE("no compression is asked for, and a gzip body sent anyway is not inflated") {
@@ -63,7 +50,7 @@ TEST_CASE("no compression is asked for, and a gzip body sent anyway is not infla
   ChatSettings settings = server.client_settings();
   settings.max_retries = 0;
   ChatClient client(settings);
-  const std::string failure = failure_of(client);
+  const std::string failure = failure_of(client, hello());
   INFO(failure);
   CHECK(failure.find("not a chat completion") != std::string::npos);
   const auto requests = server.requests();

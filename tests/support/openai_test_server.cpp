@@ -1,5 +1,7 @@
 #include "tests/support/openai_test_server.h"
 
+#include <catch2/catch.hpp>
+
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <poll.h>
@@ -10,6 +12,8 @@
 #include <algorithm>
 #include <cctype>
 #include <stdexcept>
+
+#include "src/model/error.h"
 
 namespace foonkb::test {
 
@@ -200,6 +204,23 @@ void OpenAiTestServer::answer(int connection) {
   for (const auto& [name, value] : reply.headers) response += name + ": " + value + "\r\n";
   response += "Content-Length: " + std::to_string(reply.body.size()) + "\r\n\r\n" + reply.body;
   send_all(connection, response);
+}
+
+llm::ChatRequest hello() {
+  llm::ChatRequest request;
+  request.messages = {llm::ChatMessage::system("You are a test."), llm::ChatMessage::user("Say hi.")};
+  return request;
+}
+
+std::string failure_of(llm::ChatClient& client, const llm::ChatRequest& request) {
+  try {
+    client.complete(request);
+  } catch (const Error& error) {
+    CHECK(error.kind() == ErrorKind::Failed);
+    return error.what();
+  }
+  FAIL("the request did not fail");
+  return "";
 }
 
 }  // namespace foonkb::test

@@ -69,4 +69,10 @@ class OpenAiTestServer {
   std::thread thread_;
 };
 
+// A short chat request: a system and a user message.
+llm::ChatRequest hello();
+
+// The message of the Failed error `request` ends in (the test fails when it does not fail).
+std::string failure_of(llm::ChatClient& client, const llm::ChatRequest& request);
+
 }  // namespace foonkb::test

@@ -71,4 +71,17 @@ bool executable(const Universe& universe, const std::vector<size_t>& kitchen, co
 
 std::set<size_t> distinct(const std::vector<size_t>& units) { return {units.begin(), units.end()}; }
 
+UniverseKeys universe_keys(const Universe& universe) {
+  UniverseKeys keys;
+  for (const ObjectNode& node : universe.objects) keys.objects.insert(object_key(node));
+  for (const UniverseUnit& stored : universe.units) {
+    FunctionalUnit unit;
+    unit.motion = stored.motion;
+    for (const UnitEdge& edge : stored.inputs) unit.inputs.push_back({universe.objects[edge.object], edge.in_motion});
+    for (const UnitEdge& edge : stored.outputs) unit.outputs.push_back({universe.objects[edge.object], edge.in_motion});
+    keys.units.insert(unit_key(unit));
+  }
+  return keys;
+}
+
 }  // namespace foonkb::test

@@ -10,6 +10,7 @@
 #include "src/graph/task_tree.h"
 #include "src/graph/unit_values.h"
 #include "src/model/foon.h"
+#include "src/model/universe.h"
 
 namespace foonkb::test {
 
@@ -28,6 +29,14 @@ Recipe recipe(const std::string& name, std::vector<UnitOccurrence> units);
 // The canonical key of each unit occurrence, in source order: two recipes with equal lists hold the
 // same units in the same order.
 std::vector<std::string> unit_keys(const Recipe& recipe);
+
+// The canonical keys of a universe's object nodes and units: universes with equal keys hold the same
+// knowledge, whatever their ids and order.
+struct UniverseKeys {
+  std::set<std::string> objects, units;
+  bool operator==(const UniverseKeys&) const = default;
+};
+UniverseKeys universe_keys(const Universe& universe);
 
 // The index in `universe.objects` of the object "label | state | ..."; throws when there is none.
 size_t index_of(const Universe& universe, const std::string& text);
