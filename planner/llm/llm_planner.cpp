@@ -163,6 +163,7 @@ LlmPlanResult LlmPlanner::plan() {
     auto parsed = parse_reply(reply.content, library);
     if (auto* problem = std::get_if<std::string>(&parsed)) {
       round_report.verdict = RoundVerdict::MalformedReply;
+      round_report.cause = verdict_text(round_report.verdict);
       round_report.failures = {*problem};
       feedback = "Your reply could not be used: " + *problem +
                  ". Answer with one JSON object that follows the reply schema and nothing else. ";
@@ -200,11 +201,13 @@ LlmPlanResult LlmPlanner::plan() {
       const std::string kitchen = "\n\nThe kitchen after the steps that hold:\n" + describe_kitchen(*world_, state);
       if (failure) {
         round_report.verdict = RoundVerdict::StepFailed;
+        round_report.cause = task::failure_kind_name(failure->kind);
         if (failure->mismatches.empty()) round_report.failures = {failure->message};
         for (const task::Mismatch& mismatch : failure->mismatches) round_report.failures.push_back(mismatch.text);
         feedback = task::feedback_text(*failure) + kitchen;
       } else if (next_scene < scene_count) {
         round_report.verdict = RoundVerdict::TargetsUnmet;
+        round_report.cause = verdict_text(round_report.verdict);
         const task::TargetScene& scene = targets_->scenes[next_scene];
         round_report.failures = offline_.unmet(state, next_scene);
         feedback = "All " + std::to_string(result.plan.steps.size()) + " steps so far hold, but scene " +
@@ -223,6 +226,7 @@ LlmPlanResult LlmPlanner::plan() {
                       {"finish_reason", reply.finish_reason},
                       {"http_attempts", reply.attempts},
                       {"verdict", verdict_text(round_report.verdict)},
+                      {"cause", round_report.cause},
                       {"failures", round_report.failures},
                       {"steps_proposed", round_report.steps_proposed},
                       {"steps_accepted", round_report.steps_accepted},

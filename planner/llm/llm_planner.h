@@ -44,6 +44,9 @@ struct RoundReport {
   size_t steps_accepted = 0;       // of them, those that held
   size_t steps_ignored = 0;        // of them, those after the last scene was reached (dropped)
   std::vector<std::string> failures;  // what was wrong, one line each (empty when accepted)
+  // The failure's kind: the validator's name for a failed step ("precondition", "unknown name",
+  // ...), else the verdict ("malformed reply", "targets unmet"); empty when accepted.
+  std::string cause;
 };
 
 struct LlmPlanReport {
