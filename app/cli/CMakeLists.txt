@@ -39,3 +39,4 @@ foonkb_helper(kitchen LINK foonkb_pipeline foonkb_graph foonkb_task foonkb_store
 foonkb_helper(cook LINK foonkb_pipeline foonkb_graph foonkb_task foonkb_store foonkb_model)
 foonkb_helper(motion LINK foonkb_pipeline foonkb_motion foonkb_task foonkb_store foonkb_model)
 foonkb_helper(robot LINK foonkb_pipeline foonkb_motion foonkb_model)
+foonkb_helper(experiment LINK foonkb_pipeline foonkb_llm foonkb_task foonkb_model)

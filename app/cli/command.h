@@ -34,6 +34,7 @@ void add_motion_command(CLI::App& app, const GlobalOptions& options);
 void add_cook_command(CLI::App& app, const GlobalOptions& options);
 void add_kitchen_command(CLI::App& app, const GlobalOptions& options);
 void add_robot_command(CLI::App& app, const GlobalOptions& options);
+void add_experiment_command(CLI::App& app, const GlobalOptions& options);
 
 // A command that needs the video, motion or LLM stack runs in its own executable beside foonkb,
 // foonkb-<name>, which foonkb executes git-style: those libraries load only when it runs.
@@ -49,6 +50,7 @@ inline constexpr HelperCommand helper_commands[] = {
     {"cook", "Cook a dish of the universe in a kitchen: tree, grounding, robot plan and human steps, merged"},
     {"motion", "Plan the arm motions of a task plan (a file or a stored recipe's; FCL collision model, RRT-Connect, straight lines) and write trajectories"},
     {"robot", "Write the robot model the motion planner uses as URDF, for RViz and MoveIt"},
+    {"experiment", "The paper's experiment: recipes planned by the LLM alone, the LLM with FOON feedback and the offline planner, as a table"},
 };
 // The summary of a helper command; `name` must be one of helper_commands.
 std::string helper_summary(std::string_view name);

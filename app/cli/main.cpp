@@ -23,5 +23,6 @@ int main(int argc, char** argv) {
     list_helper(app, "robot");
     list_helper(app, "kitchen");
     list_helper(app, "cook");
+    list_helper(app, "experiment");
   });
 }
