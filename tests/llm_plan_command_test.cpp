@@ -12,6 +12,7 @@
 #include "tests/support/project_files.h"
 #include "tests/support/scratch.h"
 #include "tests/support/openai_test_server.h"
+#include "tests/support/scripted_plans.h"
 
 using foonkb::test::OpenAiTestServer;
 using foonkb::test::contains;
@@ -25,25 +26,11 @@ const std::string kKitchen = test::environment_file().string();
 const std::string kTargets = test::targets_file("beef_stir_fry").string();
 const std::string kApiKey = "sk-end-to-end-secret-7";
 
-// The correct plan in the reply format, from step `from` (0-based) on.
+// The correct plan in the reply format, from step `from` (0-based) on, the pan placed by `second_hand`.
 std::string stir_fry_reply(size_t from = 0, const std::string& second_hand = "Right hand") {
-  // The pan and the plate are in the Right storage, which only the right arm reaches.
-  const std::vector<std::pair<std::string, std::vector<std::string>>> steps = {
-      {"Pick", {"frying pan", "Right hand", "Right storage"}},
-      {"Place", {"frying pan", second_hand, "stove"}},
-      {"Pick", {"meat tray", "Left hand", "Left storage"}},
-      {"Pour", {"meat tray", "Left hand", "frying pan"}},
-      {"Pick", {"spatula", "Right hand", "Right storage"}},
-      {"Cook", {"frying pan", "Right hand", "spatula", "stove"}},
-      {"Place", {"meat tray", "Left hand", "Left storage"}},
-      {"Place", {"spatula", "Right hand", "Right storage"}},
-      {"Pick", {"frying pan", "Right hand", "stove"}},
-      {"Pour", {"frying pan", "Right hand", "plate"}},
-  };
-  json reply = {{"thoughts", "Pan on the stove, beef in, cook, serve."}, {"steps", json::array()}};
-  for (size_t i = from; i < steps.size(); ++i)
-    reply["steps"].push_back({{"scene", 1}, {"motion", steps[i].first}, {"arguments", steps[i].second}});
-  return reply.dump();
+  test::ScriptedPlan plan = test::beef_stir_fry_plan();
+  plan[1].arguments[1] = second_hand;
+  return test::plan_reply(plan, from);
 }
 
 // The key is only ever taken from the environment; the URL and model are given as flags.
