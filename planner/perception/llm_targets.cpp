@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "embedded/foonkb/llm/schemas.h"
+#include "planner/llm/prompt_file.h"
 #include "src/model/error.h"
 #include "src/model/input_file.h"
 
@@ -24,6 +25,18 @@ nlohmann::json without_images(nlohmann::json body) {
   return body;
 }
 
+// data/prompts/targets.json ($FOONKB_DATA_DIR/prompts/targets.json), read once.
+const nlohmann::json& prompt_data() {
+  static const nlohmann::json data = llm::load_prompt_file(
+      "targets.json", "target estimator prompt file",
+      {{"actions", "objects", "places", "more_places", "status", "subtitles", "this_scene", "no_subtitle", "scene",
+        "schema", "refused"},
+       {}});
+  return data;
+}
+
+std::string words(const char* part) { return prompt_data()["user"][part].get<std::string>(); }
+
 }  // namespace
 
 LlmTargetEstimator::LlmTargetEstimator(llm::ChatClient& client, const task::MotionLibrary& library,
@@ -32,34 +45,17 @@ LlmTargetEstimator::LlmTargetEstimator(llm::ChatClient& client, const task::Moti
     : client_(client), library_(library), environment_(environment), lexicon_(lexicon), settings_(settings),
       schema_(JsonSchema::embedded(llm::schemas::llm_targets)) {}
 
-std::string LlmTargetEstimator::system_prompt() const {
-  return
-      "Background: FOON (the Functional Object-Oriented Network) describes cooking as functional units: "
-      "input object nodes, a motion, output object nodes. An object node is an object with its state: "
-      "where it is (place), its cooking status, and for a container what it contains. A robot reaches "
-      "a dish by making the object states that each step of a recipe shows.\n"
-      "Task: you watch one scene of a cooking video, given as a 3x3 grid of key frames in time order "
-      "(left to right, top to bottom) and its subtitle. Say whether the scene shows a cooking step of "
-      "the recipe (relevant) or not (title card, talk, tasting), and give the target object nodes: the "
-      "states of the kitchen's objects that hold at the END of the scene.\n"
-      "Thought process: 1. Read the subtitle and find the action it names. 2. Look at the frames for "
-      "what is moved, cut, mixed or cooked and where it ends up. 3. Map every thing you mention to the "
-      "kitchen object of that name. 4. Write only the states this scene changes or shows.\n"
-      "Constraints: use only object names, places and status values listed by the user; a place is a "
-      "region, a container, a machine or a hand; contents is the complete set of objects in a "
-      "container; do not invent objects. Irrelevant scenes have no targets. Answer with one JSON "
-      "object that follows the given schema, nothing else.";
-}
+std::string LlmTargetEstimator::system_prompt() const { return llm::system_message(prompt_data()["system"]); }
 
 std::string LlmTargetEstimator::user_prompt(const VideoInput& scenes, size_t scene,
                                             const std::vector<task::TargetState>& state_so_far) const {
   std::ostringstream text;
-  text << "Allowed actions:\n";
+  text << words("actions") << "\n";
   for (const task::Motion& motion : library_.motions()) text << "- " << motion.name << ": " << motion.description << "\n";
   std::map<std::string, std::map<std::string, std::string>> current;
   for (const task::TargetState& target : state_so_far)
     for (const auto& [attribute, value] : target.attributes) current[target.object][attribute] = value;
-  text << "Objects in the kitchen (name, type, attributes as the earlier scenes left them):\n";
+  text << words("objects") << "\n";
   for (const task::EnvironmentObject& object : environment_.objects) {
     std::string place = object.place, status = task::Environment::attribute(object, "status");
     if (auto found = current.find(object.name); found != current.end()) {
@@ -70,24 +66,26 @@ std::string LlmTargetEstimator::user_prompt(const VideoInput& scenes, size_t sce
     if (!status.empty()) text << ", status " << status;
     text << "\n";
   }
-  text << "Places: ";
+  text << words("places") << " ";
   for (const task::Region& region : environment_.regions) text << region.name << ", ";
   for (const task::Hand& hand : environment_.hands) text << hand.name << ", ";
-  text << "or any container or machine above.\n";
+  text << words("more_places") << "\n";
   if (const task::AttributeSpec* status = library_.find_attribute("status")) {
-    text << "Status values:";
+    text << words("status");
     for (const std::string& value : status->values) text << " " << value;
     text << "\n";
   }
   const SceneInput& current_scene = scenes.scenes[scene];
-  text << "Subtitles:\n";
+  text << words("subtitles") << "\n";
   for (size_t i = scene > 0 ? scene - 1 : 0; i < scenes.scenes.size() && i <= scene + 1; ++i) {
     const SceneInput& other = scenes.scenes[i];
-    text << (i == scene ? "- THIS SCENE " : "- scene ") << other.index << " (" << other.start << "-" << other.end
-         << " s): " << (other.subtitle.empty() ? "(no subtitle)" : other.subtitle) << "\n";
+    text << (i == scene ? "- " + words("this_scene") + " " : "- scene ") << other.index << " (" << other.start << "-"
+         << other.end << " s): " << (other.subtitle.empty() ? words("no_subtitle") : other.subtitle) << "\n";
   }
-  text << "Scene " << current_scene.index << " of " << scenes.scenes.size() << "; the image is its key-frame grid.\n";
-  text << "Reply schema:\n" << schema_.document().dump();
+  text << llm::filled(llm::filled(words("scene"), "scene", std::to_string(current_scene.index)), "scenes",
+                      std::to_string(scenes.scenes.size()))
+       << "\n";
+  text << words("schema") << "\n" << schema_.document().dump();
   return text.str();
 }
 
@@ -179,9 +177,7 @@ EstimatedTargets LlmTargetEstimator::estimate(const VideoInput& scenes, const st
       } catch (const Error& error) {
         entry["verdict"] = std::string("refused: ") + error.what();
         request.messages.push_back(llm::ChatMessage::assistant(llm::bounded_echo(reply.content, client_.settings().max_echo_bytes)));
-        request.messages.push_back(llm::ChatMessage::user(
-            std::string("Your reply was refused: ") + error.what() +
-            ". Answer again with one JSON object that follows the schema, using only the kitchen's names."));
+        request.messages.push_back(llm::ChatMessage::user(llm::filled(words("refused"), "reason", error.what())));
       }
       transcript.push_back(std::move(entry));
     }

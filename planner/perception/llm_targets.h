@@ -1,5 +1,6 @@
 // LlmTargetEstimator: target estimation by a vision LLM, as in the paper. For every scene it sends
-// the paper's prompt: system (FOON background, the task, a thought process to follow, constraints)
+// the paper's prompt, its words in data/prompts/targets.json: system (FOON background, role-play,
+// the task, a thought process to follow, constraints, the output format)
 // and user (the allowed actions, the kitchen's objects with their attributes as the scenes so far
 // left them, the scene's subtitle with its neighbours, the 3x3 key-frame grid as a base64 data URL)
 // with a JSON Schema for the reply (data/schemas/llm_targets.schema.json). A reply is accepted only
