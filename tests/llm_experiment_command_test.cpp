@@ -164,14 +164,15 @@ TEST_CASE("experiment: the table row by row against a server replaying the error
   CHECK(contains(markdown, "| llm-only | 1/2 | 50% | 1.00 | precondition 1 |\n"));
   CHECK(contains(markdown, "| llm-foon | 2/2 | 100% | 2.50 | malformed reply 1, precondition 1, unknown name 1 |\n"));
   CHECK(contains(markdown, "| offline | 2/2 | 100% | - |  |\n"));
-  CHECK(contains(result.output, "llm-foon: 2 of 2 complete valid plans, 2.5 rounds on average"));
+  CHECK(contains(result.output, "llm-foon: 2 of 2 complete valid plans, 2.50 rounds on average"));
 
   // Every LLM run's transcript, its rounds as the table counts them.
   const json transcript = json::parse(read_file(folder / "results" / beef_foon["transcript"].get<std::string>()));
   CHECK(beef_foon["transcript"] == "transcripts/beef_stir_fry-llm-foon-1.json");
   REQUIRE(transcript["rounds"].size() == 3);
   CHECK(transcript["rounds"][1]["cause"] == "unknown name");
-  CHECK(transcript["planner"] == json({{"max_rounds", 3}, {"repair", false}}));
+  CHECK(transcript["planner"] == json({{"max_rounds", 3}, {"repair", false}, {"mode", "recipe"}}));
+  CHECK(results["llm_mode"] == "recipe");
   CHECK(json::parse(read_file(folder / "results/transcripts/beef_stir_fry-llm-only-1.json"))["planner"]["max_rounds"] == 1);
   CHECK(std::filesystem::exists(folder / "results/transcripts/tomato_salad-llm-only-1.json"));
   CHECK(std::filesystem::exists(folder / "results/transcripts/tomato_salad-llm-foon-1.json"));

@@ -451,3 +451,69 @@ TEST_CASE("a huge malformed reply goes back to the model cut to max_echo_bytes, 
   CHECK(echoed.size() < llm::ChatSettings{}.max_echo_bytes + 100);
   CHECK(echoed.find("more bytes of the reply cut]") != std::string::npos);
 }
+
+TEST_CASE("per-scene mode: one conversation per scene from where the scenes before left the kitchen") {
+  const std::vector<task::PlanStep>& steps = kitchen().correct.steps;
+  // Each conversation gets the rest of the correct plan; only its own scene's steps count.
+  std::vector<size_t> conversation_starts;
+  for (size_t i = 0; i < steps.size(); ++i)
+    if (i == 0 || steps[i].scene != steps[i - 1].scene) conversation_starts.push_back(i);
+  REQUIRE(conversation_starts.size() > 2);
+  OpenAiTestServer server;
+  for (size_t start : conversation_starts) server.enqueue(OpenAiTestServer::assistant(reply_with(steps, start)));
+  llm::LlmPlannerSettings settings;
+  settings.per_scene = true;
+  settings.max_rounds = 1;
+  llm::LlmPlanResult result = run(server, settings);
+  CHECK(result.report.solved);
+  CHECK_FALSE(result.report.repaired);
+  CHECK(server.pending() == 0);
+  REQUIRE(result.report.rounds == static_cast<int>(conversation_starts.size()));
+  const auto requests = server.requests();
+  REQUIRE(requests.size() == conversation_starts.size());
+  for (size_t c = 0; c < conversation_starts.size(); ++c) {
+    INFO("conversation " << c + 1);
+    const json body = requests[c].json();
+    // A new conversation each time: the system message and one user message about that scene.
+    REQUIRE(body["messages"].size() == 2);
+    CHECK(body["messages"][0]["role"] == "system");
+    const int scene = steps[conversation_starts[c]].scene;
+    CHECK_THAT(last_user_message(body), Catch::Contains("Now give the actions for scene " + std::to_string(scene) + " above only"));
+    CHECK(result.transcript["rounds"][c]["scene"] == scene);
+    CHECK(result.transcript["rounds"][c]["verdict"] == "accepted");
+    const size_t end = c + 1 < conversation_starts.size() ? conversation_starts[c + 1] : steps.size();
+    CHECK(result.report.per_round[c].steps_accepted == end - conversation_starts[c]);
+    CHECK(result.report.per_round[c].steps_ignored == steps.size() - end);
+  }
+  // The second conversation's kitchen is where the first left it: the pan is on the stove.
+  CHECK_THAT(last_user_message(requests[1].json()), Catch::Contains("frying pan (container): place stove"));
+  CHECK_THAT(last_user_message(requests[0].json()), !Catch::Contains("frying pan (container): place stove"));
+  CHECK(result.transcript["planner"]["mode"] == "scene");
+  CHECK(result.plan.steps.size() == steps.size());
+  check_valid(result.plan);
+}
+
+TEST_CASE("per-scene mode: a scene's rounds are its own, and its failure ends the plan at that scene") {
+  OpenAiTestServer server;
+  const std::vector<task::PlanStep>& steps = kitchen().correct.steps;
+  size_t second = 1;
+  while (steps[second].scene == steps[0].scene) ++second;
+  // Scene one right at once; the next scene's conversation gets two replies that are not JSON.
+  server.enqueue(OpenAiTestServer::assistant(reply_with(steps, 0, second)));
+  for (int round = 0; round < 2; ++round) server.enqueue(OpenAiTestServer::assistant("Let me think about the beef."));
+  llm::LlmPlannerSettings settings;
+  settings.per_scene = true;
+  settings.max_rounds = 2;
+  settings.repair = false;
+  llm::LlmPlanResult result = run(server, settings);
+  CHECK_FALSE(result.report.solved);
+  CHECK(result.report.rounds == 3);
+  CHECK(server.pending() == 0);
+  CHECK(result.plan.steps.size() == second);
+  const auto requests = server.requests();
+  REQUIRE(requests.size() == 3);
+  CHECK(requests[1].json()["messages"].size() == 2);  // a new conversation
+  CHECK(requests[2].json()["messages"].size() == 4);  // its reply and the feedback added
+  CHECK(result.transcript["rounds"][2]["scene"] == steps[second].scene);
+  CHECK(result.report.per_round[2].cause == "malformed reply");
+}

@@ -55,4 +55,8 @@ inline constexpr HelperCommand helper_commands[] = {
 // The summary of a helper command; `name` must be one of helper_commands.
 std::string helper_summary(std::string_view name);
 
+// --llm-mode recipe|scene: one LLM planning conversation for the whole recipe (the default), or one
+// per scene (the paper's per-scene mode).
+void add_llm_mode_option(CLI::App& command, std::string& mode);
+
 }  // namespace foonkb::cli

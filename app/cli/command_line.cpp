@@ -29,6 +29,12 @@ std::filesystem::path GlobalOptions::existing_database() const {
   return path;
 }
 
+void add_llm_mode_option(CLI::App& command, std::string& mode) {
+  command.add_option("--llm-mode", mode, "llm planner: recipe (one conversation for the whole recipe, default) or scene "
+                                         "(one per scene, each with its own rounds)")
+      ->check(CLI::IsMember({"recipe", "scene"}));
+}
+
 std::string helper_summary(std::string_view name) {
   for (const HelperCommand& helper : helper_commands)
     if (helper.name == name) return std::string(helper.summary);

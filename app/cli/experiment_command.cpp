@@ -4,6 +4,7 @@
 // totals printed. The knowledge base is not touched.
 #include <algorithm>
 #include <chrono>
+#include <iomanip>
 #include <iostream>
 
 #include "app/cli/command.h"
@@ -18,10 +19,12 @@ struct ExperimentOptions {
   // The URL and model fall back to FOONKB_LLM_URL and FOONKB_LLM_MODEL; the API key comes only
   // from FOONKB_LLM_API_KEY.
   double timeout_seconds = 300;
+  std::string llm_mode = "recipe";
 };
 
 void run(const ExperimentOptions& options) {
   pipeline::ExperimentRequest request = options.request;
+  request.per_scene = options.llm_mode == "scene";
   llm::ChatSettings& chat = request.chat;
   chat.fill_from_environment();
   chat.total_timeout = std::chrono::milliseconds(static_cast<long long>(options.timeout_seconds * 1000));
@@ -32,7 +35,7 @@ void run(const ExperimentOptions& options) {
   for (const pipeline::PlannerTotals& total : report.totals) {
     std::cout << total.planner << ": " << total.complete << " of " << total.runs << " complete valid plans";
     if (total.complete && total.planner != "offline")
-      std::cout << ", " << total.mean_rounds_complete << " rounds on average";
+      std::cout << ", " << std::fixed << std::setprecision(2) << total.mean_rounds_complete << " rounds on average";
     for (size_t i = 0; i < total.causes.size(); ++i)
       std::cout << (i ? ", " : "; failed rounds: ") << total.causes[i].first << " " << total.causes[i].second;
     std::cout << "\n";
@@ -63,6 +66,7 @@ void add_experiment_command(CLI::App& app, const GlobalOptions&) {
       ->check(CLI::PositiveNumber);
   command->add_option("--retries", request.chat.max_retries, "further attempts after HTTP 429, 5xx or a refused connection")
       ->check(CLI::Range(0, 10));
+  add_llm_mode_option(*command, options->llm_mode);
   command->add_option("--library", request.library, "motion library JSON (default data/motion_library.json)");
   command->add_option("--max-expansions", request.offline.max_expansions, "offline search limit in states");
   command->callback([options] { run(*options); });

@@ -21,6 +21,7 @@ struct PlanOptions {
   // key comes only from FOONKB_LLM_API_KEY so that it never shows in a shell history or `ps`.
   double timeout_seconds = 300;
   bool no_merge = false, no_repair = false;
+  std::string llm_mode = "recipe";
 };
 
 void run(const PlanOptions& options, const GlobalOptions& global) {
@@ -29,6 +30,7 @@ void run(const PlanOptions& options, const GlobalOptions& global) {
     throw Error(ErrorKind::Usage, "plan: --targets FILE or --recipe NAME is required");
   request.merge = !options.no_merge;
   request.planner_settings.repair = !options.no_repair;
+  request.planner_settings.per_scene = options.llm_mode == "scene";
   llm::ChatSettings& chat = request.planner_settings.chat;
   chat.fill_from_environment();
   chat.total_timeout = std::chrono::milliseconds(static_cast<long long>(options.timeout_seconds * 1000));
@@ -78,6 +80,7 @@ void add_plan_command(CLI::App& app, const GlobalOptions& global) {
   command->add_option("--max-rounds", planner.max_rounds, "llm: LLM replies at most before the offline repair")
       ->check(CLI::Range(1, 100));
   command->add_flag("--no-repair", options->no_repair, "llm: no offline repair after the last round (the pure LLM result)");
+  add_llm_mode_option(*command, options->llm_mode);
   command->add_option("--timeout", options->timeout_seconds, "llm: seconds one request may take, generation included")
       ->check(CLI::PositiveNumber);
   command->add_option("--retries", planner.chat.max_retries,

@@ -90,6 +90,7 @@ class ExperimentRunner {
     llm::LlmPlannerSettings settings;
     settings.max_rounds = max_rounds;
     settings.repair = false;
+    settings.per_scene = request_->per_scene;
     settings.offline = request_->offline;
     llm::LlmPlanner llm_planner(client, *world_, recipe.targets, settings);
 
@@ -265,6 +266,7 @@ json experiment_json(const ExperimentRequest& request, const ExperimentReport& r
           {"client", request.chat.describe()},
           {"runs", request.runs},
           {"max_rounds", request.max_rounds},
+          {"llm_mode", request.per_scene ? "scene" : "recipe"},
           {"planners", experiment_planner_names()},
           {"recipes", std::move(recipes)},
           {"totals", std::move(totals)}};
@@ -275,8 +277,9 @@ std::string experiment_markdown(const ExperimentRequest& request, const Experime
   text += "Kitchen " + request.environment.string() + ", recipes from " + request.recipes.string() + ", " +
           std::to_string(request.runs) + " run" + (request.runs == 1 ? "" : "s") +
           " per LLM planner. llm-only: the few-shot LLM's first reply; llm-foon: at most " +
-          std::to_string(request.max_rounds) +
-          " replies with FOON validation and feedback, no offline repair; offline: the A* search, one run.\n\n";
+          std::to_string(request.max_rounds) + " replies" + (request.per_scene ? " per scene" : "") +
+          " with FOON validation and feedback, no offline repair; offline: the A* search, one run. LLM conversations: " +
+          (request.per_scene ? "one per scene" : "one per recipe") + ".\n\n";
   text += "| recipe | planner | run | complete valid plan | rounds | steps | failure causes |\n";
   text += "|---|---|---|---|---|---|---|\n";
   for (const ExperimentCell& row : report.cells)

@@ -31,7 +31,8 @@ struct ExperimentRequest {
   std::filesystem::path out;          // the output folder, created when missing
   llm::ChatSettings chat;             // the endpoint and model; run r sends seed chat.seed + r - 1
   int runs = 1;                       // LLM runs per recipe and planner
-  int max_rounds = llm::LlmPlannerSettings{}.max_rounds;  // llm-foon: replies at most
+  int max_rounds = llm::LlmPlannerSettings{}.max_rounds;  // llm-foon: replies at most (per scene, with per_scene)
+  bool per_scene = false;  // both LLM planners: one conversation per scene (llm_planner.h)
   task::PlannerSettings offline;
 };
 

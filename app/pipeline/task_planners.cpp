@@ -19,6 +19,7 @@ std::unique_ptr<task::TaskPlanner> make_task_planner(std::string_view name, cons
     llm::LlmPlannerSettings llm;
     llm.max_rounds = settings.max_rounds;
     llm.repair = settings.repair;
+    llm.per_scene = settings.per_scene;
     llm.offline = settings.offline;
     return std::make_unique<llm::LlmTaskPlanner>(settings.chat, llm);
   }

@@ -19,6 +19,7 @@ struct TaskPlannerSettings {
   llm::ChatSettings chat;
   int max_rounds = llm::LlmPlannerSettings{}.max_rounds;  // llm: replies at most before the repair
   bool repair = true;                                       // llm: the offline search finishes the plan
+  bool per_scene = false;  // llm: one conversation per scene (the paper's per-scene mode), else one per recipe
 };
 
 // "offline", "llm".

@@ -112,9 +112,7 @@ LlmPlanResult LlmPlanner::plan() {
   };
 
   const json schema_for_model = response_format_schema(schemas::llm_plan_reply);
-  const PlanPrompt prompt = plan_prompt(*world_, *targets_, schema_for_model);
   ChatRequest request;
-  request.messages = {ChatMessage::system(prompt.system), ChatMessage::user(prompt.user)};
   request.reply_format = ReplyFormat{"plan_reply", schema_for_model, true};
 
   LlmPlanResult result;
@@ -127,7 +125,8 @@ LlmPlanResult LlmPlanner::plan() {
                  {"motion_library", library.file()},
                  {"client", client_->settings().describe()},
                  {"endpoint", client_->endpoint()},
-                 {"planner", {{"max_rounds", settings_.max_rounds}, {"repair", settings_.repair}}},
+                 {"planner", {{"max_rounds", settings_.max_rounds}, {"repair", settings_.repair},
+                              {"mode", settings_.per_scene ? "scene" : "recipe"}}},
                  {"response_format", client_->request_body(ChatRequest{{}, request.reply_format})["response_format"]},
                  {"rounds", json::array()},
                  {"repair", nullptr}};
@@ -142,9 +141,24 @@ LlmPlanResult LlmPlanner::plan() {
   };
   task::WorldState state = world_->initial_state();
   size_t next_scene = advance(state, 0);  // 0-based: the first scene whose targets are not reached yet
+  size_t conversation_scene = next_scene;  // per scene: the scene the conversation is about
   size_t first_new_message = 0;
+  int conversation_rounds = 0;
+  auto start_conversation = [&] {
+    const PlanPrompt prompt = settings_.per_scene
+                                  ? scene_prompt(*world_, state, *targets_, next_scene, schema_for_model)
+                                  : plan_prompt(*world_, *targets_, schema_for_model);
+    request.messages = {ChatMessage::system(prompt.system), ChatMessage::user(prompt.user)};
+    first_new_message = 0;
+    conversation_rounds = 0;
+    conversation_scene = next_scene;
+  };
+  if (next_scene < scene_count) start_conversation();
+  // Past the conversation's scene: the scenes it is about are reached.
+  auto conversation_done = [&] { return next_scene >= scene_count || (settings_.per_scene && next_scene > conversation_scene); };
 
-  for (int round = 1; round <= settings_.max_rounds && next_scene < scene_count; ++round) {
+  for (int round = 1; conversation_rounds < settings_.max_rounds && next_scene < scene_count; ++round) {
+    ++conversation_rounds;
     ChatReply reply;
     try {
       reply = client_->complete(request);
@@ -177,8 +191,9 @@ LlmPlanResult LlmPlanner::plan() {
       round_report.steps_proposed = steps.size();
       std::optional<task::StepFailure> failure;
       for (task::PlanStep& step : steps) {
-        // Steps after the last scene is reached could only undo targets; they are dropped.
-        if (next_scene >= scene_count) {
+        // Steps after the last scene (or the conversation's scene) is reached could only undo
+        // targets, or belong to the next conversation; they are dropped.
+        if (conversation_done()) {
           ++round_report.steps_ignored;
           continue;
         }
@@ -205,7 +220,7 @@ LlmPlanResult LlmPlanner::plan() {
         if (failure->mismatches.empty()) round_report.failures = {failure->message};
         for (const task::Mismatch& mismatch : failure->mismatches) round_report.failures.push_back(mismatch.text);
         feedback = task::feedback_text(*failure) + kitchen;
-      } else if (next_scene < scene_count) {
+      } else if (!conversation_done()) {
         round_report.verdict = RoundVerdict::TargetsUnmet;
         round_report.cause = verdict_text(round_report.verdict);
         const task::TargetScene& scene = targets_->scenes[next_scene];
@@ -214,7 +229,7 @@ LlmPlanResult LlmPlanner::plan() {
                    std::to_string(next_scene + 1) + (scene.description.empty() ? "" : " (" + scene.description + ")") +
                    " is not reached: " + join(round_report.failures, "; ") +
                    ". Give the further steps, from step " + std::to_string(result.plan.steps.size() + 1) +
-                   " on, that reach it and the scenes after it." + kitchen;
+                   " on, that reach it" + (settings_.per_scene ? "." : " and the scenes after it.") + kitchen;
       } else {
         round_report.verdict = RoundVerdict::Accepted;
       }
@@ -233,8 +248,13 @@ LlmPlanResult LlmPlanner::plan() {
                       {"steps_ignored", round_report.steps_ignored},
                       {"plan_steps_after", result.plan.steps.size()},
                       {"feedback", feedback.empty() ? json(nullptr) : json(feedback)}});
+    if (settings_.per_scene) transcript_["rounds"].back()["scene"] = conversation_scene + 1;
     report.per_round.push_back(std::move(round_report));
     report.rounds = round;
+    if (settings_.per_scene && conversation_done()) {
+      if (next_scene < scene_count) start_conversation();
+      continue;
+    }
     first_new_message = request.messages.size() + 1;  // the next round records the feedback, not this reply again
     request.messages.push_back(ChatMessage::assistant(bounded_echo(reply.content, client_->settings().max_echo_bytes)));
     request.messages.push_back(ChatMessage::user(feedback));

@@ -4,7 +4,7 @@
 // unmet is a failed round: the reason goes back to the LLM as feedback and it re-plans from the
 // failed step (the steps before it are kept). After max_rounds failed rounds the offline planner
 // repairs the rest of the plan from where the accepted steps left the kitchen, unless repair is
-// off. The result carries the plan, a report and the whole transcript (prompts, replies,
+// off. In the per-scene mode each scene has a conversation and max_rounds of its own. The result carries the plan, a report and the whole transcript (prompts, replies,
 // verdicts; never the API key). Network failures are not rounds: they throw Error(Failed), and
 // transcript() keeps what happened until then.
 #pragma once
@@ -22,7 +22,11 @@
 namespace foonkb::llm {
 
 struct LlmPlannerSettings {
-  int max_rounds = 5;  // LLM replies at most, the first included
+  int max_rounds = 5;  // LLM replies at most, the first included (per scene, with per_scene)
+  // The paper's per-scene mode: one conversation per scene, about that scene alone, from where the
+  // scenes before it left the kitchen; steps a reply gives past its scene are dropped. Otherwise
+  // one conversation for the whole recipe.
+  bool per_scene = false;
   bool repair = true;  // after max_rounds failed rounds, the offline planner finishes the plan
   task::PlannerSettings offline;
 };

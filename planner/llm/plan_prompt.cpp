@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "planner/llm/prompt_file.h"
 #include "planner/task/json_input.h"
 #include "src/model/input_file.h"
 #include "src/model/text.h"
@@ -49,30 +50,15 @@ std::string effect_text(const task::Motion& motion, const task::Effect& effect) 
 
 // Every part the prompt uses, checked when the file is read so a broken file fails naming the part.
 json load_prompt_data() {
-  const std::filesystem::path path = task::default_data_file("prompts/plan.json");
-  const std::string file = path.string();
-  json data = read_json_file(path, "LLM planner prompt file");
-  auto require = [&](const json& parent, const std::string& base, const char* key, bool list) -> const json& {
-    const std::string where = task::json_path(base, key);
-    if (!parent.is_object() || !parent.contains(key)) task::fail(file, where, "missing");
-    const json& value = parent[key];
-    if (list ? !value.is_array() : !value.is_string()) task::fail(file, where, list ? "must be a list" : "must be text");
-    if (list)
-      for (size_t i = 0; i < value.size(); ++i)
-        if (!value[i].is_string()) task::fail(file, task::json_path(where, i), "must be text");
-    return value;
-  };
-  if (!data.contains("system") || !data.contains("user")) task::fail(file, "", "needs \"system\" and \"user\"");
-  for (const char* key : {"background", "role", "task", "output_format"}) require(data["system"], "/system", key, false);
-  for (const char* key : {"thought_process", "constraints"}) require(data["system"], "/system", key, true);
-  for (const char* key : {"actions", "attributes", "targets", "examples", "schema", "request"})
-    require(data["user"], "/user", key, false);
-  if (!data.contains("few_shot") || !data["few_shot"].is_array()) task::fail(file, "/few_shot", "must be a list");
+  json data = load_prompt_file("plan.json", "LLM planner prompt file",
+                               {{"actions", "attributes", "targets", "examples", "schema", "request", "scene_request"}, {"few_shot"}});
+  const std::string file = task::default_data_file("prompts/plan.json").string();
   for (size_t i = 0; i < data["few_shot"].size(); ++i) {
     const json& example = data["few_shot"][i];
     const std::string base = task::json_path("/few_shot", i);
-    require(example, base, "kitchen", false);
-    require(example, base, "targets", false);
+    for (const char* key : {"kitchen", "targets"})
+      if (!example.is_object() || !example.contains(key) || !example[key].is_string())
+        task::fail(file, task::json_path(base, key), "must be text");
     if (!example.contains("reply") || !example["reply"].is_object()) task::fail(file, base + "/reply", "must be an object");
   }
   return data;
@@ -82,18 +68,6 @@ json load_prompt_data() {
 const json& prompt_data() {
   static const json data = load_prompt_data();
   return data;
-}
-
-std::string numbered(const json& lines) {
-  std::string text;
-  for (size_t i = 0; i < lines.size(); ++i) text += std::to_string(i + 1) + ". " + lines[i].get<std::string>() + "\n";
-  return text;
-}
-
-std::string bulleted(const json& lines) {
-  std::string text;
-  for (const json& line : lines) text += "- " + line.get<std::string>() + "\n";
-  return text;
 }
 
 // Worked examples in other kitchens, in the reply format, so the model sees the argument order,
@@ -164,51 +138,67 @@ std::string describe_kitchen(const task::World& world, const task::WorldState& s
   return text.str();
 }
 
-std::string describe_targets(const task::Targets& targets) {
-  std::ostringstream text;
-  for (size_t s = 0; s < targets.scenes.size(); ++s) {
-    const task::TargetScene& scene = targets.scenes[s];
-    text << "Scene " << s + 1;
-    if (!scene.subtitle.empty()) text << " (subtitle \"" << scene.subtitle << "\")";
-    if (!scene.description.empty()) text << ": " << scene.description;
-    if (!scene.relevant || scene.targets.empty()) {
-      text << "\n  no targets (not a cooking step)\n";
-      continue;
+namespace {
+
+void describe_scene(std::ostringstream& text, const task::TargetScene& scene, size_t number) {
+  text << "Scene " << number;
+  if (!scene.subtitle.empty()) text << " (subtitle \"" << scene.subtitle << "\")";
+  if (!scene.description.empty()) text << ": " << scene.description;
+  if (!scene.relevant || scene.targets.empty()) {
+    text << "\n  no targets (not a cooking step)\n";
+    return;
+  }
+  text << "\n";
+  for (const task::TargetState& target : scene.targets) {
+    text << "  - " << target.object << ":";
+    for (size_t a = 0; a < target.attributes.size(); ++a)
+      text << (a ? "," : "") << " " << target.attributes[a].first << " " << target.attributes[a].second;
+    if (target.contents) {
+      text << (target.attributes.empty() ? "" : ",") << " contents exactly ";
+      text << join(*target.contents, ", ");
     }
     text << "\n";
-    for (const task::TargetState& target : scene.targets) {
-      text << "  - " << target.object << ":";
-      for (size_t a = 0; a < target.attributes.size(); ++a)
-        text << (a ? "," : "") << " " << target.attributes[a].first << " " << target.attributes[a].second;
-      if (target.contents) {
-        text << (target.attributes.empty() ? "" : ",") << " contents exactly ";
-        text << join(*target.contents, ", ");
-      }
-      text << "\n";
-    }
   }
+}
+
+// The user message around its kitchen, targets and closing request.
+PlanPrompt prompt_of(const task::World& world, const task::WorldState& state, const task::Targets& targets,
+                     const std::string& targets_text, const std::string& request, const nlohmann::json& reply_schema) {
+  PlanPrompt prompt;
+  prompt.system = system_message(prompt_data()["system"]);
+  const json& parts = prompt_data()["user"];
+  const std::string targets_heading =
+      filled(parts["targets"].get<std::string>(), "recipe", targets.title.empty() ? targets.recipe : targets.title);
+  std::ostringstream user;
+  user << parts["actions"].get<std::string>() << "\n"
+       << describe_motions(world.library()) << "\n" << parts["attributes"].get<std::string>() << "\n"
+       << describe_kitchen(world, state) << "\n" << targets_heading << "\n"
+       << targets_text << "\n" << few_shot_examples() << "\n" << parts["schema"].get<std::string>() << "\n"
+       << reply_schema.dump(2) << "\n\n" << request;
+  prompt.user = user.str();
+  return prompt;
+}
+
+}  // namespace
+
+std::string describe_targets(const task::Targets& targets) {
+  std::ostringstream text;
+  for (size_t s = 0; s < targets.scenes.size(); ++s) describe_scene(text, targets.scenes[s], s + 1);
   return text.str();
 }
 
 PlanPrompt plan_prompt(const task::World& world, const task::Targets& targets, const nlohmann::json& reply_schema) {
-  PlanPrompt prompt;
-  const json& system = prompt_data()["system"];
-  prompt.system = foon_background() + "\n\n" + system["role"].get<std::string>() + "\n\n" +
-                  system["task"].get<std::string>() + "\n\nThink step by step:\n" + numbered(system["thought_process"]) +
-                  "\nConstraints:\n" + bulleted(system["constraints"]) + "\n" + system["output_format"].get<std::string>();
+  return prompt_of(world, world.initial_state(), targets, describe_targets(targets),
+                   prompt_data()["user"]["request"].get<std::string>(), reply_schema);
+}
 
-  const json& parts = prompt_data()["user"];
-  std::string targets_heading = parts["targets"].get<std::string>();
-  if (auto slot = targets_heading.find("{recipe}"); slot != std::string::npos)
-    targets_heading.replace(slot, 8, targets.title.empty() ? targets.recipe : targets.title);
-  std::ostringstream user;
-  user << parts["actions"].get<std::string>() << "\n"
-       << describe_motions(world.library()) << "\n" << parts["attributes"].get<std::string>() << "\n"
-       << describe_kitchen(world, world.initial_state()) << "\n" << targets_heading << "\n"
-       << describe_targets(targets) << "\n" << few_shot_examples() << "\n" << parts["schema"].get<std::string>() << "\n"
-       << reply_schema.dump(2) << "\n\n" << parts["request"].get<std::string>();
-  prompt.user = user.str();
-  return prompt;
+PlanPrompt scene_prompt(const task::World& world, const task::WorldState& state, const task::Targets& targets,
+                        size_t scene, const nlohmann::json& reply_schema) {
+  std::ostringstream text;
+  describe_scene(text, targets.scenes.at(scene), scene + 1);
+  return prompt_of(world, state, targets, text.str(),
+                   filled(prompt_data()["user"]["scene_request"].get<std::string>(), "scene", std::to_string(scene + 1)),
+                   reply_schema);
 }
 
 }  // namespace foonkb::llm

@@ -30,7 +30,11 @@ struct PlanPrompt {
   std::string user;
 };
 
-// The first request of a planning conversation.
+// The first request of a planning conversation: the whole recipe from the world's initial state.
 PlanPrompt plan_prompt(const task::World& world, const task::Targets& targets, const nlohmann::json& reply_schema);
+// The first request of a conversation about one scene (0-based) alone, from `state`, where the
+// scenes before it left the kitchen: the paper's per-scene mode.
+PlanPrompt scene_prompt(const task::World& world, const task::WorldState& state, const task::Targets& targets,
+                        size_t scene, const nlohmann::json& reply_schema);
 
 }  // namespace foonkb::llm
