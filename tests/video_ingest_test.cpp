@@ -142,8 +142,10 @@ TEST_CASE("ingest with an LLM: the loopback server's targets are planned and mer
   const auto folder = test::scratch_folder("video_ingest_llm");
   const auto& video = test::generated_video("english");
   std::filesystem::copy_file(video.video, folder / "english.mp4");
-  // Relevant scenes: 3 (cut), 4 (cook), 5 (no subtitle), 6 (pour); the first reply is refused.
+  // The LLM decides every scene's relevance: 1 (title) and 2 (talk) are not; 3 (cut), 4 (cook),
+  // 5 (no subtitle) are, 6 (pour) is not; the first reply about scene 3 is refused.
   test::OpenAiTestServer server;
+  for (int talk = 0; talk < 2; ++talk) server.enqueue(test::OpenAiTestServer::assistant(R"({"relevant":false,"targets":[]})"));
   server.enqueue(test::OpenAiTestServer::assistant(R"({"relevant":true,"targets":[{"object":"onion","status":"chopped"}]})"));
   server.enqueue(test::OpenAiTestServer::assistant(R"({"relevant":true,"targets":[{"object":"onion","status":"cut"}]})"));
   server.enqueue(test::OpenAiTestServer::assistant(
@@ -162,12 +164,92 @@ TEST_CASE("ingest with an LLM: the loopback server's targets are planned and mer
   CHECK(targets["scenes"][2]["targets"] == nlohmann::json::parse(R"([{"object":"onion","status":"cut"}])"));
   CHECK(targets["scenes"][5]["relevant"] == false);
   const nlohmann::json transcript = read_json(folder / "english.mp4.foonkb/llm_transcript.json");
-  REQUIRE(transcript.size() == 5);
-  CHECK_THAT(transcript[0]["verdict"].get<std::string>(), Catch::Contains("refused"));
-  CHECK(transcript[1]["verdict"] == "accepted");
+  REQUIRE(transcript.size() == 7);
+  CHECK(transcript[0]["scene"] == 1);
+  CHECK(transcript[0]["verdict"] == "accepted");
+  CHECK(targets["scenes"][0]["relevant"] == false);
+  CHECK(targets["scenes"][1]["relevant"] == false);
+  CHECK_THAT(transcript[2]["verdict"].get<std::string>(), Catch::Contains("refused"));
+  CHECK(transcript[3]["verdict"] == "accepted");
   Store store = Store::open(folder / "kb.db");
   const auto recipe = store.recipe("english");
   REQUIRE(recipe);
   CHECK(recipe->source.kind == "video");
+  CHECK(nlohmann::json::parse(recipe->source.details_json)["estimator"] == "llm vision-test");
+}
+
+namespace {
+
+// The LLM's relevance and targets for the english video's six scenes: title and talk are not
+// relevant; the onion is cut, the beef cooked in the pan, the onion goes in; the last is not.
+void enqueue_english_targets(test::OpenAiTestServer& server) {
+  for (const char* reply : {R"({"relevant":false,"targets":[]})", R"({"relevant":false,"targets":[]})",
+                            R"({"relevant":true,"targets":[{"object":"onion","status":"cut"}]})",
+                            R"({"relevant":true,"targets":[{"object":"beef","place":"frying pan","status":"cooked"}]})",
+                            R"({"relevant":true,"targets":[{"object":"onion","place":"frying pan"}]})",
+                            R"({"relevant":false,"targets":[]})"})
+    server.enqueue(test::OpenAiTestServer::assistant(reply));
+}
+
+test::CommandResult ingest_with_llm_planner(const std::filesystem::path& folder, const test::OpenAiTestServer& server,
+                                            const std::string& extra) {
+  const auto& video = test::generated_video("english");
+  std::filesystem::copy_file(video.video, folder / "english.mp4");
+  return test::run_foonkb(folder, "--db kb.db ingest english.mp4 --subtitles " + test::quoted(video.srt.string()) +
+                                      " --llm-url " + server.base_url() + " --model vision-test --planner llm " + extra +
+                                      " " + environment_option);
+}
+
+}  // namespace
+
+TEST_CASE("ingest --planner llm: endless wrong plans end at the round limit with exit 4, the transcripts kept, nothing merged") {
+  const auto folder = test::scratch_folder("video_ingest_llm_planner_limit");
+  test::OpenAiTestServer server;
+  enqueue_english_targets(server);
+  // The onion is in the Left storage, out of the Right hand's reach, every time.
+  const std::string wrong =
+      R"({"thoughts":"Onion first.","steps":[{"scene":3,"motion":"Pick","arguments":["onion","Right hand","Left storage"]}]})";
+  for (int round = 0; round < 2; ++round) server.enqueue(test::OpenAiTestServer::assistant(wrong));
+  const auto result = ingest_with_llm_planner(folder, server, "--max-rounds 2 --no-repair");
+  INFO(result.output);
+  CHECK(result.exit_code == 4);
+  CHECK(server.pending() == 0);
+  CHECK(contains(result.output, "no valid plan after 2 rounds (repair off)"));
+  CHECK(contains(result.output, "nothing merged"));
+  CHECK_FALSE(std::filesystem::exists(folder / "kb.db"));
+  const auto work = folder / "english.mp4.foonkb";
+  CHECK_FALSE(std::filesystem::exists(work / "plan.json"));
+  CHECK(read_json(work / "llm_transcript.json").size() == 6);
+  const nlohmann::json transcript = read_json(work / "plan_transcript.json");
+  REQUIRE(transcript["rounds"].size() == 2);
+  for (const auto& round : transcript["rounds"]) {
+    CHECK(round["cause"] == "precondition");
+    CHECK_THAT(round["failures"][0].get<std::string>(), Catch::Contains("Right hand cannot reach Left storage"));
+  }
+  // The planner saw the LLM's targets, not the lexicon's.
+  const std::string prompt = transcript["rounds"][0]["messages"][1]["content"][0]["text"].get<std::string>();
+  CHECK(contains(prompt, "beef: place frying pan, status cooked"));
+}
+
+TEST_CASE("ingest --planner llm --llm-mode scene: a conversation per scene, the offline repair after its round limit") {
+  const auto folder = test::scratch_folder("video_ingest_llm_planner_scene");
+  test::OpenAiTestServer server;
+  enqueue_english_targets(server);
+  server.enqueue(test::OpenAiTestServer::assistant("First I would slice the onion."));
+  const auto result = ingest_with_llm_planner(folder, server, "--llm-mode scene --max-rounds 1");
+  INFO(result.output);
+  REQUIRE(result.exit_code == 0);
+  CHECK(server.pending() == 0);
+  CHECK(contains(result.output, "repair: the offline planner added"));
+  const auto work = folder / "english.mp4.foonkb";
+  const nlohmann::json transcript = read_json(work / "plan_transcript.json");
+  CHECK(transcript["planner"]["mode"] == "scene");
+  REQUIRE(transcript["rounds"].size() == 1);
+  CHECK(transcript["rounds"][0]["scene"] == 3);  // scenes 1 and 2 have no targets
+  CHECK(transcript["rounds"][0]["verdict"] == "malformed reply");
+  CHECK(std::filesystem::exists(work / "plan.json"));
+  Store store = Store::open(folder / "kb.db");
+  const auto recipe = store.recipe("english");
+  REQUIRE(recipe);
   CHECK(nlohmann::json::parse(recipe->source.details_json)["estimator"] == "llm vision-test");
 }

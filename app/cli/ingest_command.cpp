@@ -23,7 +23,8 @@ namespace {
 struct IngestOptions {
   pipeline::IngestRequest request;
   std::string llm_url, model;
-  bool no_merge = false;
+  bool no_merge = false, no_repair = false;
+  std::string llm_mode = "recipe";
 };
 
 // Re-executes this process with OMP_THREAD_LIMIT=1 (see the file comment); returns when it
@@ -45,12 +46,14 @@ void run_ingest(const IngestOptions& options, const GlobalOptions& global) {
   pipeline::IngestRequest request = options.request;
   if (request.subtitles.empty()) restart_with_single_omp_thread();
   request.merge = !options.no_merge;
-  // An LLM estimates the targets when one is named here or in the environment.
-  if (!options.llm_url.empty() || !options.model.empty() || std::getenv("FOONKB_LLM_URL")) {
-    llm::ChatSettings settings{options.llm_url, options.model};
-    settings.fill_from_environment();
-    request.target_llm = settings;
-  }
+  // An LLM estimates the targets when one is named here or in the environment; --planner llm
+  // plans with the same one.
+  llm::ChatSettings settings{options.llm_url, options.model};
+  settings.fill_from_environment();
+  if (!options.llm_url.empty() || !options.model.empty() || std::getenv("FOONKB_LLM_URL")) request.target_llm = settings;
+  request.planner_settings.chat = settings;
+  request.planner_settings.repair = !options.no_repair;
+  request.planner_settings.per_scene = options.llm_mode == "scene";
 
   TerminalProgress progress;
   const pipeline::IngestReport report = pipeline::ingest_video(request, global.database_path(), progress);
@@ -86,6 +89,13 @@ void add_ingest_command(CLI::App& app, const GlobalOptions& options) {
   command->add_option("--fps", request.fps, "frames sampled per second (default 2)")->check(CLI::PositiveNumber);
   command->add_option("--llm-url", ingest->llm_url, "OpenAI-compatible base URL: the LLM estimates the targets");
   command->add_option("--model", ingest->model, "the LLM's model name");
+  command->add_option("--planner", request.planner, "offline (default) or llm: the LLM plans the actions, "
+                      "the validator's feedback bounded by --max-rounds")
+      ->check(CLI::IsMember({"offline", "llm"}));
+  command->add_option("--max-rounds", request.planner_settings.max_rounds, "llm planner: replies at most before the offline repair")
+      ->check(CLI::Range(1, 100));
+  command->add_flag("--no-repair", ingest->no_repair, "llm planner: no offline repair after the last round");
+  add_llm_mode_option(*command, ingest->llm_mode);
   command->add_option("--work", request.work, "work folder (default <video>.foonkb/)");
   command->add_option("--recipe", request.recipe, "recipe name of the source (default the video's file name)");
   command->add_option("--lexicon", request.lexicon, "lexicon JSON (default data/lexicon.json)");

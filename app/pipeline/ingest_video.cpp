@@ -125,7 +125,8 @@ IngestReport ingest_video(const IngestRequest& request, const std::filesystem::p
   if (scenes.truncated)
     throw Error(ErrorKind::BadInput, "the video is truncated: " + scenes.warnings.front() + "; nothing merged",
                 {video.string()});
-  if (relevant == 0)
+  // With an LLM it is the LLM that decides which scenes are relevant.
+  if (relevant == 0 && !client)
     throw Error(ErrorKind::BadInput, "no relevant scene: nothing to plan" + first_warning(scenes), {video.string()});
 
   // 2. Target object nodes per scene, from the scenes in their scenes.json form.
@@ -133,7 +134,9 @@ IngestReport ingest_video(const IngestRequest& request, const std::filesystem::p
   perception::EstimatedTargets estimated;
   if (client) {
     nlohmann::json transcript = nlohmann::json::array();
-    perception::LlmTargetEstimator estimator(*client, library, environment, lexicon);
+    perception::LlmEstimateSettings estimate_settings;
+    estimate_settings.irrelevant_scenes_too = true;
+    perception::LlmTargetEstimator estimator(*client, library, environment, lexicon, estimate_settings);
     try {
       estimated = estimator.estimate(scene_input, report.work, report.recipe, transcript);
     } catch (...) {
@@ -165,6 +168,11 @@ IngestReport ingest_video(const IngestRequest& request, const std::filesystem::p
   const task::World world(library, environment);
   progress.update(std::string("planning round 1 (") + planner->name() + " planner)");
   const task::PlannerOutcome outcome = planner->plan(world, targets);
+  // The planner's conversation is kept whatever came of it: it is how one sees why.
+  if (outcome.transcript) write_text_file(report.work / "plan_transcript.json", outcome.transcript->dump(2) + "\n");
+  // The LLM's round limit or its endpoint, as `foonkb plan` reports them.
+  if (!outcome.solved() && outcome.transcript)
+    throw Error(ErrorKind::Failed, "no plan: " + outcome.failure + "; nothing merged", {targets_file.string()});
   if (!outcome.solved())
     throw Error(ErrorKind::BadInput, "no plan reaches the video's targets: " + outcome.failure, {targets_file.string()});
   const std::string estimator = client ? "llm " + client->settings().model : std::string("lexicon");
