@@ -171,6 +171,20 @@ TEST_CASE("ingest with an LLM: the loopback server's targets are planned and mer
   CHECK(targets["scenes"][1]["relevant"] == false);
   CHECK_THAT(transcript[2]["verdict"].get<std::string>(), Catch::Contains("refused"));
   CHECK(transcript[3]["verdict"] == "accepted");
+  // The prompt's words come from data/prompts/targets.json: role-play, thought process, output
+  // format, and the few-shot examples of other kitchens with their replies.
+  const nlohmann::json prompt_file = read_json(test::data_file("prompts/targets.json"));
+  const nlohmann::json first_request = server.requests()[0].json();
+  const std::string system = first_request["messages"][0]["content"].get<std::string>();
+  CHECK(contains(system, prompt_file["system"]["role"].get<std::string>()));
+  CHECK(contains(system, "4. " + prompt_file["system"]["thought_process"][3].get<std::string>()));
+  CHECK(contains(system, prompt_file["system"]["output_format"].get<std::string>()));
+  const std::string user = first_request["messages"][1]["content"][0]["text"].get<std::string>();
+  REQUIRE(prompt_file["few_shot"].size() >= 2);
+  for (const nlohmann::json& example : prompt_file["few_shot"]) {
+    CHECK(contains(user, example["reply"].dump()));
+    CHECK_FALSE(contains(example["kitchen"].get<std::string>(), "onion"));  // other kitchens
+  }
   Store store = Store::open(folder / "kb.db");
   const auto recipe = store.recipe("english");
   REQUIRE(recipe);

@@ -50,18 +50,9 @@ std::string effect_text(const task::Motion& motion, const task::Effect& effect) 
 
 // Every part the prompt uses, checked when the file is read so a broken file fails naming the part.
 json load_prompt_data() {
-  json data = load_prompt_file("plan.json", "LLM planner prompt file",
-                               {{"actions", "attributes", "targets", "examples", "schema", "request", "scene_request"}, {"few_shot"}});
-  const std::string file = task::default_data_file("prompts/plan.json").string();
-  for (size_t i = 0; i < data["few_shot"].size(); ++i) {
-    const json& example = data["few_shot"][i];
-    const std::string base = task::json_path("/few_shot", i);
-    for (const char* key : {"kitchen", "targets"})
-      if (!example.is_object() || !example.contains(key) || !example[key].is_string())
-        task::fail(file, task::json_path(base, key), "must be text");
-    if (!example.contains("reply") || !example["reply"].is_object()) task::fail(file, base + "/reply", "must be an object");
-  }
-  return data;
+  return load_prompt_file("plan.json", "LLM planner prompt file",
+                          {{"actions", "attributes", "targets", "examples", "schema", "request", "scene_request"},
+                           {"kitchen", "targets"}});
 }
 
 // data/prompts/plan.json ($FOONKB_DATA_DIR/prompts/plan.json), read once.

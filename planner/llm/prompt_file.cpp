@@ -41,8 +41,13 @@ json load_prompt_file(std::string_view name, std::string_view what, const Prompt
   for (const char* key : {"background", "role", "task", "output_format"}) require(data["system"], "/system", key, false);
   for (const char* key : {"thought_process", "constraints"}) require(data["system"], "/system", key, true);
   for (const std::string& key : parts.user) require(data["user"], "/user", key, false);
-  for (const std::string& key : parts.lists)
-    if (!data.contains(key) || !data[key].is_array()) task::fail(file, "/" + key, "must be a list");
+  if (!data.contains("few_shot") || !data["few_shot"].is_array()) task::fail(file, "/few_shot", "must be a list");
+  for (size_t i = 0; i < data["few_shot"].size(); ++i) {
+    const json& example = data["few_shot"][i];
+    const std::string base = task::json_path("/few_shot", i);
+    for (const std::string& key : parts.example_texts) require(example, base, key, false);
+    if (!example.contains("reply") || !example["reply"].is_object()) task::fail(file, base + "/reply", "must be an object");
+  }
   return data;
 }
 

@@ -1,7 +1,7 @@
 // Prompt files: the words of an LLM prompt kept as data (data/prompts/<name>, or
 // $FOONKB_DATA_DIR/prompts/<name>) after the paper's parts. "system" holds the background, the
 // role, the task, a thought process (a list), constraints (a list) and the output format; "user"
-// the headings of the user message. Every part a prompt uses is checked when the file is read,
+// the headings of the user message; "few_shot" the worked examples. Every part a prompt uses is checked when the file is read,
 // so a broken file throws Error(BadInput) naming the part.
 #pragma once
 
@@ -14,8 +14,9 @@ namespace foonkb::llm {
 
 // The parts a prompt needs beyond the system message's own.
 struct PromptParts {
-  std::vector<std::string> user;   // texts under "user"
-  std::vector<std::string> lists;  // top-level lists of objects (few-shot examples), may be empty
+  std::vector<std::string> user;  // texts under "user"
+  // The few-shot examples under "few_shot": each an object with these texts and a "reply" object.
+  std::vector<std::string> example_texts;
 };
 
 // The file read and checked; `what` names it in errors ("LLM planner prompt file").

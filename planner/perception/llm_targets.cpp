@@ -30,12 +30,22 @@ const nlohmann::json& prompt_data() {
   static const nlohmann::json data = llm::load_prompt_file(
       "targets.json", "target estimator prompt file",
       {{"actions", "objects", "places", "more_places", "status", "subtitles", "this_scene", "no_subtitle", "scene",
-        "schema", "refused"},
-       {}});
+        "examples", "schema", "refused"},
+       {"kitchen", "scene"}});
   return data;
 }
 
 std::string words(const char* part) { return prompt_data()["user"][part].get<std::string>(); }
+
+// Worked examples in other kitchens, so the model sees the reply format and an irrelevant scene.
+std::string few_shot_examples() {
+  const nlohmann::json& examples = prompt_data()["few_shot"];
+  std::string text = words("examples");
+  for (size_t i = 0; i < examples.size(); ++i)
+    text += "\nExample " + std::to_string(i + 1) + ":\nKitchen: " + examples[i]["kitchen"].get<std::string>() +
+            "\nScene: " + examples[i]["scene"].get<std::string>() + "\nReply: " + examples[i]["reply"].dump() + "\n";
+  return text;
+}
 
 }  // namespace
 
@@ -85,6 +95,7 @@ std::string LlmTargetEstimator::user_prompt(const VideoInput& scenes, size_t sce
   text << llm::filled(llm::filled(words("scene"), "scene", std::to_string(current_scene.index)), "scenes",
                       std::to_string(scenes.scenes.size()))
        << "\n";
+  text << few_shot_examples() << "\n";
   text << words("schema") << "\n" << schema_.document().dump();
   return text.str();
 }
