@@ -23,7 +23,7 @@ std::filesystem::path GlobalOptions::database_path() const {
 
 std::filesystem::path GlobalOptions::existing_database() const {
   const std::filesystem::path path = database_path();
-  if (!std::filesystem::exists(path))
+  if (!Store::exists(path))
     throw Error(ErrorKind::NotFound, "no knowledge base here (run foonkb import first, or name one with --db)",
                 Location{.file = path.string()});
   return path;
@@ -119,7 +119,7 @@ int run_command_line(int argc, char** argv, const CommandRegistration& add_comma
   app.set_version_flag("--version", "foonkb " FOONKB_VERSION);
   app.fallthrough();  // a global option (--db) after the command too
   GlobalOptions options;
-  app.add_option("--db", options.database, "SQLite knowledge base (default $FOONKB_DB or ./foonkb.db)");
+  app.add_option("--db", options.database, "knowledge base: a SQLite file or a postgresql:// URL (default $FOONKB_DB or ./foonkb.db)");
   // A second writer waits for the universe, saying so, instead of failing at once.
   const auto wait_for = [](double seconds) {
     Store::wait_when_busy({std::chrono::milliseconds(static_cast<long long>(seconds * 1000)),

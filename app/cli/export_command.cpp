@@ -54,10 +54,10 @@ Selection select(const GlobalOptions& global, const ExportOptions& options) {
   const std::filesystem::path database = global.database_path();
   if (!options.tree.empty()) {
     Selection selection{options.tree, std::nullopt, read_recipe_file(options.tree).recipe};
-    if (std::filesystem::exists(database)) selection.next_ids = Store::open(database).next_foon_ids();
+    if (Store::exists(database)) selection.next_ids = Store::open(database).next_foon_ids();
     return selection;
   }
-  if (!std::filesystem::exists(database))
+  if (!Store::exists(database))
     throw Error(ErrorKind::NotFound, "no knowledge base here (run foonkb import first)",
                 Location{.file = database.string()});
   Store store = Store::open(database);

@@ -78,7 +78,7 @@ void run(const GlobalOptions& global, const TreeOptions& options) {
   if (!options.kitchen.empty()) items = read_kitchen_file(options.kitchen);
 
   const std::filesystem::path database = global.database_path();
-  if (!std::filesystem::exists(database))
+  if (!Store::exists(database))
     throw Error(ErrorKind::NotFound, "no knowledge base here (run foonkb import first)",
                 Location{.file = database.string()});
   const Universe universe = Store::open(database).universe();

@@ -12,7 +12,7 @@
 namespace foonkb::pipeline {
 
 UniverseView UniverseView::read(const std::filesystem::path& database) {
-  if (!std::filesystem::exists(database))
+  if (!Store::exists(database))
     throw Error(ErrorKind::NotFound, "no knowledge base here (run foonkb import first)", Location{.file = database.string()});
   UniverseView view;
   view.universe_ = std::make_unique<Universe>(Store::open(database).universe());

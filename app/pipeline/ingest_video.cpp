@@ -61,7 +61,7 @@ task::Targets with_universe_preparations(const task::Targets& targets, const std
                                          const task::MotionLibrary& library, const task::GroundingMap& grounding,
                                          const task::Environment& environment, Progress& progress) {
   // Store::open would create a missing file; a universe that does not exist yet has nothing to say.
-  if (!std::filesystem::exists(database)) return targets;
+  if (!Store::exists(database)) return targets;
   const Universe universe = Store::open(database).universe();
   const task::Targets completed =
       perception::with_preparations(targets, perception::UniversePreparations(universe, grounding), environment, library);

@@ -12,7 +12,7 @@ task::StoredPlan find_stored_plan(const std::filesystem::path& database, std::st
                                   std::string_view kitchen_hash) {
   const std::string name(recipe);
   // Store::open would create a missing file: a look-up that fails must leave no database behind.
-  if (!std::filesystem::exists(database))
+  if (!Store::exists(database))
     throw Error(ErrorKind::NotFound, "no recipe '" + name + "': the knowledge base does not exist", {database.string()});
   const std::vector<SourceRecord> sources = Store::open(database).sources(recipe);
   if (sources.empty())

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "src/model/foon.h"
-#include "src/store/sqlite.h"
+#include "src/store/connection.h"
 
 namespace foonkb {
 
@@ -27,11 +27,11 @@ class DenseIndex {
   std::vector<size_t> slots_;
 };
 
-inline int foon_id_of(const sqlite::Statement& row, int column) {
+inline int foon_id_of(const db::Statement& row, int column) {
   return row.is_null(column) ? -1 : static_cast<int>(row.integer(column));
 }
 
-inline State state_from_row(const sqlite::Statement& row) {  // columns: id, label, foon_id, related
+inline State state_from_row(const db::Statement& row) {  // columns: id, label, foon_id, related
   State state;
   state.label = row.text(1);
   state.foon_id = foon_id_of(row, 2);

@@ -39,6 +39,7 @@ Database Database::open(const std::filesystem::path& path) {
   Database database;
   database.handle_.reset(raw);  // owned even when opening failed: sqlite3_close_v2 frees it
   database.path_ = path;
+  database.location_ = path.string();
   if (code != SQLITE_OK) database.fail(code, "open");
   sqlite3_extended_result_codes(raw, 1);
   return database;
@@ -119,10 +120,13 @@ void Statement::run() {
   }
 }
 
-std::optional<int64_t> Statement::find_integer() {
-  Resetter reset{this};
-  if (!step()) return std::nullopt;
-  return integer(0);
+int64_t Statement::insert() {
+  run();
+  return database_->last_insert_id();
+}
+
+std::unique_ptr<db::Statement> Database::prepare(const EmbeddedText& query) {
+  return std::make_unique<Statement>(*this, query.text, std::string(query.name));
 }
 
 std::string Statement::text(int column) const {

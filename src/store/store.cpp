@@ -15,23 +15,39 @@
 #include "src/model/error.h"
 #include "src/model/identity.h"
 #include "src/model/input_text.h"
+#include "src/store/postgresql.h"
+#include "src/store/sqlite.h"
 #include "src/store/store_impl.h"
+#include "embedded/foonkb/sql_pg.h"
 
 namespace foonkb {
 namespace {
 
-// The schema version is written once, in schema.sql's "PRAGMA user_version = N;".
-int64_t expected_schema_version() {
-  const std::string_view schema = sql::schema.text;
-  constexpr std::string_view marker = "PRAGMA user_version = ";
+// The number after the last `marker` in `schema`, 0 when there is none.
+int64_t version_in(std::string_view schema, std::string_view marker) {
   const size_t at = schema.rfind(marker);
   int64_t version = 0;
   if (at != std::string_view::npos) {
     const char* begin = schema.data() + at + marker.size();
     std::from_chars(begin, schema.data() + schema.size(), version);
   }
-  if (version <= 0) throw Error(ErrorKind::Failed, "schema.sql does not set PRAGMA user_version");
   return version;
+}
+
+// The schema version is schema.sql's "PRAGMA user_version = N;"; queries/pg/schema.sql says the
+// same N in its comment on table source.
+int64_t expected_schema_version() {
+  const int64_t version = version_in(sql::schema.text, "PRAGMA user_version = ");
+  if (version <= 0) throw Error(ErrorKind::Failed, "schema.sql does not set PRAGMA user_version");
+  if (version_in(sql_pg::schema.text, "foonkb schema version ") != version)
+    throw Error(ErrorKind::Failed, "queries/pg/schema.sql is not of schema.sql's version " + std::to_string(version));
+  return version;
+}
+
+// BEGIN of a write transaction, with the universe's write lock.
+void begin_locked(Store::Impl& impl) {
+  impl.execute(sql::transaction_begin);
+  impl.database->lock_for_writing();
 }
 
 void refuse_other_version(int64_t version, const std::string& file) {
@@ -46,9 +62,12 @@ void refuse_other_version(int64_t version, const std::string& file) {
 // Another program's SQLite file, or a foonkb database of another version: refused by reading its
 // header and schema table only.
 void refuse_foreign_database(Store::Impl& impl) {
-  const std::string file = impl.database.path().string();
-  const int64_t version = impl.statement(sql::schema_version).find_integer().value_or(0);
-  const int64_t tables = impl.statement(sql::table_count).find_integer().value_or(0);
+  const std::string file = impl.database->location();
+  // One snapshot: another process may be creating the schema meanwhile.
+  const auto [version, tables] = impl.read_snapshot([&] {
+    return std::pair{impl.statement(sql::schema_version).find_integer().value_or(0),
+                     impl.statement(sql::table_count).find_integer().value_or(0)};
+  });
   if (version == 0 && tables > 0)
     throw Error(ErrorKind::BadInput, "not a foonkb database: it has " + std::to_string(tables) + " tables but no schema version",
                 {file});
@@ -57,10 +76,10 @@ void refuse_foreign_database(Store::Impl& impl) {
 
 void check_or_create_schema(Store::Impl& impl) {
   const int64_t expected = expected_schema_version();
-  const std::string file = impl.database.path().string();
+  const std::string file = impl.database->location();
   int64_t version = impl.statement(sql::schema_version).find_integer().value_or(0);
   if (version == 0) {
-    impl.execute(sql::transaction_begin);
+    begin_locked(impl);
     try {
       // Checked again under the write lock: another process may have created it meanwhile.
       version = impl.statement(sql::schema_version).find_integer().value_or(0);
@@ -85,7 +104,7 @@ void check_or_create_schema(Store::Impl& impl) {
 // The explicit indexes by name, with their CREATE statements.
 std::map<std::string, std::string> index_definitions(Store::Impl& impl) {
   std::map<std::string, std::string> definitions;
-  impl.statement(sql::index_definitions).rows([&](sqlite::Statement& row) { definitions.emplace(row.text(0), row.text(1)); });
+  impl.statement(sql::index_definitions).rows([&](db::Statement& row) { definitions.emplace(row.text(0), row.text(1)); });
   return definitions;
 }
 
@@ -101,19 +120,19 @@ void defer_indexes(Store::Impl& impl) {
 void build_deferred_indexes(Store::Impl& impl) {
   std::vector<std::string> definitions;
   definitions.swap(impl.deferred_indexes);
-  for (const std::string& definition : definitions) impl.database.execute(definition, "deferred index build");
+  for (const std::string& definition : definitions) impl.database->execute(definition, "deferred index build");
 }
 
 // At the start of a write transaction: are the caches still valid, are they complete? Returns
 // whether this is a bulk merge (the database has no object node yet).
-bool begin_caches(Store::Impl& impl) {
+bool begin_caches(Store::Impl& impl, bool may_defer_indexes) {
   // Another connection's commit makes cached ids stale (its rows are unknown to the caches).
   const int64_t version = impl.statement(sql::data_version).find_integer().value_or(0);
   if (version != impl.data_version) impl.drop_caches();
   impl.data_version = version;
   if (!impl.objects.empty()) return false;
   impl.caches_complete = impl.statement(sql::object_node_count).find_integer() == 0;
-  if (impl.caches_complete) defer_indexes(impl);  // rebuilding them costs only this transaction's rows
+  if (impl.caches_complete && may_defer_indexes) defer_indexes(impl);  // rebuilding them costs only this transaction's rows
   return impl.caches_complete;
 }
 
@@ -122,16 +141,23 @@ bool begin_caches(Store::Impl& impl) {
 // a bulk merge's time. PRAGMA foreign_keys changes only outside a transaction, so it is switched
 // off before BEGIN when the transaction may be a bulk one (the caches are empty), and when it
 // turns out not to be, the empty transaction is ended and begun again with them on.
+// PostgreSQL keeps its indexes and checks every reference: dropping an index would lock readers
+// out for the whole merge.
 void begin_write(Store::Impl& impl) {
+  if (impl.postgresql()) {
+    begin_locked(impl);
+    begin_caches(impl, false);
+    return;
+  }
   const bool may_be_bulk = impl.objects.empty();
   impl.execute(may_be_bulk ? sql::foreign_keys_off : sql::foreign_keys_on);
-  impl.execute(sql::transaction_begin);
-  impl.foreign_keys_deferred = begin_caches(impl);
+  begin_locked(impl);
+  impl.foreign_keys_deferred = begin_caches(impl, true);
   if (may_be_bulk && !impl.foreign_keys_deferred) {
     impl.execute(sql::transaction_rollback);  // nothing was written yet
     impl.execute(sql::foreign_keys_on);
-    impl.execute(sql::transaction_begin);
-    begin_caches(impl);
+    begin_locked(impl);
+    begin_caches(impl, true);
   }
 }
 
@@ -139,11 +165,11 @@ void begin_write(Store::Impl& impl) {
 void check_foreign_keys(Store::Impl& impl) {
   if (!impl.foreign_keys_deferred) return;
   std::string violation;
-  impl.statement(sql::foreign_key_check).rows([&](sqlite::Statement& row) {
+  impl.statement(sql::foreign_key_check).rows([&](db::Statement& row) {
     if (violation.empty())
       violation = "a row of " + row.text(0) + " (rowid " + row.text(1) + ") refers to a missing row of " + row.text(2);
   });
-  if (!violation.empty()) throw Error(ErrorKind::Failed, "foreign key violation: " + violation, {impl.database.path().string()});
+  if (!violation.empty()) throw Error(ErrorKind::Failed, "foreign key violation: " + violation, {impl.database->location()});
 }
 
 // After the outermost transaction, committed or not: foreign keys back on for whatever comes next.
@@ -174,9 +200,23 @@ BusyWait& process_busy_wait() {
 
 void Store::wait_when_busy(BusyWait wait) { process_busy_wait() = std::move(wait); }
 
+bool Store::is_server_url(std::string_view location) { return pg::is_url(location); }
+
+bool Store::exists(const std::filesystem::path& location) {
+  return is_server_url(location.string()) || std::filesystem::exists(location);
+}
+
 Store Store::open(const std::filesystem::path& path) {
-  auto impl = std::make_unique<Impl>(sqlite::Database::open(path));
-  impl->database.wait_when_busy(process_busy_wait());
+  std::unique_ptr<Impl> impl;
+  if (pg::is_url(path.string())) {
+    auto database = pg::Database::open(path.string());
+    database->wait_when_busy(process_busy_wait());
+    impl = std::make_unique<Impl>(std::move(database));
+  } else {
+    auto database = std::make_unique<sqlite::Database>(sqlite::Database::open(path));
+    database->wait_when_busy(process_busy_wait());
+    impl = std::make_unique<Impl>(std::move(database));
+  }
   // Read-only first: connection_setup switches the file to WAL, which must not happen to a file
   // that is refused.
   refuse_foreign_database(*impl);
@@ -216,6 +256,8 @@ void Store::transaction(const std::function<void()>& work) {
   try {
     build_deferred_indexes(impl);
     check_foreign_keys(impl);
+    // This transaction's own writes change PostgreSQL's data version: the caches hold them.
+    if (impl.postgresql()) impl.data_version = impl.statement(sql::data_version).find_integer().value_or(0);
     impl.execute(sql::transaction_commit);
   } catch (...) {
     impl.drop_caches();
@@ -269,8 +311,7 @@ class Merger {
     const int64_t id = find_or_insert(impl_, impl_.*vocabulary.cache, label, vocabulary.find, [&] {
       auto& insert = impl_.statement(vocabulary.insert).start().bind(1, label);
       if (foon_id >= 0) insert.bind(2, int64_t{foon_id});
-      insert.run();
-      const int64_t inserted = impl_.database.last_insert_id();
+      const int64_t inserted = insert.insert();
       if (foon_id >= 0) with_foon_id.insert(inserted);
       return inserted;
     });
@@ -285,8 +326,7 @@ class Merger {
       const int64_t label = label_id(kStateLabels, state.label, state.foon_id);
       auto& insert = impl_.statement(sql::state_insert).start().bind(1, label);
       if (!state.related.empty()) insert.bind(2, label_id(kObjectLabels, state.related, -1));
-      insert.bind(3, key).run();
-      const int64_t id = impl_.database.last_insert_id();
+      const int64_t id = insert.bind(3, key).insert();
       for (const std::string& ingredient : state.ingredients)  // a set: canonicalize made it unique
         impl_.statement(sql::state_ingredient_insert).start().bind(1, id).bind(2, label_id(kObjectLabels, ingredient, -1)).run();
       return id;
@@ -300,12 +340,7 @@ class Merger {
       std::vector<int64_t> states;
       states.reserve(node.states.size());
       for (const State& state : node.states) states.push_back(state_id(state));
-      impl_.statement(sql::object_node_insert)
-          .start()
-          .bind(1, label)
-          .bind(2, key)
-          .run();
-      const int64_t id = impl_.database.last_insert_id();
+      const int64_t id = impl_.statement(sql::object_node_insert).start().bind(1, label).bind(2, key).insert();
       for (int64_t state : states) impl_.statement(sql::object_node_state_insert).start().bind(1, id).bind(2, state).run();
       ++report_.objects_new;
       return id;
@@ -342,8 +377,7 @@ class Merger {
     key += '#';
     append_key(key, outputs);
     return find_or_insert(impl_, impl_.units, key, sql::unit_find, [&] {
-      impl_.statement(sql::unit_insert).start().bind(1, motion).bind(2, key).run();
-      const int64_t id = impl_.database.last_insert_id();
+      const int64_t id = impl_.statement(sql::unit_insert).start().bind(1, motion).bind(2, key).insert();
       auto add = [&](const Side& objects, std::string_view role) {
         for (size_t i = 0; i < objects.size(); ++i)
           impl_.statement(sql::unit_object_insert)
@@ -392,15 +426,14 @@ MergeReport Store::merge(const Recipe& recipe) {
     report.source_id = *known;
     return report;
   }
-  impl.statement(sql::source_insert)
+  report.source_id = impl.statement(sql::source_insert)
       .start()
       .bind(1, source.kind)
       .bind(2, source.name)
       .bind(3, source.path)
       .bind(4, source.content_hash)
       .bind(5, source.details_json.empty() ? std::string_view("{}") : std::string_view(source.details_json))
-      .run();
-  report.source_id = impl.database.last_insert_id();
+      .insert();
 
   Merger merger(impl, report);
   for (size_t position = 0; position < recipe.units.size(); ++position) {

@@ -1,6 +1,7 @@
-// Store: the persistent FOON universe in one SQLite file (schema.sql, queries/*.sql).
-// Every write runs inside transaction(): a command that fails leaves the file as it was.
-// A database whose PRAGMA user_version differs from schema.sql's is refused (ErrorKind::BadInput).
+// Store: the persistent FOON universe in one SQLite file, or in a PostgreSQL database that many
+// processes share (schema.sql, queries/*.sql, queries/pg/ where PostgreSQL's dialect differs;
+// docs/store.md). Every write runs inside transaction(): a command that fails leaves the database
+// as it was. A database whose schema version differs from schema.sql's is refused (ErrorKind::BadInput).
 #pragma once
 
 #include <cstdint>
@@ -73,9 +74,16 @@ struct SearchHit {
 
 class Store {
  public:
-  // Opens (creating when missing) the database at `path`. A file that is not a foonkb database of
-  // this version is refused (BadInput) before anything in it changes.
+  // Opens (creating when missing) the database at `path`: a SQLite file, or a PostgreSQL URL
+  // (postgresql://...; the database must exist, its tables are created when it has none). A
+  // database that is not a foonkb database of this version is refused (BadInput) before anything
+  // in it changes; a server that cannot be reached is NotFound.
   static Store open(const std::filesystem::path& path);
+  // Whether `location` names a PostgreSQL database (postgresql://..., postgres://...), not a file.
+  static bool is_server_url(std::string_view location);
+  // Whether there is a database to open at `location`: the file exists, or it is a server's URL
+  // (whose database open() reaches or reports NotFound).
+  static bool exists(const std::filesystem::path& location);
   // How every Store opened from now on waits for a universe another process is writing (the CLI
   // sets it from --wait); by default 60 s, silently.
   static void wait_when_busy(BusyWait wait);
@@ -105,6 +113,11 @@ class Store {
   NextFoonIds next_foon_ids();
   // Each unit's first occurrence (by source, then position), by unit id.
   std::unordered_map<int64_t, UnitSpan> first_spans();
+
+  // Copies this universe into `target`, which must be empty (BadInput otherwise), exactly: every
+  // row with its id, time and details, from one snapshot, in one transaction of the target (SQLite
+  // and PostgreSQL either way). Returns the number of rows copied.
+  size_t copy_into(Store& target);
 
   struct Impl;  // opaque; named here so that src/store's own helpers can use it
 

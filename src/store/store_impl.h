@@ -1,31 +1,33 @@
-// Store::Impl: the connection, its cached prepared statements and the key->id caches that make
-// merging fast. Private to src/store (store.cpp writes, store_read.cpp reads).
+// Store::Impl: the connection (SQLite or PostgreSQL), its cached prepared statements and the
+// key->id caches that make merging fast. Private to src/store (store.cpp writes, store_read.cpp reads).
 #pragma once
 
 #include <map>
+#include <memory>
 #include <unordered_set>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "embedded/foonkb/sql.h"
+#include "src/store/connection.h"
 #include "src/store/key_ids.h"
-#include "src/store/sqlite.h"
 #include "src/store/store.h"
 
 namespace foonkb {
 
 struct Store::Impl {
-  explicit Impl(sqlite::Database opened) : database(std::move(opened)) {}
+  explicit Impl(std::unique_ptr<db::Connection> opened) : database(std::move(opened)) {}
 
-  // The prepared statement of one of queries/*.sql (foonkb::sql::<name>), prepared once per Store.
-  sqlite::Statement& statement(const EmbeddedText& query) {
+  // The prepared statement of one of queries/*.sql (foonkb::sql::<name>), in the connection's
+  // dialect, prepared once per Store.
+  db::Statement& statement(const EmbeddedText& query) {
     auto found = statements.find(query.name);
-    if (found == statements.end())
-      found = statements.emplace(query.name, sqlite::Statement(database, query.text, std::string(query.name))).first;
-    return found->second;
+    if (found == statements.end()) found = statements.emplace(query.name, database->prepare(query)).first;
+    return *found->second;
   }
-  void execute(const EmbeddedText& query) { database.execute(query); }
+  void execute(const EmbeddedText& query) { database->execute(query); }
+  bool postgresql() const { return database->dialect() == db::Dialect::postgresql; }
 
   // Runs `read` on one consistent snapshot (a read transaction unless a write one is open).
   template <class Read>
@@ -52,8 +54,8 @@ struct Store::Impl {
 
   using Cache = KeyIds;
 
-  sqlite::Database database;  // declared first: destroyed after the statements
-  std::map<std::string_view, sqlite::Statement> statements;  // by query name
+  std::unique_ptr<db::Connection> database;  // declared first: destroyed after the statements
+  std::map<std::string_view, std::unique_ptr<db::Statement>> statements;  // by query name
   Cache object_labels, state_labels, motion_labels, states, objects, units;
   // Label rows whose dataset id is known to be set: a label first met without one (an ingredient,
   // a related object, a robot-level value) gets it from the first source that gives it.
@@ -64,7 +66,7 @@ struct Store::Impl {
   std::vector<std::string> deferred_indexes;
   // This transaction is a bulk merge with PRAGMA foreign_keys off: check_foreign_keys before commit.
   bool foreign_keys_deferred = false;
-  int64_t data_version = -1;     // PRAGMA data_version when the caches were last known valid
+  int64_t data_version = -1;     // queries/data_version.sql when the caches were last known valid
   int depth = 0;                 // transaction nesting: 0 none, 1 transaction, >1 savepoints
 };
 

@@ -21,7 +21,7 @@ struct Label {
 class LabelTable {
  public:
   LabelTable(Store::Impl& impl, const EmbeddedText& query, bool has_foon_id) {
-    impl.statement(query).rows([&](const sqlite::Statement& row) {
+    impl.statement(query).rows([&](const db::Statement& row) {
       index_.add(row.integer(0), labels_.size());
       labels_.push_back(Label{row.text(1), has_foon_id ? foon_id_of(row, 2) : -1});
     });
@@ -41,7 +41,7 @@ struct StoredState {
 std::vector<StoredState> read_states(Store::Impl& impl, const LabelTable& object_labels, DenseIndex& index) {
   const LabelTable state_labels(impl, sql::universe_state_labels, true);
   std::vector<StoredState> states;
-  impl.statement(sql::universe_states).rows([&](const sqlite::Statement& row) {
+  impl.statement(sql::universe_states).rows([&](const db::Statement& row) {
     index.add(row.integer(0), states.size());
     const Label& label = state_labels[row.integer(1)];
     StoredState stored{State{label.text, {}, row.is_null(2) ? std::string() : object_labels[row.integer(2)].text,
@@ -49,7 +49,7 @@ std::vector<StoredState> read_states(Store::Impl& impl, const LabelTable& object
                        row.text(3)};
     states.push_back(std::move(stored));
   });
-  impl.statement(sql::universe_state_ingredients).rows([&](const sqlite::Statement& row) {
+  impl.statement(sql::universe_state_ingredients).rows([&](const db::Statement& row) {
     states[index[row.integer(0)]].state.ingredients.push_back(object_labels[row.integer(1)].text);
   });
   for (StoredState& stored : states) std::sort(stored.state.ingredients.begin(), stored.state.ingredients.end());
@@ -57,7 +57,7 @@ std::vector<StoredState> read_states(Store::Impl& impl, const LabelTable& object
 }
 
 void read_objects(Store::Impl& impl, const LabelTable& object_labels, Universe& universe, DenseIndex& index) {
-  impl.statement(sql::universe_objects).rows([&](const sqlite::Statement& row) {
+  impl.statement(sql::universe_objects).rows([&](const db::Statement& row) {
     index.add(row.integer(0), universe.objects.size());
     universe.object_ids.push_back(row.integer(0));
     const Label& label = object_labels[row.integer(1)];
@@ -71,7 +71,7 @@ void read_objects(Store::Impl& impl, const LabelTable& object_labels, Universe& 
   std::sort(by_key.begin(), by_key.end(), [&](uint32_t a, uint32_t b) { return states[a].key < states[b].key; });
   for (uint32_t position = 0; position < by_key.size(); ++position) rank[by_key[position]] = position;
   std::vector<std::pair<uint32_t, uint32_t>> object_states;  // object index, state rank
-  impl.statement(sql::universe_object_states).rows([&](const sqlite::Statement& row) {
+  impl.statement(sql::universe_object_states).rows([&](const db::Statement& row) {
     object_states.emplace_back(static_cast<uint32_t>(index[row.integer(0)]),
                                rank[state_index[row.integer(1)]]);
   });
@@ -86,12 +86,12 @@ void read_objects(Store::Impl& impl, const LabelTable& object_labels, Universe& 
 
 void read_units(Store::Impl& impl, const DenseIndex& object_index, Universe& universe, DenseIndex& index) {
   const LabelTable motion_labels(impl, sql::universe_motion_labels, true);
-  impl.statement(sql::universe_units).rows([&](const sqlite::Statement& row) {
+  impl.statement(sql::universe_units).rows([&](const db::Statement& row) {
     index.add(row.integer(0), universe.units.size());
     const Label& motion = motion_labels[row.integer(1)];
     universe.units.push_back(UniverseUnit{row.integer(0), motion.text, {}, {}, motion.foon_id});
   });
-  impl.statement(sql::universe_unit_objects).rows([&](const sqlite::Statement& row) {
+  impl.statement(sql::universe_unit_objects).rows([&](const db::Statement& row) {
     UniverseUnit& unit = universe.units[index[row.integer(0)]];
     (row.integer(1) != 0 ? unit.outputs : unit.inputs).push_back(UnitEdge{object_index[row.integer(2)], row.integer(3) != 0});
   });
@@ -99,14 +99,14 @@ void read_units(Store::Impl& impl, const DenseIndex& object_index, Universe& uni
 
 void read_recipes(Store::Impl& impl, const DenseIndex& object_index, const DenseIndex& unit_index, Universe& universe) {
   DenseIndex index;
-  impl.statement(sql::universe_sources).rows([&](const sqlite::Statement& row) {
+  impl.statement(sql::universe_sources).rows([&](const db::Statement& row) {
     index.add(row.integer(0), universe.recipes.size());
     universe.recipes.push_back(UniverseRecipe{row.integer(0), row.text(1), row.text(2)});
   });
-  impl.statement(sql::universe_occurrences).rows([&](const sqlite::Statement& row) {
+  impl.statement(sql::universe_occurrences).rows([&](const db::Statement& row) {
     universe.recipes[index[row.integer(0)]].units.push_back(unit_index[row.integer(1)]);
   });
-  impl.statement(sql::universe_goals).rows([&](const sqlite::Statement& row) {
+  impl.statement(sql::universe_goals).rows([&](const db::Statement& row) {
     universe.recipes[index[row.integer(0)]].goals.push_back(RecipeGoal{object_index[row.integer(1)], row.text(2)});
   });
 }

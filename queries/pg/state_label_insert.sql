@@ -1,0 +1,1 @@
+INSERT INTO state_label (label, foon_id) VALUES (?1, ?2) RETURNING id;

@@ -1,0 +1,1 @@
+INSERT INTO functional_unit (motion_label_id, key) VALUES (?1, ?2) RETURNING id;

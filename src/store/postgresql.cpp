@@ -1,0 +1,249 @@
+#include "src/store/postgresql.h"
+
+#include <charconv>
+#include <cstdio>
+#include <map>
+
+#include "embedded/foonkb/sql_pg.h"
+#include "src/model/error.h"
+
+namespace foonkb::pg {
+namespace {
+
+// SQLSTATE lock_not_available: lock_timeout ran out while another writer held the universe.
+constexpr std::string_view kLockNotAvailable = "55P03";
+
+const std::map<std::string_view, const EmbeddedText*>& variants() {
+  static const std::map<std::string_view, const EmbeddedText*> by_name = [] {
+    std::map<std::string_view, const EmbeddedText*> map;
+    for (const EmbeddedText* text : sql_pg::every_text) map.emplace(text->name, text);
+    return map;
+  }();
+  return by_name;
+}
+
+void ignore_notice(void*, const char*) {}  // the server's NOTICEs are not the user's business
+
+}  // namespace
+
+bool is_url(std::string_view location) {
+  return location.starts_with("postgresql://") || location.starts_with("postgres://");
+}
+
+std::string without_password(std::string_view url) {
+  std::string text(url);
+  const size_t scheme = text.find("://");
+  const size_t at = text.find('@', scheme == std::string::npos ? 0 : scheme + 3);
+  const size_t slash = text.find('/', scheme == std::string::npos ? 0 : scheme + 3);
+  if (scheme != std::string::npos && at != std::string::npos && (slash == std::string::npos || at < slash)) {
+    const size_t colon = text.find(':', scheme + 3);
+    if (colon != std::string::npos && colon < at) text.erase(colon, at - colon);
+  }
+  if (const size_t password = text.find("password="); password != std::string::npos)
+    text.erase(password, text.find('&', password) == std::string::npos ? std::string::npos : text.find('&', password) - password + 1);
+  return text;
+}
+
+std::string with_numbered_parameters(std::string_view sql, int& count) {
+  std::string out;
+  out.reserve(sql.size() + 8);
+  count = 0;
+  int sequential = 0;
+  for (size_t i = 0; i < sql.size(); ++i) {
+    const char c = sql[i];
+    if (c == '\'') {  // a literal, '' inside it included
+      const size_t end = sql.find('\'', i + 1);
+      const size_t stop = end == std::string_view::npos ? sql.size() : end + 1;
+      out.append(sql.substr(i, stop - i));
+      i = stop - 1;
+    } else if (c == '-' && i + 1 < sql.size() && sql[i + 1] == '-') {
+      const size_t end = sql.find('\n', i);
+      const size_t stop = end == std::string_view::npos ? sql.size() : end;
+      out.append(sql.substr(i, stop - i));
+      i = stop - 1;
+    } else if (c == '?') {
+      size_t digits = i + 1;
+      while (digits < sql.size() && sql[digits] >= '0' && sql[digits] <= '9') ++digits;
+      int number = ++sequential;
+      if (digits > i + 1) std::from_chars(sql.data() + i + 1, sql.data() + digits, number);
+      count = std::max(count, number);
+      out += '$';
+      out += std::to_string(number);
+      i = digits - 1;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+std::unique_ptr<Database> Database::open(const std::string& url) {
+  auto database = std::make_unique<Database>();
+  database->location_ = without_password(url);
+  database->handle_.reset(PQconnectdb(url.c_str()));
+  if (!database->handle_ || PQstatus(database->handle()) != CONNECTION_OK)
+    throw Error(ErrorKind::NotFound,
+                "cannot connect to the PostgreSQL universe: " +
+                    std::string(database->handle_ ? PQerrorMessage(database->handle()) : "out of memory"),
+                {database->location_});
+  PQsetNoticeProcessor(database->handle(), &ignore_notice, nullptr);
+  return database;
+}
+
+void Database::wait_when_busy(BusyWait wait) {
+  wait_ = std::move(wait);
+  execute("SET lock_timeout = " + std::to_string(std::max<long long>(1, wait_.limit.count())), "lock_timeout");
+}
+
+const EmbeddedText& Database::dialect_of(const EmbeddedText& query) const {
+  const auto found = variants().find(query.name);
+  return found == variants().end() ? query : *found->second;
+}
+
+std::unique_ptr<db::Statement> Database::prepare(const EmbeddedText& query) {
+  return std::make_unique<Statement>(*this, dialect_of(query));
+}
+
+void Database::lock_for_writing() {
+  if (query(sql_pg::universe_lock_try) == "t") return;
+  if (wait_.notice)
+    wait_.notice("the universe " + location_ + " is busy (another process is writing it): waiting up to " +
+                 std::to_string(wait_.limit.count() / 1000) + " s for it (--wait SECONDS)");
+  query(sql_pg::universe_lock);
+}
+
+std::string Database::query(const EmbeddedText& statement) {
+  Result result(PQexec(handle(), std::string(statement.text).c_str()));
+  if (!result || PQresultStatus(result.get()) != PGRES_TUPLES_OK) fail(result.get(), statement.name);
+  return PQntuples(result.get()) > 0 ? PQgetvalue(result.get(), 0, 0) : "";
+}
+
+void Database::fail(const PGresult* result, std::string_view what) const {
+  const char* state = result ? PQresultErrorField(result, PG_DIAG_SQLSTATE) : nullptr;
+  if (state && std::string_view(state) == kLockNotAvailable)
+    throw Error(ErrorKind::Failed,
+                "the universe stayed busy (another process is writing it) for the whole wait of " +
+                    std::to_string(wait_.limit.count() / 1000) + " s; nothing was changed (--wait SECONDS waits longer)",
+                {location_});
+  std::string detail = result ? PQresultErrorMessage(result) : "";
+  if (detail.empty()) detail = PQerrorMessage(handle());
+  while (!detail.empty() && (detail.back() == '\n' || detail.back() == ' ')) detail.pop_back();
+  throw Error(ErrorKind::Failed,
+              "PostgreSQL failed in " + std::string(what) + ": " + detail + (state ? " (SQLSTATE " + std::string(state) + ")" : ""),
+              {location_});
+}
+
+void Database::execute(std::string_view sql, std::string_view what) {
+  const std::string text(sql);
+  Result result(PQexec(handle(), text.c_str()));
+  const ExecStatusType status = result ? PQresultStatus(result.get()) : PGRES_FATAL_ERROR;
+  if (status != PGRES_COMMAND_OK && status != PGRES_TUPLES_OK) fail(result.get(), what);
+  // COMMIT of a transaction a failed statement aborted answers ROLLBACK, without an error.
+  if (what == "transaction_commit" && std::string_view(PQcmdStatus(result.get())) == "ROLLBACK")
+    throw Error(ErrorKind::Failed, "PostgreSQL rolled the transaction back instead of committing it", {location_});
+}
+
+Statement::Statement(Database& database, const EmbeddedText& query) : database_(&database), name_(query.name) {
+  int count = 0;
+  const std::string text = with_numbered_parameters(query.text, count);
+  parameters_.resize(static_cast<size_t>(count));
+  // Named after the query: a Store prepares each query once on its own connection.
+  Result result(PQprepare(database.handle(), name_.c_str(), text.c_str(), count, nullptr));
+  if (!result || PQresultStatus(result.get()) != PGRES_COMMAND_OK) database.fail(result.get(), query.name);
+}
+
+Statement& Statement::start() {
+  reset();
+  for (auto& parameter : parameters_) parameter.reset();
+  return *this;
+}
+
+Statement& Statement::bind(int index, std::string_view value) {
+  parameters_.at(static_cast<size_t>(index - 1)).emplace(value);
+  return *this;
+}
+
+Statement& Statement::bind(int index, int64_t value) {
+  parameters_.at(static_cast<size_t>(index - 1)).emplace(std::to_string(value));
+  return *this;
+}
+
+Statement& Statement::bind(int index, const std::optional<double>& value) {
+  if (!value) return bind_null(index);
+  char text[32];
+  const auto written = std::to_chars(text, text + sizeof text, *value);  // shortest exact form
+  parameters_.at(static_cast<size_t>(index - 1)).emplace(text, written.ptr);
+  return *this;
+}
+
+Statement& Statement::bind_null(int index) {
+  parameters_.at(static_cast<size_t>(index - 1)).reset();
+  return *this;
+}
+
+void Statement::send() {
+  std::vector<const char*> values;
+  values.reserve(parameters_.size());
+  for (const auto& parameter : parameters_) values.push_back(parameter ? parameter->c_str() : nullptr);
+  result_.reset(PQexecPrepared(database_->handle(), name_.c_str(), static_cast<int>(values.size()), values.data(),
+                               nullptr, nullptr, 0));
+  const ExecStatusType status = result_ ? PQresultStatus(result_.get()) : PGRES_FATAL_ERROR;
+  if (status != PGRES_COMMAND_OK && status != PGRES_TUPLES_OK) {
+    const Result failed = std::move(result_);
+    row_ = -1;
+    database_->fail(failed.get(), name_);
+  }
+  row_ = -1;
+}
+
+void Statement::run() {
+  send();
+  reset();
+}
+
+int64_t Statement::insert() {
+  send();
+  if (PQntuples(result_.get()) != 1) {
+    reset();
+    throw Error(ErrorKind::Failed, "PostgreSQL returned no id from " + name_, {database_->location()});
+  }
+  row_ = 0;
+  const int64_t id = integer(0);
+  reset();
+  return id;
+}
+
+bool Statement::step() {
+  if (!result_) send();
+  if (row_ + 1 >= PQntuples(result_.get())) return false;
+  ++row_;
+  return true;
+}
+
+void Statement::reset() {
+  result_.reset();
+  row_ = -1;
+}
+
+std::string_view Statement::cell(int column) const {
+  return std::string_view(PQgetvalue(result_.get(), row_, column), static_cast<size_t>(PQgetlength(result_.get(), row_, column)));
+}
+
+int64_t Statement::integer(int column) const {
+  const std::string_view value = cell(column);
+  if (value == "t") return 1;  // a boolean column (role = 'output')
+  int64_t number = 0;
+  std::from_chars(value.data(), value.data() + value.size(), number);
+  return number;
+}
+
+double Statement::real(int column) const {
+  const std::string_view value = cell(column);
+  double number = 0;
+  std::from_chars(value.data(), value.data() + value.size(), number);
+  return number;
+}
+
+std::string Statement::text(int column) const { return std::string(cell(column)); }
+
+}  // namespace foonkb::pg
