@@ -29,6 +29,7 @@ void add_tree_command(CLI::App& app, const GlobalOptions& options);
 void add_export_command(CLI::App& app, const GlobalOptions& options);
 void add_plan_command(CLI::App& app, const GlobalOptions& options);
 void add_validate_command(CLI::App& app, const GlobalOptions& options);
+void add_db_command(CLI::App& app, const GlobalOptions& options);
 void add_ingest_command(CLI::App& app, const GlobalOptions& options);
 void add_motion_command(CLI::App& app, const GlobalOptions& options);
 void add_cook_command(CLI::App& app, const GlobalOptions& options);

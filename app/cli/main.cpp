@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     add_export_command(app, options);
     list_helper(app, "plan");
     add_validate_command(app, options);
+    add_db_command(app, options);
     list_helper(app, "ingest");
     list_helper(app, "motion");
     list_helper(app, "robot");
