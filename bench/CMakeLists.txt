@@ -6,6 +6,7 @@ set(motion_bench_layers foonkb_motion foonkb_task foonkb_store)
 set(plan_bench_layers foonkb_pipeline foonkb_llm foonkb_task)
 set(retrieval_bench_layers foonkb_graph foonkb_importers foonkb_store)
 set(store_ceiling_layers foonkb_store)
+set(store_backends_bench_layers foonkb_graph foonkb_importers foonkb_store foonkb_libpq)  # creates its PostgreSQL databases
 set(video_bench_layers foonkb_video)
 set(ingest_bench_layers foonkb_perception foonkb_video foonkb_task)
 
