@@ -34,6 +34,7 @@ namespace {
 // Runs one statement on the server's maintenance database (CREATE / DROP DATABASE).
 void run_on_server(const std::string& url, const std::string& sql) {
   PGconn* connection = PQconnectdb(url.c_str());
+  PQsetNoticeProcessor(connection, [](void*, const char*) {}, nullptr);  // "does not exist, skipping"
   PGresult* result = PQexec(connection, sql.c_str());
   const bool ok = PQresultStatus(result) == PGRES_COMMAND_OK;
   const std::string message = ok ? "" : PQerrorMessage(connection);
