@@ -282,6 +282,13 @@ const Motion* MotionLibrary::find_motion(std::string_view name) const {
   return index < 0 ? nullptr : &motions_[index];
 }
 
+bool MotionLibrary::sets_value(std::string_view attribute, std::string_view value) const {
+  for (const Motion& motion : motions_)
+    for (const Effect& effect : motion.effects)
+      if (effect.attribute == attribute && effect.value.variable < 0 && effect.value.literal == value) return true;
+  return false;
+}
+
 const AttributeSpec* MotionLibrary::find_attribute(std::string_view name) const {
   for (const AttributeSpec& spec : attributes_)
     if (spec.name == name) return &spec;

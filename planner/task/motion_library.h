@@ -122,6 +122,9 @@ class MotionLibrary {
   void check_value(const std::string& attribute, const std::string& value, const std::string& file,
                    const std::string& path) const;
   int motion_index(std::string_view name) const;  // -1 when absent
+  // Does some motion set the declared attribute to this literal value? ("status" "cut": Cut does;
+  // "status" "raw": none does, raw is only how a thing can start out.)
+  bool sets_value(std::string_view attribute, std::string_view value) const;
 
  private:
   std::string file_;
