@@ -45,6 +45,17 @@ constexpr const char* kCheesePot =
 
 const std::vector<std::string> kFullPot = {"contains{cheese, water}"};
 
+// Eggs and milk whisked into an egg mixture, which is then poured into the frying pan: the mixture is
+// no kitchen object, but it is made of two that are.
+constexpr const char* kEggMixture =
+    "O1\tbowl\t0\nS1\tcontains\t{egg, milk}\nO2\tegg\t0\nS2\tin\t[bowl]\nO3\tmilk\t0\nS2\tin\t[bowl]\n"
+    "O4\twhisk\t1\nS3\tclean\n"
+    "M1\tmix\t0:01\t0:05\n"
+    "O1\tbowl\t0\nS4\tcontains\t{egg mixture}\nO5\tegg mixture\t0\nS2\tin\t[bowl]\nS5\tmixed\nO4\twhisk\t1\nS6\tdirty\n//\n"
+    "O1\tbowl\t1\nS4\tcontains\t{egg mixture}\nO5\tegg mixture\t0\nS2\tin\t[bowl]\nS5\tmixed\nO6\tfrying pan\t0\nS7\tempty\n"
+    "M2\tpour\t0:06\t0:08\n"
+    "O6\tfrying pan\t0\nS4\tcontains\t{egg mixture}\nO5\tegg mixture\t0\nS8\tin\t[frying pan]\nS5\tmixed\n//\n";
+
 // A database in `folder` with the FOON text files imported by the command line, as a user does it.
 std::filesystem::path imported(const std::filesystem::path& folder, const std::vector<std::filesystem::path>& files) {
   const std::filesystem::path database = folder / "kb.db";
@@ -139,27 +150,29 @@ TEST_CASE("cook: the corpus peanut butter and jelly sandwich, its 4 units as rea
   const task::World world(library, kitchen);
   CHECK(task::Validator(world).validate(task::Plan{"sandwich", place.actions}).ok());
 
-  // 2 (line 12), 3 (line 27): spread the peanut butter, then the jelly, with the knife: what the
-  // spread changes (the bread "contains" them) is no place, content or attribute of the robot's
-  // kitchen, and the library may lack Spread altogether: a human step either way, with the reason.
+  // 2 (line 12), 3 (line 27): spread the peanut butter, then the jelly, with the knife: the bread
+  // "contains" them, so each is to lie on the bread, which Spread does with a tool of use "spread";
+  // the kitchen's knife is a cutting knife, so no plan reaches it: a human step naming the target.
   for (size_t i : {1, 2}) {
     const pipeline::CookStep& spread = report.steps[i];
     CHECK(spread.motion == "spread");
     CHECK_FALSE(spread.by_robot);
     CHECK(spread.actions.empty());
-    CHECK((contains(spread.reason, "Spread") || contains(spread.reason, "not part of the robot's state")));
+    CHECK(contains(spread.reason, "the task planner found no robot plan"));
+    CHECK(contains(spread.reason, std::string(i == 1 ? "peanut butter" : "jelly") + " place bread wanted"));
   }
   CHECK(report.steps[1].origin == "0024-peanut_butter_and_jelly line 12");
   CHECK(contains(report.steps[1].text, "jar contains{peanut butter}"));
   CHECK(contains(report.steps[1].text, "knife clean (in motion)"));
   CHECK(report.steps[2].origin == "0024-peanut_butter_and_jelly line 27");
   CHECK(contains(report.steps[2].text, "jelly in[jar]"));
-  // 4 (line 43): the bread becomes the sandwich, which is no object of the kitchen: a human step.
+  // 4 (line 43): the bread becomes the sandwich, a product made of the bread: on the plate with the
+  // peanut butter and the jelly on it, as the human's spreading left it. The robot's, with no action.
   CHECK(report.steps[3].motion == "pick-and-place");
-  CHECK_FALSE(report.steps[3].by_robot);
-  CHECK(contains(report.steps[3].reason, "sandwich"));
-  CHECK(report.robot_units == 1);
-  CHECK(report.human_units == 3);
+  CHECK(report.steps[3].by_robot);
+  CHECK(report.steps[3].actions.empty());
+  CHECK(report.robot_units == 2);
+  CHECK(report.human_units == 2);
   CHECK(report.actions == 4);
 
   // The script, both forms, and the merge: one source of kind plan, once.
@@ -176,7 +189,7 @@ TEST_CASE("cook: the corpus peanut butter and jelly sandwich, its 4 units as rea
   CHECK(contains(text, "human: "));
   REQUIRE(report.merged);
   CHECK_FALSE(report.merged->source_was_known);
-  CHECK(report.merged->units_seen == 4 + 3);  // 4 robot actions, 3 human units
+  CHECK(report.merged->units_seen == 4 + 2);  // 4 robot actions, 2 human units
   const auto plans = Store::open(database).recipes();
   CHECK(std::count_if(plans.begin(), plans.end(), [](const RecipeSummary& stored) { return stored.kind == "plan"; }) == 1);
   const pipeline::CookReport again = cook(database, "sandwich", {}, folder / "kitchen.json", folder / "script.json");
@@ -220,6 +233,41 @@ TEST_CASE("cook: a motion the map sends to the human is a human step whose effec
       task::Plan{"water", {task::PlanStep{"Pick", {{"object", "water"}, {"hand", "Left hand"}, {"location", "measuring cup"}}}}});
   REQUIRE_FALSE(grasp.ok());
   CHECK(contains(grasp.failure->message + task::feedback_text(*grasp.failure), "liquid"));
+}
+
+TEST_CASE("cook: a product of an earlier unit stands for the ingredients it was made of") {
+  const auto folder = test::scratch_folder("pipeline_cook/egg_mixture");
+  const auto database = imported(folder, {test::write_scratch_file("pipeline_cook/egg_mixture/egg_mixture.txt", kEggMixture)});
+  const auto kitchen_file = kitchen_for(database, "frying pan", {"contains{egg mixture}"}, folder / "kitchen.json");
+  const pipeline::CookReport report = cook(database, "frying pan", {"contains{egg mixture}"}, kitchen_file, folder / "script.json");
+  REQUIRE(report.steps.size() == 2);
+  // 1: whisking makes the egg mixture, made of the egg and the milk: both are mixed, by the whisk in
+  // the bowl (a mixing vessel) where they lie.
+  REQUIRE(report.steps[0].by_robot);
+  const std::vector<std::string> mix = motions_of(report.steps[0]);
+  CHECK(std::count(mix.begin(), mix.end(), "Mix") == 1);
+  CHECK(*report.steps[0].actions.back().argument("object") == "bowl");
+  // 2: the mixture goes into the frying pan, so the egg and the milk do: the bowl is poured.
+  REQUIRE(report.steps[1].by_robot);
+  REQUIRE_FALSE(report.steps[1].actions.empty());
+  const task::PlanStep& pour = report.steps[1].actions.back();
+  CHECK(pour.motion == "Pour");
+  CHECK(*pour.argument("object") == "bowl");
+  CHECK(*pour.argument("to") == "frying pan");
+  CHECK(report.human_units == 0);
+  for (const std::string& note : report.notes) CHECK_FALSE(contains(note, "egg mixture is no object of the kitchen"));
+  // The robot's whole part holds from the kitchen's start, and leaves both ingredients in the pan, mixed.
+  const auto library = task::MotionLibrary::load(task::default_motion_library_path());
+  const task::Environment kitchen = task::Environment::load(kitchen_file, library);
+  const task::World world(library, kitchen);
+  task::Plan plan{"egg mixture", report.steps[0].actions};
+  plan.steps.insert(plan.steps.end(), report.steps[1].actions.begin(), report.steps[1].actions.end());
+  const task::ValidationResult check = task::Validator(world).validate(plan);
+  REQUIRE(check.ok());
+  for (const char* name : {"egg", "milk"}) {
+    INFO(name);
+    CHECK(world.name(world.place(check.final_state, *world.find(name))) == "frying pan");
+  }
 }
 
 TEST_CASE("cook: an unknown goal, a kitchen missing a tree input and a motion the map cannot ground fail with their exit codes and change nothing") {

@@ -67,7 +67,14 @@ class Cook {
   void ground_unit(CookStep& step);
   // The unit's change as targets on the kitchen's objects; `notes` gets what the kitchen cannot show.
   std::vector<task::TargetState> change_of(size_t unit, std::vector<std::string>& notes);
-  void apply_as_done(const std::vector<task::TargetState>& change);
+  // The kitchen objects a label stands for: the object itself, or the ingredients a product of an
+  // earlier unit was made of; empty for neither.
+  std::vector<const task::EnvironmentObject*> stands_for(const std::string& canonical) const;
+  // Records the unit's new products (outputs no kitchen object names) as made of its consumed inputs.
+  void note_products(size_t unit);
+  // The change applied to `kitchen` as if done (a human step's; a robot unit's, to project the
+  // kitchen through a batch before it is planned).
+  static void apply_to(task::Environment& kitchen, const std::vector<task::TargetState>& change);
   void plan_batch(const std::vector<size_t>& steps, const std::vector<std::vector<task::TargetState>>& changes);
   bool try_plan(const std::vector<size_t>& steps, const std::vector<std::vector<task::TargetState>>& changes,
                 std::string& failure);
@@ -87,9 +94,12 @@ class Cook {
   std::map<std::string, std::string> recipe_files_;  // source name -> path
   task::Environment initial_kitchen_;                // as the file has it
   task::Environment kitchen_;                        // as it stands now
+  task::Environment projected_;                      // kitchen_ with the changes of the batch so far applied
   std::string kitchen_file_;
   std::vector<std::unique_ptr<Segment>> segments_;   // stable: each World points at its kitchen
   std::vector<int> segment_of_;                      // per report step: its segment, -1 for a human step
+  // A product ("egg mixture", "sandwich") -> the canonical labels of the kitchen's ingredients in it.
+  std::map<std::string, std::vector<std::string>> made_of_;
   CookReport report_;
 };
 
@@ -154,16 +164,78 @@ void Cook::ground_unit(CookStep& step) {
   step.reason = motion->human_reason;
 }
 
+std::vector<const task::EnvironmentObject*> Cook::stands_for(const std::string& canonical) const {
+  if (const task::EnvironmentObject* object = kitchen_.find_object(canonical)) return {object};
+  std::vector<const task::EnvironmentObject*> objects;
+  if (auto product = made_of_.find(canonical); product != made_of_.end())
+    for (const std::string& name : product->second)
+      if (const task::EnvironmentObject* object = kitchen_.find_object(name)) objects.push_back(object);
+  return objects;
+}
+
+void Cook::note_products(size_t unit_index) {
+  const Universe& universe = view_->universe();
+  const UniverseUnit& unit = universe.units[unit_index];
+  std::set<std::string> outputs;
+  for (const UnitEdge& output : unit.outputs) outputs.insert(grounding_->canonical_object(universe.objects[output.object].label));
+  // What goes into the product: the ingredients behind the inputs the unit consumes (those that are
+  // no output); the containers and tools it works with are not part of it.
+  std::set<std::string> constituents;
+  for (const UnitEdge& input : unit.inputs) {
+    const std::string name = grounding_->canonical_object(universe.objects[input.object].label);
+    if (outputs.count(name)) continue;
+    for (const task::EnvironmentObject* object : stands_for(name))
+      if (object->kind == task::EntityKind::Ingredient) constituents.insert(grounding_->canonical_object(object->name));
+  }
+  if (constituents.empty()) return;
+  for (const std::string& name : outputs) {
+    if (kitchen_.find_object(name)) continue;
+    std::vector<std::string>& product = made_of_[name];
+    product.insert(product.end(), constituents.begin(), constituents.end());
+    std::sort(product.begin(), product.end());
+    product.erase(std::unique(product.begin(), product.end()), product.end());
+  }
+}
+
+// The index of `object`'s target in `change`, added when absent: two output nodes may stand for one object.
+size_t index_of_target(std::vector<task::TargetState>& change, const std::string& object) {
+  for (size_t i = 0; i < change.size(); ++i)
+    if (change[i].object == object) return i;
+  change.push_back(task::TargetState{object, {}, std::nullopt});
+  return change.size() - 1;
+}
+
+void set_attribute(task::TargetState& target, const std::string& attribute, const std::string& value) {
+  for (const auto& [name, _] : target.attributes)
+    if (name == attribute) return;  // the first node that says it decides
+  target.attributes.emplace_back(attribute, value);
+}
+
 std::vector<task::TargetState> Cook::change_of(size_t unit_index, std::vector<std::string>& notes) {
   const Universe& universe = view_->universe();
   const UniverseUnit& unit = universe.units[unit_index];
+  // Contents in the kitchen's names, products expanded to what they are made of; nullopt when an item
+  // stands for nothing of the kitchen.
+  const auto kitchen_contents = [&](const std::vector<std::string>& items,
+                                    const std::string& holder) -> std::optional<std::vector<std::string>> {
+    std::vector<std::string> contents;
+    for (const std::string& item : items) {
+      const std::vector<const task::EnvironmentObject*> objects = stands_for(item);
+      if (objects.empty()) return std::nullopt;
+      for (const task::EnvironmentObject* object : objects)
+        if (object->name != holder) contents.push_back(object->name);
+    }
+    std::sort(contents.begin(), contents.end());
+    contents.erase(std::unique(contents.begin(), contents.end()), contents.end());
+    return contents;
+  };
   std::vector<task::TargetState> change;
   for (const UnitEdge& output : unit.outputs) {
     const ObjectNode& node = universe.objects[output.object];
     const std::string name = grounding_->canonical_object(node.label);
-    const task::EnvironmentObject* object = kitchen_.find_object(name);
-    if (!object) {
-      notes.push_back(node.label + " is no object of the kitchen: its states are not the robot's");
+    const std::vector<const task::EnvironmentObject*> objects = stands_for(name);
+    if (objects.empty()) {
+      notes.push_back(node.label + " is no object of the kitchen and made of none: its states are not the robot's");
       continue;
     }
     const GroundedNode after = ground(node, unit_index);
@@ -173,42 +245,67 @@ std::vector<task::TargetState> Cook::change_of(size_t unit_index, std::vector<st
         before = ground(universe.objects[input.object], unit_index);
         break;
       }
-    task::TargetState target{object->name, {}, std::nullopt};
-    if (after.place && after.place != before.place && *after.place != name) {
-      const task::EnvironmentObject* holder = kitchen_.find_object(*after.place);
-      if (holder && holder->holds_things()) target.attributes.emplace_back("place", holder->name);
-      else if (const task::Region* region = kitchen_.find_region(*after.place)) target.attributes.emplace_back("place", region->name);
-      else notes.push_back(object->name + " in or on " + *after.place + ": that is no container of the kitchen");
+    // A product's place and attributes are those of every ingredient in it.
+    for (const task::EnvironmentObject* object : objects) {
+      // An index, not a reference: a contents item's target may be added to `change` below.
+      const size_t target = index_of_target(change, object->name);
+      if (after.place && after.place != before.place && *after.place != name &&
+          grounding_->canonical_object(object->name) != *after.place) {
+        const task::EnvironmentObject* holder = kitchen_.find_object(*after.place);
+        if (holder && holder->holds_things()) set_attribute(change[target], "place", holder->name);
+        else if (const task::Region* region = kitchen_.find_region(*after.place)) set_attribute(change[target], "place", region->name);
+        else notes.push_back(object->name + " in or on " + *after.place + ": that is no container of the kitchen");
+      }
+      if (after.contents) {
+        const std::optional<std::vector<std::string>> now = kitchen_contents(*after.contents, object->name);
+        const std::optional<std::vector<std::string>> was =
+            before.contents ? kitchen_contents(*before.contents, object->name) : std::optional<std::vector<std::string>>{};
+        const std::string contains = object->name + " " + state_text(State{"contains", *after.contents, "", -1});
+        if (!now) {
+          notes.push_back(contains + ": not all of it is in the kitchen");
+        } else if (now != was && objects.size() == 1 && (object->holds_things() || object->kind == task::EntityKind::Ingredient)) {
+          // A FOON "contains" lists what the unit is about, not always all there is (the board still
+          // holds the carrot when the celery goes on it). When the holder has nothing else by then,
+          // the list is all it holds, and exact contents keep the recipe's order of adding things;
+          // else each new item's place is the holder. What a food "contains" lies on it (spread, topped).
+          bool whole = object->holds_things();
+          for (const task::EnvironmentObject& thing : projected_.objects)
+            if (normalize_label(thing.place) == normalize_label(object->name) &&
+                std::find(now->begin(), now->end(), thing.name) == now->end())
+              whole = false;
+          if (whole && !change[target].contents) change[target].contents = *now;
+          for (const std::string& item : whole ? std::vector<std::string>{} : *now) {
+            if (was && std::find(was->begin(), was->end(), item) != was->end()) continue;
+            if (!object->holds_things() && kitchen_.find_object(item)->holds_things())
+              notes.push_back(contains + ": " + item + " cannot lie on a food");
+            else set_attribute(change[index_of_target(change, item)], "place", object->name);
+          }
+        } else if (now != was) {
+          notes.push_back(contains + ": " + (objects.size() == 1 ? object->name + " holds nothing in the kitchen"
+                                                                 : name + " is made of several of the kitchen's ingredients"));
+        }
+      }
+      for (const auto& [attribute, value] : after.declared) {
+        auto was = before.declared.find(attribute);
+        if (was != before.declared.end() && was->second == value) continue;
+        const task::AttributeSpec* spec = library_->find_attribute(attribute);
+        if (!spec || std::find(spec->values.begin(), spec->values.end(), value) == spec->values.end())
+          notes.push_back(object->name + " " + attribute + " " + value + ": not an attribute value of the library");
+        else if (!library_->sets_value(spec->name, value))
+          notes.push_back(object->name + " " + attribute + " " + value + ": no motion makes it, it describes how it started");
+        else set_attribute(change[target], spec->name, value);
+      }
     }
-    if (after.contents && after.contents != before.contents) {
-      std::vector<std::string> contents;
-      bool all_known = object->holds_things();
-      for (const std::string& item : *after.contents)
-        if (const task::EnvironmentObject* thing = kitchen_.find_object(item); thing && item != name)
-          contents.push_back(thing->name);
-        else all_known = false;
-      if (all_known) target.contents = std::move(contents);
-      else notes.push_back(object->name + " " + state_text(State{"contains", *after.contents, "", -1}) + ": " +
-                           (object->holds_things() ? "not all of it is in the kitchen" : object->name + " holds nothing in the kitchen"));
-    }
-    for (const auto& [attribute, value] : after.declared) {
-      auto was = before.declared.find(attribute);
-      if (was != before.declared.end() && was->second == value) continue;
-      const task::AttributeSpec* spec = library_->find_attribute(attribute);
-      if (spec && std::find(spec->values.begin(), spec->values.end(), value) != spec->values.end())
-        target.attributes.emplace_back(spec->name, value);
-      else notes.push_back(object->name + " " + attribute + " " + value + ": not an attribute value of the library");
-    }
-    if (!target.attributes.empty() || target.contents) change.push_back(std::move(target));
   }
+  std::erase_if(change, [](const task::TargetState& target) { return target.attributes.empty() && !target.contents; });
   return change;
 }
 
-void Cook::apply_as_done(const std::vector<task::TargetState>& change) {
+void Cook::apply_to(task::Environment& kitchen, const std::vector<task::TargetState>& change) {
   const auto find = [&](const std::string& name) {
-    auto at = std::find_if(kitchen_.objects.begin(), kitchen_.objects.end(),
+    auto at = std::find_if(kitchen.objects.begin(), kitchen.objects.end(),
                            [&](const task::EnvironmentObject& object) { return normalize_label(object.name) == normalize_label(name); });
-    return at == kitchen_.objects.end() ? nullptr : &*at;
+    return at == kitchen.objects.end() ? nullptr : &*at;
   };
   // A move that would put a thing inside itself is left out, as a human would not do it either.
   const auto inside = [&](const std::string& holder, const std::string& thing) {
@@ -306,7 +403,7 @@ void Cook::plan_batch(const std::vector<size_t>& steps, const std::vector<std::v
   for (size_t i = 0; i < steps.size(); ++i) {
     if (steps.size() > 1 && try_plan({steps[i]}, {changes[i]}, failure)) continue;
     make_human(report_.steps[steps[i]], "the task planner found no robot plan: " + failure);
-    apply_as_done(changes[i]);
+    apply_to(kitchen_, changes[i]);
   }
 }
 
@@ -467,15 +564,18 @@ CookReport Cook::run() {
   // 3-4. Robot batches between human steps; a human step's change applied as if done.
   std::vector<size_t> batch;
   std::vector<std::vector<task::TargetState>> changes;
+  projected_ = kitchen_;
   for (size_t i = 0; i < report_.steps.size(); ++i) {
     CookStep& step = report_.steps[i];
     std::vector<std::string> notes;
+    note_products(step.unit);
     std::vector<task::TargetState> change = change_of(step.unit, notes);
     for (const std::string& note : notes) report_.notes.push_back("unit " + std::to_string(i + 1) + ": " + note);
     if (step.by_robot && change.empty())
       make_human(step, "its change is not part of the robot's state (" +
                            (notes.empty() ? std::string("nothing the kitchen shows changes") : notes.front()) + ")");
     if (step.by_robot) {
+      apply_to(projected_, change);
       batch.push_back(i);
       changes.push_back(std::move(change));
       continue;
@@ -483,7 +583,8 @@ CookReport Cook::run() {
     plan_batch(batch, changes);
     batch.clear();
     changes.clear();
-    apply_as_done(change);
+    apply_to(kitchen_, change);
+    projected_ = kitchen_;
   }
   plan_batch(batch, changes);
   for (const auto& segment : segments_) report_.segments.push_back(RobotSegment{segment->kitchen, segment->plan});

@@ -6,7 +6,11 @@
 //    of its nodes to a robot attribute or ignored; a label the map cannot ground is an error naming
 //    the recipe file and line the unit came from;
 // 3. a robot unit's change (what its outputs have that its inputs lacked: place, contents, declared
-//    attributes, of the kitchen's objects) becomes the targets of one scene; consecutive robot units
+//    attributes, of the kitchen's objects) becomes the targets of one scene. A product of an earlier
+//    unit ("egg mixture": an output no kitchen object names) stands for the kitchen ingredients its
+//    unit consumed, and its place and attributes are theirs; "X contains {Y}" puts each new Y in or
+//    on X (FOON lists what the unit is about, not all X holds; only "empty" is exact); a value no
+//    motion of the library sets ("raw") describes a start and is no target. Consecutive robot units
 //    are planned together by the task planner (the Picks and Places the tree leaves out come from the
 //    search), one unit at a time when that fails, and every plan is validated. A robot unit with no
 //    change the robot's state can show, or that no plan reaches, becomes a human step saying why;
