@@ -17,7 +17,13 @@ namespace {
 using task::EntityKind;
 using task::Vector3;
 
-constexpr double kGap = 0.01;   // between footprints, and the scan step
+// Between footprints: half the gripper's width (data/robot/dual_ur3e.json, 8 cm), so that the fingers
+// closing on one thing from above clear its neighbours.
+constexpr double kGap = 0.04;
+constexpr double kStep = 0.01;  // the scan step
+// No footprint comes nearer an arm's base than this: the base link's radius (6.5 cm) and a margin for
+// the shoulder turning over it.
+constexpr double kBaseClearance = 0.12;
 constexpr double kEpsilon = 1e-9;
 // A UR3e grasps from above between these distances of its base, in the table's plane: nearer, the
 // wrist folds into the shoulder; farther, the arm (0.5 m) is stretched out.
@@ -80,20 +86,31 @@ bool within_reach(const Vector3& position, const std::vector<const ArmBase*>& ar
   return arms.empty();
 }
 
+// Does the footprint keep clear of every arm's base?
+bool clear_of_bases(const Rectangle& footprint, const std::vector<ArmBase>& bases) {
+  for (const ArmBase& arm : bases) {
+    const double dx = std::max({footprint.x0 - arm.x, 0.0, arm.x - footprint.x1});
+    const double dy = std::max({footprint.y0 - arm.y, 0.0, arm.y - footprint.y1});
+    if (std::hypot(dx, dy) < kBaseClearance) return false;
+  }
+  return true;
+}
+
 // The first free spot for `object` in `region` within reach (scanned from the robot-side, left
 // corner), or none.
 std::optional<Vector3> free_spot(const task::Region& region, const task::Geometry& geometry,
-                                 const std::vector<Rectangle>& taken, const std::vector<const ArmBase*>& arms) {
+                                 const std::vector<Rectangle>& taken, const std::vector<const ArmBase*>& arms,
+                                 const std::vector<ArmBase>& bases) {
   if (!region.center || !region.size) return std::nullopt;
   const Vector3& center = *region.center;
   const Vector3& size = *region.size;
   const auto [width, depth] = task::footprint(geometry);
   const double top = center[2] + size[2] / 2;
-  for (double y = center[1] - size[1] / 2 + depth / 2; y + depth / 2 <= center[1] + size[1] / 2 + kEpsilon; y += kGap)
-    for (double x = center[0] - size[0] / 2 + width / 2; x + width / 2 <= center[0] + size[0] / 2 + kEpsilon; x += kGap) {
+  for (double y = center[1] - size[1] / 2 + depth / 2; y + depth / 2 <= center[1] + size[1] / 2 + kEpsilon; y += kStep)
+    for (double x = center[0] - size[0] / 2 + width / 2; x + width / 2 <= center[0] + size[0] / 2 + kEpsilon; x += kStep) {
       const Vector3 position{std::round(x * 1000) / 1000, std::round(y * 1000) / 1000, top};
       const Rectangle spot = rectangle_at(position, geometry);
-      if (within_reach(position, arms) && std::none_of(taken.begin(), taken.end(), [&](const Rectangle& other) { return spot.overlaps(other); }))
+      if (within_reach(position, arms) && clear_of_bases(spot, bases) && std::none_of(taken.begin(), taken.end(), [&](const Rectangle& other) { return spot.overlaps(other); }))
         return position;
     }
   return std::nullopt;
@@ -299,13 +316,13 @@ GeneratedKitchen kitchen_for_tree(const Universe& universe, const TaskTree& tree
       if (std::find(candidates.begin(), candidates.end(), &region) == candidates.end() && !arms_for(region).empty())
         candidates.push_back(&region);
     for (const task::Region* region : candidates)
-      if ((object.position = free_spot(*region, object.geometry, taken, arms_for(*region)))) {
+      if ((object.position = free_spot(*region, object.geometry, taken, arms_for(*region), bases))) {
         object.place = region->name;
         break;
       }
     if (!object.position) {
       if (!counter) counter = counter_behind(base.regions);
-      object.position = free_spot(*counter, object.geometry, taken, {});
+      object.position = free_spot(*counter, object.geometry, taken, {}, bases);
       object.place = counter->name;
     }
     if (object.place != own->name)

@@ -12,10 +12,11 @@
 //   ("water container"), since a hand cannot grasp it;
 // - status values come from the grounded states; a leaf already cut is laid out as one graspable
 //   portion (status none), since the library picks only whole things;
-// - positions: the first free spot of the region, scanned in centimetre steps, with a centimetre
-//   between footprints, inside the region's box and 0.25-0.45 m from the base of an arm whose hand
-//   works in the region (the arms' bases from the robot file); an object that finds none keeps no
-//   position (a default slot, for the task planner) and a note says so.
+// - positions: the first free spot of the region, scanned in centimetre steps, with 4 cm (half the
+//   gripper's width) between footprints, inside the region's box, 0.25-0.45 m from the base of an
+//   arm whose hand works in the region and no footprint within 12 cm of any arm's base (the bases
+//   from the robot file); an object that finds none in its region tries the shared region and the
+//   others, then stands on a counter behind them that no hand reaches, and a note says so.
 // The result is checked by loading it as an Environment.
 #pragma once
 

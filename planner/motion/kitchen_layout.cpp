@@ -1,5 +1,6 @@
 #include "planner/motion/kitchen_layout.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "planner/motion/arm.h"
@@ -15,6 +16,11 @@ constexpr double kContainerFloor = 0.005;
 constexpr double kPi = 3.14159265358979323846;
 // Footprints of fixed bodies are kept this far apart.
 constexpr double kSlotMargin = 0.01;
+// A default slot keeps its footprint this far from every arm's base (the base link's radius, 6.5 cm,
+// and room for the shoulder turning over it), and lies, where it can, at a distance from the base of
+// an arm working the region that the arm reaches down to comfortably (place_spots.h has the same band).
+constexpr double kBaseClearance = 0.12;
+constexpr double kComfortNearest = 0.2, kComfortFarthest = 0.45;
 
 Eigen::Vector3d vector(const task::Vector3& value) { return {value[0], value[1], value[2]}; }
 
@@ -127,19 +133,42 @@ KitchenLayout KitchenLayout::from_environment(const task::Environment& environme
       continue;
     }
     const Eigen::Vector2d half = half_footprint(object);
-    bool placed = false;
-    for (const Eigen::Vector2d& centre : region_grid(*region, half, settings.slot_spacing)) {
-      bool free = true;
-      for (std::size_t j = 0; j < kitchen.objects.size() && free; ++j) {
-        const KitchenObject& other = kitchen.objects[j];
-        bool has_pose = environment.objects[j].position.has_value() || j < i;
-        if (j == i || !other.has_geometry || !has_pose || !kitchen.is_fixed_body(other)) continue;
-        free = !overlaps(centre, half, other.pose.translation().head<2>(), half_footprint(other));
+    // The arms whose hands work in the region.
+    std::vector<Eigen::Vector2d> working;
+    for (const ArmModel& arm : robot.arms) {
+      const task::Hand* hand = environment.find_hand(arm.hand);
+      if (hand && (!hand->reaches || std::find(hand->reaches->begin(), hand->reaches->end(), region->name) != hand->reaches->end()))
+        working.push_back(arm.base.translation().head<2>());
+    }
+    const auto suitable = [&](const Eigen::Vector2d& centre) {
+      for (const ArmModel& arm : robot.arms) {
+        const Eigen::Vector2d base = arm.base.translation().head<2>();
+        const Eigen::Vector2d outside = ((centre - base).cwiseAbs() - half).cwiseMax(0.0);
+        if (outside.norm() < kBaseClearance) return false;
       }
-      if (free) {
-        object.pose.translation() << centre.x(), centre.y(), region->center.z() + region->size.z() / 2 + object.shape.height() / 2;
-        placed = true;
-        break;
+      return working.empty() || std::any_of(working.begin(), working.end(), [&](const Eigen::Vector2d& base) {
+               const double distance = (centre - base).norm();
+               return distance >= kComfortNearest && distance <= kComfortFarthest;
+             });
+    };
+    bool placed = false;
+    const std::vector<Eigen::Vector2d> grid = region_grid(*region, half, settings.slot_spacing);
+    // First a suitable free spot, else any free one.
+    for (int pass = 0; pass < 2 && !placed; ++pass) {
+      for (const Eigen::Vector2d& centre : grid) {
+        if (pass == 0 && !suitable(centre)) continue;
+        bool free = true;
+        for (std::size_t j = 0; j < kitchen.objects.size() && free; ++j) {
+          const KitchenObject& other = kitchen.objects[j];
+          bool has_pose = environment.objects[j].position.has_value() || j < i;
+          if (j == i || !other.has_geometry || !has_pose || !kitchen.is_fixed_body(other)) continue;
+          free = !overlaps(centre, half, other.pose.translation().head<2>(), half_footprint(other));
+        }
+        if (free) {
+          object.pose.translation() << centre.x(), centre.y(), region->center.z() + region->size.z() / 2 + object.shape.height() / 2;
+          placed = true;
+          break;
+        }
       }
     }
     if (!placed)

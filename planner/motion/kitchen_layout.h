@@ -1,7 +1,8 @@
 // KitchenLayout: the solid kitchen for motion planning, from an environment's optional geometry (world frame,
 // metres, table top z = 0; an object's position is the centre of its bottom face). Each object has
 // a shape and a pose; an object without a position gets a default slot in its region (the first
-// point of the region grid, see region_grid.h, where no other object takes its footprint); an
+// point of the region grid, see region_grid.h, where no other object takes its footprint, clear of
+// the arms' bases and within easy reach of an arm working the region; else the first free one); an
 // object inside a container rests on the container's floor and is no collision body of its own; an
 // object in a hand is attached to that hand's gripper. Fixed bodies: the table and every object that
 // stands on a region or a machine.
