@@ -5,6 +5,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <utility>
 
 #include "app/pipeline/work_files.h"
 #include "exporters/output_file.h"
@@ -211,6 +212,23 @@ void set_attribute(task::TargetState& target, const std::string& attribute, cons
   target.attributes.emplace_back(attribute, value);
 }
 
+// The change with every non-empty contents target replaced by its items' places in the holder;
+// nullopt when it has none.
+std::optional<std::vector<task::TargetState>> contents_as_places(const std::vector<task::TargetState>& change) {
+  std::vector<task::TargetState> places = change;
+  bool relaxed = false;
+  for (size_t i = 0; i < places.size(); ++i) {
+    if (!places[i].contents || places[i].contents->empty()) continue;
+    relaxed = true;
+    const std::vector<std::string> items = *std::exchange(places[i].contents, std::nullopt);
+    const std::string holder = places[i].object;
+    for (const std::string& item : items) set_attribute(places[index_of_target(places, item)], "place", holder);
+  }
+  std::erase_if(places, [](const task::TargetState& target) { return target.attributes.empty() && !target.contents; });
+  if (!relaxed) return std::nullopt;
+  return places;
+}
+
 std::vector<task::TargetState> Cook::change_of(size_t unit_index, std::vector<std::string>& notes) {
   const Universe& universe = view_->universe();
   const UniverseUnit& unit = universe.units[unit_index];
@@ -399,10 +417,14 @@ void Cook::plan_batch(const std::vector<size_t>& steps, const std::vector<std::v
                    " (" + planner_->name() + " planner)");
   std::string failure;
   if (try_plan(steps, changes, failure)) return;
-  // Together they fail: each alone, so that one unit the robot cannot reach does not take the others.
+  // Together they fail: each alone, so that one unit the robot cannot reach does not take the others;
+  // then with its exact contents as places, since the kitchen's one object per label may hold more
+  // than the recipe's did (a pan poured with all it held).
   for (size_t i = 0; i < steps.size(); ++i) {
     if (steps.size() > 1 && try_plan({steps[i]}, {changes[i]}, failure)) continue;
-    make_human(report_.steps[steps[i]], "the task planner found no robot plan: " + failure);
+    std::string exact_failure = failure;
+    if (const auto places = contents_as_places(changes[i]); places && try_plan({steps[i]}, {*places}, failure)) continue;
+    make_human(report_.steps[steps[i]], "the task planner found no robot plan: " + exact_failure);
     apply_to(kitchen_, changes[i]);
   }
 }
