@@ -145,3 +145,23 @@ TEST_CASE("a press moves the empty gripper down onto the machine and back: Turn 
   }
   CHECK(motions.steps[0].arm != motions.steps[1].arm);
 }
+
+TEST_CASE("a scoop moves the contents of the scooped container, which the hand does not hold, as the validator does") {
+  const task::MotionLibrary library = task::MotionLibrary::load(test::motion_library_file());
+  json kitchen = read_json_file(test::environment_file());
+  kitchen["objects"].push_back({{"name", "ladle"}, {"type", "tool"}, {"use", "scoop"}, {"place", "Left storage"},
+                                {"geometry", {{"shape", "box"}, {"size", {0.2, 0.04, 0.03}}}}});
+  const task::Environment environment = task::Environment::parse(kitchen, "kitchen with a ladle", library);
+  const task::Plan plan = task::parse_plan_text(
+      "Pick | ladle | Left hand | Left storage\nScoop | rice bowl | Left hand | ladle | cutting board\n", "scoop_plan", library);
+  const motion::RobotModel robot = motion::load_robot_model(motion::default_robot_model_path());
+  const motion::MotionPlanner planner(robot, library, environment, motion::StepPlannerSettings{});
+  // The planner checks after every step that the solid kitchen has each thing where the validator
+  // has it: the rice on the cutting board, not left in the rice bowl.
+  const motion::PlanMotions motions = planner.plan(plan);
+  REQUIRE(motions.steps.size() == 2);
+  for (const motion::StepMotion& step : motions.steps) {
+    INFO("step " << step.step + 1 << " " << step.name << ": " << step.failure);
+    CHECK(step.solved);
+  }
+}

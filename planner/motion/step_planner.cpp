@@ -335,19 +335,24 @@ StepMotion StepPlanner::plan(const task::Motion& library_motion, const task::Pla
   }
 
   std::vector<JointVector> joints_before = joints;
-  const bool pours = roles.kind == task::ManipulationKind::Pour;
-  std::string poured_from = pours ? held().name : "";
+  // The contents a motion moves, as its effects declare them ("contents_of": "?object", "set":
+  // {"place": "?to"}): the poured container's, or the scooped or spread-from one's, which the hand
+  // need not hold.
+  std::vector<std::pair<std::string, std::string>> content_moves;  // from, to
+  for (const task::Effect& effect : library_motion.effects)
+    if (effect.on_contents && effect.attribute == "place" && effect.value.variable >= 0)
+      content_moves.emplace_back(role(effect.variable), role(effect.value.variable));
   motion.solved = attempt.run(manipulation, motion);
   if (!motion.solved) {
     kitchen = before;
     joints = joints_before;
-  } else if (pours) {
-    // The poured contents now lie in the receiving container.
-    std::string to = role(roles.location);
-    std::vector<std::string> contents;
-    for (const KitchenObject& object : kitchen.objects)
-      if (object.place == poured_from) contents.push_back(object.name);
-    for (const std::string& name : contents) kitchen.put_inside(name, to);
+  } else if (!content_moves.empty()) {
+    for (const auto& [from, to] : content_moves) {
+      std::vector<std::string> contents;
+      for (const KitchenObject& object : kitchen.objects)
+        if (object.place == from) contents.push_back(object.name);
+      for (const std::string& name : contents) kitchen.put_inside(name, to);
+    }
   } else if (manipulation.release_into_container) {
     kitchen.put_inside(motion.object, attempt.released_to_);
     motion.released_into_container = true;
