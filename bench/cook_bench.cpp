@@ -49,12 +49,13 @@ int main(int argc, char** argv) {
   std::string corpus = std::getenv("FOON_CORPUS_DIR") ? std::getenv("FOON_CORPUS_DIR") : "";
   std::string work = (std::filesystem::temp_directory_path() / "cook_bench").string();
   size_t max_expansions = pipeline::CookRequest{}.planner_settings.offline.max_expansions;
-  bool quiet = false, no_motion = false;
+  bool quiet = false, no_motion = false, failure_lines = false;
   app.add_option("--corpus", corpus, "FOON corpus folder (default $FOON_CORPUS_DIR)");
   app.add_option("--work", work, "scratch folder for the database, kitchens and scripts");
   app.add_option("--max-expansions", max_expansions, "offline search limit in states");
   app.add_flag("--no-motion", no_motion, "skip motion planning");
   app.add_flag("--quiet", quiet, "totals only");
+  app.add_flag("--failure-lines", failure_lines, "print every motion failure whole, with its goal and step");
   CLI11_PARSE(app, argc, argv);
   if (corpus.empty()) {
     std::fprintf(stderr, "cook_bench: no corpus (--corpus or FOON_CORPUS_DIR)\n");
@@ -98,7 +99,7 @@ int main(int argc, char** argv) {
   const task::MotionLibrary library = task::MotionLibrary::load(task::default_motion_library_path());
   const motion::RobotModel robot = motion::load_robot_model(motion::default_robot_model_path());
   size_t scripted = 0, all_units = 0, robot_units = 0, human_units = 0, actions = 0, robot_complete = 0;
-  size_t moved_steps = 0, complete_chains = 0;
+  size_t moved_steps = 0, complete_chains = 0, robot_chains = 0, actionless_units = 0;
   std::vector<double> kitchen_times, cook_times, motion_times, total_times;
   std::map<std::string, size_t> failures, human_reasons, motion_failures;
   if (!quiet) std::printf("%-44s %5s %5s %5s %6s %9s %9s %9s  %s\n", "goal", "units", "robot", "human", "steps", "validated",
@@ -130,8 +131,10 @@ int main(int argc, char** argv) {
       human_units += report.human_units;
       actions += report.actions;
       if (report.robot_units > 0) ++robot_complete;
-      for (const pipeline::CookStep& step : report.steps)
+      for (const pipeline::CookStep& step : report.steps) {
         if (!step.by_robot) ++human_reasons[reason_kind(step.reason)];
+        if (step.by_robot && step.actions.empty()) ++actionless_units;
+      }
       // Each segment from its own kitchen: a human step before it may have moved things.
       bool chain = !no_motion;
       const auto motion_start = Clock::now();
@@ -143,14 +146,19 @@ int main(int argc, char** argv) {
           if (!motions.solved()) {
             chain = false;
             ++motion_failures[reason_kind(motions.steps.back().failure)];
+            if (failure_lines)
+              std::printf("motion failure of %s, step %d (%s): %s\n", goal_recipes[i].c_str(), motions.steps.back().step + 1,
+                          motions.steps.back().name.c_str(), motions.steps.back().failure.c_str());
           }
         } catch (const Error& error) {
           chain = false;
           ++motion_failures[reason_kind(error.message())];
+          if (failure_lines) std::printf("motion failure of %s: %s\n", goal_recipes[i].c_str(), error.what());
         }
       }
       if (!no_motion) motion_times.push_back(seconds_since(motion_start));
       complete_chains += chain ? 1 : 0;
+      robot_chains += chain && report.robot_units > 0 ? 1 : 0;
       total_times.push_back(seconds_since(start));
       kitchen_times.push_back(kitchen_seconds);
       cook_times.push_back(cook_seconds);
@@ -174,6 +182,8 @@ int main(int argc, char** argv) {
   std::printf("goals with at least one robot unit: %zu\n", robot_complete);
   std::printf("tree units: %zu, by the robot: %zu (%.1f %%), by a human: %zu\n", all_units, robot_units,
               all_units ? 100.0 * static_cast<double>(robot_units) / static_cast<double>(all_units) : 0.0, human_units);
+  std::printf("robot units with no action of their own (an earlier action already made their state): %zu\n",
+              actionless_units);
   if (no_motion) {
     std::printf("robot plan steps: %zu; steps with a motion: not measured (--no-motion)\n", actions);
   } else {
@@ -181,6 +191,7 @@ int main(int argc, char** argv) {
                 actions ? 100.0 * static_cast<double>(moved_steps) / static_cast<double>(actions) : 0.0);
     std::printf("goals completing the chain (script, every robot step with a motion): %zu (%.1f %%)\n", complete_chains,
                 goals.empty() ? 0.0 : 100.0 * static_cast<double>(complete_chains) / static_cast<double>(goals.size()));
+    std::printf("of them with at least one robot unit: %zu\n", robot_chains);
   }
   if (!total_times.empty()) {
     std::printf("end-to-end s per goal: p50 %.3f, p95 %.3f, max %.3f\n", percentile(total_times, 0.5),
