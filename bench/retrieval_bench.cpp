@@ -18,6 +18,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bench/corpus_files.h"
 #include "bench/measure.h"
 #include "bench/synthetic_corpus.h"
 #include "importers/recipe_reader.h"
@@ -29,16 +30,6 @@ using namespace foonkb;
 using namespace foonkb::bench;
 
 namespace {
-
-std::vector<Recipe> read_corpus(const std::filesystem::path& folder) {
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(folder))
-    if (entry.path().extension() == ".txt") files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
-  std::vector<Recipe> recipes;
-  for (const auto& file : files) recipes.push_back(read_recipe_file(file, ReadOptions{.skip_bad_units = true}).recipe);
-  return recipes;
-}
 
 void bench_universe(const std::vector<Recipe>& corpus, size_t copies, size_t sample, const std::filesystem::path& work,
                     bool keep) {

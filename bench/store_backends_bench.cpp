@@ -19,6 +19,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bench/corpus_files.h"
 #include "bench/measure.h"
 #include "bench/synthetic_corpus.h"
 #include "importers/recipe_reader.h"
@@ -65,16 +66,6 @@ struct Backend {
     return database_url(server, database);
   }
 };
-
-std::vector<Recipe> read_corpus(const std::filesystem::path& folder) {
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(folder))
-    if (entry.path().extension() == ".txt") files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
-  std::vector<Recipe> recipes;
-  for (const auto& file : files) recipes.push_back(read_recipe_file(file, ReadOptions{.skip_bad_units = true}).recipe);
-  return recipes;
-}
 
 size_t occurrences(const std::vector<Recipe>& recipes) {
   size_t count = 0;
