@@ -1,5 +1,5 @@
 // foonkb export: the universe, one recipe or one task tree as DOT, GraphML, FOON text, foonkb's FOON
-// JSON or the reference's FOON JSON.
+// JSON, the reference's FOON JSON or PDDL; and the robot's planning problem in a kitchen as PDDL.
 #include <iostream>
 #include <algorithm>
 #include <memory>
@@ -12,7 +12,9 @@
 #include "exporters/foon_text_exporter.h"
 #include "exporters/graphml_exporter.h"
 #include "exporters/output_file.h"
+#include "exporters/pddl_exporter.h"
 #include "importers/recipe_reader.h"
+#include "planner/task/pddl.h"
 #include "app/cli/command.h"
 #include "app/cli/command_line.h"
 #include "src/graph/unit_values.h"
@@ -24,6 +26,7 @@ namespace {
 
 struct ExportOptions {
   std::string format, recipe, kind, tree, out;
+  std::string environment, targets, library;  // --format pddl: the robot's problem
 };
 
 // What is exported, in the shape each writer reads: graph formats take a Universe, FOON formats a
@@ -85,7 +88,53 @@ void write(std::ostream& out, const std::string& format, const Selection& select
   else write_foon_json(out, recipe);
 }
 
+// PDDL is two files: with --out, a folder that gets domain.pddl and problem.pddl; else both texts
+// on the standard output, the domain first.
+void write_pddl(const std::string& out, const std::string& domain, const std::string& problem) {
+  if (out.empty() || out == "-") {
+    std::cout << domain << '\n' << problem;
+    std::cout.flush();
+    if (!std::cout) throw Error(ErrorKind::Failed, "writing to the standard output failed");
+    return;
+  }
+  std::error_code error;
+  std::filesystem::create_directories(out, error);
+  if (error) throw Error(ErrorKind::Failed, "cannot create the folder: " + error.message(), Location{.file = out});
+  StagedFiles files;
+  files.write(std::filesystem::path(out) / "domain.pddl", domain);
+  files.write(std::filesystem::path(out) / "problem.pddl", problem);
+  files.commit();
+}
+
+void run_pddl(const GlobalOptions& global, const ExportOptions& options) {
+  if (!options.environment.empty()) {
+    if (options.targets.empty()) throw Error(ErrorKind::Usage, "--env needs --targets: the problem's scenes and their targets");
+    const task::MotionLibrary library =
+        task::MotionLibrary::load(options.library.empty() ? task::default_motion_library_path() : std::filesystem::path(options.library));
+    const task::Environment environment = task::Environment::load(options.environment, library);
+    const task::Targets targets = task::Targets::load(options.targets, library);
+    const task::World world(library, environment);
+    const task::PddlTask task = task::robot_pddl(world, targets);
+    write_pddl(options.out, task.domain, task.problem);
+    return;
+  }
+  if (options.recipe.empty() && options.tree.empty())
+    throw Error(ErrorKind::Usage,
+                "PDDL needs a goal: name a recipe (--recipe), a task tree (--tree) or a kitchen and its targets (--env, --targets)");
+  const Selection selection = select(global, options);
+  const std::string name =
+      options.tree.empty() ? options.recipe : std::filesystem::path(options.tree).stem().string();
+  const FoonPddl pddl = foon_pddl(*selection.recipe, name);
+  write_pddl(options.out, pddl.domain, pddl.problem);
+}
+
 void run(const GlobalOptions& global, const ExportOptions& options) {
+  if (options.format == "pddl") {
+    run_pddl(global, options);
+    exit_without_teardown();
+  }
+  if (!options.environment.empty() || !options.targets.empty() || !options.library.empty())
+    throw Error(ErrorKind::Usage, "--env, --targets and --library go with --format pddl");
   const Selection selection = select(global, options);
   if (options.out.empty() || options.out == "-") {
     write(std::cout, options.format, selection);
@@ -103,15 +152,24 @@ void add_export_command(CLI::App& app, const GlobalOptions& global) {
   auto options = std::make_shared<ExportOptions>();
   CLI::App* command = app.add_subcommand("export", "Export the universe, one recipe or one task tree");
   command->add_option("--format", options->format,
-                      "dot, graphml, foon (FOON .txt), json (foonkb's FOON JSON) or foon-json (the FOON reference's JSON)")
+                      "dot, graphml, foon (FOON .txt), json (foonkb's FOON JSON), foon-json (the FOON reference's JSON) "
+                      "or pddl (a domain and a problem)")
       ->required()
-      ->check(CLI::IsMember({"dot", "graphml", "foon", "json", "foon-json"}));
+      ->check(CLI::IsMember({"dot", "graphml", "foon", "json", "foon-json", "pddl"}));
   CLI::Option* recipe = command->add_option("--recipe", options->recipe, "Export only this recipe (see foonkb recipes)");
   command->add_option("--kind", options->kind, "With --recipe: the source of this kind when several share the name")
       ->needs(recipe);
   command->add_option("--tree", options->tree, "Export the task tree in this file (written by foonkb tree --out)")
       ->excludes(recipe);
-  command->add_option("--out", options->out, "Output file (default: standard output)");
+  CLI::Option* environment = command->add_option(
+      "--env", options->environment, "With --format pddl: the robot's problem in this kitchen (environment JSON)");
+  command->add_option("--targets", options->targets, "With --env: the scenes and their targets (targets JSON)")
+      ->needs(environment);
+  command->add_option("--library", options->library, "With --env: the motion library (default data/motion_library.json)")
+      ->needs(environment);
+  environment->excludes(recipe)->excludes("--tree");
+  command->add_option("--out", options->out,
+                      "Output file (default: standard output); for pddl a folder that gets domain.pddl and problem.pddl");
   command->callback([options, &global] { run(global, *options); });
 }
 

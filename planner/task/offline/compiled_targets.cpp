@@ -8,10 +8,8 @@
 #include "src/model/error.h"
 
 namespace foonkb::task::offline {
-namespace {
 
-// The checks of one scene's targets, in file order.
-std::vector<Check> compile_checks(const World& world, const Targets& targets, size_t s) {
+std::vector<Check> scene_checks(const World& world, const Targets& targets, size_t s) {
   auto fail = [&](const std::string& path, const std::string& message) {
     throw Error(ErrorKind::BadInput, message, Location{targets.file, 0, path});
   };
@@ -72,6 +70,8 @@ std::vector<Check> compile_checks(const World& world, const Targets& targets, si
   }
   return checks;
 }
+
+namespace {
 
 // The goal nodes of an object's graph where all of `checks` on it hold.
 std::vector<bool> goal_nodes(const World& world, const Relaxation& relaxation, size_t object,
@@ -216,7 +216,7 @@ std::vector<CompiledScene> compile_targets(const World& world, const Targets& ta
   for (size_t s = 0; s < targets.scenes.size(); ++s) {
     const TargetScene& scene = targets.scenes[s];
     if (!scene.relevant || scene.targets.empty()) continue;
-    CompiledScene compiled{s, compile_checks(world, targets, s), {}, {}};
+    CompiledScene compiled{s, scene_checks(world, targets, s), {}, {}};
     compiled.goals = scene_goals(world, relaxation, compiled.checks);
     scenes.push_back(std::move(compiled));
   }
@@ -231,7 +231,7 @@ std::vector<bool> projected_attributes(const World& world, const Targets& target
   std::vector<bool> projected(attribute_count, false), wanted(attribute_count * 256, false);
   for (size_t s = 0; s < targets.scenes.size(); ++s) {
     if (!targets.scenes[s].relevant) continue;
-    for (const Check& check : compile_checks(world, targets, s))
+    for (const Check& check : scene_checks(world, targets, s))
       if (check.attribute == AttributeCode::Declared) {
         projected[check.declared] = true;
         wanted[check.declared * 256 + check.value] = true;

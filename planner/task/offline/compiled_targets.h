@@ -36,6 +36,10 @@ struct CompiledScene {
   std::vector<ObjectGoal> chain;  // distances through this scene's and every later scene's targets, in order
 };
 
+// The checks of scene `s`'s targets, in file order. A target naming a thing the kitchen lacks, or an
+// attribute a thing cannot have, throws Error(BadInput) with the targets file and JSON path.
+std::vector<Check> scene_checks(const World& world, const Targets& targets, size_t s);
+
 // The relevant scenes with targets, in order; builds the projections of the targeted objects. A
 // target naming a thing the kitchen lacks, or an attribute a thing cannot have, throws
 // Error(BadInput) with the targets file and JSON path.
