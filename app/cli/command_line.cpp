@@ -43,21 +43,6 @@ std::string helper_summary(std::string_view name) {
 
 namespace {
 
-// The candidate nearest to `word` by edit distance, when it is near enough to be a typing slip.
-std::string closest(const std::string& word, const std::vector<std::string>& candidates) {
-  std::string best;
-  size_t best_distance = std::max<size_t>(2, word.size() / 3) + 1;
-  for (const std::string& candidate : candidates) {
-    const size_t distance = edit_distance(to_code_points(word), to_code_points(candidate));
-    if (distance < best_distance) best = candidate, best_distance = distance;
-  }
-  return best;
-}
-
-std::string did_you_mean(const std::string& suggestion) {
-  return suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?";
-}
-
 const CLI::Option* option_named(const CLI::App* app, const std::string& name) {
   for (; app; app = app->get_parent())
     if (const CLI::Option* option = app->get_option_no_throw(name)) return option;
@@ -86,7 +71,7 @@ void check_command_words(CLI::App& app, int argc, char** argv) {
     }
     if (!named) {
       const std::string where = current == &app ? "" : " of '" + current->get_name() + "'";
-      throw Error(ErrorKind::Usage, "unknown command '" + word + "'" + where + did_you_mean(closest(word, names)) +
+      throw Error(ErrorKind::Usage, "unknown command '" + word + "'" + where + did_you_mean(closest_match(word, names)) +
                                         " (see --help)");
     }
     current = named;
@@ -106,7 +91,7 @@ std::string unknown_options(CLI::App& app) {
     if (word.size() < 2 || word[0] != '-') continue;
     message += (message.empty() ? "" : "; ") + ("unknown option '" + word.substr(0, word.find('=')) + "'") +
                (command == &app ? "" : " for '" + command->get_name() + "'") +
-               did_you_mean(closest(word.substr(0, word.find('=')), names));
+               did_you_mean(closest_match(word.substr(0, word.find('=')), names));
   }
   return message;
 }
@@ -152,8 +137,13 @@ int run_command_line(int argc, char** argv, const CommandRegistration& add_comma
 
 Recipe chosen_recipe(Store& store, const std::string& name, const std::string& kind) {
   std::optional<Recipe> recipe = store.recipe(name, kind);
-  if (!recipe)
-    throw Error(ErrorKind::NotFound, "no recipe named '" + name + "'" + (kind.empty() ? "" : " of kind " + kind) + " (see foonkb recipes)");
+  if (!recipe) {
+    std::vector<std::string> names;
+    for (const SourceRecord& record : store.sources())
+      if (std::find(names.begin(), names.end(), record.source.name) == names.end()) names.push_back(record.source.name);
+    throw Error(ErrorKind::NotFound, "no recipe named '" + name + "'" + (kind.empty() ? "" : " of kind " + kind) +
+                                         " (see foonkb recipes)" + did_you_mean(name, names));
+  }
   std::vector<std::string> kinds;
   for (const SourceRecord& record : store.sources(name))
     if (kind.empty() || record.source.kind == kind) kinds.push_back(record.source.kind);

@@ -6,6 +6,7 @@
 #include "planner/task/motion_library.h"
 #include "src/model/error.h"
 #include "src/model/identity.h"
+#include "src/model/text.h"
 
 namespace foonkb::task {
 namespace {
@@ -144,6 +145,10 @@ Environment Environment::parse(const json& document, const std::string& file, co
   }
 
   // Places must exist and be able to hold things; listed contents and holdings must agree.
+  std::vector<std::string> names;  // for a suggestion when a name is a slip
+  for (const Hand& hand : environment.hands) names.push_back(hand.name);
+  for (const Region& region : environment.regions) names.push_back(region.name);
+  for (const EnvironmentObject& object : environment.objects) names.push_back(object.name);
   for (size_t i = 0; i < environment.objects.size(); ++i) {
     const EnvironmentObject& object = environment.objects[i];
     const std::string path = json_path(json_path("/objects", i), "place");
@@ -154,7 +159,8 @@ Environment Environment::parse(const json& document, const std::string& file, co
       for (size_t depth = 0; up; ++depth, up = environment.find_object(up->place))
         if (up == &object || depth > environment.objects.size()) fail(file, path, object.name + " is inside itself");
     } else if (!environment.find_region(object.place) && !environment.find_hand(object.place)) {
-      fail(file, path, "place '" + object.place + "' is not a region, hand or object of this kitchen");
+      fail(file, path, "place '" + object.place + "' is not a region, hand or object of this kitchen" +
+                           did_you_mean(object.place, names));
     }
     if (const Hand* hand = environment.find_hand(object.place)) {
       for (size_t j = 0; j < i; ++j)
@@ -169,7 +175,8 @@ Environment Environment::parse(const json& document, const std::string& file, co
     const auto listed = objects[i]["contents"].get<std::vector<std::string>>();
     for (size_t j = 0; j < listed.size(); ++j) {
       const EnvironmentObject* inside = environment.find_object(listed[j]);
-      if (!inside) fail(file, json_path(base, j), "'" + listed[j] + "' is not an object of this kitchen");
+      if (!inside)
+        fail(file, json_path(base, j), "'" + listed[j] + "' is not an object of this kitchen" + did_you_mean(listed[j], names));
       if (normalize_label(inside->place) != normalize_label(container.name))
         fail(file, json_path(base, j), container.name + " lists " + inside->name + ", whose place is " + inside->place);
     }

@@ -92,7 +92,8 @@ std::variant<Action, StepFailure> Validator::resolve(const PlanStep& step, size_
     if (!id) {
       failure.kind = FailureKind::UnknownName;
       failure.argument = motion.variables[v].name.substr(1);
-      failure.message = "nothing in the kitchen is named '" + *value + "' (" + motion.variables[v].name + ")";
+      failure.message = "nothing in the kitchen is named '" + *value + "' (" + motion.variables[v].name + ")" +
+                        world.suggestion(*value);
       return failure;
     }
     action.binding[v] = *id;

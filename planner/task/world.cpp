@@ -4,6 +4,7 @@
 
 #include "src/model/error.h"
 #include "src/model/identity.h"
+#include "src/model/text.h"
 
 namespace foonkb::task {
 World::World(const MotionLibrary& library, const Environment& environment)
@@ -97,7 +98,7 @@ World::World(const MotionLibrary& library, const Environment& environment)
           }
           auto id = find(text);
           if (!id)
-            throw Error(ErrorKind::BadInput, "'" + text + "' is not in the kitchen " + environment.file,
+            throw Error(ErrorKind::BadInput, "'" + text + "' is not in the kitchen " + environment.file + suggestion(text),
                         {library.file(), 0, path});
           result.literal = *id;
           break;
@@ -143,6 +144,12 @@ std::optional<EntityId> World::find(std::string_view name) const {
   auto found = by_name_.find(normalize_label(name));
   if (found == by_name_.end()) return std::nullopt;
   return found->second;
+}
+
+std::string World::suggestion(std::string_view name) const {
+  std::vector<std::string> names;
+  for (const Entity& entity : entities_) names.push_back(entity.name);
+  return did_you_mean(name, names);
 }
 
 const std::string& World::name(EntityId id) const {

@@ -92,6 +92,8 @@ class World {
 
   std::optional<EntityId> find(std::string_view name) const;  // case-insensitive
   const std::string& name(EntityId id) const;                 // "nothing" for kNoEntity
+  // "; did you mean 'onion'?" when `name` is a slip of a name of the kitchen ("onoin"), else "".
+  std::string suggestion(std::string_view name) const;
   const std::string& use_name(uint16_t use) const { return uses_[use]; }
   const std::string& value_name(size_t declared, uint16_t value) const;
 

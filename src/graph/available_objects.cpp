@@ -30,6 +30,7 @@ State state_from_json(const json& value, const std::filesystem::path& file, cons
   if (value.is_string()) return parse_state(value.get<std::string>(), at(file, pointer));
   if (!value.is_object() || !value.contains("state"))
     bad(at(file, pointer), "expected a state: a string such as \"on[plate]\" or an object with \"state\"");
+  refuse_unknown_keys(value, {"state", "ingredients", "related"}, file.string(), pointer);
   State state{string_at(value["state"], file, pointer + "/state")};
   if (value.contains("ingredients")) {
     const json& ingredients = value["ingredients"];
@@ -44,6 +45,7 @@ State state_from_json(const json& value, const std::filesystem::path& file, cons
 ObjectNode object_from_json(const json& value, const std::filesystem::path& file, const std::string& pointer) {
   if (!value.is_object() || !value.contains("label"))
     bad(at(file, pointer), "expected an object node with \"label\" and \"states\"");
+  refuse_unknown_keys(value, {"label", "states"}, file.string(), pointer);
   ObjectNode node{string_at(value["label"], file, pointer + "/label")};
   if (node.label.find_first_not_of(" \t") == std::string::npos) bad(at(file, pointer + "/label"), "empty label");
   if (value.contains("states")) {
@@ -64,6 +66,7 @@ std::vector<ObjectNode> read_kitchen_file(const std::filesystem::path& path) {
   std::string prefix;
   if (document.is_object()) {
     if (!document.contains("objects")) bad(at(path, ""), "expected {\"objects\": [...]} or a list of objects");
+    refuse_unknown_keys(document, {"objects", "description"}, path.string(), "");
     objects = &document["objects"];
     prefix = "/objects";
   }

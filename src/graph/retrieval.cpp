@@ -8,6 +8,7 @@
 #include "src/graph/optimal_retrieval.h"
 #include "src/graph/state_syntax.h"
 #include "src/model/error.h"
+#include "src/model/text.h"
 
 namespace foonkb {
 namespace {
@@ -48,9 +49,17 @@ std::vector<size_t> missing_inputs(const UniverseGraph& graph, const AvailableOb
 TaskTree retrieve_task_tree(const UniverseGraph& graph, const AvailableObjects& kitchen, const UnitCosts& costs,
                             const Goal& goal, const RetrievalStrategy& strategy, const LeastCosts* least_costs) {
   std::vector<size_t> goals = graph.matching(goal.node, goal.level);
-  if (goals.empty())
-    throw Error(ErrorKind::NotFound, "no object node in the universe satisfies the goal \"" +
-                                         object_text(goal.node) + "\" at " + level_text(goal.level));
+  if (goals.empty()) {
+    // A label no node has is most likely a slip: name the closest label the universe holds.
+    std::unordered_set<std::string> seen;
+    std::vector<std::string> labels;
+    for (const ObjectNode& node : graph.universe().objects)
+      if (seen.insert(node.label).second) labels.push_back(node.label);
+    const bool label_known = seen.count(goal.node.label) > 0;
+    throw Error(ErrorKind::NotFound, "no object node in the universe satisfies the goal \"" + object_text(goal.node) +
+                                         "\" at " + level_text(goal.level) +
+                                         (label_known ? "" : did_you_mean(goal.node.label, labels)));
+  }
   return retrieve_task_tree(graph, kitchen, costs, goals, strategy, least_costs);
 }
 

@@ -10,6 +10,7 @@
 
 #include "src/model/error.h"
 #include "src/model/input_limits.h"
+#include "src/model/text.h"
 #include "src/model/input_text.h"
 
 namespace foonkb {
@@ -138,6 +139,20 @@ nlohmann::json parse_json(std::string_view text, const std::string& file) {
 
 nlohmann::json read_json_file(const std::filesystem::path& path, std::string_view what) {
   return parse_json(read_file(path, what), path.string());
+}
+
+void refuse_unknown_keys(const nlohmann::json& object, std::initializer_list<std::string_view> known,
+                         const std::string& file, const std::string& path) {
+  if (!object.is_object()) return;
+  for (const auto& [key, value] : object.items()) {
+    if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+    std::vector<std::string> names(known.begin(), known.end());
+    const std::string suggestion = closest_match(key, names);
+    throw Error(ErrorKind::BadInput,
+                "unknown key \"" + key + "\"" +
+                    (suggestion.empty() ? " (expected one of " + join(names, ", ") + ")" : did_you_mean(suggestion)),
+                Location{file, 0, path + "/" + key});
+  }
 }
 
 }  // namespace foonkb

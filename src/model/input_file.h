@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <initializer_list>
 #include <string>
 #include <string_view>
 
@@ -23,5 +24,11 @@ nlohmann::json parse_json(std::string_view text, const std::string& file);
 
 // read_file, then parse_json.
 nlohmann::json read_json_file(const std::filesystem::path& path, std::string_view what = "file");
+
+// For an input format without a schema: Error(BadInput) at `file` and `path`/<key> for the first key
+// of the JSON object `object` that is not one of `known`, naming the closest known key ("state" for
+// "states"). A value that is no object is the caller's to refuse.
+void refuse_unknown_keys(const nlohmann::json& object, std::initializer_list<std::string_view> known,
+                         const std::string& file, const std::string& path);
 
 }  // namespace foonkb

@@ -22,6 +22,7 @@ std::vector<LexiconEntry> read_entries(const nlohmann::json& document, const std
     const std::string path = "/" + key + "/" + std::to_string(i);
     if (!item.is_object() || !item.contains("name") || !item["name"].is_string())
       throw Error(ErrorKind::BadInput, "an entry needs a string \"name\"", {file, 0, path});
+    refuse_unknown_keys(item, {"name", "status", "kind", "eng", "jpn"}, file, path);
     LexiconEntry entry{item["name"].get<std::string>(), item.value("status", std::string()),
                        item.value("kind", std::string()), {}};
     for (const std::string language : {"eng", "jpn"}) {
@@ -194,6 +195,7 @@ Lexicon::Lexicon(std::vector<LexiconEntry> actions, std::vector<LexiconEntry> ob
 Lexicon Lexicon::load(const std::filesystem::path& file) {
   const std::string name = file.string();
   const nlohmann::json document = read_json_file(file, "lexicon");
+  refuse_unknown_keys(document, {"description", "actions", "objects"}, name, "");
   return Lexicon(read_entries(document, "actions", name), read_entries(document, "objects", name));
 }
 

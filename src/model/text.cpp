@@ -8,6 +8,13 @@ namespace foonkb {
 
 namespace {
 
+std::string lower_ascii(std::string_view text) {
+  std::string lower(text);
+  for (char& c : lower)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return lower;
+}
+
 // Decodes one code point at `at`; returns its length in bytes, 0 when invalid.
 size_t decode(std::string_view text, size_t at, char32_t& out) {
   const auto byte = [&](size_t i) { return static_cast<unsigned char>(text[i]); };
@@ -176,6 +183,25 @@ std::vector<std::u32string> tokens(std::string_view text) {
   }
   if (!word.empty()) result.push_back(std::move(word));
   return result;
+}
+
+std::string closest_match(std::string_view word, const std::vector<std::string>& candidates) {
+  const std::u32string wanted = to_code_points(lower_ascii(word));
+  std::string best;
+  size_t best_distance = std::max<size_t>(2, wanted.size() / 3) + 1;
+  for (const std::string& candidate : candidates) {
+    const size_t distance = edit_distance(wanted, to_code_points(lower_ascii(candidate)));
+    if (distance < best_distance) best = candidate, best_distance = distance;
+  }
+  return best;
+}
+
+std::string did_you_mean(const std::string& suggestion) {
+  return suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?";
+}
+
+std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates) {
+  return did_you_mean(closest_match(word, candidates));
 }
 
 }  // namespace foonkb

@@ -38,6 +38,14 @@ double similarity(std::u32string_view a, std::u32string_view b);
 // Best similarity of `pattern` to any substring of `text` (approximate substring match).
 double substring_similarity(std::u32string_view pattern, std::u32string_view text);
 
+// The candidate nearest to `word` by edit distance (normalised labels compared), when it is near
+// enough to be a typing slip ("onoin" for "onion"); "" when none is.
+std::string closest_match(std::string_view word, const std::vector<std::string>& candidates);
+// "; did you mean 'onion'?" for a suggestion, "" for none: the tail of a message about `word`.
+std::string did_you_mean(const std::string& suggestion);
+// The same for the candidates' closest match to `word`.
+std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates);
+
 // Scoring tokens: words of the comparable form, with every CJK character its own token.
 std::vector<std::u32string> tokens(std::string_view text);
 

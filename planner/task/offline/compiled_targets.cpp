@@ -20,7 +20,7 @@ std::vector<Check> scene_checks(const World& world, const Targets& targets, size
     const TargetState& target = scene.targets[t];
     const std::string base = "/scenes/" + std::to_string(s) + "/targets/" + std::to_string(t);
     auto entity = world.find(target.object);
-    if (!entity) fail(base + "/object", "'" + target.object + "' is not in the kitchen " + kitchen);
+    if (!entity) fail(base + "/object", "'" + target.object + "' is not in the kitchen " + kitchen + world.suggestion(target.object));
     const Entity& thing = world.entities()[*entity];
     const bool is_hand = thing.kind == EntityKind::Hand;
     if (thing.kind == EntityKind::Region) fail(base + "/object", target.object + " is a region; it has no state");
@@ -37,7 +37,7 @@ std::vector<Check> scene_checks(const World& world, const Targets& targets, size
           check.value = kNoEntity;
         } else {
           auto id = world.find(value);
-          if (!id) fail(path, "'" + value + "' is not in the kitchen " + kitchen);
+          if (!id) fail(path, "'" + value + "' is not in the kitchen " + kitchen + world.suggestion(value));
           check.value = *id;
         }
       } else {
@@ -59,7 +59,8 @@ std::vector<Check> scene_checks(const World& world, const Targets& targets, size
       for (size_t m = 0; m < target.contents->size(); ++m) {
         auto id = world.find((*target.contents)[m]);
         if (!id || !world.is_object(*id))
-          fail(base + "/contents/" + std::to_string(m), "'" + (*target.contents)[m] + "' is not an object of the kitchen " + kitchen);
+          fail(base + "/contents/" + std::to_string(m), "'" + (*target.contents)[m] + "' is not an object of the kitchen " +
+                                                           kitchen + world.suggestion((*target.contents)[m]));
         check.members.push_back(*id);
         names.push_back(world.name(*id));
       }
