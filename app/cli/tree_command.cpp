@@ -88,7 +88,8 @@ void run(const GlobalOptions& global, const TreeOptions& options) {
     std::cerr << "foonkb: " << options.kitchen << ": no object node \"" << object_text(unknown)
               << "\" in the universe; ignored\n";
 
-  const TaskTree tree = retrieve_task_tree(graph, kitchen, costs, goal, *strategy);
+  TaskTree tree = retrieve_task_tree(graph, kitchen, costs, goal, *strategy);
+  tree.units = in_cooking_order(universe, kitchen, tree.units);
   if (options.json) print_json(tree_json(universe, goal, tree));
   else print_tree(std::cout, universe, kitchen, options.kitchen.empty(), goal, tree);
   if (!options.out.empty()) {

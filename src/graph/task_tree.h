@@ -39,4 +39,11 @@ TaskTree make_task_tree(const UniverseGraph& graph, const AvailableObjects& kitc
 std::vector<size_t> needed_units(const Universe& universe, const AvailableObjects& kitchen, size_t goal,
                                  const std::vector<size_t>& units);
 
+// `units` (in executable order) in the order a cook follows when several are valid: each unit after
+// the units that make its inputs (the first maker, as in needed_units), and of the units free to go
+// next the one that comes first in the source recipes (the universe's recipes in order, each unit
+// at its first occurrence), so that a tree from one recipe keeps that recipe's order.
+std::vector<size_t> in_cooking_order(const Universe& universe, const AvailableObjects& kitchen,
+                                     const std::vector<size_t>& units);
+
 }  // namespace foonkb
