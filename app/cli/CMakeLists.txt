@@ -25,7 +25,8 @@ target_link_options(foonkb PRIVATE -static-libstdc++ -static-libgcc)
 foonkb_reuse_precompiled_headers(foonkb FROM foonkb_cli)
 
 # foonkb_helper(<command> LINK <layers...>): foonkb-<command> from <command>_main.cpp and
-# <command>_command.cpp, built whenever foonkb is.
+# <command>_command.cpp, built whenever foonkb is; the command joins helper_names.
+set(helper_names "")
 function(foonkb_helper command)
   cmake_parse_arguments(PARSE_ARGV 1 HELPER "" "" "LINK")
   add_executable(foonkb-${command} ${command}_main.cpp ${command}_command.cpp)
@@ -33,6 +34,7 @@ function(foonkb_helper command)
   set_target_properties(foonkb-${command} PROPERTIES UNITY_BUILD ON)
   foonkb_reuse_precompiled_headers(foonkb-${command} FROM foonkb_cli)
   add_dependencies(foonkb foonkb-${command})
+  set(helper_names ${helper_names} ${command} PARENT_SCOPE)
 endfunction()
 foonkb_helper(plan LINK foonkb_pipeline foonkb_llm foonkb_task foonkb_store foonkb_model)
 foonkb_helper(ingest LINK foonkb_pipeline foonkb_video foonkb_perception foonkb_llm foonkb_task foonkb_store foonkb_model)
@@ -41,3 +43,15 @@ foonkb_helper(cook LINK foonkb_pipeline foonkb_graph foonkb_task foonkb_store fo
 foonkb_helper(motion LINK foonkb_pipeline foonkb_motion foonkb_task foonkb_store foonkb_model)
 foonkb_helper(robot LINK foonkb_pipeline foonkb_motion foonkb_model)
 foonkb_helper(experiment LINK foonkb_pipeline foonkb_llm foonkb_task foonkb_model)
+
+# The bash completion and the man page, build/app/cli/foonkb.bash and foonkb.1, written from the
+# command definitions of foonkb and its helpers (cmake/CliDocs.cmake), so they never drift from them.
+set(cli_docs ${CMAKE_CURRENT_BINARY_DIR}/foonkb.bash ${CMAKE_CURRENT_BINARY_DIR}/foonkb.1)
+list(JOIN helper_names "," helper_list)
+list(TRANSFORM helper_names PREPEND foonkb- OUTPUT_VARIABLE helper_targets)
+add_custom_command(OUTPUT ${cli_docs}
+  COMMAND ${CMAKE_COMMAND} -DFOONKB=$<TARGET_FILE:foonkb> -DHELPERS=${helper_list} -DVERSION=${PROJECT_VERSION}
+          -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/CliDocs.cmake
+  DEPENDS foonkb ${helper_targets} ${PROJECT_SOURCE_DIR}/cmake/CliDocs.cmake
+  COMMENT "Writing the bash completion and the man page from the command definitions" VERBATIM)
+add_custom_target(foonkb_cli_docs ALL DEPENDS ${cli_docs})

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "src/model/error.h"
 #include "src/model/text.h"
@@ -42,6 +43,25 @@ std::string helper_summary(std::string_view name) {
 }
 
 namespace {
+
+// The commands and options of `app` as JSON, for the build step that writes the bash completion
+// and the man page (cmake/CliDocs.cmake): each app its name, description, options and commands.
+nlohmann::ordered_json described(const CLI::App& app) {
+  nlohmann::ordered_json options = nlohmann::ordered_json::array(), commands = nlohmann::ordered_json::array();
+  for (const CLI::Option* option : app.get_options()) {
+    std::vector<std::string> names;
+    for (const std::string& name : option->get_lnames()) names.push_back("--" + name);
+    for (const std::string& name : option->get_snames()) names.push_back("-" + name);
+    nlohmann::ordered_json entry{{"names", names},
+                                 {"value", option->get_positional() || option->get_type_size() > 0 ? option->get_type_name() : ""},
+                                 {"positional", option->get_positional() && !option->nonpositional()},
+                                 {"description", option->get_description()}};
+    if (entry["positional"]) entry["names"] = {option->get_name()};
+    options.push_back(std::move(entry));
+  }
+  for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) commands.push_back(described(*command));
+  return {{"name", app.get_name()}, {"description", app.get_description()}, {"options", options}, {"commands", commands}};
+}
 
 const CLI::Option* option_named(const CLI::App* app, const std::string& name) {
   for (; app; app = app->get_parent())
@@ -116,6 +136,10 @@ int run_command_line(int argc, char** argv, const CommandRegistration& add_comma
       ->check(CLI::NonNegativeNumber);
   try {
     add_commands(app, options);
+    if (const char* describe = std::getenv("FOONKB_DESCRIBE_COMMANDS"); describe && *describe) {
+      std::cout << described(app).dump(1) << "\n";
+      return 0;
+    }
     check_command_words(app, argc, argv);
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
