@@ -22,8 +22,6 @@ using nlohmann::json;
 
 namespace {
 
-json read_json(const std::filesystem::path& path) { return json::parse(read_file(path)); }
-
 // Writes `document` with `edit` applied to the scratch folder, and returns the file's path.
 std::filesystem::path edited(const std::filesystem::path& folder, const std::string& name, json document,
                              const std::function<void(json&)>& edit) {
