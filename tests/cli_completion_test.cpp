@@ -29,13 +29,13 @@ std::string completions(const std::string& words) {
 
 TEST_CASE("bash completion: commands, their options and the helpers' options") {
   CHECK(contains(completions("foonkb ex"), " export "));
-  CHECK(contains(completions("foonkb ''"), " import "));
-  CHECK(contains(completions("foonkb ''"), " cook "));
+  CHECK(contains(completions("foonkb \"\""), " import "));
+  CHECK(contains(completions("foonkb \"\""), " cook "));
   CHECK(contains(completions("foonkb export --f"), " --format "));
   CHECK(contains(completions("foonkb --db kb.db tree --"), " --goal "));
   CHECK(contains(completions("foonkb plan --e"), " --env "));
   CHECK(contains(completions("foonkb motion --per"), " --per-arm "));
-  CHECK(contains(completions("foonkb show ''"), " recipe "));
+  CHECK(contains(completions("foonkb show \"\""), " recipe "));
   CHECK(!contains(completions("foonkb export --f"), " --goal "));
 }
 
