@@ -1,1 +1,2 @@
-INSERT INTO object_label (label, foon_id) VALUES (?1, ?2);
+-- The id is the merge's own (Store::Impl::KeyTable, under the write lock).
+INSERT INTO object_label (id, label, foon_id) VALUES (?1, ?2, ?3);

@@ -1,1 +1,2 @@
-INSERT INTO object_node (object_label_id, key) VALUES (?1, ?2);
+-- The id is the merge's own (Store::Impl::KeyTable, under the write lock).
+INSERT INTO object_node (id, object_label_id, key) VALUES (?1, ?2, ?3);

@@ -29,9 +29,12 @@ class Statement {
   virtual Statement& bind(int index, const std::optional<double>& value) = 0;
   virtual Statement& bind_null(int index) = 0;
 
-  // Runs to the end (INSERT, UPDATE) and resets.
+  // Runs an INSERT or UPDATE (or any statement whose rows are not read) and resets. PostgreSQL
+  // sends it without waiting: its failure is thrown by a later call on the same connection, at
+  // the latest by Connection::finish_sent (Store::transaction calls it before it ends a
+  // transaction or savepoint).
   virtual void run() = 0;
-  // Runs an INSERT and returns the new row's id (queries/pg/ variants say RETURNING id).
+  // Runs an INSERT and returns the new row's id (queries/pg/ variants say RETURNING id); it waits.
   virtual int64_t insert() = 0;
   // The first column of the first row, then resets; nullopt when there is no row.
   std::optional<int64_t> find_integer() {
@@ -77,6 +80,8 @@ class Connection {
   // Right after a write transaction's BEGIN: waits for the universe's write lock. SQLite's
   // BEGIN IMMEDIATE has taken it already.
   virtual void lock_for_writing() {}
+  // Throws the failure of any statement Statement::run sent without waiting for it.
+  virtual void finish_sent() {}
 
   void execute(const EmbeddedText& query) {
     const EmbeddedText& text = dialect_of(query);

@@ -13,6 +13,11 @@ namespace {
 // SQLSTATE lock_not_available: lock_timeout ran out while another writer held the universe.
 constexpr std::string_view kLockNotAvailable = "55P03";
 
+// Statements sent without waiting before their outcomes are read: few enough that the server's
+// answers (some 30 bytes each) never fill the socket's buffer while the client is still sending,
+// which would block both sides.
+constexpr size_t kMostSentWithoutWaiting = 1000;
+
 const std::map<std::string_view, const EmbeddedText*>& variants() {
   static const std::map<std::string_view, const EmbeddedText*> by_name = [] {
     std::map<std::string_view, const EmbeddedText*> map;
@@ -101,6 +106,7 @@ const EmbeddedText& Database::dialect_of(const EmbeddedText& query) const {
 }
 
 std::unique_ptr<db::Statement> Database::prepare(const EmbeddedText& query) {
+  finish_sent();
   return std::make_unique<Statement>(*this, dialect_of(query));
 }
 
@@ -113,6 +119,7 @@ void Database::lock_for_writing() {
 }
 
 std::string Database::query(const EmbeddedText& statement) {
+  finish_sent();
   Result result(PQexec(handle(), std::string(statement.text).c_str()));
   if (!result || PQresultStatus(result.get()) != PGRES_TUPLES_OK) fail(result.get(), statement.name);
   return PQntuples(result.get()) > 0 ? PQgetvalue(result.get(), 0, 0) : "";
@@ -133,7 +140,46 @@ void Database::fail(const PGresult* result, std::string_view what) const {
               {location_});
 }
 
+void Database::send_without_waiting(const std::string& name, const std::vector<const char*>& values) {
+  if (PQpipelineStatus(handle()) == PQ_PIPELINE_OFF && PQenterPipelineMode(handle()) != 1) fail(nullptr, name);
+  if (PQsendQueryPrepared(handle(), name.c_str(), static_cast<int>(values.size()), values.data(), nullptr, nullptr, 0) != 1)
+    fail(nullptr, name);
+  sent_.push_back(&name);
+  if (sent_.size() >= kMostSentWithoutWaiting) finish_sent();
+}
+
+void Database::finish_sent() {
+  if (PQpipelineStatus(handle()) == PQ_PIPELINE_OFF) return;
+  std::vector<const std::string*> sent;
+  sent.swap(sent_);
+  const bool synced = PQpipelineSync(handle()) == 1;
+  Result failure;  // the first statement that failed; those after it the server skipped
+  const std::string* failed = nullptr;
+  bool lost = !synced;
+  for (const std::string* name : sent) {
+    if (lost) break;
+    Result result(PQgetResult(handle()));
+    if (!result) {
+      lost = true;
+      break;
+    }
+    if (PQresultStatus(result.get()) == PGRES_FATAL_ERROR && !failure) {
+      failure = std::move(result);
+      failed = name;
+    }
+    while (PGresult* end = PQgetResult(handle())) PQclear(end);  // up to the NULL that ends its results
+  }
+  if (!lost) {
+    const Result sync(PQgetResult(handle()));
+    lost = !sync || PQresultStatus(sync.get()) != PGRES_PIPELINE_SYNC;
+  }
+  const bool ended = PQexitPipelineMode(handle()) == 1;
+  if (failure) fail(failure.get(), *failed);
+  if (lost || !ended) fail(nullptr, sent.empty() ? "the statements sent without waiting" : *sent.back());
+}
+
 void Database::execute(std::string_view sql, std::string_view what) {
+  finish_sent();
   const std::string text(sql);
   Result result(PQexec(handle(), text.c_str()));
   const ExecStatusType status = result ? PQresultStatus(result.get()) : PGRES_FATAL_ERROR;
@@ -143,7 +189,9 @@ void Database::execute(std::string_view sql, std::string_view what) {
     throw Error(ErrorKind::Failed, "PostgreSQL rolled the transaction back instead of committing it", {location_});
 }
 
-Statement::Statement(Database& database, const EmbeddedText& query) : database_(&database), name_(query.name) {
+Statement::Statement(Database& database, const EmbeddedText& query)
+    : database_(&database), name_(database.lasting_name(query.name)) {
+  database.finish_sent();
   int count = 0;
   const std::string text = with_numbered_parameters(query.text, count);
   parameters_.resize(static_cast<size_t>(count));
@@ -181,10 +229,16 @@ Statement& Statement::bind_null(int index) {
   return *this;
 }
 
-void Statement::send() {
+std::vector<const char*> Statement::values() const {
   std::vector<const char*> values;
   values.reserve(parameters_.size());
   for (const auto& parameter : parameters_) values.push_back(parameter ? parameter->c_str() : nullptr);
+  return values;
+}
+
+void Statement::send() {
+  database_->finish_sent();
+  const std::vector<const char*> values = this->values();
   result_.reset(PQexecPrepared(database_->handle(), name_.c_str(), static_cast<int>(values.size()), values.data(),
                                nullptr, nullptr, 0));
   const ExecStatusType status = result_ ? PQresultStatus(result_.get()) : PGRES_FATAL_ERROR;
@@ -197,8 +251,8 @@ void Statement::send() {
 }
 
 void Statement::run() {
-  send();
   reset();
+  database_->send_without_waiting(name_, values());
 }
 
 int64_t Statement::insert() {

@@ -2,8 +2,11 @@
 // Database owns one PGconn, a Statement one server-side prepared statement and its last PGresult.
 // Statements are the queries/*.sql files, their queries/pg/ variant where the dialect differs;
 // SQLite's ?N parameters are sent as PostgreSQL's $N. Values travel as text, results are read
-// whole (a universe load is a scan of each table, not a cursor). Failures throw foonkb::Error
-// (Failed; NotFound when the server cannot be reached).
+// whole (a universe load is a scan of each table, not a cursor). A statement that returns nothing
+// (Statement::run) is sent without waiting for its outcome (libpq's pipeline mode): a merge is
+// thousands of small inserts, and a round trip each would be most of its time. The outcomes of
+// the statements sent so far are read before the connection's next call that needs an answer
+// (finish_sent). Failures throw foonkb::Error (Failed; NotFound when the server cannot be reached).
 #pragma once
 
 #include <libpq-fe.h>
@@ -11,6 +14,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -49,6 +53,13 @@ class Database : public db::Connection {
   // one after another, exactly as if their imports had been run in turn.
   void lock_for_writing() override;
 
+  // Reads the outcome of every statement sent without waiting; throws the first failure.
+  void finish_sent() override;
+  // Sends prepared statement `name` with `values` without waiting for its outcome.
+  void send_without_waiting(const std::string& name, const std::vector<const char*>& values);
+  // A lasting copy of a statement's name, for reporting a failure after the statement is gone.
+  const std::string& lasting_name(std::string_view name) { return *names_.emplace(name).first; }
+
   PGconn* handle() const { return handle_.get(); }
   // Throws the error of `result` (or of the connection when there is none), `what` naming the statement.
   [[noreturn]] void fail(const PGresult* result, std::string_view what) const;
@@ -63,6 +74,8 @@ class Database : public db::Connection {
   std::unique_ptr<PGconn, Closer> handle_;
   std::string location_;
   BusyWait wait_;
+  std::set<std::string, std::less<>> names_;  // lasting_name's copies
+  std::vector<const std::string*> sent_;      // the statements sent without waiting, in order
 };
 
 struct ResultClearer {
@@ -94,10 +107,11 @@ class Statement : public db::Statement {
 
  private:
   void send();
+  std::vector<const char*> values() const;  // the parameters as libpq takes them
   std::string_view cell(int column) const;
 
   Database* database_;
-  std::string name_;
+  const std::string& name_;  // Database::lasting_name
   std::vector<std::optional<std::string>> parameters_;  // by index - 1; nullopt: NULL
   Result result_;
   int row_ = -1;

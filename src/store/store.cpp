@@ -123,14 +123,80 @@ void build_deferred_indexes(Store::Impl& impl) {
   for (const std::string& definition : definitions) impl.database->execute(definition, "deferred index build");
 }
 
+// Each table the merge caches, in queries/highest_ids.sql's order, with the query of its rows
+// above an id and, for a vocabulary, its rows known to have their dataset id.
+struct CachedTable {
+  Store::Impl::KeyTable Store::Impl::*table;
+  const EmbeddedText& rows_after;
+  std::unordered_set<int64_t> Store::Impl::*with_foon_id;  // nullptr but for the vocabularies
+};
+const CachedTable kCachedTables[] = {
+    {&Store::Impl::object_labels, sql::object_label_rows_after, &Store::Impl::object_labels_with_foon_id},
+    {&Store::Impl::state_labels, sql::state_label_rows_after, &Store::Impl::state_labels_with_foon_id},
+    {&Store::Impl::motion_labels, sql::motion_label_rows_after, &Store::Impl::motion_labels_with_foon_id},
+    {&Store::Impl::states, sql::state_rows_after, nullptr},
+    {&Store::Impl::objects, sql::object_node_rows_after, nullptr},
+    {&Store::Impl::units, sql::unit_rows_after, nullptr},
+};
+
+// PostgreSQL: a key lookup is a round trip, which costs about as much as reading this many rows of
+// a scan of the key tables.
+constexpr size_t kRowsPerLookup = 20;
+
+// Adds to the caches every row above each table's highest id (0 with `every_row`).
+void cache_rows_above(Store::Impl& impl, bool every_row) {
+  for (const CachedTable& cached : kCachedTables) {
+    Store::Impl::KeyTable& table = impl.*cached.table;
+    impl.statement(cached.rows_after).start().bind(1, every_row ? int64_t{0} : table.highest_id).rows([&](db::Statement& row) {
+      table.ids.insert(row.text(1), row.integer(0));
+      if (cached.with_foon_id && row.integer(2) != 0) (impl.*cached.with_foon_id).insert(row.integer(0));
+    });
+  }
+}
+
+// Under the write lock: where the ids of this transaction's new rows start.
+void read_highest_ids(Store::Impl& impl) {
+  impl.statement(sql::highest_ids).rows([&](db::Statement& row) {
+    for (size_t i = 0; i < std::size(kCachedTables); ++i) (impl.*kCachedTables[i].table).highest_id = row.integer(static_cast<int>(i));
+  });
+}
+
+// PostgreSQL keeps its caches complete once it has them: another writer's rows are the ones above
+// the ids this Store last knew (ids are given under the write lock), so a commit elsewhere costs
+// reading those rows only. A Store reads the key tables whole when the lookups it has made so far
+// would have paid for that (the better of the two choices at most twice over), so that a small
+// merge into a large universe looks its few keys up and a long-running importer reads once.
+void begin_postgresql_caches(Store::Impl& impl, bool changed_elsewhere) {
+  if (changed_elsewhere) {
+    if (impl.caches_complete)
+      cache_rows_above(impl, false);
+    else
+      impl.drop_caches();
+  }
+  read_highest_ids(impl);
+  if (impl.caches_complete) return;
+  int64_t rows = 0;
+  for (const CachedTable& cached : kCachedTables) rows += (impl.*cached.table).highest_id;
+  if (static_cast<int64_t>(impl.lookups * kRowsPerLookup) < rows) return;
+  impl.drop_caches();
+  cache_rows_above(impl, true);
+  impl.caches_complete = true;
+}
+
 // At the start of a write transaction: are the caches still valid, are they complete? Returns
 // whether this is a bulk merge (the database has no object node yet).
 bool begin_caches(Store::Impl& impl, bool may_defer_indexes) {
   // Another connection's commit makes cached ids stale (its rows are unknown to the caches).
   const int64_t version = impl.statement(sql::data_version).find_integer().value_or(0);
-  if (version != impl.data_version) impl.drop_caches();
+  const bool changed_elsewhere = version != impl.data_version;
   impl.data_version = version;
-  if (!impl.objects.empty()) return false;
+  if (impl.postgresql()) {
+    begin_postgresql_caches(impl, changed_elsewhere);
+    return false;
+  }
+  if (changed_elsewhere) impl.drop_caches();
+  read_highest_ids(impl);
+  if (!impl.objects.ids.empty()) return false;
   impl.caches_complete = impl.statement(sql::object_node_count).find_integer() == 0;
   if (impl.caches_complete && may_defer_indexes) defer_indexes(impl);  // rebuilding them costs only this transaction's rows
   return impl.caches_complete;
@@ -149,7 +215,7 @@ void begin_write(Store::Impl& impl) {
     begin_caches(impl, false);
     return;
   }
-  const bool may_be_bulk = impl.objects.empty();
+  const bool may_be_bulk = impl.objects.ids.empty();
   impl.execute(may_be_bulk ? sql::foreign_keys_off : sql::foreign_keys_on);
   begin_locked(impl);
   impl.foreign_keys_deferred = begin_caches(impl, true);
@@ -233,6 +299,7 @@ void Store::transaction(const std::function<void()>& work) {
   try {
     if (outermost) begin_write(impl);
     work();
+    impl.database->finish_sent();  // a failure of work's last statements belongs to work
   } catch (...) {
     --impl.depth;
     impl.drop_caches();  // they may hold ids of rows that are now gone
@@ -245,6 +312,10 @@ void Store::transaction(const std::function<void()>& work) {
       end_write(impl);
     } else {
       build_deferred_indexes(impl);  // the rest of the transaction looks keys up in the database
+      try {
+        read_highest_ids(impl);  // the rolled-back rows' ids are free again
+      } catch (...) {
+      }
     }
     throw;
   }
@@ -256,8 +327,11 @@ void Store::transaction(const std::function<void()>& work) {
   try {
     build_deferred_indexes(impl);
     check_foreign_keys(impl);
-    // This transaction's own writes change PostgreSQL's data version: the caches hold them.
-    if (impl.postgresql()) impl.data_version = impl.statement(sql::data_version).find_integer().value_or(0);
+    if (impl.postgresql()) {
+      impl.execute(sql_pg::identities_continue);  // the identity columns continue after the merge's ids
+      // This transaction's own writes change PostgreSQL's data version: the caches hold them.
+      impl.data_version = impl.statement(sql::data_version).find_integer().value_or(0);
+    }
     impl.execute(sql::transaction_commit);
   } catch (...) {
     impl.drop_caches();
@@ -277,18 +351,21 @@ namespace {
 // Insert-or-get by canonical key: the cache, then (unless the caches are complete) the database,
 // then `insert`, which returns the new row id.
 template <class Insert>
-int64_t find_or_insert(Store::Impl& impl, Store::Impl::Cache& cache, const std::string& key,
+int64_t find_or_insert(Store::Impl& impl, Store::Impl::KeyTable& table, const std::string& key,
                        const EmbeddedText& find_query, Insert&& insert) {
-  std::optional<int64_t> id = cache.find(key);
+  std::optional<int64_t> id = table.ids.find(key);
   if (id) return *id;
-  if (!impl.caches_complete) id = impl.statement(find_query).start().bind(1, key).find_integer();
+  if (!impl.caches_complete) {
+    id = impl.statement(find_query).start().bind(1, key).find_integer();
+    ++impl.lookups;
+  }
   if (!id) id = insert();
-  cache.insert(key, *id);
+  table.ids.insert(key, *id);
   return *id;
 }
 
 struct Vocabulary {
-  Store::Impl::Cache Store::Impl::*cache;
+  Store::Impl::KeyTable Store::Impl::*table;
   std::unordered_set<int64_t> Store::Impl::*with_foon_id;
   const EmbeddedText& find;
   const EmbeddedText& insert;
@@ -308,10 +385,12 @@ class Merger {
   // The label's row; a dataset id fills the row's when it has none yet (the first one given wins).
   int64_t label_id(const Vocabulary& vocabulary, const std::string& label, int foon_id) {
     auto& with_foon_id = impl_.*vocabulary.with_foon_id;
-    const int64_t id = find_or_insert(impl_, impl_.*vocabulary.cache, label, vocabulary.find, [&] {
-      auto& insert = impl_.statement(vocabulary.insert).start().bind(1, label);
-      if (foon_id >= 0) insert.bind(2, int64_t{foon_id});
-      const int64_t inserted = insert.insert();
+    Store::Impl::KeyTable& table = impl_.*vocabulary.table;
+    const int64_t id = find_or_insert(impl_, table, label, vocabulary.find, [&] {
+      const int64_t inserted = table.next_id();
+      auto& insert = impl_.statement(vocabulary.insert).start().bind(1, inserted).bind(2, label);
+      if (foon_id >= 0) insert.bind(3, int64_t{foon_id});
+      insert.run();
       if (foon_id >= 0) with_foon_id.insert(inserted);
       return inserted;
     });
@@ -324,9 +403,11 @@ class Merger {
     const std::string key = state_key(state);
     return find_or_insert(impl_, impl_.states, key, sql::state_find, [&] {
       const int64_t label = label_id(kStateLabels, state.label, state.foon_id);
-      auto& insert = impl_.statement(sql::state_insert).start().bind(1, label);
-      if (!state.related.empty()) insert.bind(2, label_id(kObjectLabels, state.related, -1));
-      const int64_t id = insert.bind(3, key).insert();
+      const int64_t related = state.related.empty() ? 0 : label_id(kObjectLabels, state.related, -1);
+      const int64_t id = impl_.states.next_id();
+      auto& insert = impl_.statement(sql::state_insert).start().bind(1, id).bind(2, label).bind(4, key);
+      if (related != 0) insert.bind(3, related);
+      insert.run();
       for (const std::string& ingredient : state.ingredients)  // a set: canonicalize made it unique
         impl_.statement(sql::state_ingredient_insert).start().bind(1, id).bind(2, label_id(kObjectLabels, ingredient, -1)).run();
       return id;
@@ -340,7 +421,8 @@ class Merger {
       std::vector<int64_t> states;
       states.reserve(node.states.size());
       for (const State& state : node.states) states.push_back(state_id(state));
-      const int64_t id = impl_.statement(sql::object_node_insert).start().bind(1, label).bind(2, key).insert();
+      const int64_t id = impl_.objects.next_id();
+      impl_.statement(sql::object_node_insert).start().bind(1, id).bind(2, label).bind(3, key).run();
       for (int64_t state : states) impl_.statement(sql::object_node_state_insert).start().bind(1, id).bind(2, state).run();
       ++report_.objects_new;
       return id;
@@ -377,7 +459,8 @@ class Merger {
     key += '#';
     append_key(key, outputs);
     return find_or_insert(impl_, impl_.units, key, sql::unit_find, [&] {
-      const int64_t id = impl_.statement(sql::unit_insert).start().bind(1, motion).bind(2, key).insert();
+      const int64_t id = impl_.units.next_id();
+      impl_.statement(sql::unit_insert).start().bind(1, id).bind(2, motion).bind(3, key).run();
       auto add = [&](const Side& objects, std::string_view role) {
         for (size_t i = 0; i < objects.size(); ++i)
           impl_.statement(sql::unit_object_insert)

@@ -2,7 +2,6 @@
 // ids, times and details as they are. The statements are built from one list of the tables and
 // their columns (kTables), which must name every column of schema.sql: a test copies SQLite to
 // PostgreSQL and back and compares the files byte for byte.
-#include "embedded/foonkb/sql_pg.h"
 #include "src/model/error.h"
 #include "src/store/store.h"
 #include "src/store/store_impl.h"
@@ -99,8 +98,6 @@ size_t Store::copy_into(Store& target) {
           ++rows;
         });
       }
-      // PostgreSQL's identity columns continue after the copied ids.
-      if (to.postgresql()) to.execute(sql_pg::identities_continue);
     });
   });
   to.drop_caches();

@@ -46,21 +46,28 @@ struct Store::Impl {
     return read();
   }
 
+  // A table whose rows the merge numbers itself: ids are given under the write lock, the highest
+  // id read when the transaction began plus one per new row, so that inserts need no answer from
+  // the database (PostgreSQL sends them without waiting).
+  struct KeyTable {
+    KeyIds ids;              // canonical key (a label, for the vocabularies) -> row id
+    int64_t highest_id = 0;  // in the database, this transaction's new rows included
+    int64_t next_id() { return ++highest_id; }
+  };
   void drop_caches() {
-    for (auto* cache : {&object_labels, &state_labels, &motion_labels, &states, &objects, &units}) cache->clear();
+    for (KeyTable* table : {&object_labels, &state_labels, &motion_labels, &states, &objects, &units}) table->ids.clear();
     for (auto* known : {&object_labels_with_foon_id, &state_labels_with_foon_id, &motion_labels_with_foon_id}) known->clear();
     caches_complete = false;
   }
 
-  using Cache = KeyIds;
-
   std::unique_ptr<db::Connection> database;  // declared first: destroyed after the statements
   std::map<std::string_view, std::unique_ptr<db::Statement>> statements;  // by query name
-  Cache object_labels, state_labels, motion_labels, states, objects, units;
+  KeyTable object_labels, state_labels, motion_labels, states, objects, units;
   // Label rows whose dataset id is known to be set: a label first met without one (an ingredient,
   // a related object, a robot-level value) gets it from the first source that gives it.
   std::unordered_set<int64_t> object_labels_with_foon_id, state_labels_with_foon_id, motion_labels_with_foon_id;
   bool caches_complete = false;  // the caches hold every row: a miss means "not in the database"
+  size_t lookups = 0;            // database lookups of keys the caches missed (PostgreSQL: round trips)
   // CREATE statements of the indexes dropped for a bulk merge into an empty database (store.cpp):
   // built again before the transaction commits, or at once when the caches stop being complete.
   std::vector<std::string> deferred_indexes;

@@ -1,1 +1,0 @@
-INSERT INTO motion_label (label, foon_id) VALUES (?1, ?2) RETURNING id;

@@ -1,1 +1,0 @@
-INSERT INTO functional_unit (motion_label_id, key) VALUES (?1, ?2) RETURNING id;
