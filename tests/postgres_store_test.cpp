@@ -128,10 +128,41 @@ TEST_CASE("on PostgreSQL another connection's commit does not confuse the caches
   Store second = Store::open(url);
   first.merge(recipe_from_text("a", kCut));
   second.merge(recipe_from_text("b", kFry));
+  // first's caches were complete (an empty universe): it reads b's rows, above the ids it knew.
   const MergeReport c = first.merge(recipe_from_text("c", kFry + kServe));
   CHECK(c.units_new == 1);
   CHECK(first.stats().units == 3);
   CHECK(second.stats().units == 3);
+  // second looked its keys up, which pays for reading the small universe whole: it knows c's units.
+  CHECK(second.merge(recipe_from_text("d", kServe + kCut)).units_new == 0);
+  CHECK(first.merge(recipe_from_text("e", kCut + "O30\tegg\t0\nM31\tcrack\nO30\tegg\t0\nS32\tcracked\n//\n")).units_new == 1);
+  CHECK(second.merge(recipe_from_text("f", "O30\tegg\t0\nM31\tcrack\nO30\tegg\t0\nS32\tcracked\n//\n")).units_new == 0);
+  CHECK(second.stats().units == 4);
+  CHECK(second.stats().recipes == 6);
+  // The merge gives ids itself; the identity columns continue after them, for anyone inserting by hand.
+  for (const char* table : {"object_label", "state_label", "motion_label", "state", "object_node", "functional_unit", "source"})
+    CHECK(test::postgres_value(url, std::string("SELECT nextval(pg_get_serial_sequence('") + table + "', 'id')) > max(id) FROM " +
+                                        table) == "t");
+}
+
+TEST_CASE("on PostgreSQL a write sent without waiting that fails fails its merge, which leaves the universe as it was") {
+  const std::string url = test::fresh_postgres_database("failed_write");
+  Store store = Store::open(url);
+  store.merge(recipe_from_text("a", kCut));
+  const std::string before = test::description(store);
+  test::postgres_value(url, "ALTER TABLE object_node ADD CONSTRAINT no_eggs CHECK (key NOT LIKE 'egg%')");
+  const std::string egg = "O20\tegg\t0\nM21\tcrack\nO20\tegg\t0\nS22\tcracked\n//\n";
+  CHECK_THROWS_WITH(store.merge(recipe_from_text("b", kFry + egg)),
+                    Catch::Contains("object_node_insert") && Catch::Contains("no_eggs"));
+  CHECK(test::description(store) == before);
+  // In a savepoint (import --keep-going), only the failed file's work is undone.
+  store.transaction([&] {
+    CHECK_THROWS_WITH(store.transaction([&] { store.merge(recipe_from_text("b", kFry + egg)); }), Catch::Contains("no_eggs"));
+    store.merge(recipe_from_text("c", kFry));
+  });
+  CHECK(store.stats().recipes == 2);
+  CHECK(store.stats().units == 2);
+  CHECK(store.merge(recipe_from_text("d", kServe)).units_new == 1);
 }
 
 TEST_CASE("on PostgreSQL the schema is created once and versioned: another version or a foreign database is refused") {
