@@ -1,8 +1,11 @@
 // SQLite and PostgreSQL side by side, in one run: the corpus import ($FOON_CORPUS_DIR), the xN
-// synthetic universe (bench/synthetic_corpus.h, default x100) imported by 1, 2 and 4 concurrent
-// worker processes (worker w merges copies k = w mod workers, one transaction per copy), and
-// retrieval as `foonkb tree` runs it (open, universe load, graph, default kitchen, optimal tree)
-// for every corpus goal: p50 and p99. One line per figure.
+// synthetic universe (bench/synthetic_corpus.h, default x100: every copy its own sources) imported
+// by 1, 2 and 4 concurrent worker processes (worker w merges copies k = w mod workers, one
+// transaction per copy), and retrieval as `foonkb tree` runs it (open, universe load, graph,
+// default kitchen, optimal tree) for every corpus goal: p50 and p99. One line per figure, where
+// the workers' time went (on SQLite they queue for its one writer lock, on PostgreSQL for the
+// store's advisory lock), then a Markdown table of both backends. Every concurrent run must give
+// the same universe (counts and a hash of its canonical keys and provenance), else exit 1.
 //   store_backends_bench --postgres postgresql:///postgres?host=DIR [--copies 100]
 // The PostgreSQL URL names a maintenance database of a server on which the bench may create and
 // drop databases named foonkb_bench_*; bench/store_backends starts a private one for it.
@@ -11,10 +14,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -25,6 +30,7 @@
 #include "importers/recipe_reader.h"
 #include "src/graph/retrieval.h"
 #include "src/model/error.h"
+#include "src/model/identity.h"
 #include "src/store/store.h"
 
 using namespace foonkb;
@@ -73,23 +79,100 @@ size_t occurrences(const std::vector<Recipe>& recipes) {
   return count;
 }
 
-// `workers` processes merging their share of `copies` copies into `database` at once; wall seconds.
-double concurrent_import(const std::string& database, const std::vector<Recipe>& corpus, size_t copies, size_t workers) {
+// 64-bit FNV-1a: a hash that is the same in every run, so that runs can be compared by eye too.
+uint64_t fnv1a(std::string_view text, uint64_t hash = 14695981039346656037ull) {
+  for (const char c : text) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  return hash;
+}
+
+// What makes two universes the same whatever their row ids: counts, and a hash of the canonical
+// keys of every object node and unit and of every source's units in order (provenance).
+struct UniverseCheck {
+  size_t objects = 0, units = 0, recipes = 0, occurrences = 0;
+  uint64_t hash = 0;
+  bool operator==(const UniverseCheck&) const = default;
+};
+
+UniverseCheck check_universe(Store& store) {
+  const Universe universe = store.universe();
+  std::vector<std::string> object_keys, unit_keys, recipe_keys;
+  for (const ObjectNode& node : universe.objects) object_keys.push_back(object_key(node));
+  for (const UniverseUnit& unit : universe.units) {
+    auto side = [&](const std::vector<UnitEdge>& edges) {
+      std::vector<std::string> keys;
+      for (const UnitEdge& edge : edges) keys.push_back((edge.in_motion ? "1:" : "0:") + object_keys[edge.object]);
+      std::sort(keys.begin(), keys.end());
+      std::string text;
+      for (const std::string& key : keys) text += key + ',';
+      return text;
+    };
+    unit_keys.push_back(unit.motion + '#' + side(unit.inputs) + '#' + side(unit.outputs));
+  }
+  UniverseCheck check{universe.objects.size(), universe.units.size(), universe.recipes.size(), 0, 0};
+  for (const UniverseRecipe& recipe : universe.recipes) {
+    std::string text = recipe.kind + '/' + recipe.name;
+    for (const size_t unit : recipe.units) text += '\n' + unit_keys[unit];
+    recipe_keys.push_back(std::move(text));
+    check.occurrences += recipe.units.size();
+  }
+  uint64_t hash = fnv1a("universe");
+  for (auto* keys : {&object_keys, &unit_keys, &recipe_keys}) {
+    std::sort(keys->begin(), keys->end());
+    for (const std::string& key : *keys) hash = fnv1a(key, fnv1a("\n", hash));
+  }
+  check.hash = hash;
+  return check;
+}
+
+// Where a worker's time went: making its copies, beginning transactions (waiting for the write
+// lock, and on PostgreSQL reading the rows other workers added), merging, committing.
+struct WorkerTimes {
+  double copying = 0, beginning = 0, merging = 0, committing = 0, cpu = 0;
+  WorkerTimes& operator+=(const WorkerTimes& other) {
+    copying += other.copying, beginning += other.beginning, merging += other.merging, committing += other.committing;
+    cpu += other.cpu;
+    return *this;
+  }
+};
+
+struct ConcurrentRun {
+  size_t workers = 0;
+  double seconds = 0;
+  WorkerTimes times;  // summed over the workers
+  UniverseCheck universe;
+};
+
+// `workers` processes merging their share of `copies` copies into `database` at once.
+ConcurrentRun concurrent_import(const std::string& database, const std::vector<Recipe>& corpus, size_t copies, size_t workers) {
   Store::open(database);  // the schema, before the workers race for it
   const std::set<std::string> shared = shared_labels(corpus, 10);
+  int report[2];
+  if (pipe(report) != 0) throw Error(ErrorKind::Failed, "pipe failed");
   const auto start = Clock::now();
   std::vector<pid_t> children;
   for (size_t w = 0; w < workers; ++w) {
     const pid_t child = fork();
     if (child == 0) {
+      close(report[0]);
       try {
+        WorkerTimes times;
         Store store = Store::open(database);
         for (size_t k = w; k < copies; k += workers) {
+          auto mark = Clock::now();
           const std::vector<Recipe> copy = synthetic_copy(corpus, shared, k);
+          times.copying += seconds_since(mark);
+          mark = Clock::now();
           store.transaction([&] {
+            times.beginning += seconds_since(mark);
+            mark = Clock::now();
             for (const Recipe& recipe : copy) store.merge(recipe);
+            times.merging += seconds_since(mark);
+            mark = Clock::now();
           });
+          times.committing += seconds_since(mark);
         }
+        times.cpu = cpu_seconds();
+        if (write(report[1], &times, sizeof times) != sizeof times) _exit(1);
       } catch (const std::exception& error) {
         std::fprintf(stderr, "worker %zu: %s\n", w, error.what());
         _exit(1);
@@ -98,6 +181,11 @@ double concurrent_import(const std::string& database, const std::vector<Recipe>&
     }
     children.push_back(child);
   }
+  close(report[1]);
+  ConcurrentRun run{workers, 0, {}, {}};
+  WorkerTimes times;
+  while (read(report[0], &times, sizeof times) == sizeof times) run.times += times;
+  close(report[0]);
   bool failed = false;
   for (const pid_t child : children) {
     int status = 0;
@@ -105,11 +193,23 @@ double concurrent_import(const std::string& database, const std::vector<Recipe>&
     failed = failed || !WIFEXITED(status) || WEXITSTATUS(status) != 0;
   }
   if (failed) throw Error(ErrorKind::Failed, "a worker failed");
-  return seconds_since(start);
+  run.seconds = seconds_since(start);
+  Store store = Store::open(database);
+  run.universe = check_universe(store);
+  return run;
 }
 
-void bench_backend(const Backend& backend, const std::vector<Recipe>& corpus, size_t copies) {
+struct Figures {
+  std::string backend;
+  double corpus_seconds = 0;
+  double retrieval_p50 = 0, retrieval_p99 = 0;
+  size_t goals = 0;
+  std::vector<ConcurrentRun> runs;
+};
+
+Figures bench_backend(const Backend& backend, const std::vector<Recipe>& corpus, size_t copies) {
   const char* name = backend.name.c_str();
+  Figures figures{backend.name, 0, 0, 0, 0, {}};
   {  // the corpus, as foonkb import does it: one transaction
     const std::string database = backend.fresh("corpus");
     Store store = Store::open(database);
@@ -117,41 +217,74 @@ void bench_backend(const Backend& backend, const std::vector<Recipe>& corpus, si
     store.transaction([&] {
       for (const Recipe& recipe : corpus) store.merge(recipe);
     });
-    const double elapsed = seconds_since(start);
+    figures.corpus_seconds = seconds_since(start);
     std::printf("%s corpus import: %zu files, %zu units in %.3f s (%.0f units/s)\n", name, corpus.size(), occurrences(corpus),
-                elapsed, occurrences(corpus) / elapsed);
+                figures.corpus_seconds, occurrences(corpus) / figures.corpus_seconds);
+    std::fflush(stdout);
 
     // Retrieval as foonkb tree runs it, for every goal of the corpus.
     std::vector<double> milliseconds;
-    size_t goals = 0, no_tree = 0;
-    const size_t recipes = Store::open(database).universe().recipes.size();
-    for (size_t r = 0; r < recipes; ++r) {
-      const auto begin = Clock::now();
-      Store reader = Store::open(database);
-      const Universe universe = reader.universe();
-      for (const RecipeGoal& goal : universe.recipes[r].goals) {
+    size_t no_tree = 0;
+    const Universe stored = Store::open(database).universe();
+    for (size_t r = 0; r < stored.recipes.size(); ++r)
+      for (size_t g = 0; g < stored.recipes[r].goals.size(); ++g) {
+        const auto begin = Clock::now();
+        Store reader = Store::open(database);
+        const Universe universe = reader.universe();
         const UniverseGraph graph(universe);
         const AvailableObjects kitchen = AvailableObjects::recipe_starts(graph);
         try {
-          retrieve_task_tree(graph, kitchen, UnitCosts(), {goal.object}, *make_retrieval_strategy("optimal"));
+          retrieve_task_tree(graph, kitchen, UnitCosts(), {universe.recipes[r].goals[g].object}, *make_retrieval_strategy("optimal"));
         } catch (const Error&) {
           ++no_tree;
         }
-        ++goals;
-        break;  // one goal per recipe
+        milliseconds.push_back(seconds_since(begin) * 1e3);
       }
-      milliseconds.push_back(seconds_since(begin) * 1e3);
-    }
+    figures.goals = milliseconds.size();
+    figures.retrieval_p50 = percentile(milliseconds, 0.5);
+    figures.retrieval_p99 = percentile(milliseconds, 0.99);
     std::printf("%s retrieval (open, load, graph, kitchen, optimal tree): p50 %.1f ms, p99 %.1f ms over %zu goals (%zu without tree)\n",
-                name, percentile(milliseconds, 0.5), percentile(milliseconds, 0.99), goals, no_tree);
+                name, figures.retrieval_p50, figures.retrieval_p99, figures.goals, no_tree);
+    std::fflush(stdout);
   }
   for (size_t workers : {size_t{1}, size_t{2}, size_t{4}}) {
     const std::string database = backend.fresh("x" + std::to_string(copies) + "_" + std::to_string(workers));
-    const double elapsed = concurrent_import(database, corpus, copies, workers);
-    const StoreStats stats = Store::open(database).stats(0);
-    std::printf("%s x%zu import by %zu worker%s: %zu units (%zu distinct, %zu recipes) in %.1f s (%.0f units/s)\n", name, copies,
-                workers, workers == 1 ? "" : "s", stats.occurrences, stats.units, stats.recipes, elapsed, stats.occurrences / elapsed);
+    const ConcurrentRun run = concurrent_import(database, corpus, copies, workers);
+    const WorkerTimes& t = run.times;
+    const double worker_seconds = run.seconds * static_cast<double>(workers);
+    std::printf("%s x%zu import by %zu worker%s: %zu occurrences (%zu units, %zu object nodes, %zu sources) in %.1f s (%.0f units/s);"
+                " of the workers' time: beginning (the write lock, other workers' rows) %.0f %%, merging %.0f %%,"
+                " committing %.0f %%, making copies %.0f %%; worker CPU %.1f s; universe %016llx\n",
+                name, copies, workers, workers == 1 ? "" : "s", run.universe.occurrences, run.universe.units, run.universe.objects,
+                run.universe.recipes, run.seconds, static_cast<double>(run.universe.occurrences) / run.seconds,
+                100 * t.beginning / worker_seconds, 100 * t.merging / worker_seconds, 100 * t.committing / worker_seconds,
+                100 * t.copying / worker_seconds, t.cpu, static_cast<unsigned long long>(run.universe.hash));
+    std::fflush(stdout);
+    figures.runs.push_back(run);
   }
+  return figures;
+}
+
+// The figures of both backends as one Markdown table, as README and docs/store.md show them.
+void print_table(const std::vector<Figures>& all, size_t corpus_units, size_t copies) {
+  std::printf("\n| figure |");
+  for (const Figures& figures : all) std::printf(" %s |", figures.backend.c_str());
+  std::printf("\n|---|");
+  for (size_t i = 0; i < all.size(); ++i) std::printf("---|");
+  std::printf("\n| corpus import (%zu units, one transaction) |", corpus_units);
+  for (const Figures& f : all) std::printf(" %.3f s (%.0f units/s) |", f.corpus_seconds, corpus_units / f.corpus_seconds);
+  std::printf("\n| retrieval as `tree` runs it, %zu corpus goals |", all.front().goals);
+  for (const Figures& f : all) std::printf(" p50 %.1f ms, p99 %.1f ms |", f.retrieval_p50, f.retrieval_p99);
+  for (size_t r = 0; r < all.front().runs.size(); ++r) {
+    const ConcurrentRun& first = all.front().runs[r];
+    std::printf("\n| x%zu import, %zu worker%s at once |", copies, first.workers, first.workers == 1 ? "" : "s");
+    for (const Figures& f : all) {
+      const ConcurrentRun& run = f.runs[r];
+      std::printf(" %.1f s (%.0f units/s), %.0f %% beginning |", run.seconds, static_cast<double>(run.universe.occurrences) / run.seconds,
+                  100 * run.times.beginning / (run.seconds * static_cast<double>(run.workers)));
+    }
+  }
+  std::printf("\n");
 }
 
 }  // namespace
@@ -174,8 +307,20 @@ int main(int argc, char** argv) {
   Store::wait_when_busy({std::chrono::minutes(30), {}});  // the workers take turns
   const std::vector<Recipe> corpus = read_corpus(corpus_folder);
   try {
-    bench_backend(Backend{"sqlite", "", work}, corpus, copies);
-    bench_backend(Backend{"postgresql", postgres, work}, corpus, copies);
+    std::vector<Figures> all;
+    all.push_back(bench_backend(Backend{"sqlite", "", work}, corpus, copies));
+    all.push_back(bench_backend(Backend{"postgresql", postgres, work}, corpus, copies));
+    print_table(all, occurrences(corpus), copies);
+    const UniverseCheck& expected = all.front().runs.front().universe;
+    for (const Figures& figures : all)
+      for (const ConcurrentRun& run : figures.runs)
+        if (!(run.universe == expected)) {
+          std::fprintf(stderr, "store_backends_bench: %s with %zu workers gave another universe\n", figures.backend.c_str(), run.workers);
+          return 1;
+        }
+    std::printf("universe: the same in all %zu concurrent runs (%zu object nodes, %zu units, %zu sources, %zu occurrences, hash %016llx)\n",
+                all.size() * all.front().runs.size(), expected.objects, expected.units, expected.recipes, expected.occurrences,
+                static_cast<unsigned long long>(expected.hash));
   } catch (const Error& error) {
     std::fprintf(stderr, "store_backends_bench: %s\n", error.what());
     return 1;
