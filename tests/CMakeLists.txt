@@ -20,9 +20,10 @@ set(test_optimization $<$<CONFIG:Release>:-O1>)
 set(test_skip_exit_code 77)
 
 # Test support every area uses (skipping, the FOON corpus, project files, scratch folders, files,
-# running commands, database dumps, small universes, an s-expression reader), linked to the core only.
+# running commands, database dumps, small universes, an s-expression reader, the README's session),
+# linked to the core only.
 set(core_support_sources skip.cpp corpus.cpp project_files.cpp scratch.cpp files.cpp commands.cpp database_dump.cpp
-    universes.cpp postgres.cpp s_expressions.cpp pddl_reader.cpp)
+    universes.cpp postgres.cpp s_expressions.cpp pddl_reader.cpp readme_session.cpp)
 list(TRANSFORM core_support_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/support/)
 add_library(foonkb_test_core_support STATIC ${core_support_sources})
 target_link_libraries(foonkb_test_core_support PUBLIC foonkb_model foonkb_graph foonkb_sqlite foonkb_test_paths Catch2::Catch2 PRIVATE foonkb_libpq foonkb_warnings)
