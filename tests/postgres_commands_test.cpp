@@ -1,7 +1,8 @@
 // Every command on PostgreSQL prints what it prints on SQLite: the README's example session
 // (import, tree, plan, plans, motion from a stored plan, stats) runs with FOONKB_DB naming a
-// PostgreSQL database and prints what the README shows, and the reading commands after it
-// (recipes, show, search, export) print on both backends the same, row ids included.
+// PostgreSQL database and prints what the README shows, and ingest of the sample video and the
+// reading commands after it (recipes, show, search, export) print on both backends the same, row
+// ids included.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -34,7 +35,7 @@ CommandResult run_in_session(const std::string& database, const std::string& com
 
 }  // namespace
 
-TEST_CASE("every command prints on PostgreSQL what it prints on SQLite: the README's session, recipes, show, search, export") {
+TEST_CASE("every command prints on PostgreSQL what it prints on SQLite: the README's session, ingest, recipes, show, search, export") {
   const std::filesystem::path sqlite_folder = scratch_folder("postgres_commands/sqlite");
   const std::filesystem::path postgres_folder = scratch_folder("postgres_commands/postgresql");
   const std::string sqlite = (sqlite_folder / "kb.db").string();
@@ -50,13 +51,23 @@ TEST_CASE("every command prints on PostgreSQL what it prints on SQLite: the READ
     for (const std::string& line : example.expected) expected.push_back(in_folder(line, postgres_folder));
     check_output(expected, lines_of(result.output));
   }
+  // ingest first: the readers after it see the video's source too. Each backend's files in its
+  // folder; the outputs compared with the folder as /tmp/ and the database as <db>.
   for (const char* command :
-       {"foonkb recipes", "foonkb recipes --json", "foonkb show recipe peanut_butter_sandwich", "foonkb show unit 14",
-        "foonkb show object 20 --json", "foonkb search onion", "foonkb export --format foon",
-        "foonkb export --format json --recipe beef_stir_fry --kind plan", "foonkb export --format dot --recipe gyudon",
+       {"foonkb ingest data/samples/gyudon.mp4 --subtitles data/samples/gyudon.srt --env data/environments/dual_ur3e.json"
+        " --work /tmp/gyudon.work",
+        "foonkb recipes", "foonkb recipes --json", "foonkb show recipe peanut_butter_sandwich", "foonkb show recipe gyudon --kind video",
+        "foonkb show unit 14", "foonkb show object 20 --json", "foonkb search onion", "foonkb export --format foon",
+        "foonkb export --format json --recipe beef_stir_fry --kind plan", "foonkb export --format dot --recipe miso_soup",
         "foonkb stats --json"}) {
-    const CommandResult on_sqlite = run_in_session(sqlite, command);
-    const CommandResult on_postgresql = run_in_session(postgresql, command);
+    const auto run = [&](const std::string& database, const std::filesystem::path& folder) {
+      CommandResult result = run_in_session(database, in_folder(command, folder));
+      for (size_t at; (at = result.output.find(database)) != std::string::npos;) result.output.replace(at, database.size(), "<db>");
+      result.output = std::regex_replace(result.output, std::regex(folder.string() + "/"), "/tmp/");
+      return result;
+    };
+    const CommandResult on_sqlite = run(sqlite, sqlite_folder);
+    const CommandResult on_postgresql = run(postgresql, postgres_folder);
     INFO("$ " << command << "\nSQLite:\n" << on_sqlite.output << "\nPostgreSQL:\n" << on_postgresql.output);
     REQUIRE(on_sqlite.exit_code == 0);
     CHECK(on_postgresql.exit_code == 0);
