@@ -4,7 +4,8 @@
 // transaction per copy), and retrieval as `foonkb tree` runs it (open, universe load, graph,
 // default kitchen, optimal tree) for every corpus goal: p50 and p99. One line per figure, where
 // the workers' time went (on SQLite they queue for its one writer lock, on PostgreSQL for the
-// store's advisory lock), then a Markdown table of both backends. Every concurrent run must give
+// store's advisory lock) and the client's and the (local) server's CPU time, then a Markdown table
+// of both backends. Every concurrent run must give
 // the same universe (counts and a hash of its canonical keys and provenance), else exit 1.
 //   store_backends_bench --postgres postgresql:///postgres?host=DIR [--copies 100]
 // The PostgreSQL URL names a maintenance database of a server on which the bench may create and
@@ -18,8 +19,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -56,6 +60,42 @@ std::string database_url(const std::string& url, const std::string& name) {
   const size_t path = url.find('/', scheme + 3);
   const size_t query = url.find('?', path);
   return url.substr(0, path + 1) + name + (query == std::string::npos ? "" : url.substr(query));
+}
+
+// User + system CPU seconds of process `pid` from /proc (with its reaped children when asked), and
+// its parent's pid; {-1, -1} when there is no such process.
+std::pair<double, pid_t> process_cpu(pid_t pid, bool with_children) {
+  std::ifstream file("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  const size_t name_end = text.rfind(')');
+  if (name_end == std::string::npos) return {-1, -1};
+  std::istringstream fields(text.substr(name_end + 2));  // from field 3, the state
+  std::string state;
+  long long parent = 0, skip = 0, user = 0, system = 0, children_user = 0, children_system = 0;
+  fields >> state >> parent;
+  for (int field = 5; field <= 13; ++field) fields >> skip;
+  fields >> user >> system >> children_user >> children_system;
+  const long long ticks = user + system + (with_children ? children_user + children_system : 0);
+  return {static_cast<double>(ticks) / static_cast<double>(sysconf(_SC_CLK_TCK)), static_cast<pid_t>(parent)};
+}
+
+// CPU seconds the local PostgreSQL server of `url` has used, all its processes, the ended ones
+// included (the postmaster has reaped them): the server's part of a merge, beside the client's.
+double server_cpu_seconds(const std::string& url) {
+  PGconn* connection = PQconnectdb(url.c_str());
+  PGresult* result = PQexec(connection, "SELECT pg_backend_pid()");
+  const pid_t backend = PQresultStatus(result) == PGRES_TUPLES_OK ? std::atoi(PQgetvalue(result, 0, 0)) : -1;
+  PQclear(result);
+  const pid_t postmaster = backend > 0 ? process_cpu(backend, false).second : -1;
+  double seconds = postmaster > 0 ? process_cpu(postmaster, true).first : 0;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    const auto [cpu, parent] = process_cpu(std::atoi(name.c_str()), false);
+    if (parent == postmaster && cpu > 0) seconds += cpu;
+  }
+  PQfinish(connection);
+  return seconds;
 }
 
 struct Backend {
@@ -138,13 +178,16 @@ struct WorkerTimes {
 struct ConcurrentRun {
   size_t workers = 0;
   double seconds = 0;
+  double server_cpu = 0;  // PostgreSQL: the server's CPU seconds during the run
   WorkerTimes times;  // summed over the workers
   UniverseCheck universe;
 };
 
 // `workers` processes merging their share of `copies` copies into `database` at once.
-ConcurrentRun concurrent_import(const std::string& database, const std::vector<Recipe>& corpus, size_t copies, size_t workers) {
+ConcurrentRun concurrent_import(const Backend& backend, const std::string& database, const std::vector<Recipe>& corpus, size_t copies,
+                                size_t workers) {
   Store::open(database);  // the schema, before the workers race for it
+  const double server_cpu = backend.server.empty() ? 0 : server_cpu_seconds(backend.server);
   const std::set<std::string> shared = shared_labels(corpus, 10);
   int report[2];
   if (pipe(report) != 0) throw Error(ErrorKind::Failed, "pipe failed");
@@ -194,6 +237,7 @@ ConcurrentRun concurrent_import(const std::string& database, const std::vector<R
   }
   if (failed) throw Error(ErrorKind::Failed, "a worker failed");
   run.seconds = seconds_since(start);
+  if (!backend.server.empty()) run.server_cpu = server_cpu_seconds(backend.server) - server_cpu;
   Store store = Store::open(database);
   run.universe = check_universe(store);
   return run;
@@ -249,16 +293,16 @@ Figures bench_backend(const Backend& backend, const std::vector<Recipe>& corpus,
   }
   for (size_t workers : {size_t{1}, size_t{2}, size_t{4}}) {
     const std::string database = backend.fresh("x" + std::to_string(copies) + "_" + std::to_string(workers));
-    const ConcurrentRun run = concurrent_import(database, corpus, copies, workers);
+    const ConcurrentRun run = concurrent_import(backend, database, corpus, copies, workers);
     const WorkerTimes& t = run.times;
     const double worker_seconds = run.seconds * static_cast<double>(workers);
     std::printf("%s x%zu import by %zu worker%s: %zu occurrences (%zu units, %zu object nodes, %zu sources) in %.1f s (%.0f units/s);"
                 " of the workers' time: beginning (the write lock, other workers' rows) %.0f %%, merging %.0f %%,"
-                " committing %.0f %%, making copies %.0f %%; worker CPU %.1f s; universe %016llx\n",
+                " committing %.0f %%, making copies %.0f %%; worker CPU %.1f s, server CPU %.1f s; universe %016llx\n",
                 name, copies, workers, workers == 1 ? "" : "s", run.universe.occurrences, run.universe.units, run.universe.objects,
                 run.universe.recipes, run.seconds, static_cast<double>(run.universe.occurrences) / run.seconds,
                 100 * t.beginning / worker_seconds, 100 * t.merging / worker_seconds, 100 * t.committing / worker_seconds,
-                100 * t.copying / worker_seconds, t.cpu, static_cast<unsigned long long>(run.universe.hash));
+                100 * t.copying / worker_seconds, t.cpu, run.server_cpu, static_cast<unsigned long long>(run.universe.hash));
     std::fflush(stdout);
     figures.runs.push_back(run);
   }
