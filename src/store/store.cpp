@@ -139,8 +139,8 @@ const CachedTable kCachedTables[] = {
     {&Store::Impl::units, sql::unit_rows_after, nullptr},
 };
 
-// PostgreSQL: a key lookup is a round trip, which costs about as much as reading this many rows of
-// a scan of the key tables.
+// PostgreSQL: a key lookup is a round trip, counted as the cost of reading this many rows of a scan
+// of the key tables (an estimate: a round trip against one row's share of a streamed result).
 constexpr size_t kRowsPerLookup = 20;
 
 // Adds to the caches every row above each table's highest id (0 with `every_row`).
