@@ -13,25 +13,17 @@
 #include "tests/support/postgres.h"
 #include "tests/support/project_files.h"
 #include "tests/support/scratch.h"
+#include "tests/support/store_recipes.h"
 #include "tests/support/universes.h"
 #include "tests/postgres/universe_description.h"
 
 using namespace foonkb;
+using test::kCut;
+using test::kFry;
+using test::kServe;
+using test::recipe_from_text;
 
 namespace {
-
-Recipe project_recipe(const std::string& name) { return read_foon_text(test::project_recipe(name)).recipe; }
-
-Recipe recipe_from_text(const std::string& name, const std::string& text) {
-  Recipe recipe = parse_foon_text(text, name + ".txt").recipe;
-  recipe.source = Source{"foon-text", name, name + ".txt", "hash-of-" + name};
-  return recipe;
-}
-
-const std::string kCut = "O1\tonion\t0\nS2\twhole\nO3\tknife\t1\nM4\tcut\tAssumed\tAssumed\nO1\tonion\t0\nS5\tsliced\n//\n";
-const std::string kFry =
-    "O1\tonion\t0\nS5\tsliced\nO6\tpan\t0\nM7\tfry\t0:10\t0:20\nO1\tonion\t0\nS8\tfried\nS9\tin\t[pan]\n//\n";
-const std::string kServe = "O1\tonion\t0\nS8\tfried\nS9\tin\t[pan]\nM10\tserve\t1:00\t1:05\nO11\tdish\t0\t7\nS12\tcontains\t{onion}\n//\n";
 
 // A SQLite file and a PostgreSQL database, both new, for one scenario.
 struct Backends {
@@ -55,7 +47,7 @@ void run_on_both(const std::string& name, const std::function<void(Store&)>& sce
 TEST_CASE("the project recipes merged on PostgreSQL give the universe they give on SQLite") {
   run_on_both("project_recipes", [](Store& store) {
     for (const char* name : {"gyudon", "peanut_butter_sandwich", "miso_soup", "scrambled_eggs"}) {
-      const MergeReport report = store.merge(project_recipe(name));
+      const MergeReport report = store.merge(test::project_foon_recipe(name));
       CHECK_FALSE(report.source_was_known);
     }
     CHECK(store.stats().occurrences == 20);

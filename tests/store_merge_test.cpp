@@ -5,7 +5,6 @@
 
 #include <algorithm>
 
-#include "importers/foon_text.h"
 #include "src/model/error.h"
 #include "src/model/identity.h"
 #include "src/store/store.h"
@@ -13,24 +12,16 @@
 #include "tests/support/files.h"
 #include "tests/support/project_files.h"
 #include "tests/support/scratch.h"
+#include "tests/support/store_recipes.h"
 #include "tests/support/universes.h"
 
 using namespace foonkb;
+using test::kCut;
+using test::kFry;
+using test::kServe;
+using test::recipe_from_text;
 
 namespace {
-
-Recipe project_recipe(const std::string& name) { return read_foon_text(test::project_recipe(name)).recipe; }
-
-Recipe recipe_from_text(const std::string& name, const std::string& text) {
-  Recipe recipe = parse_foon_text(text, name + ".txt").recipe;
-  recipe.source = Source{"foon-text", name, name + ".txt", "hash-of-" + name};
-  return recipe;
-}
-
-const std::string kCut = "O1\tonion\t0\nS2\twhole\nO3\tknife\t1\nM4\tcut\tAssumed\tAssumed\nO1\tonion\t0\nS5\tsliced\n//\n";
-const std::string kFry =
-    "O1\tonion\t0\nS5\tsliced\nO6\tpan\t0\nM7\tfry\t0:10\t0:20\nO1\tonion\t0\nS8\tfried\nS9\tin\t[pan]\n//\n";
-const std::string kServe = "O1\tonion\t0\nS8\tfried\nS9\tin\t[pan]\nM10\tserve\t1:00\t1:05\nO11\tdish\t0\t7\nS12\tcontains\t{onion}\n//\n";
 
 void set_user_version(const std::filesystem::path& path, int version) {
   sqlite3* db = nullptr;
@@ -151,14 +142,14 @@ TEST_CASE("a new file gets the schema, another schema version is refused naming 
 TEST_CASE("merge is idempotent: re-importing adds nothing, its provenance is already there") {
   const auto path = test::scratch_folder("store_idempotent") / "kb.db";
   auto store = Store::open(path);
-  const Recipe gyudon = project_recipe("gyudon");
+  const Recipe gyudon = test::project_foon_recipe("gyudon");
   MergeReport first = store.merge(gyudon);
   CHECK_FALSE(first.source_was_known);
   CHECK(first.units_seen == gyudon.units.size());
   CHECK(first.units_new == gyudon.units.size());
   CHECK(first.objects_new > 0);
   const std::string before = test::database_dump(path);
-  MergeReport again = store.merge(project_recipe("gyudon"));
+  MergeReport again = store.merge(test::project_foon_recipe("gyudon"));
   CHECK(again.source_was_known);
   CHECK(again.source_id == first.source_id);
   CHECK(again.units_new == 0);
@@ -244,7 +235,7 @@ TEST_CASE("another connection's commit does not confuse the caches") {
 TEST_CASE("recipe() gives the units back in source order, canonical, with spans, tags and foon ids") {
   const auto folder = test::scratch_folder("store_recipe");
   auto store = Store::open(folder / "kb.db");
-  const Recipe original = project_recipe("gyudon");
+  const Recipe original = test::project_foon_recipe("gyudon");
   store.merge(original);
   auto stored = store.recipe("gyudon");
   REQUIRE(stored);
@@ -280,7 +271,7 @@ TEST_CASE("recipe() gives the units back in source order, canonical, with spans,
 
 TEST_CASE("stats, recipes, search and object read what was merged") {
   auto store = Store::open(test::scratch_folder("store_reads") / "kb.db");
-  for (const char* name : {"gyudon", "peanut_butter_sandwich", "miso_soup", "scrambled_eggs"}) store.merge(project_recipe(name));
+  for (const char* name : {"gyudon", "peanut_butter_sandwich", "miso_soup", "scrambled_eggs"}) store.merge(test::project_foon_recipe(name));
   StoreStats stats = store.stats(3);
   CHECK(stats.recipes == 4);
   CHECK(stats.occurrences == 20);
