@@ -2,12 +2,14 @@
 // synthetic universe (bench/synthetic_corpus.h, default x100: every copy its own sources) imported
 // by 1, 2 and 4 concurrent worker processes (worker w merges copies k = w mod workers, one
 // transaction per copy), and retrieval as `foonkb tree` runs it (open, universe load, graph,
-// default kitchen, optimal tree) for every corpus goal: p50 and p99. One line per figure, where
+// default kitchen, optimal tree) for every corpus goal: p50 and p99, alone and, with
+// --read-meanwhile, while the workers import (the corpus database, on the same server for
+// PostgreSQL; the reader shares the cores with the workers). One line per figure, where
 // the workers' time went (on SQLite they queue for its one writer lock, on PostgreSQL for the
 // store's advisory lock) and the client's and the (local) server's CPU time, then a Markdown table
 // of both backends. Every concurrent run must give
 // the same universe (counts and a hash of its canonical keys and provenance), else exit 1.
-//   store_backends_bench --postgres postgresql:///postgres?host=DIR [--copies 100]
+//   store_backends_bench --postgres postgresql:///postgres?host=DIR [--copies 100] [--read-meanwhile]
 // The PostgreSQL URL names a maintenance database of a server on which the bench may create and
 // drop databases named foonkb_bench_*; bench/store_backends starts a private one for it.
 #include <libpq-fe.h>
@@ -175,17 +177,45 @@ struct WorkerTimes {
   }
 };
 
+// A corpus goal: recipe index and goal index in the stored universe's recipes.
+using Goal = std::pair<size_t, size_t>;
+
+// One retrieval as foonkb tree runs it (open, load, graph, default kitchen, optimal tree) of `goal`
+// in `database`; milliseconds. `no_tree` counts the goals without a tree.
+double retrieval_milliseconds(const std::string& database, const Goal& goal, size_t& no_tree) {
+  const auto begin = Clock::now();
+  Store reader = Store::open(database);
+  const Universe universe = reader.universe();
+  const UniverseGraph graph(universe);
+  const AvailableObjects kitchen = AvailableObjects::recipe_starts(graph);
+  try {
+    retrieve_task_tree(graph, kitchen, UnitCosts(), {universe.recipes[goal.first].goals[goal.second].object},
+                       *make_retrieval_strategy("optimal"));
+  } catch (const Error&) {
+    ++no_tree;
+  }
+  return seconds_since(begin) * 1e3;
+}
+
+// The reader that runs while the workers import: retrievals of the corpus goals, round and round,
+// in the corpus database on the same server (SQLite: another file).
+struct Reader {
+  std::string database;
+  std::vector<Goal> goals;
+};
+
 struct ConcurrentRun {
   size_t workers = 0;
   double seconds = 0;
   double server_cpu = 0;  // PostgreSQL: the server's CPU seconds during the run
   WorkerTimes times;  // summed over the workers
   UniverseCheck universe;
+  std::vector<double> reads;  // the Reader's retrievals meanwhile, milliseconds
 };
 
 // `workers` processes merging their share of `copies` copies into `database` at once.
 ConcurrentRun concurrent_import(const Backend& backend, const std::string& database, const std::vector<Recipe>& corpus, size_t copies,
-                                size_t workers) {
+                                size_t workers, const Reader& reader) {
   Store::open(database);  // the schema, before the workers race for it
   const double server_cpu = backend.server.empty() ? 0 : server_cpu_seconds(backend.server);
   const std::set<std::string> shared = shared_labels(corpus, 10);
@@ -225,18 +255,25 @@ ConcurrentRun concurrent_import(const Backend& backend, const std::string& datab
     children.push_back(child);
   }
   close(report[1]);
-  ConcurrentRun run{workers, 0, {}, {}};
+  ConcurrentRun run{workers, 0, 0, {}, {}, {}};
+  bool failed = false;
+  size_t running = children.size(), no_tree = 0;
+  for (size_t next = 0; running > 0; ++next) {  // retrievals, if asked for, until the last worker has ended
+    if (!reader.goals.empty())
+      run.reads.push_back(retrieval_milliseconds(reader.database, reader.goals[next % reader.goals.size()], no_tree));
+    for (pid_t& child : children) {
+      int status = 0;
+      if (child == 0 || waitpid(child, &status, reader.goals.empty() ? 0 : WNOHANG) != child) continue;
+      failed = failed || !WIFEXITED(status) || WEXITSTATUS(status) != 0;
+      child = 0;
+      --running;
+    }
+  }
+  run.seconds = seconds_since(start);
   WorkerTimes times;
   while (read(report[0], &times, sizeof times) == sizeof times) run.times += times;
   close(report[0]);
-  bool failed = false;
-  for (const pid_t child : children) {
-    int status = 0;
-    waitpid(child, &status, 0);
-    failed = failed || !WIFEXITED(status) || WEXITSTATUS(status) != 0;
-  }
   if (failed) throw Error(ErrorKind::Failed, "a worker failed");
-  run.seconds = seconds_since(start);
   if (!backend.server.empty()) run.server_cpu = server_cpu_seconds(backend.server) - server_cpu;
   Store store = Store::open(database);
   run.universe = check_universe(store);
@@ -251,9 +288,10 @@ struct Figures {
   std::vector<ConcurrentRun> runs;
 };
 
-Figures bench_backend(const Backend& backend, const std::vector<Recipe>& corpus, size_t copies) {
+Figures bench_backend(const Backend& backend, const std::vector<Recipe>& corpus, size_t copies, bool read_meanwhile) {
   const char* name = backend.name.c_str();
   Figures figures{backend.name, 0, 0, 0, 0, {}};
+  Reader reader;
   {  // the corpus, as foonkb import does it: one transaction
     const std::string database = backend.fresh("corpus");
     Store store = Store::open(database);
@@ -267,23 +305,14 @@ Figures bench_backend(const Backend& backend, const std::vector<Recipe>& corpus,
     std::fflush(stdout);
 
     // Retrieval as foonkb tree runs it, for every goal of the corpus.
-    std::vector<double> milliseconds;
-    size_t no_tree = 0;
     const Universe stored = Store::open(database).universe();
     for (size_t r = 0; r < stored.recipes.size(); ++r)
-      for (size_t g = 0; g < stored.recipes[r].goals.size(); ++g) {
-        const auto begin = Clock::now();
-        Store reader = Store::open(database);
-        const Universe universe = reader.universe();
-        const UniverseGraph graph(universe);
-        const AvailableObjects kitchen = AvailableObjects::recipe_starts(graph);
-        try {
-          retrieve_task_tree(graph, kitchen, UnitCosts(), {universe.recipes[r].goals[g].object}, *make_retrieval_strategy("optimal"));
-        } catch (const Error&) {
-          ++no_tree;
-        }
-        milliseconds.push_back(seconds_since(begin) * 1e3);
-      }
+      for (size_t g = 0; g < stored.recipes[r].goals.size(); ++g) reader.goals.emplace_back(r, g);
+    reader.database = database;
+    std::vector<double> milliseconds;
+    size_t no_tree = 0;
+    for (const Goal& goal : reader.goals) milliseconds.push_back(retrieval_milliseconds(database, goal, no_tree));
+    if (!read_meanwhile) reader.goals.clear();
     figures.goals = milliseconds.size();
     figures.retrieval_p50 = percentile(milliseconds, 0.5);
     figures.retrieval_p99 = percentile(milliseconds, 0.99);
@@ -293,16 +322,18 @@ Figures bench_backend(const Backend& backend, const std::vector<Recipe>& corpus,
   }
   for (size_t workers : {size_t{1}, size_t{2}, size_t{4}}) {
     const std::string database = backend.fresh("x" + std::to_string(copies) + "_" + std::to_string(workers));
-    const ConcurrentRun run = concurrent_import(backend, database, corpus, copies, workers);
+    const ConcurrentRun run = concurrent_import(backend, database, corpus, copies, workers, reader);
     const WorkerTimes& t = run.times;
     const double worker_seconds = run.seconds * static_cast<double>(workers);
     std::printf("%s x%zu import by %zu worker%s: %zu occurrences (%zu units, %zu object nodes, %zu sources) in %.1f s (%.0f units/s);"
                 " of the workers' time: beginning (the write lock, other workers' rows) %.0f %%, merging %.0f %%,"
-                " committing %.0f %%, making copies %.0f %%; worker CPU %.1f s, server CPU %.1f s; universe %016llx\n",
+                " committing %.0f %%, making copies %.0f %%; worker CPU %.1f s, server CPU %.1f s; corpus retrievals meanwhile:"
+                " p50 %.1f ms, p99 %.1f ms over %zu; universe %016llx\n",
                 name, copies, workers, workers == 1 ? "" : "s", run.universe.occurrences, run.universe.units, run.universe.objects,
                 run.universe.recipes, run.seconds, static_cast<double>(run.universe.occurrences) / run.seconds,
                 100 * t.beginning / worker_seconds, 100 * t.merging / worker_seconds, 100 * t.committing / worker_seconds,
-                100 * t.copying / worker_seconds, t.cpu, run.server_cpu, static_cast<unsigned long long>(run.universe.hash));
+                100 * t.copying / worker_seconds, t.cpu, run.server_cpu, percentile(run.reads, 0.5), percentile(run.reads, 0.99),
+                run.reads.size(), static_cast<unsigned long long>(run.universe.hash));
     std::fflush(stdout);
     figures.runs.push_back(run);
   }
@@ -328,6 +359,12 @@ void print_table(const std::vector<Figures>& all, size_t corpus_units, size_t co
                   100 * run.times.beginning / (run.seconds * static_cast<double>(run.workers)));
     }
   }
+  for (size_t r = 0; r < all.front().runs.size() && !all.front().runs[r].reads.empty(); ++r) {
+    const ConcurrentRun& first = all.front().runs[r];
+    std::printf("\n| retrieval meanwhile (%zu worker%s importing) |", first.workers, first.workers == 1 ? "" : "s");
+    for (const Figures& f : all)
+      std::printf(" p50 %.1f ms, p99 %.1f ms |", percentile(f.runs[r].reads, 0.5), percentile(f.runs[r].reads, 0.99));
+  }
   std::printf("\n");
 }
 
@@ -341,6 +378,8 @@ int main(int argc, char** argv) {
   CLI::App app("SQLite and PostgreSQL side by side: import, concurrent import, retrieval");
   app.add_option("--postgres", postgres, "URL of a PostgreSQL server's maintenance database")->required();
   app.add_option("--copies", copies, "the synthetic universe's multiple of the corpus")->capture_default_str();
+  bool read_meanwhile = false;
+  app.add_flag("--read-meanwhile", read_meanwhile, "retrieve the corpus goals, round and round, while the workers import");
   CLI11_PARSE(app, argc, argv);
   if (!std::filesystem::is_directory(corpus_folder)) {
     std::fprintf(stderr, "store_backends_bench: set FOON_CORPUS_DIR to the FOON-111 folder\n");
@@ -352,8 +391,8 @@ int main(int argc, char** argv) {
   const std::vector<Recipe> corpus = read_corpus(corpus_folder);
   try {
     std::vector<Figures> all;
-    all.push_back(bench_backend(Backend{"sqlite", "", work}, corpus, copies));
-    all.push_back(bench_backend(Backend{"postgresql", postgres, work}, corpus, copies));
+    all.push_back(bench_backend(Backend{"sqlite", "", work}, corpus, copies, read_meanwhile));
+    all.push_back(bench_backend(Backend{"postgresql", postgres, work}, corpus, copies, read_meanwhile));
     print_table(all, occurrences(corpus), copies);
     const UniverseCheck& expected = all.front().runs.front().universe;
     for (const Figures& figures : all)
