@@ -23,7 +23,7 @@
 #include "app/pipeline/kitchen_for_tree.h"
 #include "bench/measure.h"
 #include "importers/recipe_reader.h"
-#include "planner/motion/motion_planner.h"
+#include "planner/motion/segment_chain.h"
 #include "src/graph/state_syntax.h"
 #include "src/model/error.h"
 #include "src/store/store.h"
@@ -135,15 +135,17 @@ int main(int argc, char** argv) {
         if (!step.by_robot) ++human_reasons[reason_kind(step.reason)];
         if (step.by_robot && step.actions.empty()) ++actionless_units;
       }
-      // Each segment from its own kitchen: a human step before it may have moved things.
+      // The segments in turn, each from the solid kitchen the one before left, carried past the human
+      // steps between them.
       bool chain = !no_motion;
       const auto motion_start = Clock::now();
-      for (const pipeline::RobotSegment& segment : no_motion ? std::vector<pipeline::RobotSegment>{} : report.segments) {
+      if (!no_motion) {
         try {
-          const motion::MotionPlanner planner(robot, library, segment.kitchen, motion::StepPlannerSettings{});
-          const motion::PlanMotions motions = planner.plan(segment.plan);
-          for (const motion::StepMotion& step : motions.steps) moved_steps += step.solved ? 1 : 0;
-          if (!motions.solved()) {
+          std::vector<motion::ChainSegment> segments;
+          for (const pipeline::RobotSegment& segment : report.segments) segments.push_back({segment.kitchen, segment.plan});
+          for (const motion::PlanMotions& motions : motion::plan_segment_chain(robot, library, segments, motion::StepPlannerSettings{})) {
+            for (const motion::StepMotion& step : motions.steps) moved_steps += step.solved ? 1 : 0;
+            if (motions.solved()) continue;
             chain = false;
             ++motion_failures[reason_kind(motions.steps.back().failure)];
             if (failure_lines)

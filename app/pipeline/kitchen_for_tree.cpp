@@ -77,13 +77,16 @@ RegionRoles region_roles(const task::Environment& base) {
 }
 
 
-// Is the spot within the reach band of an arm whose hand works in the region?
-bool within_reach(const Vector3& position, const std::vector<const ArmBase*>& arms) {
-  for (const ArmBase* arm : arms) {
+enum class Reach { AnyArm, EveryArm };
+
+// Is the spot within the reach band of an arm whose hand works in the region (or of each of them)?
+bool within_reach(const Vector3& position, const std::vector<const ArmBase*>& arms, Reach reach) {
+  const auto reaches = [&](const ArmBase* arm) {
     const double distance = std::hypot(position[0] - arm->x, position[1] - arm->y);
-    if (distance >= kNearestReach && distance <= kFarthestReach) return true;
-  }
-  return arms.empty();
+    return distance >= kNearestReach && distance <= kFarthestReach;
+  };
+  return reach == Reach::EveryArm ? std::all_of(arms.begin(), arms.end(), reaches)
+                                  : arms.empty() || std::any_of(arms.begin(), arms.end(), reaches);
 }
 
 // Does the footprint keep clear of every arm's base?
@@ -97,7 +100,8 @@ bool clear_of_bases(const Rectangle& footprint, const std::vector<ArmBase>& base
 }
 
 // The first free spot for `object` in `region` within reach (scanned from the robot-side, left
-// corner), or none.
+// corner), or none. In a region several arms work, a spot every one of them reaches comes first: the
+// task planner may give the thing to either hand.
 std::optional<Vector3> free_spot(const task::Region& region, const task::Geometry& geometry,
                                  const std::vector<Rectangle>& taken, const std::vector<const ArmBase*>& arms,
                                  const std::vector<ArmBase>& bases) {
@@ -106,13 +110,17 @@ std::optional<Vector3> free_spot(const task::Region& region, const task::Geometr
   const Vector3& size = *region.size;
   const auto [width, depth] = task::footprint(geometry);
   const double top = center[2] + size[2] / 2;
-  for (double y = center[1] - size[1] / 2 + depth / 2; y + depth / 2 <= center[1] + size[1] / 2 + kEpsilon; y += kStep)
-    for (double x = center[0] - size[0] / 2 + width / 2; x + width / 2 <= center[0] + size[0] / 2 + kEpsilon; x += kStep) {
-      const Vector3 position{std::round(x * 1000) / 1000, std::round(y * 1000) / 1000, top};
-      const Rectangle spot = rectangle_at(position, geometry);
-      if (within_reach(position, arms) && clear_of_bases(spot, bases) && std::none_of(taken.begin(), taken.end(), [&](const Rectangle& other) { return spot.overlaps(other); }))
-        return position;
-    }
+  for (Reach reach : {Reach::EveryArm, Reach::AnyArm}) {
+    if (reach == Reach::EveryArm && arms.size() < 2) continue;
+    for (double y = center[1] - size[1] / 2 + depth / 2; y + depth / 2 <= center[1] + size[1] / 2 + kEpsilon; y += kStep)
+      for (double x = center[0] - size[0] / 2 + width / 2; x + width / 2 <= center[0] + size[0] / 2 + kEpsilon; x += kStep) {
+        const Vector3 position{std::round(x * 1000) / 1000, std::round(y * 1000) / 1000, top};
+        const Rectangle spot = rectangle_at(position, geometry);
+        if (within_reach(position, arms, reach) && clear_of_bases(spot, bases) &&
+            std::none_of(taken.begin(), taken.end(), [&](const Rectangle& other) { return spot.overlaps(other); }))
+          return position;
+      }
+  }
   return std::nullopt;
 }
 

@@ -140,23 +140,28 @@ KitchenLayout KitchenLayout::from_environment(const task::Environment& environme
       if (hand && (!hand->reaches || std::find(hand->reaches->begin(), hand->reaches->end(), region->name) != hand->reaches->end()))
         working.push_back(arm.base.translation().head<2>());
     }
-    const auto suitable = [&](const Eigen::Vector2d& centre) {
+    const auto comfortable = [&](const Eigen::Vector2d& centre, const Eigen::Vector2d& base) {
+      const double distance = (centre - base).norm();
+      return distance >= kComfortNearest && distance <= kComfortFarthest;
+    };
+    // Pass 0: every arm working the region reaches it comfortably (either hand may be given the
+    // thing); pass 1: one of them does; both clear of the bases.
+    const auto suitable = [&](const Eigen::Vector2d& centre, int pass) {
       for (const ArmModel& arm : robot.arms) {
         const Eigen::Vector2d base = arm.base.translation().head<2>();
         const Eigen::Vector2d outside = ((centre - base).cwiseAbs() - half).cwiseMax(0.0);
         if (outside.norm() < kBaseClearance) return false;
       }
-      return working.empty() || std::any_of(working.begin(), working.end(), [&](const Eigen::Vector2d& base) {
-               const double distance = (centre - base).norm();
-               return distance >= kComfortNearest && distance <= kComfortFarthest;
-             });
+      const auto reaches = [&](const Eigen::Vector2d& base) { return comfortable(centre, base); };
+      if (pass == 0) return std::all_of(working.begin(), working.end(), reaches);
+      return working.empty() || std::any_of(working.begin(), working.end(), reaches);
     };
     bool placed = false;
     const std::vector<Eigen::Vector2d> grid = region_grid(*region, half, settings.slot_spacing);
-    // First a suitable free spot, else any free one.
-    for (int pass = 0; pass < 2 && !placed; ++pass) {
+    // A suitable free spot, else any free one.
+    for (int pass = working.size() > 1 ? 0 : 1; pass < 3 && !placed; ++pass) {
       for (const Eigen::Vector2d& centre : grid) {
-        if (pass == 0 && !suitable(centre)) continue;
+        if (pass < 2 && !suitable(centre, pass)) continue;
         bool free = true;
         for (std::size_t j = 0; j < kitchen.objects.size() && free; ++j) {
           const KitchenObject& other = kitchen.objects[j];
@@ -199,6 +204,46 @@ KitchenLayout KitchenLayout::from_environment(const task::Environment& environme
       object.tool_to_object.translation() = Eigen::Vector3d(0, 0, object.shape.height() / 2);
       kitchen.move(object.name, Arm(arm).tool_pose(arm.home) * object.tool_to_object);
     }
+  return kitchen;
+}
+
+KitchenLayout KitchenLayout::carried_into(const task::Environment& next, const RobotModel& robot,
+                                         const KitchenLayoutSettings& settings) const {
+  // What stands where it stood on a region keeps its spot, so the default slots go around it.
+  task::Environment pinned = next;
+  for (task::EnvironmentObject& object : pinned.objects) {
+    const KitchenObject* carried = find(object.name);
+    if (!carried || !carried->has_geometry || carried->place != object.place || !find_region(object.place)) continue;
+    const Eigen::Vector3d bottom = carried->bottom();
+    object.position = task::Vector3{bottom.x(), bottom.y(), bottom.z()};
+  }
+  KitchenLayout kitchen = from_environment(pinned, robot, settings);
+  kitchen.file = next.file;
+  // Unmoved things as they were (turned, held at their grasp), then every content on its
+  // container's floor, holders first.
+  std::vector<std::string> contents;
+  for (KitchenObject& object : kitchen.objects) {
+    const KitchenObject* holder = kitchen.find(object.place);
+    if (object.has_geometry && holder && holder->has_geometry && holder->kind == task::EntityKind::Container) {
+      contents.push_back(object.name);
+      continue;
+    }
+    const KitchenObject* carried = find(object.name);
+    if (!carried || !carried->has_geometry || !object.has_geometry || carried->place != object.place) continue;
+    object.pose = carried->pose;
+    object.tool_to_object = carried->tool_to_object;
+  }
+  std::vector<std::string> pending = contents;
+  while (!pending.empty()) {
+    std::vector<std::string> later;
+    for (const std::string& name : pending) {
+      const std::string& holder = kitchen.find(name)->place;
+      if (std::find(pending.begin(), pending.end(), holder) != pending.end()) later.push_back(name);
+      else kitchen.put_inside(name, holder);
+    }
+    if (later.size() == pending.size()) break;  // a loop of containers: left as from_environment put them
+    pending = std::move(later);
+  }
   return kitchen;
 }
 

@@ -2,7 +2,8 @@
 // metres, table top z = 0; an object's position is the centre of its bottom face). Each object has
 // a shape and a pose; an object without a position gets a default slot in its region (the first
 // point of the region grid, see region_grid.h, where no other object takes its footprint, clear of
-// the arms' bases and within easy reach of an arm working the region; else the first free one); an
+// the arms' bases and within easy reach of every arm working the region, else of one of them; else
+// the first free one); an
 // object inside a container rests on the container's floor and is no collision body of its own; an
 // object in a hand is attached to that hand's gripper. Fixed bodies: the table and every object that
 // stands on a region or a machine.
@@ -44,6 +45,11 @@ class KitchenLayout {
   // `file` names the environment in errors (an object without a pose, a region without geometry).
   static KitchenLayout from_environment(const task::Environment& environment, const RobotModel& robot,
                                         const KitchenLayoutSettings& settings = {});
+  // This solid kitchen where `next` says things are (the kitchen after another agent's steps): an
+  // object whose place is unchanged keeps its pose, its grasp and its contents' poses; one that moved
+  // is laid out as from_environment lays out an object without a position, around the ones that stayed.
+  KitchenLayout carried_into(const task::Environment& next, const RobotModel& robot,
+                             const KitchenLayoutSettings& settings = {}) const;
 
   std::vector<KitchenObject> objects;
   std::vector<KitchenRegion> regions;

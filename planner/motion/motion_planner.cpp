@@ -19,7 +19,7 @@ MotionPlanner::MotionPlanner(const RobotModel& robot, const task::MotionLibrary&
   for (const task::Hand& hand : environment.hands) robot.arm_for_hand(hand.name);
 }
 
-PlanMotions MotionPlanner::plan(const task::Plan& plan, const KitchenLayout& start) const {
+PlanMotions MotionPlanner::plan(const task::Plan& plan, const KitchenLayout& start, const KitchenLayout& home_spots) const {
   task::World logic(library_, environment_);
   task::Validator validator(logic);
   task::WorldState state = logic.initial_state();
@@ -44,7 +44,7 @@ PlanMotions MotionPlanner::plan(const task::Plan& plan, const KitchenLayout& sta
     // The validator's spelling of every name, so the solid kitchen finds them.
     task::PlanStep step = validator.to_step(action);
     step.line = plan.steps[i].line;
-    StepMotion motion = planner.plan(library_.motions()[action.motion], step, static_cast<int>(i), kitchen, joints, start);
+    StepMotion motion = planner.plan(library_.motions()[action.motion], step, static_cast<int>(i), kitchen, joints, home_spots);
     result.steps.push_back(motion);
     if (!motion.solved) break;
     // The logical state is the authority on where things are; the solid kitchen must agree.
@@ -57,6 +57,7 @@ PlanMotions MotionPlanner::plan(const task::Plan& plan, const KitchenLayout& sta
                                            object.name + " at " + object.place + ", the validator at " + place);
     }
   }
+  result.kitchen = std::move(kitchen);
   return result;
 }
 

@@ -17,6 +17,7 @@ struct PlanMotions {
   std::vector<JointVector> initial_joints;  // every arm, before the first step
   std::vector<StepMotion> steps;            // planned steps in order, the last one failed if !solved()
   std::size_t plan_steps = 0;
+  KitchenLayout kitchen;                    // the solid kitchen after the last planned step that holds
   bool solved() const { return steps.size() == plan_steps && (steps.empty() || steps.back().solved); }
 };
 
@@ -28,9 +29,11 @@ class MotionPlanner {
 
   // The solid kitchen before the plan, from the environment's geometry.
   const KitchenLayout& initial_kitchen() const { return initial_; }
-  // Plans from `kitchen` (the initial one, or a rearranged one from the placement search). A step the
-  // validator rejects is Error(BadInput) with its feedback: motion planning takes valid plans only.
-  PlanMotions plan(const task::Plan& plan, const KitchenLayout& kitchen) const;
+  // Plans from `kitchen` (the initial one, or a rearranged one from the placement search); a thing
+  // put back on a region returns to its spot in `home_spots` when that is free. A step the validator
+  // rejects is Error(BadInput) with its feedback: motion planning takes valid plans only.
+  PlanMotions plan(const task::Plan& plan, const KitchenLayout& kitchen, const KitchenLayout& home_spots) const;
+  PlanMotions plan(const task::Plan& task_plan, const KitchenLayout& kitchen) const { return plan(task_plan, kitchen, kitchen); }
   PlanMotions plan(const task::Plan& task_plan) const { return plan(task_plan, initial_); }
 
   const RobotModel& robot() const { return robot_; }

@@ -101,25 +101,39 @@ std::vector<LineTarget> pour_targets(const KitchenObject& held, const KitchenObj
   Eigen::Vector3d over = receiver.pose.translation();
   Eigen::Vector2d towards_arm = (arm_base - over).head<2>();
   towards_arm = towards_arm.norm() > 1e-9 ? towards_arm.normalized() : Eigen::Vector2d(0, -1);
-  double radius = held.shape.kind == Shape::Kind::Cylinder ? held.shape.radius : held.shape.size.head<2>().maxCoeff() / 2;
+  const auto half_width = [](const KitchenObject& object) {
+    return object.shape.kind == Shape::Kind::Cylinder ? object.shape.radius : object.shape.size.head<2>().minCoeff() / 2;
+  };
+  const double radius = held.shape.kind == Shape::Kind::Cylinder ? held.shape.radius : held.shape.size.head<2>().maxCoeff() / 2;
+  // Farther out, the arm stretches: a wide receiver is also poured into over its near half, and
+  // from lower down.
+  struct Placement {
+    double offset, height;
+  };
+  std::vector<Placement> placements{{radius, settings.pour_height}};
+  const double near_half = half_width(receiver) - radius / 2;
+  if (near_half > radius + 1e-9) placements.push_back({near_half, settings.pour_height});
+  placements.push_back({radius, settings.low_pour_height});
+  if (near_half > radius + 1e-9) placements.push_back({near_half, settings.low_pour_height});
   std::vector<LineTarget> targets;
-  for (double side : {0.0, 0.6, -0.6}) {
-    Eigen::Vector2d direction = Eigen::Rotation2Dd(side) * towards_arm;
-    Eigen::Vector3d bottom(over.x() + direction.x() * radius, over.y() + direction.y() * radius,
-                           receiver.top() + settings.pour_height);
-    // Tilt about a horizontal axis through the TCP (so the gripper stays high), across the offset or
-    // along it, either way round.
-    const Eigen::Vector3d across(-direction.y(), direction.x(), 0), along(direction.x(), direction.y(), 0);
-    for (int k = 0; k < 4; ++k) {
-      Eigen::Isometry3d upright = tool_for_object(held, k * kPi / 2, bottom);
-      for (const Eigen::Vector3d& axis : {across, along})
-        for (double sign : {1.0, -1.0}) {
-          Eigen::Isometry3d tilted = upright;
-          tilted.linear() = Eigen::AngleAxisd(sign * settings.pour_angle, axis).toRotationMatrix() * upright.linear();
-          targets.push_back({upright, tilted});
-        }
+  for (const Placement& placement : placements)
+    for (double side : {0.0, 0.6, -0.6}) {
+      Eigen::Vector2d direction = Eigen::Rotation2Dd(side) * towards_arm;
+      Eigen::Vector3d bottom(over.x() + direction.x() * placement.offset, over.y() + direction.y() * placement.offset,
+                             receiver.top() + placement.height);
+      // Tilt about a horizontal axis through the TCP (so the gripper stays high), across the offset or
+      // along it, either way round.
+      const Eigen::Vector3d across(-direction.y(), direction.x(), 0), along(direction.x(), direction.y(), 0);
+      for (int k = 0; k < 4; ++k) {
+        Eigen::Isometry3d upright = tool_for_object(held, k * kPi / 2, bottom);
+        for (const Eigen::Vector3d& axis : {across, along})
+          for (double sign : {1.0, -1.0}) {
+            Eigen::Isometry3d tilted = upright;
+            tilted.linear() = Eigen::AngleAxisd(sign * settings.pour_angle, axis).toRotationMatrix() * upright.linear();
+            targets.push_back({upright, tilted});
+          }
+      }
     }
-  }
   return targets;
 }
 

@@ -14,7 +14,9 @@
 //   Pour     the held container is brought upright above the receiving one (its bottom 100 mm above
 //            the receiver's top, offset towards the arm by its own radius), tilted 90 degrees (either
 //            way) about a horizontal axis through the TCP, across or along that offset, as a
-//            straight-line rotation of the TCP, and turned back.
+//            straight-line rotation of the TCP, and turned back. Then the same over a wide
+//            receiver's near half (offset by the receiver's half-width less half the held one's),
+//            and both from 50 mm above the receiver's top.
 //   Cut      the held tool, upright above the object (its bottom 40 mm above the object's top),
 //            strokes straight down until it is 5 mm above the support, and back up; the tool may
 //            touch the support.
@@ -33,9 +35,11 @@ namespace foonkb::motion {
 struct MotionPoseSettings {
   double approach_distance = 0.08;  // straight-line approach and retreat, metres
   double place_clearance = 0.005;   // gap under a placed object
+  double rim_clearance = 0.01;      // object's bottom above a container's rim at the far end of a line into it
   double gripper_stroke = 0.085;    // widest thing grasped across its middle
   double grasp_depth = 0.02;        // TCP below the object's top
   double pour_height = 0.10;        // poured container's bottom above the receiver's top
+  double low_pour_height = 0.05;    // ... for the candidates tried after those
   double pour_angle = 1.5707963267948966;  // 90 degrees
   double cut_start_height = 0.04;   // tool bottom above the object before a cut or stir stroke
   double stroke_floor = 0.005;      // tool bottom above the support at the end of a cut

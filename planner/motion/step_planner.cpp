@@ -51,6 +51,15 @@ std::string where(const KitchenObject& object, const Eigen::Vector3d& base) {
   return text;
 }
 
+// Into or out of a container, the line's far end keeps the object's bottom `clearance` above the
+// rim: a container deeper than the approach distance would otherwise hold it there.
+void clear_rim(std::vector<LineTarget>& targets, double bottom_z, const KitchenObject& container,
+               const MotionPoseSettings& poses) {
+  const double lift = container.top() + poses.rim_clearance - (bottom_z + poses.approach_distance);
+  if (lift <= 0) return;
+  for (LineTarget& target : targets) target.start.translation().z() += lift;
+}
+
 void set_allowed(CollisionScene& scene, const AllowedContacts& allowed) {
   scene.clear_allowed_contacts();
   for (const auto& [a, b] : allowed) scene.allow_contact(a, b);
@@ -254,9 +263,14 @@ StepMotion StepPlanner::plan(const task::Motion& library_motion, const task::Pla
       manipulation.in_name = "approach";
       manipulation.out_name = "retreat";
       manipulation.allowed = {{gripper, object.name}};
-      // Lifted out of a container it rests in, it slides along the container's walls and floor.
+      // Lifted out of a container it rests in, it slides along the container's walls and floor, and
+      // the fingers reach in past the rim (a container is a solid body here).
       const KitchenObject* container = kitchen.find(object.place);
-      if (container && container->kind == task::EntityKind::Container) manipulation.allowed.push_back({object.name, container->name});
+      if (container && container->kind == task::EntityKind::Container) {
+        manipulation.allowed.push_back({object.name, container->name});
+        manipulation.allowed.push_back({gripper, container->name});
+        clear_rim(manipulation.targets, object.bottom().z(), *container, poses);
+      }
       manipulation.attach = object.name;
       break;
     }
@@ -281,9 +295,13 @@ StepMotion StepPlanner::plan(const task::Motion& library_motion, const task::Pla
         spot.z() = kitchen.support_height(location);
         bottoms.push_back(spot);
         manipulation.release_into_container = support.kind == task::EntityKind::Container;
-        if (manipulation.release_into_container) manipulation.allowed.push_back({object.name, support.name});
+        if (manipulation.release_into_container) {
+          manipulation.allowed.push_back({object.name, support.name});
+          manipulation.allowed.push_back({gripper, support.name});
+        }
       }
       manipulation.targets = place_targets(object, bottoms, poses);
+      if (manipulation.release_into_container) clear_rim(manipulation.targets, bottoms.front().z(), kitchen.solid(location), poses);
       manipulation.target_description = "the place pose of " + object.name + " on " + location;
       manipulation.in_name = "approach";
       manipulation.out_name = "retreat";
