@@ -7,6 +7,7 @@
 #include "app/cli/command.h"
 #include "app/cli/json_output.h"
 #include "app/cli/command_line.h"
+#include "app/cli/goal_tree.h"
 #include "src/graph/retrieval.h"
 #include "src/graph/state_syntax.h"
 #include "src/graph/unit_values.h"
@@ -17,10 +18,8 @@ namespace foonkb::cli {
 namespace {
 
 struct TreeOptions {
-  std::string goal;
-  std::vector<std::string> states;
-  std::string kitchen, costs, strategy = "optimal", out;
-  int level = 3;
+  GoalTreeOptions goal;
+  std::string out;
   bool json = false;
 };
 
@@ -33,12 +32,12 @@ std::string side_text(const Universe& universe, const std::vector<UnitEdge>& sid
   return text;
 }
 
-void print_tree(std::ostream& out, const Universe& universe, const AvailableObjects& kitchen, bool default_kitchen,
+void print_tree(std::ostream& out, const Universe& universe, size_t kitchen_objects, bool default_kitchen,
                 const Goal& goal, const TaskTree& tree) {
   out << "goal: " << object_text(goal.node) << " (level " << static_cast<int>(goal.level) << ")\n"
       << "makes: " << object_text(universe.objects[tree.goal]) << "\n"
       << "strategy: " << tree.strategy << ", kitchen: " << (default_kitchen ? "the recipes' starting items, " : "")
-      << kitchen.objects().size() << " object nodes\n";
+      << kitchen_objects << " object nodes\n";
   for (size_t step = 0; step < tree.units.size(); ++step) {
     const UniverseUnit& unit = universe.units[tree.units[step]];
     out << "  " << step + 1 << ". " << unit.motion << " (unit " << unit.id << ")\n"
@@ -71,27 +70,12 @@ Json tree_json(const Universe& universe, const Goal& goal, const TaskTree& tree)
 }
 
 void run(const GlobalOptions& global, const TreeOptions& options) {
-  const Goal goal = parse_goal(options.goal, options.states, options.level);
-  const std::unique_ptr<RetrievalStrategy> strategy = make_retrieval_strategy(options.strategy);
-  const UnitCosts costs = options.costs.empty() ? UnitCosts() : UnitCosts::read_file(options.costs);
-  std::vector<ObjectNode> items;
-  if (!options.kitchen.empty()) items = read_kitchen_file(options.kitchen);
-
-  const std::filesystem::path database = global.database_path();
-  if (!Store::exists(database))
-    throw Error(ErrorKind::NotFound, "no knowledge base here (run foonkb import first)",
-                Location{.file = database.string()});
-  const Universe universe = Store::open(database).universe();
-  const UniverseGraph graph(universe);
-  const AvailableObjects kitchen = options.kitchen.empty() ? AvailableObjects::recipe_starts(graph) : AvailableObjects(graph, items);
-  for (const ObjectNode& unknown : kitchen.unknown())
-    std::cerr << "foonkb: " << options.kitchen << ": no object node \"" << object_text(unknown)
-              << "\" in the universe; ignored\n";
-
-  TaskTree tree = retrieve_task_tree(graph, kitchen, costs, goal, *strategy);
-  tree.units = in_cooking_order(universe, kitchen, tree.units);
+  const GoalTree found = retrieve_goal_tree(global.database_path(), options.goal);
+  const Universe& universe = found.universe;
+  const TaskTree& tree = found.tree;
+  const Goal& goal = found.goal;
   if (options.json) print_json(tree_json(universe, goal, tree));
-  else print_tree(std::cout, universe, kitchen, options.kitchen.empty(), goal, tree);
+  else print_tree(std::cout, universe, found.kitchen_objects, found.default_kitchen, goal, tree);
   if (!options.out.empty()) {
     write_output_file(options.out, [&](std::ostream& out) { write_foon_json(out, recipe_of(universe, tree)); });
     if (!options.json) std::cout << "wrote " << options.out << "\n";
@@ -104,18 +88,7 @@ void run(const GlobalOptions& global, const TreeOptions& options) {
 void add_tree_command(CLI::App& app, const GlobalOptions& global) {
   auto options = std::make_shared<TreeOptions>();
   CLI::App* command = app.add_subcommand("tree", "Retrieve the task tree that makes a goal from a kitchen");
-  command->add_option("--goal", options->goal, "Object label of the goal, e.g. sandwich")->required();
-  command->add_option("--state", options->states,
-                      "A state the goal must have, e.g. \"contains{peanut butter,jelly}\" or \"on[plate]\" (repeatable)");
-  command->add_option("--kitchen", options->kitchen,
-                      "JSON file of available object nodes (default: every recipe's starting items)");
-  command->add_option("--strategy", options->strategy, "greedy (original FOON retrieval) or optimal (least cost)")
-      ->check(CLI::IsMember({"greedy", "optimal"}))
-      ->capture_default_str();
-  command->add_option("--costs", options->costs, "JSON file of per-motion unit costs (default: 1 per unit)");
-  command->add_option("--level", options->level, "Reference level the goal is matched at: 2 (state labels) or 3 (full)")
-      ->check(CLI::IsMember({2, 3}))
-      ->capture_default_str();
+  add_goal_tree_options(*command, options->goal)->required();
   command->add_option("--out", options->out, "Also write the tree as FOON JSON to this file");
   command->add_flag("--json", options->json, "Print the tree as one JSON object instead of text");
   command->callback([options, &global] { run(global, *options); });
