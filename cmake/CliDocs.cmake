@@ -176,7 +176,8 @@ foreach(name IN LISTS commands)
 endforeach()
 string(APPEND man ".SH EXIT STATUS
 0 ok, 1 usage, 2 bad input (the message names the file, line or JSON path), 3 not found (a missing
-file, recipe, goal or database), 4 failed.
+file, recipe, goal or database), 4 failed, 5 not built (the browser viewer of a build without its npm
+packages).
 .SH SEE ALSO
 README.md and docs/ in the source tree.
 ")

@@ -11,14 +11,14 @@ foonkb_precompile_headers(foonkb_cli <CLI/CLI.hpp>)  # the executables and the b
 # is most of each file's time, so each executable compiles as unity sources: foonkb's as two of
 # about equal cost, so that neither core waits on the other.
 add_executable(foonkb main.cpp import_command.cpp stats_command.cpp recipes_command.cpp plans_command.cpp
-  show_command.cpp search_command.cpp tree_command.cpp export_command.cpp validate_command.cpp json_output.cpp
-  db_command.cpp)
+  show_command.cpp search_command.cpp tree_command.cpp goal_tree.cpp export_command.cpp view_command.cpp
+  validate_command.cpp json_output.cpp db_command.cpp)
 target_link_libraries(foonkb PRIVATE foonkb_cli foonkb_store foonkb_graph foonkb_importers foonkb_exporters
   foonkb_task foonkb_model foonkb_warnings)
 set_source_files_properties(main.cpp import_command.cpp stats_command.cpp recipes_command.cpp plans_command.cpp
   show_command.cpp json_output.cpp db_command.cpp PROPERTIES UNITY_GROUP records)
-set_source_files_properties(search_command.cpp tree_command.cpp export_command.cpp validate_command.cpp
-  PROPERTIES UNITY_GROUP retrieval)
+set_source_files_properties(search_command.cpp tree_command.cpp goal_tree.cpp export_command.cpp view_command.cpp
+  validate_command.cpp PROPERTIES UNITY_GROUP retrieval)
 set_target_properties(foonkb PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 # The C++ runtime linked in: binding libstdc++'s thousands of symbols is a third of a short command.
 target_link_options(foonkb PRIVATE -static-libstdc++ -static-libgcc)

@@ -27,6 +27,7 @@ void add_show_command(CLI::App& app, const GlobalOptions& options);
 void add_search_command(CLI::App& app, const GlobalOptions& options);
 void add_tree_command(CLI::App& app, const GlobalOptions& options);
 void add_export_command(CLI::App& app, const GlobalOptions& options);
+void add_view_command(CLI::App& app, const GlobalOptions& options);
 void add_plan_command(CLI::App& app, const GlobalOptions& options);
 void add_validate_command(CLI::App& app, const GlobalOptions& options);
 void add_db_command(CLI::App& app, const GlobalOptions& options);

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     add_search_command(app, options);
     add_tree_command(app, options);
     add_export_command(app, options);
+    add_view_command(app, options);
     list_helper(app, "plan");
     add_validate_command(app, options);
     add_db_command(app, options);

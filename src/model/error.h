@@ -12,6 +12,7 @@ enum class ErrorKind {
   BadInput = 2,  // an input file, reply or database is malformed or of another version
   NotFound = 3,  // a named thing (recipe, unit, goal, tree) does not exist
   Failed = 4,    // the environment failed: I/O, SQLite, network
+  NotBuilt = 5,  // this build left the part out (the browser viewer, configured without its npm packages)
 };
 
 // Where an error was found; every field is optional.
