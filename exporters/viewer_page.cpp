@@ -13,6 +13,7 @@
 namespace foonkb {
 namespace {
 
+#ifdef FOONKB_VIEWER_BUILT
 // Text inside a <script> element ends at the first "</"; JSON allows "\/" for "/", so escaping the
 // slash keeps both the page and the JSON intact.
 std::string script_safe_json(const nlohmann::json& data) {
@@ -52,6 +53,7 @@ std::string html_text(std::string_view text) {
   }
   return out;
 }
+#endif
 
 [[noreturn]] void bad_input(const std::string& file, const std::string& path, const std::string& message) {
   throw Error(ErrorKind::BadInput, message, Location{.file = file, .field = path});

@@ -4,10 +4,12 @@
 const kHumanLane = 'human';
 const kNoHand = 'no hand';
 
+// "Pour meat tray, frying pan": the motion, the object it acts on, its other arguments.
 function stepLabel(step) {
   const things = Object.entries(step)
-    .filter(([key]) => !['motion', 'hand', 'scene'].includes(key))
+    .filter(([key]) => !['motion', 'hand', 'scene', 'object'].includes(key))
     .map(([, value]) => String(value));
+  if ('object' in step) things.unshift(String(step.object));
   return `${step.motion}${things.length ? ' ' + things.join(', ') : ''}`;
 }
 
