@@ -1,7 +1,7 @@
 # One Catch2 executable per area: tests/<area>_*_test.cpp -> foonkb_<area>_tests.
 # Tests find the binary, the source tree and a scratch folder through these definitions;
 # the FOON corpus comes at run time from $FOON_CORPUS_DIR (tests that need it skip without it, and fail under CI=true).
-set(areas core store postgres import graph export cli task llm perception motion video pipeline)
+set(areas core store postgres import graph export cli task llm perception motion video pipeline view)
 
 # Where tests find the binary, the source tree and their scratch folder.
 add_library(foonkb_test_paths INTERFACE)
@@ -58,6 +58,7 @@ set(perception_layers foonkb_perception foonkb_video foonkb_llm foonkb_task foon
 set(motion_layers foonkb_motion foonkb_task)
 set(video_layers foonkb_video foonkb_task foonkb_store)
 set(pipeline_layers foonkb_pipeline foonkb_task foonkb_store)
+set(view_layers foonkb_motion)  # the arms' kinematics the page must agree with
 
 foreach(area IN LISTS areas)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}_*_test.cpp)
