@@ -23,6 +23,9 @@ std::vector<LexiconEntry> read_entries(const nlohmann::json& document, const std
     if (!item.is_object() || !item.contains("name") || !item["name"].is_string())
       throw Error(ErrorKind::BadInput, "an entry needs a string \"name\"", {file, 0, path});
     refuse_unknown_keys(item, {"name", "status", "kind", "eng", "jpn"}, file, path);
+    for (const char* optional : {"status", "kind"})
+      if (item.contains(optional) && !item[optional].is_string())
+        throw Error(ErrorKind::BadInput, "expected a string", {file, 0, path + "/" + optional});
     LexiconEntry entry{item["name"].get<std::string>(), item.value("status", std::string()),
                        item.value("kind", std::string()), {}};
     for (const std::string language : {"eng", "jpn"}) {
