@@ -3,10 +3,10 @@
 #include <variant>
 
 #include "planner/llm/plan_prompt.h"
+#include "planner/llm/plan_reply.h"
 #include "planner/llm/reply_schemas.h"
 #include "planner/task/validator.h"
 #include "src/model/error.h"
-#include "src/model/input_file.h"
 #include "src/model/text.h"
 
 namespace foonkb::llm {
@@ -14,45 +14,6 @@ namespace foonkb::llm {
 using nlohmann::json;
 
 namespace {
-
-constexpr size_t kViolationsShown = 5;
-
-// The reply's steps as plan steps (arguments named by the motion's variable order), or what is
-// wrong with the reply.
-std::variant<std::vector<task::PlanStep>, std::string> parse_reply(const std::string& content,
-                                                                     const task::MotionLibrary& library) {
-  json reply;
-  try {
-    // The one JSON reader (src/model/input_file.h): UTF-8, control characters, depth, numbers.
-    reply = parse_json(content, "LLM reply");
-  } catch (const Error& error) {
-    return "the reply is not JSON (" + describe(error.where()) + error.message() + ")";
-  }
-  auto violations = JsonSchema::embedded(schemas::llm_plan_reply).validate(reply);
-  if (!violations.empty()) {
-    std::string text = "the reply does not follow the reply schema: ";
-    for (size_t i = 0; i < violations.size() && i < kViolationsShown; ++i)
-      text += (i ? "; " : "") + (violations[i].path.empty() ? "(document)" : violations[i].path) + ": " +
-              violations[i].message;
-    if (violations.size() > kViolationsShown)
-      text += "; and " + std::to_string(violations.size() - kViolationsShown) + " more";
-    return text;
-  }
-  std::vector<task::PlanStep> steps;
-  for (const json& item : reply["steps"]) {
-    task::PlanStep step;
-    step.motion = item["motion"].get<std::string>();
-    step.scene = item["scene"].get<int>();
-    const task::Motion* motion = library.find_motion(step.motion);
-    const json& arguments = item["arguments"];
-    for (size_t i = 0; i < arguments.size(); ++i) {
-      std::string name = motion && i < motion->variables.size() ? motion->variables[i].name.substr(1) : "";
-      step.arguments.emplace_back(std::move(name), arguments[i].get<std::string>());
-    }
-    steps.push_back(std::move(step));
-  }
-  return steps;
-}
 
 // A step whose argument count does not fit its motion, as a validator failure so the feedback
 // reads like every other step failure.
@@ -174,7 +135,7 @@ LlmPlanResult LlmPlanner::plan() {
     RoundReport round_report;
     round_report.round = round;
     std::string feedback;
-    auto parsed = parse_reply(reply.content, library);
+    auto parsed = parse_plan_reply(reply.content, library);
     if (auto* problem = std::get_if<std::string>(&parsed)) {
       round_report.verdict = RoundVerdict::MalformedReply;
       round_report.cause = verdict_text(round_report.verdict);
