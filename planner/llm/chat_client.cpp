@@ -7,6 +7,7 @@
 #include <mutex>
 #include <thread>
 
+#include "planner/llm/chat_completion.h"
 #include "src/model/error.h"
 
 namespace foonkb::llm {
@@ -254,25 +255,13 @@ ChatReply ChatClient::complete(const ChatRequest& request) {
       transient = attempt.code == CURLE_COULDNT_CONNECT;
       failure = attempt.curl_message;
     } else if (attempt.status >= 200 && attempt.status < 300) {
-      json response = json::parse(attempt.body, nullptr, false);
-      const json* content = nullptr;
-      if (response.is_object() && response.contains("choices") && response["choices"].is_array() &&
-          !response["choices"].empty() && response["choices"][0].is_object()) {
-        const json& choice = response["choices"][0];
-        if (choice.contains("message") && choice["message"].is_object() && choice["message"].contains("content") &&
-            choice["message"]["content"].is_string())
-          content = &choice["message"]["content"];
-      }
-      if (!content)
+      std::optional<ChatReply> reply = parse_chat_completion(attempt.body);
+      if (!reply)
         throw Error(ErrorKind::Failed, where + "HTTP " + std::to_string(attempt.status) +
                                            " but not a chat completion (no choices[0].message.content): " +
                                            redact(error_detail(attempt.body), settings_.api_key));
-      ChatReply reply;
-      reply.content = content->get<std::string>();
-      reply.finish_reason = response["choices"][0].value("finish_reason", "");
-      reply.response = std::move(response);
-      reply.attempts = attempt_number;
-      return reply;
+      reply->attempts = attempt_number;
+      return std::move(*reply);
     } else {
       transient = attempt.status == 429 || attempt.status >= 500;
       failure = "HTTP " + std::to_string(attempt.status) + ": " + error_detail(attempt.body);
