@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -17,6 +18,35 @@ namespace foonkb {
 namespace {
 
 using nlohmann::json;
+
+// What of nlohmann's reason a refusal keeps: it quotes the last token read, which may be a whole
+// string of the input.
+constexpr size_t kReasonBytes = 300;
+
+// nlohmann's reason without its "[json.exception...] " prefix, as valid UTF-8 (each byte of an
+// invalid sequence it quotes written as \xNN) and at most kReasonBytes: refusals of LLM replies go
+// back to the model inside JSON requests and into transcripts, which must stay valid JSON.
+std::string printable_reason(std::string_view reason) {
+  if (const size_t bracket = reason.find("] "); bracket != std::string_view::npos) reason.remove_prefix(bracket + 2);
+  std::string result;
+  while (!reason.empty() && result.size() < kReasonBytes) {
+    const size_t bad = invalid_utf8_offset(reason);
+    const std::string_view valid = reason.substr(0, std::min(bad, kReasonBytes - result.size()));
+    result += valid;
+    reason.remove_prefix(valid.size());
+    if (bad != valid.size()) continue;  // the cap cut the valid part
+    char escaped[5];
+    std::snprintf(escaped, sizeof escaped, "\\x%02X", static_cast<unsigned char>(reason.front()));
+    result += escaped;
+    reason.remove_prefix(1);
+  }
+  if (!reason.empty()) {
+    while (!result.empty() && (static_cast<unsigned char>(result.back()) & 0xC0) == 0x80) result.pop_back();
+    if (!result.empty() && static_cast<unsigned char>(result.back()) >= 0xC0) result.pop_back();
+    result += "...";
+  }
+  return result;
+}
 
 // Follows the parser's events to know the JSON path of the value being read, and refuses what no
 // input may hold: nesting past the depth limit, numbers past the range, strings with control
@@ -125,15 +155,11 @@ nlohmann::json parse_json(std::string_view text, const std::string& file) {
     // error.byte is 1-based: the lines before the offending byte.
     const size_t end = std::min(error.byte, text.size());
     const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + (end > 0 ? end - 1 : 0), '\n'));
-    std::string reason = error.what();
-    // "[json.exception.parse_error.101] parse error at line 3, column 5: ...": keep from "parse error".
-    if (const size_t bracket = reason.find("] "); bracket != std::string::npos) reason.erase(0, bracket + 2);
-    throw Error(ErrorKind::BadInput, "not valid JSON: " + reason, Location{.file = file, .line = line});
+    // "[json.exception.parse_error.101] parse error at line 3, column 5: ...": kept from "parse error".
+    throw Error(ErrorKind::BadInput, "not valid JSON: " + printable_reason(error.what()), Location{.file = file, .line = line});
   } catch (const json::out_of_range& error) {
     // A number too large for a double (1e400): no value can use it.
-    std::string reason = error.what();
-    if (const size_t bracket = reason.find("] "); bracket != std::string::npos) reason.erase(0, bracket + 2);
-    tracker.fail("not a finite number: " + reason + " (the range is +-1e15)");
+    tracker.fail("not a finite number: " + printable_reason(error.what()) + " (the range is +-1e15)");
   }
 }
 
