@@ -11,7 +11,6 @@
 namespace foonkb::task {
 namespace {
 
-constexpr EntityKind kObjectKinds[] = {EntityKind::Ingredient, EntityKind::Container, EntityKind::Tool, EntityKind::Machine};
 constexpr KindMask kAnyItem = kind_bit(EntityKind::Ingredient) | kind_bit(EntityKind::Container) |
                               kind_bit(EntityKind::Tool) | kind_bit(EntityKind::Machine);
 
