@@ -2,8 +2,13 @@
 // besides success, a foonkb::Error. Any other exception, a crash or a sanitizer report is a finding.
 #pragma once
 
+#include <unistd.h>
+
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
 #include <string_view>
 
 #include "src/model/error.h"
@@ -24,6 +29,17 @@ void refusal_allowed(Parse&& parse) {
     const int kind = static_cast<int>(error.kind());
     if (kind < 1 || kind > 4) __builtin_trap();
   }
+}
+
+// Writes the bytes to a file of this process in the temporary folder, named with `extension`, and
+// runs `read` on its path: for the readers the commands give a path (they read files only).
+template <class Read>
+void with_file(std::string_view bytes, const std::string& extension, Read&& read) {
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("foonkb_fuzz_" + std::to_string(getpid()) + extension);
+  std::ofstream(file, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  read(file);
+  std::filesystem::remove(file);
 }
 
 }  // namespace foonkb::fuzz

@@ -1,5 +1,6 @@
 // Without libFuzzer: runs a fuzz target once on every file of the folders (or files) it is given,
-// so that the test suite replays the committed seeds with any compiler. Prints how many it ran.
+// so that the test suite replays the committed seeds with any compiler. Prints each input before
+// running it, and how many it ran.
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   for (const auto& input : inputs) {
+    std::cout << "replaying " << input.filename().string() << std::endl;  // flushed: a crash names its seed
     std::ifstream in(input, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
