@@ -51,6 +51,7 @@ include_directories(${PROJECT_SOURCE_DIR})
 include(cmake/FoonkbPrecompiledHeaders.cmake)
 include(cmake/FoonkbLayer.cmake)
 include(cmake/FoonkbEmbed.cmake)
+include(cmake/FoonkbSanitizedLayers.cmake)
 
 add_subdirectory(src)          # core: model, store, graph (knows no layer above it)
 add_subdirectory(importers)

@@ -18,4 +18,7 @@ function(foonkb_layer target)
   if(NOT target STREQUAL foonkb_model)
     foonkb_reuse_precompiled_headers(${target} FROM foonkb_model)
   endif()
+  if(FOONKB_SANITIZED_REPLAY)  # cmake/FoonkbSanitizedLayers.cmake
+    cmake_language(EVAL CODE "cmake_language(DEFER CALL foonkb_sanitized_twin [[${target}]])")
+  endif()
 endfunction()
