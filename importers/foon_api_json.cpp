@@ -6,6 +6,7 @@
 #include "importers/foon_time.h"
 #include "src/model/error.h"
 #include "src/model/identity.h"
+#include "src/model/input_text.h"
 
 namespace foonkb {
 namespace {
@@ -39,6 +40,17 @@ std::string text_at(const json& object, const char* key, const std::string& path
   return value.get<std::string>();
 }
 
+// `text` when it passes the model's label rules (src/model/input_text.h), the rules foonkb's own
+// JSON and the FOON text are read by; refused at `path` otherwise.
+std::string checked(std::string text, LabelRole role, const std::string& path) {
+  if (auto problem = label_problem(text, role)) throw BadField{path, "expected a label the FOON formats can hold, found " + *problem};
+  return text;
+}
+
+std::string label_at(const json& object, const char* key, LabelRole role, const std::string& path) {
+  return checked(text_at(object, key, path), role, path + "/" + key);
+}
+
 // The reference writes object and state ids as numbers and motion ids as strings; both are read.
 int id_at(const json& object, const char* key, const std::string& path) {
   const json& value = member(object, key);
@@ -65,18 +77,18 @@ UnitObject object_of(const json& value, const std::string& path) {
   only_keys(value, path, {"object_id", "object_label", "object_states", "ingredients", "object_in_motion", "has_portions", "category_tag"});
   UnitObject object;
   object.node.foon_id = id_at(value, "object_id", path);
-  object.node.label = text_at(value, "object_label", path);
+  object.node.label = label_at(value, "object_label", LabelRole::Object, path);
   object.in_motion = in_motion_at(value, path);
   const json& states = member(value, "object_states");
   if (!states.is_null() && !states.is_array()) throw BadField{path + "/object_states", "expected a list of states"};
   for (size_t i = 0; states.is_array() && i < states.size(); ++i) {
     const std::string at = path + "/object_states/" + std::to_string(i);
     only_keys(states[i], at, {"state_id", "state_label", "relative_object"});
-    State state{text_at(states[i], "state_label", at)};
+    State state{label_at(states[i], "state_label", LabelRole::State, at)};
     state.foon_id = id_at(states[i], "state_id", at);
     if (const json& related = member(states[i], "relative_object"); !related.is_null()) {
       if (!related.is_string()) throw BadField{at + "/relative_object", "expected a string"};
-      state.related = related.get<std::string>();
+      state.related = checked(related.get<std::string>(), LabelRole::Related, at + "/relative_object");
     }
     object.node.states.push_back(std::move(state));
   }
@@ -87,10 +99,12 @@ UnitObject object_of(const json& value, const std::string& path) {
     auto contains = std::find_if(object.node.states.begin(), object.node.states.end(),
                                  [](const State& state) { return normalize_label(state.label) == "contains"; });
     if (contains == object.node.states.end()) contains = object.node.states.insert(object.node.states.end(), State{"contains"});
-    contains->ingredients.push_back(ingredients[i].get<std::string>());
+    contains->ingredients.push_back(
+        checked(ingredients[i].get<std::string>(), LabelRole::Ingredient, path + "/ingredients/" + std::to_string(i)));
   }
   const json& tag = member(value, "category_tag");
-  if (tag.is_string() || tag.is_number_integer()) object.category_tag = tag.is_string() ? tag.get<std::string>() : tag.dump();
+  if (tag.is_string() || tag.is_number_integer())
+    object.category_tag = checked(tag.is_string() ? tag.get<std::string>() : tag.dump(), LabelRole::Object, path + "/category_tag");
   else if (!tag.is_null()) throw BadField{path + "/category_tag", "expected a string or an integer"};
   return object;
 }
@@ -113,7 +127,7 @@ UnitOccurrence unit_of(const json& value, const std::string& path, ThreePartTime
   const std::string at = path + "/motion_node";
   only_keys(motion, at, {"motion_id", "motion_label", "start_time", "end_time", "robot_type", "weight_success"});
   unit.motion_foon_id = id_at(motion, "motion_id", at);
-  unit.motion = text_at(motion, "motion_label", at);
+  unit.motion = label_at(motion, "motion_label", LabelRole::Motion, at);
   UnitSpan& span = occurrence.span;
   for (auto [key, raw, seconds] : {std::tuple{"start_time", &span.start_raw, &span.start_seconds},
                                    std::tuple{"end_time", &span.end_raw, &span.end_seconds}}) {

@@ -33,6 +33,13 @@ std::string json_unit_with_state(const std::string& state) {
          state + "]}]}]";
 }
 
+// A recipe of one unit in the reference's JSON layout (foon-json) whose output object is `object`,
+// the members after its id.
+std::string reference_unit_with(const std::string& object) {
+  return R"({"functional_units": [{"input_nodes": [{"object_id": 1, "object_label": "onion", "object_states": []}],
+      "motion_node": {"motion_id": "4", "motion_label": "cut"}, "output_nodes": [{"object_id": 1, )" + object + "}]}]}";
+}
+
 struct Refusal {
   std::string file, bytes, where;  // `where`: what the message must name ("bad.txt:1", a JSON path)
 };
@@ -107,6 +114,31 @@ TEST_CASE("import refuses labels that the FOON text export could not write back"
        "contains.json: /0/output_nodes/0/states/0/related"},
       {"long.txt", unit_labelled(std::string(2000, 'a')), "long.txt:1: object label: a label of 2000 bytes, longer than the limit of 1024"},
       {"long_line.txt", unit_labelled(std::string(70000, 'a')), "long_line.txt:1: a line of 70005 bytes, longer than the limit of 65536"},
+  });
+}
+
+TEST_CASE("import refuses, in the reference's JSON layout, the labels its own JSON and the FOON text refuse") {
+  const auto folder = test::scratch_folder("cli_hostile_reference_labels");
+  const auto unit = [](const std::string& file) { return file + ": /functional_units/0/"; };
+  const std::string hold = "expected a label the FOON formats can hold, found ";
+  check_refused(folder, {
+      {"ref_comma.json", reference_unit_with(R"("object_label": "bowl", "ingredients": ["salt, pepper"])"),
+       unit("ref_comma.json") + "output_nodes/0/ingredients/0: " + hold + "a comma"},
+      {"ref_brace.json", reference_unit_with(R"("object_label": "onion", "object_states": [{"state_id": 5, "state_label": "sliced{x}"}])"),
+       unit("ref_brace.json") + "output_nodes/0/object_states/0/state_label: " + hold},
+      {"ref_bracket.json",
+       reference_unit_with(R"("object_label": "onion", "object_states": [{"state_id": 5, "state_label": "on", "relative_object": "plate] [x"}])"),
+       unit("ref_bracket.json") + "output_nodes/0/object_states/0/relative_object: " + hold},
+      {"ref_long.json", reference_unit_with(R"("object_label": ")" + std::string(2000, 'a') + "\""),
+       unit("ref_long.json") + "output_nodes/0/object_label: " + hold + "a label of 2000 bytes, longer than the limit of 1024"},
+      {"ref_tab.json", reference_unit_with(R"("object_label": "on\tion")"), unit("ref_tab.json") + "output_nodes/0/object_label: " + hold},
+      {"ref_motion.json", R"({"functional_units": [{"input_nodes": [{"object_id": 1, "object_label": "onion"}],
+          "motion_node": {"motion_id": "4", "motion_label": "cu\nt"}, "output_nodes": [{"object_id": 1, "object_label": "onion"}]}]})",
+       unit("ref_motion.json") + "motion_node/motion_label: " + hold},
+      {"ref_tag.json", reference_unit_with(R"("object_label": "onion", "category_tag": "a\tb")"),
+       unit("ref_tag.json") + "output_nodes/0/category_tag: " + hold},
+      {"ref_nul.json", reference_unit_with(R"("object_label": "oni\u0000on")"), "ref_nul.json: /functional_units/0/output_nodes/0/object_label"},
+      {"ref_surrogate.json", reference_unit_with("\"object_label\": \"oni\xED\xA0\x80on\""), "ref_surrogate.json:"},
   });
 }
 
