@@ -63,6 +63,24 @@ Plan parse_plan_json(std::string_view text, const std::string& file, const Motio
   return plan;
 }
 
+namespace {
+
+// The number of a "# scene N..." comment (0: no known scene); a comment without one leaves `scene`.
+int scene_marker(std::string_view rest, int scene, const std::string& file, int line_number) {
+  constexpr int kLastScene = 1'000'000;
+  size_t digits = 0;
+  long value = 0;
+  while (digits < rest.size() && rest[digits] >= '0' && rest[digits] <= '9') {
+    value = value * 10 + (rest[digits] - '0');
+    if (value > kLastScene)
+      throw Error(ErrorKind::BadInput, "a scene number above " + std::to_string(kLastScene), Location{file, line_number});
+    ++digits;
+  }
+  return digits == 0 ? scene : static_cast<int>(value);
+}
+
+}  // namespace
+
 Plan parse_plan_text(std::string_view text, const std::string& file, const MotionLibrary& library) {
   Plan plan;
   int line_number = 0;
@@ -75,7 +93,7 @@ Plan parse_plan_text(std::string_view text, const std::string& file, const Motio
     if (size_t hash = line.find('#'); hash != std::string_view::npos) {
       std::string_view comment = trim(line.substr(hash + 1));
       // "# scene 3: ..." marks the scene of the steps that follow; "# recipe: x" names the recipe.
-      if (comment.starts_with("scene ")) scene = std::atoi(std::string(comment.substr(6)).c_str());
+      if (comment.starts_with("scene ")) scene = scene_marker(comment.substr(6), scene, file, line_number);
       if (comment.starts_with("recipe: ")) plan.recipe = std::string(trim(comment.substr(8)));
       line = line.substr(0, hash);
     }
@@ -131,7 +149,7 @@ std::string plan_to_text(const Plan& plan, const MotionLibrary& library) {
   int scene = 0;
   for (PlanStep step : plan.steps) {
     order_arguments(step, library);
-    if (step.scene != scene && step.scene > 0) text += "# scene " + std::to_string(step.scene) + "\n";
+    if (step.scene != scene) text += "# scene " + std::to_string(step.scene) + "\n";
     scene = step.scene;
     text += step.motion;
     for (const auto& argument : step.arguments) text += " | " + argument.second;
