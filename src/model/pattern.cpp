@@ -18,7 +18,7 @@ struct Node {
 };
 
 constexpr int kMaxNesting = 100;        // groups inside groups
-constexpr size_t kMaxProgram = 20'000;  // instructions after expanding {n,m}
+constexpr size_t kMaxProgram = 2'000;  // instructions after expanding {n,m}: a search takes time program × text
 
 Pattern::CharacterSet set_of(std::vector<std::pair<char32_t, char32_t>> ranges, bool negated = false) {
   return {std::move(ranges), negated};

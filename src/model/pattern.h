@@ -1,6 +1,8 @@
 // Pattern: the regular expressions of JSON Schema's "pattern" and "patternProperties", matched in
 // time linear in the text (a Pike VM over the code points, no backtracking, no recursion on the
-// text), so that a 50,000-character value cannot overflow the stack as std::regex does.
+// text), so that a 50,000-character value cannot overflow the stack as std::regex does. A search
+// takes time proportional to the text's length times the compiled program's size, which is bounded
+// (2,000 instructions; the shipped schemas' patterns take under 100).
 //
 // Syntax, the ECMAScript subset schemas use: literals, ".", "^", "$", groups "(...)" and "(?:...)",
 // "|", the quantifiers "*", "+", "?", "{n}", "{n,}", "{n,m}" (a lazy "?" after one is accepted;
