@@ -6,7 +6,7 @@ foonkb_precompile_headers(foonkb_model)  # the other layers reuse it (cmake/Foon
 # model's precompiled header, which must not be built with a definition they lack.
 set_source_files_properties(model/lexicon.cpp PROPERTIES COMPILE_DEFINITIONS FOONKB_DATA_DIR_DEFAULT="${PROJECT_SOURCE_DIR}/data")
 
-foonkb_layer(foonkb_store FOLDERS store PUBLIC foonkb_model foonkb_sqlite PRIVATE foonkb_libpq)
+foonkb_layer(foonkb_store FOLDERS store PUBLIC foonkb_model foonkb_sqlite PRIVATE foonkb_libpq_headers)
 file(GLOB query_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/queries/*.sql)
 foonkb_embed_texts(foonkb_store NAMESPACE foonkb::sql COMMENT "Embedding schema.sql and queries/*.sql"
   INPUTS ${PROJECT_SOURCE_DIR}/schema.sql ${query_files})

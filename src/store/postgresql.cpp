@@ -85,13 +85,13 @@ std::string with_numbered_parameters(std::string_view sql, int& count) {
 std::unique_ptr<Database> Database::open(const std::string& url) {
   auto database = std::make_unique<Database>();
   database->location_ = without_password(url);
-  database->handle_.reset(PQconnectdb(url.c_str()));
-  if (!database->handle_ || PQstatus(database->handle()) != CONNECTION_OK)
+  database->handle_.reset(libpq().PQconnectdb(url.c_str()));
+  if (!database->handle_ || libpq().PQstatus(database->handle()) != CONNECTION_OK)
     throw Error(ErrorKind::NotFound,
                 "cannot connect to the PostgreSQL universe: " +
-                    std::string(database->handle_ ? PQerrorMessage(database->handle()) : "out of memory"),
+                    std::string(database->handle_ ? libpq().PQerrorMessage(database->handle()) : "out of memory"),
                 {database->location_});
-  PQsetNoticeProcessor(database->handle(), &ignore_notice, nullptr);
+  libpq().PQsetNoticeProcessor(database->handle(), &ignore_notice, nullptr);
   return database;
 }
 
@@ -120,20 +120,20 @@ void Database::lock_for_writing() {
 
 std::string Database::query(const EmbeddedText& statement) {
   finish_sent();
-  Result result(PQexec(handle(), std::string(statement.text).c_str()));
-  if (!result || PQresultStatus(result.get()) != PGRES_TUPLES_OK) fail(result.get(), statement.name);
-  return PQntuples(result.get()) > 0 ? PQgetvalue(result.get(), 0, 0) : "";
+  Result result(libpq().PQexec(handle(), std::string(statement.text).c_str()));
+  if (!result || libpq().PQresultStatus(result.get()) != PGRES_TUPLES_OK) fail(result.get(), statement.name);
+  return libpq().PQntuples(result.get()) > 0 ? libpq().PQgetvalue(result.get(), 0, 0) : "";
 }
 
 void Database::fail(const PGresult* result, std::string_view what) const {
-  const char* state = result ? PQresultErrorField(result, PG_DIAG_SQLSTATE) : nullptr;
+  const char* state = result ? libpq().PQresultErrorField(result, PG_DIAG_SQLSTATE) : nullptr;
   if (state && std::string_view(state) == kLockNotAvailable)
     throw Error(ErrorKind::Failed,
                 "the universe stayed busy (another process is writing it) for the whole wait of " +
                     std::to_string(wait_.limit.count() / 1000) + " s; nothing was changed (--wait SECONDS waits longer)",
                 {location_});
-  std::string detail = result ? PQresultErrorMessage(result) : "";
-  if (detail.empty()) detail = PQerrorMessage(handle());
+  std::string detail = result ? libpq().PQresultErrorMessage(result) : "";
+  if (detail.empty()) detail = libpq().PQerrorMessage(handle());
   while (!detail.empty() && (detail.back() == '\n' || detail.back() == ' ')) detail.pop_back();
   throw Error(ErrorKind::Failed,
               "PostgreSQL failed in " + std::string(what) + ": " + detail + (state ? " (SQLSTATE " + std::string(state) + ")" : ""),
@@ -141,39 +141,39 @@ void Database::fail(const PGresult* result, std::string_view what) const {
 }
 
 void Database::send_without_waiting(const std::string& name, const std::vector<const char*>& values) {
-  if (PQpipelineStatus(handle()) == PQ_PIPELINE_OFF && PQenterPipelineMode(handle()) != 1) fail(nullptr, name);
-  if (PQsendQueryPrepared(handle(), name.c_str(), static_cast<int>(values.size()), values.data(), nullptr, nullptr, 0) != 1)
+  if (libpq().PQpipelineStatus(handle()) == PQ_PIPELINE_OFF && libpq().PQenterPipelineMode(handle()) != 1) fail(nullptr, name);
+  if (libpq().PQsendQueryPrepared(handle(), name.c_str(), static_cast<int>(values.size()), values.data(), nullptr, nullptr, 0) != 1)
     fail(nullptr, name);
   sent_.push_back(&name);
   if (sent_.size() >= kMostSentWithoutWaiting) finish_sent();
 }
 
 void Database::finish_sent() {
-  if (PQpipelineStatus(handle()) == PQ_PIPELINE_OFF) return;
+  if (libpq().PQpipelineStatus(handle()) == PQ_PIPELINE_OFF) return;
   std::vector<const std::string*> sent;
   sent.swap(sent_);
-  const bool synced = PQpipelineSync(handle()) == 1;
+  const bool synced = libpq().PQpipelineSync(handle()) == 1;
   Result failure;  // the first statement that failed; those after it the server skipped
   const std::string* failed = nullptr;
   bool lost = !synced;
   for (const std::string* name : sent) {
     if (lost) break;
-    Result result(PQgetResult(handle()));
+    Result result(libpq().PQgetResult(handle()));
     if (!result) {
       lost = true;
       break;
     }
-    if (PQresultStatus(result.get()) == PGRES_FATAL_ERROR && !failure) {
+    if (libpq().PQresultStatus(result.get()) == PGRES_FATAL_ERROR && !failure) {
       failure = std::move(result);
       failed = name;
     }
-    while (PGresult* end = PQgetResult(handle())) PQclear(end);  // up to the NULL that ends its results
+    while (PGresult* end = libpq().PQgetResult(handle())) libpq().PQclear(end);  // up to the NULL that ends its results
   }
   if (!lost) {
-    const Result sync(PQgetResult(handle()));
-    lost = !sync || PQresultStatus(sync.get()) != PGRES_PIPELINE_SYNC;
+    const Result sync(libpq().PQgetResult(handle()));
+    lost = !sync || libpq().PQresultStatus(sync.get()) != PGRES_PIPELINE_SYNC;
   }
-  const bool ended = PQexitPipelineMode(handle()) == 1;
+  const bool ended = libpq().PQexitPipelineMode(handle()) == 1;
   if (failure) fail(failure.get(), *failed);
   if (lost || !ended) fail(nullptr, sent.empty() ? "the statements sent without waiting" : *sent.back());
 }
@@ -181,11 +181,11 @@ void Database::finish_sent() {
 void Database::execute(std::string_view sql, std::string_view what) {
   finish_sent();
   const std::string text(sql);
-  Result result(PQexec(handle(), text.c_str()));
-  const ExecStatusType status = result ? PQresultStatus(result.get()) : PGRES_FATAL_ERROR;
+  Result result(libpq().PQexec(handle(), text.c_str()));
+  const ExecStatusType status = result ? libpq().PQresultStatus(result.get()) : PGRES_FATAL_ERROR;
   if (status != PGRES_COMMAND_OK && status != PGRES_TUPLES_OK) fail(result.get(), what);
   // COMMIT of a transaction a failed statement aborted answers ROLLBACK, without an error.
-  if (what == "transaction_commit" && std::string_view(PQcmdStatus(result.get())) == "ROLLBACK")
+  if (what == "transaction_commit" && std::string_view(libpq().PQcmdStatus(result.get())) == "ROLLBACK")
     throw Error(ErrorKind::Failed, "PostgreSQL rolled the transaction back instead of committing it", {location_});
 }
 
@@ -196,8 +196,8 @@ Statement::Statement(Database& database, const EmbeddedText& query)
   const std::string text = with_numbered_parameters(query.text, count);
   parameters_.resize(static_cast<size_t>(count));
   // Named after the query: a Store prepares each query once on its own connection.
-  Result result(PQprepare(database.handle(), name_.c_str(), text.c_str(), count, nullptr));
-  if (!result || PQresultStatus(result.get()) != PGRES_COMMAND_OK) database.fail(result.get(), query.name);
+  Result result(libpq().PQprepare(database.handle(), name_.c_str(), text.c_str(), count, nullptr));
+  if (!result || libpq().PQresultStatus(result.get()) != PGRES_COMMAND_OK) database.fail(result.get(), query.name);
 }
 
 Statement& Statement::start() {
@@ -239,9 +239,9 @@ std::vector<const char*> Statement::values() const {
 void Statement::send() {
   database_->finish_sent();
   const std::vector<const char*> values = this->values();
-  result_.reset(PQexecPrepared(database_->handle(), name_.c_str(), static_cast<int>(values.size()), values.data(),
+  result_.reset(libpq().PQexecPrepared(database_->handle(), name_.c_str(), static_cast<int>(values.size()), values.data(),
                                nullptr, nullptr, 0));
-  const ExecStatusType status = result_ ? PQresultStatus(result_.get()) : PGRES_FATAL_ERROR;
+  const ExecStatusType status = result_ ? libpq().PQresultStatus(result_.get()) : PGRES_FATAL_ERROR;
   if (status != PGRES_COMMAND_OK && status != PGRES_TUPLES_OK) {
     const Result failed = std::move(result_);
     row_ = -1;
@@ -257,7 +257,7 @@ void Statement::run() {
 
 int64_t Statement::insert() {
   send();
-  if (PQntuples(result_.get()) != 1) {
+  if (libpq().PQntuples(result_.get()) != 1) {
     reset();
     throw Error(ErrorKind::Failed, "PostgreSQL returned no id from " + name_, {database_->location()});
   }
@@ -269,7 +269,7 @@ int64_t Statement::insert() {
 
 bool Statement::step() {
   if (!result_) send();
-  if (row_ + 1 >= PQntuples(result_.get())) return false;
+  if (row_ + 1 >= libpq().PQntuples(result_.get())) return false;
   ++row_;
   return true;
 }
@@ -280,7 +280,7 @@ void Statement::reset() {
 }
 
 std::string_view Statement::cell(int column) const {
-  return std::string_view(PQgetvalue(result_.get(), row_, column), static_cast<size_t>(PQgetlength(result_.get(), row_, column)));
+  return std::string_view(libpq().PQgetvalue(result_.get(), row_, column), static_cast<size_t>(libpq().PQgetlength(result_.get(), row_, column)));
 }
 
 int64_t Statement::integer(int column) const {

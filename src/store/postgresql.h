@@ -1,5 +1,6 @@
-// RAII handles for PostgreSQL through libpq, the PostgreSQL side of src/store/connection.h: a
-// Database owns one PGconn, a Statement one server-side prepared statement and its last PGresult.
+// RAII handles for PostgreSQL through libpq (loaded on first use, src/store/libpq.h), the
+// PostgreSQL side of src/store/connection.h: a Database owns one PGconn, a Statement one
+// server-side prepared statement and its last PGresult.
 // Statements are the queries/*.sql files, their queries/pg/ variant where the dialect differs;
 // SQLite's ?N parameters are sent as PostgreSQL's $N. Values travel as text, results are read
 // whole (a universe load is a scan of each table, not a cursor). A statement that returns nothing
@@ -8,8 +9,6 @@
 // the statements sent so far are read before the connection's next call that needs an answer
 // (finish_sent). Failures throw foonkb::Error (Failed; NotFound when the server cannot be reached).
 #pragma once
-
-#include <libpq-fe.h>
 
 #include <cstdint>
 #include <memory>
@@ -22,6 +21,7 @@
 #include "src/model/embedded_text.h"
 #include "src/store/busy_wait.h"
 #include "src/store/connection.h"
+#include "src/store/libpq.h"
 
 namespace foonkb::pg {
 
@@ -69,7 +69,7 @@ class Database : public db::Connection {
   std::string query(const EmbeddedText& statement);
 
   struct Closer {
-    void operator()(PGconn* connection) const { PQfinish(connection); }
+    void operator()(PGconn* connection) const { libpq().PQfinish(connection); }
   };
   std::unique_ptr<PGconn, Closer> handle_;
   std::string location_;
@@ -79,7 +79,7 @@ class Database : public db::Connection {
 };
 
 struct ResultClearer {
-  void operator()(PGresult* result) const { PQclear(result); }
+  void operator()(PGresult* result) const { libpq().PQclear(result); }
 };
 using Result = std::unique_ptr<PGresult, ResultClearer>;
 
@@ -98,7 +98,7 @@ class Statement : public db::Statement {
 
   int64_t integer(int column) const override;
   double real(int column) const override;
-  bool is_null(int column) const override { return PQgetisnull(result_.get(), row_, column) != 0; }
+  bool is_null(int column) const override { return libpq().PQgetisnull(result_.get(), row_, column) != 0; }
   std::string text(int column) const override;
 
  protected:
