@@ -43,7 +43,8 @@ struct RecipeSummary {
   int64_t id = 0;
   std::string kind, name, path;
   size_t units = 0;
-  std::vector<std::string> goals;  // goal object keys
+  std::vector<std::string> goals;  // goal object keys, in key order
+  std::vector<ObjectNode> goal_nodes;  // the goal object nodes (canonical), in row id order
 };
 
 struct SourceRecord {

@@ -1,5 +1,6 @@
 // The small per-id reads behind recipe, unit, object, stats and search (the dense universe load
 // is universe_read.cpp).
+#include <algorithm>
 #include <unordered_map>
 
 #include "src/model/error.h"
@@ -203,9 +204,14 @@ std::vector<RecipeSummary> Store::recipes() {
       recipes.push_back(RecipeSummary{row.integer(0), row.text(1), row.text(2), row.text(3),
                                       static_cast<size_t>(row.integer(4))});
     });
+    std::vector<std::pair<size_t, int64_t>> goal_ids;  // recipe index, object node id
     impl.statement(sql::recipes_goals).rows([&](const db::Statement& row) {
       recipes[index[row.integer(0)]].goals.push_back(row.text(1));
+      goal_ids.emplace_back(index[row.integer(0)], row.integer(2));
     });
+    std::sort(goal_ids.begin(), goal_ids.end());
+    Reader reader(impl);
+    for (const auto& [recipe, id] : goal_ids) recipes[recipe].goal_nodes.push_back(*reader.object(id));
     return recipes;
   });
 }
