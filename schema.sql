@@ -115,4 +115,13 @@ CREATE TABLE occurrence (
 ) WITHOUT ROWID;
 CREATE INDEX occurrence_by_unit ON occurrence(unit_id);
 
-PRAGMA user_version = 3;
+-- The whole universe as the graph layer loads it, in one row (src/store/universe_snapshot.h): every
+-- write transaction rewrites it before it commits, so it is never stale; a command's start-up reads
+-- it instead of scanning the tables. A universe over the size the store snapshots has no row here.
+-- SQLite's only: a PostgreSQL universe is read from its tables.
+CREATE TABLE universe_snapshot (
+  id   INTEGER PRIMARY KEY CHECK (id = 1),
+  data BLOB NOT NULL
+);
+
+PRAGMA user_version = 4;

@@ -167,6 +167,6 @@ TEST_CASE("a database of another schema version is refused with exit 2") {
   sqlite3_close(db);
   auto result = run_foonkb(folder, "--db kb.db stats");
   CHECK(result.exit_code == 2);
-  CHECK(contains(result.output, "kb.db: database schema version 7, but this foonkb reads version 3"));
+  CHECK(contains(result.output, "kb.db: database schema version 7, but this foonkb reads version 4"));
   CHECK(run_foonkb(folder, "--db kb.db import '" + test::project_recipe("gyudon").string() + "'").exit_code == 2);
 }

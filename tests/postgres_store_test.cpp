@@ -161,14 +161,14 @@ TEST_CASE("on PostgreSQL the schema is created once and versioned: another versi
   const std::string url = test::fresh_postgres_database("schema_version");
   Store::open(url).merge(recipe_from_text("a", kCut));
   CHECK(Store::open(url).stats().units == 1);  // opened again: the schema is there, nothing is lost
-  CHECK(test::postgres_value(url, "SELECT obj_description('source'::regclass, 'pg_class')") == "foonkb schema version 3");
+  CHECK(test::postgres_value(url, "SELECT obj_description('source'::regclass, 'pg_class')") == "foonkb schema version 4");
   test::postgres_value(url, "COMMENT ON TABLE source IS 'foonkb schema version 2'");
   try {
     Store::open(url);
     FAIL("a database of another version was opened");
   } catch (const Error& error) {
     CHECK(error.kind() == ErrorKind::BadInput);
-    CHECK_THAT(error.what(), Catch::Contains("version 2") && Catch::Contains("version 3"));
+    CHECK_THAT(error.what(), Catch::Contains("version 2") && Catch::Contains("version 4"));
   }
   const std::string foreign = test::fresh_postgres_database("foreign_database");
   test::postgres_value(foreign, "CREATE TABLE t (x integer)");

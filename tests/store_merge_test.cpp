@@ -116,7 +116,7 @@ TEST_CASE("a new file gets the schema, another schema version is refused naming 
     const std::string text = error.what();
     CHECK(text.find(path.string()) == 0);
     CHECK(text.find("version 99") != std::string::npos);
-    CHECK(text.find("reads version 3") != std::string::npos);
+    CHECK(text.find("reads version 4") != std::string::npos);
   }
   // Not a database at all, and a database of something else.
   const auto junk = test::write_file(folder / "junk.db", std::string(4096, 'x'));
@@ -308,4 +308,77 @@ TEST_CASE("stats, recipes, search and object read what was merged") {
   CHECK(object->node.label == "onion");
   CHECK(object->made_by.size() == 1);
   CHECK(object->used_by.size() == 1);
+}
+
+namespace {
+
+// Every field of a universe, in order: two universes with equal descriptions are equal.
+std::string every_field(const Universe& universe) {
+  std::string text;
+  for (size_t i = 0; i < universe.objects.size(); ++i) {
+    const ObjectNode& node = universe.objects[i];
+    text += "object " + std::to_string(universe.object_ids[i]) + " " + node.label + " " + std::to_string(node.foon_id);
+    for (const State& state : node.states) {
+      text += " [" + state.label + " " + std::to_string(state.foon_id) + " related " + state.related;
+      for (const std::string& ingredient : state.ingredients) text += " + " + ingredient;
+      text += "]";
+    }
+    text += "\n";
+  }
+  auto side = [](const std::vector<UnitEdge>& edges) {
+    std::string out;
+    for (const UnitEdge& edge : edges) out += " " + std::to_string(edge.object) + (edge.in_motion ? "*" : "");
+    return out;
+  };
+  for (const UniverseUnit& unit : universe.units)
+    text += "unit " + std::to_string(unit.id) + " " + unit.motion + " " + std::to_string(unit.motion_foon_id) + side(unit.inputs) +
+            " ->" + side(unit.outputs) + "\n";
+  for (const UniverseRecipe& recipe : universe.recipes) {
+    text += "recipe " + std::to_string(recipe.id) + " " + recipe.kind + " " + recipe.name + ":";
+    for (size_t unit : recipe.units) text += " " + std::to_string(unit);
+    for (const RecipeGoal& goal : recipe.goals) text += " goal " + std::to_string(goal.object) + " " + goal.category_tag;
+    text += "\n";
+  }
+  return text;
+}
+
+void execute(const std::filesystem::path& path, const std::string& sql) {
+  sqlite3* db = nullptr;
+  sqlite3_open(path.string().c_str(), &db);
+  const int code = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr);
+  sqlite3_close(db);
+  REQUIRE(code == SQLITE_OK);
+}
+
+}  // namespace
+
+TEST_CASE("the universe snapshot every write transaction rewrites reads as the tables do") {
+  const auto path = test::scratch_folder("store_universe_snapshot") / "kb.db";
+  auto store = Store::open(path);
+  store.transaction([&] {
+    store.merge(test::project_foon_recipe("gyudon"));
+    store.merge(recipe_from_text("a", kCut + kFry));
+  });
+  CHECK(first_value(path, "SELECT COUNT(*) FROM universe_snapshot") == "1");
+  const std::string from_snapshot = every_field(store.universe());
+  execute(path, "DELETE FROM universe_snapshot");
+  const std::string from_tables = every_field(Store::open(path).universe());
+  CHECK(from_snapshot == from_tables);
+  CHECK(from_tables.find("recipe 2 foon-text a: ") != std::string::npos);
+
+  // A merge rewrites it in its own transaction: the next read sees the new recipe.
+  store.merge(recipe_from_text("b", kCut + kFry + kServe));
+  CHECK(first_value(path, "SELECT COUNT(*) FROM universe_snapshot") == "1");
+  const std::string grown = every_field(Store::open(path).universe());
+  CHECK(grown.find(" b: ") != std::string::npos);
+  execute(path, "DELETE FROM universe_snapshot");
+  CHECK(every_field(Store::open(path).universe()) == grown);
+
+  // A snapshot that does not decode is not trusted: the tables are read instead.
+  store.merge(recipe_from_text("c", kCut));
+  const std::string with_c = every_field(Store::open(path).universe());
+  execute(path, "UPDATE universe_snapshot SET data = substr(data, 1, length(data) / 2)");
+  CHECK(every_field(Store::open(path).universe()) == with_c);
+  execute(path, "UPDATE universe_snapshot SET data = CAST('foonkb-universe-1 and then nonsense' AS BLOB)");
+  CHECK(every_field(Store::open(path).universe()) == with_c);
 }

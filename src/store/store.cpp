@@ -327,6 +327,7 @@ void Store::transaction(const std::function<void()>& work) {
   try {
     build_deferred_indexes(impl);
     check_foreign_keys(impl);
+    if (!impl.postgresql()) refresh_universe_snapshot(impl);
     if (impl.postgresql()) {
       impl.execute(sql_pg::identities_continue);  // the identity columns continue after the merge's ids
       // This transaction's own writes change PostgreSQL's data version: the caches hold them.

@@ -110,6 +110,7 @@ class Store {
   std::optional<StoredUnit> unit(int64_t id);
   std::optional<StoredObject> object(int64_t id);
   std::vector<SearchHit> search(std::string_view text);
+  // The whole universe; on SQLite from its snapshot, one row (src/store/universe_snapshot.h).
   Universe universe();
   NextFoonIds next_foon_ids();
   // Each unit's first occurrence (by source, then position), by unit id.

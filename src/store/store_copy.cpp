@@ -1,7 +1,8 @@
 // Store::copy_into: the universe row by row, every table in schema.sql's order (parents first),
 // ids, times and details as they are. The statements are built from one list of the tables and
 // their columns (kTables), which must name every column of schema.sql: a test copies SQLite to
-// PostgreSQL and back and compares the files byte for byte.
+// PostgreSQL and back and compares the files byte for byte. The universe snapshot is not copied:
+// a SQLite target writes its own when the copy's transaction commits.
 #include "src/model/error.h"
 #include "src/store/store.h"
 #include "src/store/store_impl.h"

@@ -77,4 +77,8 @@ struct Store::Impl {
   int depth = 0;                 // transaction nesting: 0 none, 1 transaction, >1 savepoints
 };
 
+// Before a SQLite write transaction commits: the universe snapshot rewritten from the tables, or
+// removed when the universe is too large to keep one (universe_read.cpp).
+void refresh_universe_snapshot(Store::Impl& impl);
+
 }  // namespace foonkb

@@ -1,13 +1,14 @@
-// The dense universe load for the graph layer: one scan per table, no joins and no per-row
-// queries. Labels are read once per label table and copied from there; the store writes only
-// canonical values, so the load puts states in canonical order by their stored key instead of
-// canonicalizing every node again.
+// The dense universe load for the graph layer: the snapshot (universe_snapshot.h) when SQLite has
+// one, else one scan per table, no joins and no per-row queries. Labels are read once per label
+// table and copied from there; the store writes only canonical values, so the load puts states in
+// canonical order by their stored key instead of canonicalizing every node again.
 #include <algorithm>
 #include <numeric>
 
 #include "src/store/row_reading.h"
 #include "src/store/store.h"
 #include "src/store/store_impl.h"
+#include "src/store/universe_snapshot.h"
 
 namespace foonkb {
 namespace {
@@ -111,20 +112,43 @@ void read_recipes(Store::Impl& impl, const DenseIndex& object_index, const Dense
   });
 }
 
+Universe universe_from_tables(Store::Impl& impl) {
+  Universe universe;
+  DenseIndex object_index, unit_index;
+  {
+    const LabelTable object_labels(impl, sql::universe_object_labels, true);
+    read_objects(impl, object_labels, universe, object_index);
+  }
+  read_units(impl, object_index, universe, unit_index);
+  read_recipes(impl, object_index, unit_index, universe);
+  return universe;
+}
+
+// Object nodes plus units. On the corpus (5,200) rewriting the snapshot adds some 15 ms to a write
+// transaction; a universe this large would add a second or more to every merge, and its reads
+// are not a start-up's.
+constexpr int64_t kLargestSnapshot = 50'000;
+
 }  // namespace
+
+void refresh_universe_snapshot(Store::Impl& impl) {
+  if (impl.statement(sql::universe_size).find_integer().value_or(0) > kLargestSnapshot) {
+    impl.statement(sql::universe_snapshot_clear).run();
+    return;
+  }
+  const std::string encoded = encode_universe(universe_from_tables(impl));
+  impl.statement(sql::universe_snapshot_write).start().bind(1, encoded).run();
+}
 
 Universe Store::universe() {
   Impl& impl = *impl_;
   return impl.read_snapshot([&] {
-    Universe universe;
-    DenseIndex object_index, unit_index;
-    {
-      const LabelTable object_labels(impl, sql::universe_object_labels, true);
-      read_objects(impl, object_labels, universe, object_index);
+    if (!impl.postgresql()) {
+      std::optional<Universe> snapshot;
+      impl.statement(sql::universe_snapshot_read).rows([&](const db::Statement& row) { snapshot = decode_universe(row.text(0)); });
+      if (snapshot) return std::move(*snapshot);
     }
-    read_units(impl, object_index, universe, unit_index);
-    read_recipes(impl, object_index, unit_index, universe);
-    return universe;
+    return universe_from_tables(impl);
   });
 }
 

@@ -1,0 +1,1 @@
+SELECT data FROM universe_snapshot WHERE id = 1;
