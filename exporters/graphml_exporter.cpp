@@ -30,10 +30,21 @@ constexpr std::string_view kHeader =
     "parse.order=\"nodesfirst\">\n";
 constexpr std::string_view kFooter = "  </graph>\n</graphml>\n";
 
+std::string_view entity(char c) {
+  switch (c) {
+    case '<': return "&lt;";
+    case '>': return "&gt;";
+    case '&': return "&amp;";
+    case '"': return "&quot;";
+    case '\'': return "&apos;";
+    default: return {};
+  }
+}
+
 // Collects the document and hands it to the stream in large pieces.
 class XmlBuffer {
  public:
-  explicit XmlBuffer(std::ostream& out) : out_(out) {}
+  explicit XmlBuffer(std::ostream& out) : out_(out) { text_.reserve(kFlushSize + (kFlushSize >> 2)); }
   ~XmlBuffer() { flush(); }
   XmlBuffer& operator<<(std::string_view text) {
     text_ += text;
@@ -53,22 +64,15 @@ class XmlBuffer {
       text_.append(text.size() - 1, ' ');
       return;
     }
-    for (char c : text) switch (c) {
-        case '<': text_ += "&lt;"; break;
-        case '>': text_ += "&gt;"; break;
-        case '&': text_ += "&amp;"; break;
-        case '"': text_ += "&quot;"; break;
-        case '\'': text_ += "&apos;"; break;
-        default: text_ += c;
-      }
+    while (!text.empty()) {  // runs of plain characters appended whole
+      size_t plain = 0;
+      while (plain < text.size() && entity(text[plain]).empty()) ++plain;
+      text_.append(text.substr(0, plain));
+      if (plain == text.size()) return;
+      text_ += entity(text[plain]);
+      text.remove_prefix(plain + 1);
+    }
   }
-  void data(std::string_view key, std::string_view value) {
-    open_data(key);
-    escaped(value);
-    close_data();
-  }
-  void open_data(std::string_view key) { *this << "      <data key=\"" << key << "\">"; }
-  void close_data() { *this << "</data>\n"; }
   void flush() {
     out_.write(text_.data(), static_cast<std::streamsize>(text_.size()));
     text_.clear();
@@ -103,42 +107,36 @@ void write_graphml(std::ostream& out, const Universe& universe) {
   for (size_t object = 0; object < universe.objects.size(); ++object) {
     const ObjectNode& node = universe.objects[object];
     auto tag = tags.find(object);
-    xml << "    <node id=\"n" << object << "\">\n";
-    xml.data("key0", tag == tags.end() ? std::string_view() : tag->second);
-    xml.open_data("key2");
+    xml << "    <node id=\"n" << object << "\">\n      <data key=\"key0\">";
+    xml.escaped(tag == tags.end() ? std::string_view() : tag->second);
+    xml << "</data>\n      <data key=\"key2\">";
     write_joined(xml, node, ", ", [](const State& state, auto add) {
       for (const std::string& ingredient : state.ingredients) add(ingredient);
     });
-    xml.close_data();
-    xml.data("key3", "object");
-    xml.data("key5", node.label);
-    xml.open_data("key6");
+    xml << "</data>\n      <data key=\"key3\">object</data>\n      <data key=\"key5\">";
+    xml.escaped(node.label);
+    xml << "</data>\n      <data key=\"key6\">";
     write_joined(xml, node, ", ", [](const State& state, auto add) {
       if (!state.related.empty()) add(state.related);
     });
-    xml.close_data();
-    xml.open_data("key7");
+    xml << "</data>\n      <data key=\"key7\">";
     write_joined(xml, node, "; ", [](const State& state, auto add) { add(state_text(state)); });
-    xml.close_data();
-    xml << "    </node>\n";
+    xml << "</data>\n    </node>\n";
   }
   const size_t units_from = universe.objects.size();  // unit vertices follow the object vertices
   for (size_t unit = 0; unit < universe.units.size(); ++unit) {
-    xml << "    <node id=\"n" << units_from + unit << "\">\n";
-    xml.data("key0", "");
-    xml.data("key2", "");
-    xml.data("key3", "motion");
-    xml.data("key5", universe.units[unit].motion);
-    xml.data("key6", "");
-    xml.data("key7", "");
-    xml << "    </node>\n";
+    xml << "    <node id=\"n" << units_from + unit
+        << "\">\n      <data key=\"key0\"></data>\n      <data key=\"key2\"></data>\n"
+           "      <data key=\"key3\">motion</data>\n      <data key=\"key5\">";
+    xml.escaped(universe.units[unit].motion);
+    xml << "</data>\n      <data key=\"key6\"></data>\n      <data key=\"key7\"></data>\n    </node>\n";
   }
   size_t edge_count = 0;
   auto edge = [&](size_t source, size_t target, bool in_motion, std::string_view kind) {
-    xml << "    <edge id=\"e" << edge_count++ << "\" source=\"n" << source << "\" target=\"n" << target << "\">\n";
-    xml.data("key1", in_motion ? "1" : "0");
-    xml.data("key4", kind);
-    xml << "    </edge>\n";
+    xml << "    <edge id=\"e" << edge_count++ << "\" source=\"n" << source << "\" target=\"n" << target
+        << (in_motion ? "\">\n      <data key=\"key1\">1</data>\n      <data key=\"key4\">"
+                      : "\">\n      <data key=\"key1\">0</data>\n      <data key=\"key4\">")
+        << kind << "</data>\n    </edge>\n";
   };
   for (size_t unit = 0; unit < universe.units.size(); ++unit) {
     for (const UnitEdge& input : universe.units[unit].inputs) edge(input.object, units_from + unit, input.in_motion, "input");
