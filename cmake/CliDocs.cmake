@@ -63,6 +63,36 @@ function(subcommand_words app out)
   set(${out} "${words}" PARENT_SCOPE)
 endfunction()
 
+# The bash `case "$prev"` arms that complete an option's value: the choices a check lists
+# ("TEXT:{dot,graphml}"), else nothing, which leaves bash to complete file names (-o default).
+function(value_cases app out)
+  set(text "")
+  set(free "")
+  string(JSON count LENGTH "${app}" options)
+  if(count GREATER 0)
+    math(EXPR last "${count} - 1")
+    foreach(i RANGE ${last})
+      string(JSON positional GET "${app}" options ${i} positional)
+      string(JSON value GET "${app}" options ${i} value)
+      if(positional OR value STREQUAL "")
+        continue()
+      endif()
+      string(JSON first GET "${app}" options ${i} names 0)
+      if(value MATCHES "{([^}]*)}")
+        string(REPLACE "," " " choices "${CMAKE_MATCH_1}")
+        string(APPEND text "        ${first}) words=\"${choices}\" ;;\n")
+      else()
+        list(APPEND free ${first})
+      endif()
+    endforeach()
+  endif()
+  if(free)
+    list(JOIN free "|" free)
+    string(APPEND text "        ${free}) words=\"\" ;;\n")
+  endif()
+  set(${out} "${text}" PARENT_SCOPE)
+endfunction()
+
 # man text: '\' and '-' escaped, a line never starting with '.' or "'".
 function(roff text out)
   string(REPLACE "\\" "\\\\" text "${text}")
@@ -101,14 +131,15 @@ function(man_options app out)
 endfunction()
 
 # Bash completion: the command is the first word that is no option (or value of --db, --wait);
-# its options and subcommands complete, anything else falls back to file names.
+# its options and subcommands complete, and after an option that takes a value, the value's choices;
+# anything else falls back to file names.
 option_words("${top}" global_words)
 list(JOIN commands " " command_list)
 list(JOIN global_words " " global_list)
 set(bash "# bash completion for foonkb, generated at build time from its command definitions (app/cli).
 # source build/app/cli/foonkb.bash, or install it as /etc/bash_completion.d/foonkb.
 _foonkb() {
-  local cur=\"\${COMP_WORDS[COMP_CWORD]}\" command=\"\" i
+  local cur=\"\${COMP_WORDS[COMP_CWORD]}\" prev=\"\${COMP_WORDS[COMP_CWORD-1]}\" command=\"\" i
   for ((i = 1; i < COMP_CWORD; i++)); do
     case \"\${COMP_WORDS[i]}\" in
       --db|--wait) ((i++)) ;;
@@ -117,6 +148,9 @@ _foonkb() {
     esac
   done
   local words
+  case \"$prev\" in
+    --db|--wait) COMPREPLY=(); return ;;
+  esac
   case \"$command\" in
     \"\") words=\"${command_list} ${global_list}\" ;;
 ")
@@ -125,7 +159,12 @@ foreach(name IN LISTS commands)
   subcommand_words("${command_${name}}" subwords)
   list(APPEND words ${subwords})
   list(JOIN words " " word_list)
-  string(APPEND bash "    ${name}) words=\"${word_list} --db\" ;;\n")
+  value_cases("${command_${name}}" cases)
+  if(cases STREQUAL "")
+    string(APPEND bash "    ${name}) words=\"${word_list} --db\" ;;\n")
+  else()
+    string(APPEND bash "    ${name}) words=\"${word_list} --db\"\n      case \"$prev\" in\n${cases}      esac ;;\n")
+  endif()
 endforeach()
 string(APPEND bash "  esac
   COMPREPLY=($(compgen -W \"$words\" -- \"$cur\"))

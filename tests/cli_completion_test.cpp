@@ -57,3 +57,15 @@ TEST_CASE("the man page names every command with its options") {
     CHECK(rendered.output.empty());
   }
 }
+
+TEST_CASE("bash completion: an option's value from its choices, file names for the other values") {
+  CHECK(completions("foonkb export --format \"\"") == " dot graphml foon json foon-json pddl ");
+  CHECK(completions("foonkb export --format g") == " graphml ");
+  CHECK(completions("foonkb tree --strategy \"\"") == " greedy optimal ");
+  CHECK(completions("foonkb tree --level \"\"") == " 2 3 ");
+  CHECK(contains(completions("foonkb plan --llm-mode \"\""), " scene "));
+  // A value without choices (a file, a name) offers no words, so bash completes file names.
+  CHECK(completions("foonkb view --out \"\"") == "  ");
+  CHECK(completions("foonkb --db \"\"") == "  ");
+  CHECK(completions("foonkb export --tree \"\"") == "  ");
+}
