@@ -167,7 +167,10 @@ foreach(name IN LISTS commands)
   endif()
 endforeach()
 string(APPEND bash "  esac
+  # No word matching (a value without choices: words is empty) is no failure: bash then completes
+  # file names (-o default); the function's status is compgen's unless it says 0.
   COMPREPLY=($(compgen -W \"$words\" -- \"$cur\"))
+  return 0
 }
 complete -o default -F _foonkb foonkb
 ")
