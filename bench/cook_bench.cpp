@@ -8,7 +8,7 @@
 // motion, the goals whose chain is complete (a script, every robot step with a motion) and the
 // first failure's reason per kind. Run from the project root; the corpus from --corpus or
 // $FOON_CORPUS_DIR.
-// Usage: cook_bench [--corpus DIR] [--work DIR] [--max-expansions N] [--no-motion] [--quiet]
+// Usage: cook_bench [--corpus DIR] [--work DIR] [--max-expansions N] [--no-motion] [--quiet] [--only TEXT]
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -50,11 +50,13 @@ int main(int argc, char** argv) {
   std::string work = (std::filesystem::temp_directory_path() / "cook_bench").string();
   size_t max_expansions = pipeline::CookRequest{}.planner_settings.offline.max_expansions;
   bool quiet = false, no_motion = false, failure_lines = false;
+  std::string only;
   app.add_option("--corpus", corpus, "FOON corpus folder (default $FOON_CORPUS_DIR)");
   app.add_option("--work", work, "scratch folder for the database, kitchens and scripts");
   app.add_option("--max-expansions", max_expansions, "offline search limit in states");
   app.add_flag("--no-motion", no_motion, "skip motion planning");
   app.add_flag("--quiet", quiet, "totals only");
+  app.add_option("--only", only, "cook only the goals of recipes whose name contains TEXT");
   app.add_flag("--failure-lines", failure_lines, "print every motion failure whole, with its goal and step");
   CLI11_PARSE(app, argc, argv);
   if (corpus.empty()) {
@@ -88,6 +90,7 @@ int main(int argc, char** argv) {
     const Universe universe = Store::open(database).universe();
     for (const UniverseRecipe& recipe : universe.recipes)
       for (const RecipeGoal& goal : recipe.goals) {
+        if (recipe.name.find(only) == std::string::npos) continue;
         pipeline::DishQuery query;
         query.goal = universe.objects[goal.object].label;
         for (const State& state : universe.objects[goal.object].states) query.states.push_back(state_text(state));
