@@ -1,12 +1,16 @@
 #include "planner/motion/motion_poses.h"
 
 #include <cmath>
+#include <limits>
+#include <optional>
 
 namespace foonkb::motion {
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+// A TCP nearer the held object's axis than this holds it at its centre.
+constexpr double kCentredGrasp = 0.005;
 
 Eigen::Isometry3d pose(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& position) {
   Eigen::Isometry3d result = Eigen::Isometry3d::Identity();
@@ -29,6 +33,25 @@ Eigen::Isometry3d tool_for_object(const KitchenObject& held, double yaw, const E
   object.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * held.pose.linear();
   object.translation() = bottom + Eigen::Vector3d(0, 0, held.shape.height() / 2);
   return object * held.tool_to_object.inverse(Eigen::Isometry);
+}
+
+// The point of the rim (or edge) opposite the grasp, at the bottom, in the held object's frame: the
+// lowest point of a container held by its rim and tilted to pour; none for one held at its centre.
+std::optional<Eigen::Vector3d> far_rim(const KitchenObject& held) {
+  // The TCP in the object's frame; off the object's axis it holds the rim or an edge.
+  const Eigen::Vector3d grasp = held.tool_to_object.inverse(Eigen::Isometry).translation();
+  const Eigen::Vector2d off_axis = grasp.head<2>();
+  if (off_axis.norm() < kCentredGrasp) return std::nullopt;
+  const Eigen::Vector2d across = -off_axis.normalized();
+  double reach;  // from the axis along `across` to the side of the footprint
+  if (held.shape.kind == Shape::Kind::Box) {
+    reach = std::numeric_limits<double>::infinity();
+    for (int axis = 0; axis < 2; ++axis)
+      if (std::abs(across[axis]) > 1e-9) reach = std::min(reach, held.shape.size[axis] / 2 / std::abs(across[axis]));
+  } else {
+    reach = held.shape.radius;
+  }
+  return Eigen::Vector3d(across.x() * reach, across.y() * reach, -held.shape.height() / 2);
 }
 
 }  // namespace
@@ -101,6 +124,33 @@ std::vector<LineTarget> pour_targets(const KitchenObject& held, const KitchenObj
   Eigen::Vector3d over = receiver.pose.translation();
   Eigen::Vector2d towards_arm = (arm_base - over).head<2>();
   towards_arm = towards_arm.norm() > 1e-9 ? towards_arm.normalized() : Eigen::Vector2d(0, -1);
+  std::vector<LineTarget> targets;
+  // Held by its rim or an edge: turned about the horizontal axis through the TCP, the far side
+  // down, until the far rim's bottom is over the receiver's centre (pour_height, then
+  // low_pour_height above its top), so the contents slide off over that rim. The far rim points
+  // away from the arm first, then round both ways.
+  if (const std::optional<Eigen::Vector3d> rim = far_rim(held)) {
+    const Eigen::Isometry3d to_tool = held.tool_to_object.inverse(Eigen::Isometry);
+    const Eigen::Vector3d rim_direction = held.pose.linear() * Eigen::Vector3d(rim->x(), rim->y(), 0);
+    const double rim_yaw = std::atan2(rim_direction.y(), rim_direction.x());
+    const double away = std::atan2(-towards_arm.y(), -towards_arm.x());
+    for (double height : {settings.pour_height, settings.low_pour_height})
+      for (int turn : {0, 1, -1, 2, -2, 3, -3, 4}) {
+        const double yaw = away + turn * kPi / 4;
+        const Eigen::Vector3d direction(std::cos(yaw), std::sin(yaw), 0);
+        Eigen::Isometry3d object = held.pose;
+        object.linear() = Eigen::AngleAxisd(yaw - rim_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * held.pose.linear();
+        object.translation() = Eigen::Vector3d::Zero();
+        Eigen::Isometry3d upright = object * to_tool;  // the TCP, for now at the origin
+        const Eigen::Matrix3d tilt = Eigen::AngleAxisd(settings.rim_pour_angle, Eigen::Vector3d::UnitZ().cross(direction)).toRotationMatrix();
+        const Eigen::Vector3d tcp_to_rim = tilt * (object * *rim - upright.translation());
+        const Eigen::Vector3d tcp = Eigen::Vector3d(over.x(), over.y(), receiver.top() + height) - tcp_to_rim;
+        upright.translation() = tcp;
+        Eigen::Isometry3d tilted = upright;
+        tilted.linear() = tilt * upright.linear();
+        targets.push_back({upright, tilted});
+      }
+  }
   const auto half_width = [](const KitchenObject& object) {
     return object.shape.kind == Shape::Kind::Cylinder ? object.shape.radius : object.shape.size.head<2>().minCoeff() / 2;
   };
@@ -115,7 +165,6 @@ std::vector<LineTarget> pour_targets(const KitchenObject& held, const KitchenObj
   if (near_half > radius + 1e-9) placements.push_back({near_half, settings.pour_height});
   placements.push_back({radius, settings.low_pour_height});
   if (near_half > radius + 1e-9) placements.push_back({near_half, settings.low_pour_height});
-  std::vector<LineTarget> targets;
   for (const Placement& placement : placements)
     for (double side : {0.0, 0.6, -0.6}) {
       Eigen::Vector2d direction = Eigen::Rotation2Dd(side) * towards_arm;

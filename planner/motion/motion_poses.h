@@ -41,6 +41,9 @@ struct MotionPoseSettings {
   double pour_height = 0.10;        // poured container's bottom above the receiver's top
   double low_pour_height = 0.05;    // ... for the candidates tried after those
   double pour_angle = 1.5707963267948966;  // 90 degrees
+  // A container held by its rim or edge tilts this far: steeper than the angle at which food slides
+  // off a board or a pan's floor (about 35 degrees), short of upright.
+  double rim_pour_angle = 1.0471975511965976;  // 60 degrees
   double cut_start_height = 0.04;   // tool bottom above the object before a cut or stir stroke
   double stroke_floor = 0.005;      // tool bottom above the support at the end of a cut
   double mix_floor = 0.01;          // tool bottom below the container's top at the end of a stir
