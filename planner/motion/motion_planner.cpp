@@ -2,6 +2,7 @@
 
 #include <variant>
 
+#include "planner/motion/rest_pose.h"
 #include "planner/task/validator.h"
 #include "planner/task/world.h"
 #include "src/model/error.h"
@@ -26,8 +27,13 @@ PlanMotions MotionPlanner::plan(const task::Plan& plan, const KitchenLayout& sta
 
   PlanMotions result;
   result.plan_steps = plan.steps.size();
+  // Every arm at rest: at home, or at its carry pose when it starts out holding something.
   std::vector<JointVector> joints;
-  for (const ArmModel& arm : robot_.arms) joints.push_back(arm.home);
+  {
+    CollisionScene scene(robot_);
+    start.fill_scene(scene, robot_);
+    for (int arm = 0; arm < scene.arm_count(); ++arm) joints.push_back(starting_rest(scene, arm, scene.held(arm).has_value()));
+  }
   result.initial_joints = joints;
   KitchenLayout kitchen = start;
   StepPlanner planner(robot_, settings_);

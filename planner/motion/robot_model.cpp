@@ -109,6 +109,7 @@ RobotModel parse_robot_model(const nlohmann::json& document, const std::string& 
     for (int j = 0; j < kArmJoints; ++j)
       if (arm.home[j] < arm.lower[j] || arm.home[j] > arm.upper[j])
         entry.at("home").at(static_cast<std::size_t>(j)).fail("outside the joint limits");
+    if (entry.has("carry_point")) arm.carry_point = entry.at("carry_point").vector3();
     for (const ArmModel& other : robot.arms)
       if (other.hand == arm.hand || other.joint_prefix == arm.joint_prefix)
         entry.fail("two arms share the hand or joint prefix of arm \"" + other.name + "\"");

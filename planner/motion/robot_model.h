@@ -8,6 +8,7 @@
 #include <array>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,7 +46,11 @@ struct ArmModel {
   std::array<std::string, kArmJoints> joint_names;  // without the prefix: "shoulder_pan_joint", ...
   JointVector lower, upper, max_velocity, max_acceleration;
   JointVector max_effort = JointVector::Zero();  // N m, optional in the file; only the URDF uses it
-  JointVector home;  // where the arm rests before the plan and between uses
+  JointVector home;  // where the arm rests before the plan and between uses, its hand empty
+  // Where the TCP rests, pointing down, while the hand holds something (world frame): out in front
+  // and above the table, so a long tool or a board clears the arm and what stands below. None: the
+  // arm rests at home holding things too.
+  std::optional<Eigen::Vector3d> carry_point;
   std::vector<LinkCapsule> links;  // from the base outwards; neighbours in this list are adjacent
   Gripper gripper;
 };

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "planner/motion/place_spots.h"
+#include "planner/motion/rest_pose.h"
 #include "src/model/error.h"
 
 namespace foonkb::motion {
@@ -147,14 +148,17 @@ class StepAttempt {
     scene_.set_joints(arm_, joints_[arm_]);
 
     if (settings_.return_home) {
-      TransferResult home = transfer.plan(joints_[arm_], {robot_.arms[arm_].home});
-      if (home.status != TransferStatus::Solved) {
-        motion.failure = "return to home: " + home.failure;
-        motion.contact = home.contact;
+      const bool holding = scene_.held(arm_).has_value();
+      const std::vector<JointVector> rests = rest_joints(arm, joints_[arm_], holding);
+      TransferResult rest = transfer.plan(joints_[arm_], rests);
+      if (rest.status != TransferStatus::Solved) {
+        const bool carrying = holding && robot_.arms[arm_].carry_point;
+        motion.failure = (carrying ? "return to the carry pose: " : "return to home: ") + rest.failure;
+        motion.contact = rest.contact;
         return false;
       }
-      motion.phases.push_back({"return", false, home.path, {}, "", false});
-      joints_[arm_] = robot_.arms[arm_].home;
+      motion.phases.push_back({"return", false, rest.path, {}, "", false});
+      joints_[arm_] = rest.path.back();
     }
     return true;
   }

@@ -1,7 +1,8 @@
 // StepPlanner: the motion for one plan step by one arm, in phases: a transfer (RRT-Connect, to any
 // inverse-kinematics solution of any candidate pose of the motion, see motion_poses.h), a straight
 // line in (approach, cut stroke, pour tilt), the grasp or release, a straight line back out, and a
-// transfer back to the arm's home so it leaves the table free for the other arm. A goal counts only
+// transfer to where the arm rests (home, or its carry pose while it holds something: rest_pose.h)
+// so it leaves the table free for the other arm. A goal counts only
 // if both straight lines from it are complete, so the transfer never ends where the step cannot go
 // on. On success the kitchen is moved on (the object attached, placed, poured); on failure the
 // reason is in robot terms and the kitchen is unchanged.
@@ -26,7 +27,7 @@ struct StepPlannerSettings {
   MotionPoseSettings poses;
   int max_goal_configurations = 4;   // viable goal joint vectors handed to RRT-Connect
   double place_spot_spacing = 0.03;  // of the region grid a released object's spots are taken from, metres
-  bool return_home = true;
+  bool return_home = true;           // end each step at the arm's rest (rest_pose.h)
 };
 
 using AllowedContacts = std::vector<std::pair<std::string, std::string>>;
