@@ -44,7 +44,7 @@ task::Environment kitchen_with_ladle(const task::MotionLibrary& library, const s
 
 }  // namespace
 
-TEST_CASE("an arm holding a ladle rests at its carry point, clear of its shoulder; with its hand empty, at home") {
+TEST_CASE("an arm holding a ladle rests at its carry point, clear of its shoulder, and at home with its hand empty") {
   const task::MotionLibrary library = task::MotionLibrary::load(test::motion_library_file());
   const RobotModel robot = load_robot_model(default_robot_model_path());
   const int right = robot.arm_for_hand("Right hand");

@@ -11,12 +11,17 @@
 //            region (its original spot first, then free spots of the region nearest the arm) or of a
 //            machine, or the floor of a container (it becomes the container's content). Straight down,
 //            release, straight up.
-//   Pour     the held container is brought upright above the receiving one (its bottom 100 mm above
-//            the receiver's top, offset towards the arm by its own radius), tilted 90 degrees (either
-//            way) about a horizontal axis through the TCP, across or along that offset, as a
-//            straight-line rotation of the TCP, and turned back. Then the same over a wide
-//            receiver's near half (offset by the receiver's half-width less half the held one's),
-//            and both from 50 mm above the receiver's top.
+//   Pour     a container held by its rim or an edge (a pan, a tray, a board) is first placed so that,
+//            tilted by rim_pour_angle about the horizontal axis through the TCP, the far side down,
+//            the bottom of its far rim (opposite the grasp) is over the receiver's centre, 100 mm
+//            and then 50 mm above its top; the far rim points away from the arm first, then round
+//            both ways in 45-degree steps. Then, and for a container held at its centre, it is
+//            brought upright above the receiving one (its bottom 100 mm above the receiver's top,
+//            offset towards the arm by its own radius), tilted 90 degrees (either way) about a
+//            horizontal axis through the TCP, across or along that offset, as a straight-line
+//            rotation of the TCP, and turned back. Then the same over a wide receiver's near half
+//            (offset by the receiver's half-width less half the held one's), and both from 50 mm
+//            above the receiver's top.
 //   Cut      the held tool, upright above the object (its bottom 40 mm above the object's top),
 //            strokes straight down until it is 5 mm above the support, and back up; the tool may
 //            touch the support.

@@ -2,9 +2,8 @@
 // inverse-kinematics solution of any candidate pose of the motion, see motion_poses.h), a straight
 // line in (approach, cut stroke, pour tilt), the grasp or release, a straight line back out, and a
 // transfer to where the arm rests (home, or its carry pose while it holds something: rest_pose.h)
-// so it leaves the table free for the other arm. A goal counts only
-// if both straight lines from it are complete, so the transfer never ends where the step cannot go
-// on. On success the kitchen is moved on (the object attached, placed, poured); on failure the
+// so it leaves the table free for the other arm. A goal counts only if both straight lines from it
+// are complete, so the transfer never ends where the step cannot go on. On success the kitchen is moved on (the object attached, placed, poured); on failure the
 // reason is in robot terms and the kitchen is unchanged.
 #pragma once
 
