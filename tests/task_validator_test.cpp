@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "planner/task/json_input.h"
+#include "planner/task/offline_planner.h"
 #include "planner/task/validator.h"
 #include "src/model/error.h"
 #include "tests/support/project_files.h"
@@ -128,6 +129,67 @@ TEST_CASE("a hand's reach names regions of the kitchen, and absent reaches every
   CHECK(far.failure->mismatches[0].actual == "Left storage, Workspace");
   CHECK(feedback_text(*far.failure).find("Left hand cannot reach Right storage; it reaches Left storage, Workspace") !=
         std::string::npos);
+}
+
+TEST_CASE("an object's reached_by: only those hands reach it where it starts, the planner and the validator alike") {
+  // The shipped kitchen with the onion on the Workspace's left end, where (as the kitchen says) only
+  // the left arm gets down to it. Expected by hand: the right hand's pick is refused with the hand
+  // that does reach it; the left hand's holds; once the onion is on the cutting board, which no
+  // reached_by limits, the right hand may take it from there; the planner's pick is the left hand's.
+  const MotionLibrary library = MotionLibrary::load(test::motion_library_file());
+  nlohmann::json document = read_json_file(test::environment_file().string());
+  size_t onion = 0;
+  for (size_t i = 0; i < document["objects"].size(); ++i)
+    if (document["objects"][i]["name"] == "onion") onion = i;
+  document["objects"][onion]["place"] = "Workspace";
+  document["objects"][onion]["position"] = {-0.2, 0.3, 0.01};
+  document["objects"][onion]["reached_by"] = {"Left hand"};
+  const Environment kitchen = Environment::parse(document, "onion_left.json", library);
+  CHECK(kitchen.to_json()["objects"][onion]["reached_by"] == nlohmann::json({"Left hand"}));
+  const World world(library, kitchen);
+  const Validator validator(world);
+
+  const ValidationResult right = validator.validate(parse_plan_text("Pick | onion | Right hand | Workspace\n", "t", library));
+  REQUIRE_FALSE(right.ok());
+  REQUIRE(right.failure->mismatches.size() == 1);
+  CHECK(right.failure->mismatches[0].attribute == "reaches");
+  CHECK(right.failure->mismatches[0].expected == "reaches onion");
+  CHECK(right.failure->mismatches[0].actual == "Left hand reaches it there");
+  CHECK(feedback_text(*right.failure).find("Right hand cannot reach onion at Workspace; Left hand reaches it there") !=
+        std::string::npos);
+  CHECK(validator.validate(parse_plan_text("Pick | onion | Left hand | Workspace\n", "t", library)).ok());
+  CHECK(validator
+            .validate(parse_plan_text("Pick | onion | Left hand | Workspace\n"
+                                      "Place | onion | Left hand | cutting board\n"
+                                      "Pick | onion | Right hand | cutting board\n",
+                                      "t", library))
+            .ok());
+
+  const Targets targets = Targets::parse(
+      nlohmann::json::parse(R"({"recipe": "onion to the board", "scenes": [{"description": "the onion on the board",
+                                 "start": 0, "end": 1, "relevant": true, "targets": [{"object": "onion", "place": "cutting board"}]}]})"),
+      "targets.json", library);
+  const PlanResult planned = OfflinePlanner(world, targets).plan();
+  REQUIRE(planned.solved());
+  REQUIRE(planned.plan.steps.size() == 2);
+  CHECK(planned.plan.steps[0].motion == "Pick");
+  REQUIRE(planned.plan.steps[0].argument("hand"));
+  CHECK(*planned.plan.steps[0].argument("hand") == "Left hand");
+
+  // A kitchen names hands that exist, and reached_by only for a thing standing on a region.
+  nlohmann::json unknown = document;
+  unknown["objects"][onion]["reached_by"] = {"Left hnad"};
+  try {
+    Environment::parse(unknown, "edited.json", library);
+    FAIL("an unknown hand in reached_by was accepted");
+  } catch (const Error& error) {
+    CHECK(std::string(error.what()).find("edited.json: /objects/" + std::to_string(onion) +
+                                         "/reached_by/0: 'Left hnad' is not a hand of this kitchen") != std::string::npos);
+  }
+  nlohmann::json inside = read_json_file(test::environment_file().string());
+  for (nlohmann::json& object : inside["objects"])
+    if (object["name"] == "beef") object["reached_by"] = {"Left hand"};
+  CHECK_THROWS_AS(Environment::parse(inside, "edited.json", library), Error);
 }
 
 TEST_CASE("a motion added to the library file is validated without code changes") {

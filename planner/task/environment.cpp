@@ -39,6 +39,13 @@ std::optional<EntityKind> parse_object_kind(std::string_view type) {
   return std::nullopt;
 }
 
+void EnvironmentObject::move_to(const std::string& new_place) {
+  if (normalize_label(new_place) == normalize_label(place)) return;
+  place = new_place;
+  position.reset();
+  reached_by.reset();
+}
+
 std::string Environment::attribute(const EnvironmentObject& object, std::string_view name) {
   for (const auto& [key, value] : object.attributes)
     if (key == name) return value;
@@ -141,6 +148,7 @@ Environment Environment::parse(const json& document, const std::string& file, co
       }
     }
     if (entry.contains("position")) object.position = vector3(entry["position"]);
+    if (entry.contains("reached_by")) object.reached_by = entry["reached_by"].get<std::vector<std::string>>();
     environment.objects.push_back(std::move(object));
   }
 
@@ -161,6 +169,17 @@ Environment Environment::parse(const json& document, const std::string& file, co
     } else if (!environment.find_region(object.place) && !environment.find_hand(object.place)) {
       fail(file, path, "place '" + object.place + "' is not a region, hand or object of this kitchen" +
                            did_you_mean(object.place, names));
+    }
+    if (object.reached_by) {
+      const std::string reach_path = json_path(json_path("/objects", i), "reached_by");
+      if (!environment.find_region(object.place))
+        fail(file, reach_path, object.name + " is in " + object.place + ": reached_by is for a thing standing on a region");
+      std::vector<std::string> hand_names;
+      for (const Hand& hand : environment.hands) hand_names.push_back(hand.name);
+      for (size_t h = 0; h < object.reached_by->size(); ++h)
+        if (!environment.find_hand((*object.reached_by)[h]))
+          fail(file, json_path(reach_path, h),
+               "'" + (*object.reached_by)[h] + "' is not a hand of this kitchen" + did_you_mean((*object.reached_by)[h], hand_names));
     }
     if (const Hand* hand = environment.find_hand(object.place)) {
       for (size_t j = 0; j < i; ++j)
@@ -255,6 +274,7 @@ json Environment::to_json() const {
       entry["geometry"] = {{"shape", "cylinder"}, {"radius", object.geometry.radius}, {"height", object.geometry.height}};
     }
     if (object.position) entry["position"] = task::to_json(*object.position);
+    if (object.reached_by) entry["reached_by"] = *object.reached_by;
     object_list.push_back(std::move(entry));
   }
   document["objects"] = std::move(object_list);

@@ -59,8 +59,15 @@ struct EnvironmentObject {
   std::vector<std::pair<std::string, std::string>> attributes;
   Geometry geometry;
   std::optional<Vector3> position;  // world frame; none = a default slot of its region
+  // The hands that reach the object where it stands at the start, on its region (the arm's inverse
+  // kinematics decides, not the region: one end of a shared table may be out of one arm's range).
+  // Holds while it stays on that region; none given = every hand that reaches the region.
+  std::optional<std::vector<std::string>> reached_by;
 
   bool holds_things() const { return kind == EntityKind::Container || kind == EntityKind::Machine; }
+  // Puts it at `new_place`: what said where it stood (position, reached_by) says nothing there.
+  // Its own place (in any spelling) leaves it where it is.
+  void move_to(const std::string& new_place);
 };
 
 struct Environment {

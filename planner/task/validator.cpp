@@ -210,12 +210,25 @@ std::vector<Mismatch> Validator::mismatches(const WorldState& state, const Actio
           if (world.entities()[id].kind == EntityKind::Region && world.reaches(node, id)) reached.push_back(world.name(id));
         actual = reached.empty() ? "no region" : join(reached, ", ");
         const std::string& target = options.front();
-        const EntityId region = world.region_of(state, condition.operands[0].variable >= 0
-                                                           ? action.binding[condition.operands[0].variable]
-                                                           : condition.operands[0].literal);
+        const EntityId thing = condition.operands[0].variable >= 0 ? action.binding[condition.operands[0].variable]
+                                                                   : condition.operands[0].literal;
+        const EntityId region = world.region_of(state, thing);
+        const EntityId standing = world.standing_object(state, thing);
         if (region == kNoEntity) {
           expected = "reaches " + target;
           text = node_name + " cannot reach " + target + ", which stands in no region";
+        } else if (world.reaches(node, region)) {
+          // The region is the hand's, the spot is not: say which hands reach it there.
+          std::vector<std::string> spot_hands;
+          for (EntityId hand = 0; hand < world.first_object(); ++hand)
+            if (world.entities()[hand].kind == EntityKind::Hand && world.reaches_thing(state, hand, standing))
+              spot_hands.push_back(world.name(hand));
+          expected = "reaches " + world.name(standing);
+          actual = spot_hands.empty() ? "no hand reaches it there" : join(spot_hands, ", ") + " reach" +
+                                                                         (spot_hands.size() == 1 ? "es" : "") + " it there";
+          text = node_name + " cannot reach " + world.name(standing) + " at " + world.name(region) +
+                 (standing == thing ? "" : " (where " + target + " is)") + "; " + actual;
+          break;
         } else {
           expected = "reaches " + world.name(region);
           text = node_name + " cannot reach " + world.name(region) +

@@ -38,6 +38,18 @@ World::World(const MotionLibrary& library, const Environment& environment)
     }
   }
 
+  spot_reach_.assign(environment.hands.size() * object_count(), true);
+  for (size_t o = 0; o < environment.objects.size(); ++o) {
+    const EnvironmentObject& object = environment.objects[o];
+    if (!object.reached_by) continue;
+    for (size_t h = 0; h < environment.hands.size(); ++h) {
+      bool reached = false;
+      for (const std::string& name : *object.reached_by)
+        reached = reached || normalize_label(name) == normalize_label(environment.hands[h].name);
+      spot_reach_[h * object_count() + o] = reached;
+    }
+  }
+
   const auto& attributes = library.attributes();
   stride_ = 1 + attributes.size();
   initial_.values.assign(object_count() * stride_, 0);
@@ -180,6 +192,26 @@ EntityId World::region_of(const WorldState& state, EntityId thing) const {
   return thing != kNoEntity && entities_[thing].kind == EntityKind::Region ? thing : kNoEntity;
 }
 
+EntityId World::standing_object(const WorldState& state, EntityId thing) const {
+  // Bounded like region_of.
+  for (size_t depth = 0; is_object(thing) && depth <= object_count(); ++depth) {
+    const EntityId at = place(state, thing);
+    if (at != kNoEntity && entities_[at].kind == EntityKind::Region) return thing;
+    thing = at;
+  }
+  return kNoEntity;
+}
+
+bool World::reaches_spot(const WorldState& state, EntityId hand, EntityId object) const {
+  if (!is_object(object) || place(state, object) != place(initial_, object)) return true;
+  return spot_reach_[size_t(hand) * object_count() + (object - first_object_)];
+}
+
+bool World::reaches_thing(const WorldState& state, EntityId hand, EntityId thing) const {
+  const EntityId region = region_of(state, thing);
+  return region != kNoEntity && reaches(hand, region) && reaches_spot(state, hand, standing_object(state, thing));
+}
+
 bool World::condition_holds(const WorldState& state, const Action& action, const CompiledCondition& condition) const {
   const EntityId node = action.binding[condition.variable];
   auto operand = [&](const CompiledOperand& item) -> uint16_t {
@@ -194,10 +226,7 @@ bool World::condition_holds(const WorldState& state, const Action& action, const
     for (size_t o = 0, n = object_count(); o < n && empty; ++o) empty = state.values[o * stride_] != node;
     return condition.op == ConditionOp::Equals ? empty : !empty;
   }
-  if (condition.attribute == AttributeCode::Reaches) {
-    const EntityId region = region_of(state, operand(condition.operands[0]));
-    return region != kNoEntity && reaches(node, region);
-  }
+  if (condition.attribute == AttributeCode::Reaches) return reaches_thing(state, node, operand(condition.operands[0]));
   uint16_t actual = 0;
   switch (condition.attribute) {
     case AttributeCode::Place: actual = place(state, node); break;

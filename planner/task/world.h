@@ -112,6 +112,15 @@ class World {
   EntityId region_of(const WorldState& state, EntityId thing) const;
   // Does the environment let `hand` work in `region`? Both are entity ids.
   bool reaches(EntityId hand, EntityId region) const { return reach_[size_t(hand) * entities_.size() + region]; }
+  // The object that stands on the region `thing` is in (itself, or the outermost container or machine
+  // holding it); kNoEntity for a region, a hand or a thing in a hand.
+  EntityId standing_object(const WorldState& state, EntityId thing) const;
+  // Does `hand` reach the spot `object` stands on at the start (the environment's reached_by)? True
+  // for an object without one, or once it has left the region it started on.
+  bool reaches_spot(const WorldState& state, EntityId hand, EntityId object) const;
+  // The built-in "reaches" condition: the hand works in the region `thing` stands in and reaches
+  // the spot of the object standing there.
+  bool reaches_thing(const WorldState& state, EntityId hand, EntityId thing) const;
 
   // The built-in precondition no library states: a hand grasps only solids. The grasped object of
   // an action whose motion grasps, else kNoEntity; form_allows is false when it is not solid.
@@ -134,6 +143,7 @@ class World {
   size_t stride_ = 1;
   WorldState initial_;
   std::vector<bool> reach_;  // hand id * entity count + region id; hands are the first entities
+  std::vector<bool> spot_reach_;  // hand id * object count + object index: reached_by at the start
   std::vector<CompiledMotion> motions_;
 };
 
