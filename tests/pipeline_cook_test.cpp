@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 
 #include "app/pipeline/cook.h"
@@ -339,4 +340,57 @@ TEST_CASE("kitchen: what finds no free spot within reach stands on a counter beh
   }
   CHECK(on_counter > 0);
   CHECK(reached > 0);
+}
+
+TEST_CASE("kitchen: each region keeps its free share, and a thing at one end of the Workspace is reached by the near arm only") {
+  // Fourteen solid ingredients for one bowl: the Left storage takes what leaves 30 % of it free, the
+  // rest spills onto the Workspace. Written by hand from the robot file (bases at x = -0.3 and 0.3,
+  // y = 0.12; a UR3e's arm is 0.5 m long): a thing on the Workspace more than 0.55 m from one base is
+  // reached by the other hand alone, and says so; one within 0.35 m of both bases by both, and says
+  // nothing.
+  const auto folder = test::scratch_folder("kitchen_reach");
+  const std::vector<std::string> ingredients = {"apple", "banana", "carrot", "potato", "onion", "tomato", "cucumber",
+                                                "lemon", "orange", "pear", "zucchini", "avocado", "peach", "mango"};
+  std::string unit = "O1\tbowl\t1\nS1\tempty\n";
+  for (size_t i = 0; i < ingredients.size(); ++i) unit += "O" + std::to_string(i + 2) + "\t" + ingredients[i] + "\t1\nS2\twhole\n";
+  unit += "M1\tmix\t0:01\t0:05\nO1\tfruit mix\t0\nS3\tin\t[bowl]\n//\n";
+  test::write_file(folder / "fruit.txt", unit);
+  const std::filesystem::path database = imported(folder, {folder / "fruit.txt"});
+  const std::filesystem::path file = kitchen_for(database, "fruit mix", {"in[bowl]"}, folder / "kitchen.json");
+  const task::MotionLibrary library = task::MotionLibrary::load(test::motion_library_file());
+  const task::Environment kitchen = task::Environment::load(file, library);
+
+  const pipeline::KitchenSettings settings;
+  size_t on_workspace = 0, one_hand = 0;
+  for (const task::Region& region : kitchen.regions) {
+    double taken = 0;
+    for (const task::EnvironmentObject& object : kitchen.objects) {
+      if (object.place != region.name) continue;
+      const auto [width, depth] = task::footprint(object.geometry);
+      taken += (width + 0.04) * (depth + 0.04);
+    }
+    INFO(region.name << ": " << taken << " m2 taken");
+    if (region.name != "Back counter")
+      CHECK(taken <= (1 - settings.free_share) * (*region.size)[0] * (*region.size)[1] + 1e-9);
+  }
+  for (const task::EnvironmentObject& object : kitchen.objects) {
+    if (object.place != "Workspace" || !object.position) continue;
+    ++on_workspace;
+    const double from_left = std::hypot((*object.position)[0] + 0.3, (*object.position)[1] - 0.12);
+    const double from_right = std::hypot((*object.position)[0] - 0.3, (*object.position)[1] - 0.12);
+    INFO(object.name << " at " << (*object.position)[0] << ", " << (*object.position)[1]);
+    if (from_right > 0.55) {
+      REQUIRE(object.reached_by);
+      CHECK(*object.reached_by == std::vector<std::string>{"Left hand"});
+      ++one_hand;
+    } else if (from_left > 0.55) {
+      REQUIRE(object.reached_by);
+      CHECK(*object.reached_by == std::vector<std::string>{"Right hand"});
+      ++one_hand;
+    } else if (from_left < 0.35 && from_right < 0.35) {
+      CHECK_FALSE(object.reached_by);
+    }
+  }
+  CHECK(on_workspace > 2);  // the stove, the cutting board and some of the spill
+  CHECK(one_hand > 0);
 }

@@ -341,15 +341,13 @@ void Cook::apply_to(task::Environment& kitchen, const std::vector<task::TargetSt
         if (at != object->attributes.end()) at->second = value;
         else object->attributes.emplace_back(attribute, value);
       } else if (!inside(value, object->name)) {
-        object->place = value;
-        object->position.reset();
+        object->move_to(value);
       }
     }
     if (target.contents)
       for (const std::string& item : *target.contents)
         if (task::EnvironmentObject* thing = find(item); thing && !inside(object->name, item)) {
-          thing->place = object->name;
-          thing->position.reset();
+          thing->move_to(object->name);
         }
   }
 }
@@ -397,8 +395,7 @@ bool Cook::try_plan(const std::vector<size_t>& steps, const std::vector<std::vec
     const task::EnvironmentObject& before = segment->kitchen.objects[i];
     const std::optional<task::EntityId> id = world.find(object.name);
     if (!id || !world.is_object(*id)) continue;
-    object.place = world.name(world.place(check.final_state, *id));
-    if (object.place != before.place) object.position.reset();
+    object.move_to(world.name(world.place(check.final_state, *id)));
     object.attributes.clear();
     for (size_t k = 0; k < declared.size(); ++k) {
       const std::string& value = world.value_name(k, world.value(check.final_state, *id, k));

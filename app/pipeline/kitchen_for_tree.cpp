@@ -5,6 +5,8 @@
 #include <map>
 
 #include "app/pipeline/work_files.h"
+#include "planner/motion/kitchen_layout.h"
+#include "planner/motion/place_spots.h"
 #include "planner/task/json_input.h"
 #include "planner/task/physical_form.h"
 #include "src/model/error.h"
@@ -29,6 +31,18 @@ constexpr double kEpsilon = 1e-9;
 // wrist folds into the shoulder; farther, the arm (0.5 m) is stretched out.
 constexpr double kNearestReach = 0.25, kFarthestReach = 0.45;
 constexpr const char* kCounterName = "Back counter";
+
+// Where an arm stands on the table and the hand it ends in.
+struct ArmBase {
+  std::string hand;
+  double x = 0, y = 0;
+};
+
+std::vector<ArmBase> arm_bases(const motion::RobotModel& robot) {
+  std::vector<ArmBase> bases;
+  for (const motion::ArmModel& arm : robot.arms) bases.push_back({arm.hand, arm.base.translation().x(), arm.base.translation().y()});
+  return bases;
+}
 
 struct Rectangle {
   double x0, y0, x1, y1;
@@ -145,6 +159,33 @@ task::Region counter_behind(const std::vector<task::Region>& regions) {
   return task::Region{kCounterName, Vector3{mm((x0 + x1) / 2), mm(far + kApart + kDepth / 2), top}, Vector3{mm(x1 - x0), kDepth, 0.01}};
 }
 
+// Which hands reach each thing standing on a region where it stands, by the motion layer's test (a
+// top grasp the arm's inverse kinematics solves, motion::reaches): written as the object's
+// reached_by when fewer hands reach it than reach its region, so that the task planner gives it to a
+// hand whose arm gets there.
+void record_reach(task::Environment& kitchen, const motion::RobotModel& robot) {
+  const motion::KitchenLayout layout = motion::KitchenLayout::from_environment(kitchen, robot);
+  for (task::EnvironmentObject& object : kitchen.objects) {
+    const task::Region* region = kitchen.find_region(object.place);
+    const motion::KitchenObject* solid = layout.find(object.name);
+    if (!region || !solid || !solid->has_geometry) continue;
+    std::vector<std::string> region_hands, spot_hands;
+    for (const task::Hand& hand : kitchen.hands) {
+      if (hand.reaches && std::none_of(hand.reaches->begin(), hand.reaches->end(), [&](const std::string& reached) {
+            return normalize_label(reached) == normalize_label(region->name);
+          }))
+        continue;
+      region_hands.push_back(hand.name);
+      const auto arm = std::find_if(robot.arms.begin(), robot.arms.end(), [&](const motion::ArmModel& model) {
+        return normalize_label(model.hand) == normalize_label(hand.name);
+      });
+      if (arm != robot.arms.end() && motion::reaches(robot, static_cast<int>(arm - robot.arms.begin()), *solid, solid->bottom(), false))
+        spot_hands.push_back(hand.name);
+    }
+    if (spot_hands.size() < region_hands.size()) object.reached_by = spot_hands;
+  }
+}
+
 // One leaf object of the tree: the canonical label and what its nodes' states say.
 struct Leaf {
   std::string name;
@@ -188,26 +229,13 @@ std::vector<Leaf> leaves_of(const Universe& universe, const TaskTree& tree, cons
 
 }  // namespace
 
-std::vector<ArmBase> arm_bases(const std::filesystem::path& robot_file) {
-  const nlohmann::json robot = read_json_file(robot_file, "robot file");
-  std::vector<ArmBase> bases;
-  const nlohmann::json arms = robot.value("arms", nlohmann::json::array());
-  for (size_t i = 0; i < arms.size(); ++i) {
-    const nlohmann::json& position = arms[i].at("base").at("position");
-    if (!arms[i].contains("hand") || !position.is_array() || position.size() < 2)
-      throw Error(ErrorKind::BadInput, "an arm needs a hand and a base position", {robot_file.string(), 0, "/arms/" + std::to_string(i)});
-    bases.push_back({arms[i]["hand"].get<std::string>(), position[0].get<double>(), position[1].get<double>()});
-  }
-  return bases;
-}
-
 std::filesystem::path default_base_environment_path() { return task::default_data_file("environments/dual_ur3e.json"); }
-std::filesystem::path default_robot_path() { return task::default_data_file("robot/dual_ur3e.json"); }
 
 GeneratedKitchen kitchen_for_tree(const Universe& universe, const TaskTree& tree, const task::Environment& base,
                                   const task::MotionLibrary& library, const task::GroundingMap& grounding,
-                                  const task::ObjectClassTable& classes, const std::vector<ArmBase>& bases,
-                                  const std::string& name) {
+                                  const task::ObjectClassTable& classes, const motion::RobotModel& robot,
+                                  const std::string& name, const KitchenSettings& settings) {
+  const std::vector<ArmBase> bases = arm_bases(robot);
   GeneratedKitchen result;
   task::Environment& kitchen = result.environment;
   kitchen.name = name;
@@ -313,6 +341,18 @@ GeneratedKitchen kitchen_for_tree(const Universe& universe, const TaskTree& tree
         arms.push_back(&arm);
     return arms;
   };
+  // Footprint area taken per region, gaps counted, against the share each keeps free.
+  std::map<std::string, double> taken_area;
+  const auto area_of = [](const task::Geometry& geometry) {
+    const auto [width, depth] = task::footprint(geometry);
+    return (width + kGap) * (depth + kGap);
+  };
+  const auto has_room = [&](const task::Region& region, const task::Geometry& geometry) {
+    if (!region.size) return true;
+    const double area = (*region.size)[0] * (*region.size)[1];
+    return taken_area[normalize_label(region.name)] + area_of(geometry) <= (1 - settings.free_share) * area + kEpsilon;
+  };
+  for (size_t i = 0; i < first_leaf; ++i) taken_area[normalize_label(kitchen.objects[i].place)] += area_of(kitchen.objects[i].geometry);
   std::optional<task::Region> counter;
   for (size_t i = first_leaf; i < kitchen.objects.size(); ++i) {
     task::EnvironmentObject& object = kitchen.objects[i];
@@ -324,7 +364,8 @@ GeneratedKitchen kitchen_for_tree(const Universe& universe, const TaskTree& tree
       if (std::find(candidates.begin(), candidates.end(), &region) == candidates.end() && !arms_for(region).empty())
         candidates.push_back(&region);
     for (const task::Region* region : candidates)
-      if ((object.position = free_spot(*region, object.geometry, taken, arms_for(*region), bases))) {
+      if (has_room(*region, object.geometry) &&
+          (object.position = free_spot(*region, object.geometry, taken, arms_for(*region), bases))) {
         object.place = region->name;
         break;
       }
@@ -337,6 +378,7 @@ GeneratedKitchen kitchen_for_tree(const Universe& universe, const TaskTree& tree
       result.notes.push_back(object.name + " has no free spot on " + own->name + ": it stands on " + object.place +
                              (counter && object.place == counter->name ? ", which no hand reaches" : ""));
     if (object.position) taken.push_back(rectangle_at(*object.position, object.geometry));
+    taken_area[normalize_label(object.place)] += area_of(object.geometry);
   }
   if (counter) {
     // Every hand keeps the regions it had: the counter is reached by none.
@@ -347,6 +389,8 @@ GeneratedKitchen kitchen_for_tree(const Universe& universe, const TaskTree& tree
       }
     kitchen.regions.push_back(*counter);
   }
+
+  record_reach(kitchen, robot);
 
   // Checked as any kitchen file is: loads, places exist, attribute values are the library's.
   result.environment = task::Environment::parse(kitchen.to_json(), name, library);
@@ -372,9 +416,10 @@ KitchenReport generate_kitchen(const KitchenRequest& request, const std::filesys
   report.tree = retrieve_dish_tree(view.graph(), AvailableObjects(view.graph(), starts), request.dish);
   progress.done("task tree: " + std::to_string(report.tree.units.size()) + " units, " +
                 std::to_string(report.tree.from_kitchen.size()) + " object nodes from the kitchen");
-  report.kitchen = kitchen_for_tree(view.universe(), report.tree, base, library, grounding, classes,
-                                    arm_bases(request.robot.empty() ? default_robot_path() : request.robot),
-                                    normalize_label(request.dish.goal) + " kitchen");
+  const motion::RobotModel robot =
+      motion::load_robot_model(request.robot.empty() ? motion::default_robot_model_path() : request.robot);
+  report.kitchen = kitchen_for_tree(view.universe(), report.tree, base, library, grounding, classes, robot,
+                                    normalize_label(request.dish.goal) + " kitchen", request.settings);
   report.kitchen.environment.file = request.out.string();
   for (const std::string& note : report.kitchen.notes) progress.done("note: " + note);
   write_text_file(request.out, report.kitchen.environment.to_json().dump(2) + "\n");

@@ -15,8 +15,12 @@
 // - positions: the first free spot of the region, scanned in centimetre steps, with 4 cm (half the
 //   gripper's width) between footprints, inside the region's box, 0.25-0.45 m from the base of an
 //   arm whose hand works in the region and no footprint within 12 cm of any arm's base (the bases
-//   from the robot file); an object that finds none in its region tries the shared region and the
-//   others, then stands on a counter behind them that no hand reaches, and a note says so.
+//   from the robot model); an object that finds none in its region, or would leave less of the
+//   region free than KitchenSettings::free_share, tries the shared region and the others, then
+//   stands on a counter behind them that no hand reaches, and a note says so;
+// - reach: each thing standing on a region gets the hands whose arm reaches it there by the motion
+//   layer's test (motion::reaches: a top grasp the inverse kinematics solves) as its reached_by,
+//   where fewer hands reach the spot than work in the region (an end of the Workspace).
 // The result is checked by loading it as an Environment.
 #pragma once
 
@@ -26,11 +30,19 @@
 
 #include "app/pipeline/dish_tree.h"
 #include "app/pipeline/progress.h"
+#include "planner/motion/robot_model.h"
 #include "planner/task/environment.h"
 #include "planner/task/grounding.h"
 #include "planner/task/object_geometry.h"
 
 namespace foonkb::pipeline {
+
+struct KitchenSettings {
+  // Of each region's area, the share the laid-out objects leave free (footprints with their gaps
+  // counted), so that there is room to put things down while cooking: a thing that would fill it
+  // goes to the next region, as one that finds no spot does.
+  double free_share = 0.3;
+};
 
 struct KitchenRequest {
   DishQuery dish;
@@ -39,13 +51,8 @@ struct KitchenRequest {
   std::filesystem::path library;    // empty: default_motion_library_path()
   std::filesystem::path grounding;  // empty: default_grounding_path()
   std::filesystem::path classes;    // the object class table; empty: default_object_geometry_path()
-  std::filesystem::path robot;      // where the arms stand; empty: data/robot/dual_ur3e.json
-};
-
-// Where an arm stands on the table (the robot file's arms[].base.position) and the hand it ends in.
-struct ArmBase {
-  std::string hand;
-  double x = 0, y = 0;
+  std::filesystem::path robot;      // the robot model; empty: motion::default_robot_model_path()
+  KitchenSettings settings;
 };
 
 struct GeneratedKitchen {
@@ -58,22 +65,18 @@ struct KitchenReport {
   GeneratedKitchen kitchen;
 };
 
-// The kitchen for `tree`'s leaf objects, from `base`'s regions, hands and fixtures; checked.
+// The kitchen for `tree`'s leaf objects, from `base`'s regions, hands and fixtures, with the arms of
+// `robot`; checked.
 GeneratedKitchen kitchen_for_tree(const Universe& universe, const TaskTree& tree, const task::Environment& base,
                                   const task::MotionLibrary& library, const task::GroundingMap& grounding,
-                                  const task::ObjectClassTable& classes, const std::vector<ArmBase>& bases,
-                                  const std::string& name);
-
-// The arms of a robot file (data/robot/*.json). Throws Error(BadInput) naming the file for an arm
-// without a hand or a base position.
-std::vector<ArmBase> arm_bases(const std::filesystem::path& robot_file);
+                                  const task::ObjectClassTable& classes, const motion::RobotModel& robot,
+                                  const std::string& name, const KitchenSettings& settings = {});
 
 // Retrieves the tree, lays out its kitchen and writes it to request.out. Throws Error: NotFound for
 // a missing database, a goal the universe lacks or no tree, BadInput for malformed data files.
 KitchenReport generate_kitchen(const KitchenRequest& request, const std::filesystem::path& database, Progress& progress);
 
-// data/environments/dual_ur3e.json and data/robot/dual_ur3e.json, found like the other data files.
+// data/environments/dual_ur3e.json, found like the other data files.
 std::filesystem::path default_base_environment_path();
-std::filesystem::path default_robot_path();
 
 }  // namespace foonkb::pipeline
