@@ -144,6 +144,23 @@ std::vector<Mismatch> Validator::mismatches(const WorldState& state, const Actio
                               std::string(form_name(world.entities()[object].form)), form_text(world, state, object),
                               ""});
   }
+  if (const EntityId spot = world.unreached_spot(state, action); spot != kNoEntity) {
+    // The region is the hand's, the spot is not: say which hands reach it there.
+    const EntityId hand = action.binding[motion.manipulation.hand];
+    std::vector<std::string> spot_hands;
+    for (EntityId other = 0; other < world.first_object(); ++other)
+      if (world.entities()[other].kind == EntityKind::Hand && world.reaches(other, world.place(state, spot)) &&
+          world.reaches_spot(state, other, spot))
+        spot_hands.push_back(world.name(other));
+    const std::string actual = spot_hands.empty() ? "no hand reaches it there"
+                                                  : join(spot_hands, ", ") + (spot_hands.size() == 1 ? " reaches" : " reach") +
+                                                        " it there";
+    result.push_back(Mismatch{world.name(hand), motion.variables[motion.manipulation.hand].name, "reaches",
+                              "reaches " + world.name(spot), actual,
+                              world.name(hand) + " cannot reach " + world.name(spot) + " at " +
+                                  world.name(world.place(state, spot)) + "; " + actual,
+                              ""});
+  }
   for (size_t c = 0; c < compiled.conditions.size(); ++c) {
     const CompiledCondition& condition = compiled.conditions[c];
     if (world.condition_holds(state, action, condition)) continue;
@@ -210,25 +227,12 @@ std::vector<Mismatch> Validator::mismatches(const WorldState& state, const Actio
           if (world.entities()[id].kind == EntityKind::Region && world.reaches(node, id)) reached.push_back(world.name(id));
         actual = reached.empty() ? "no region" : join(reached, ", ");
         const std::string& target = options.front();
-        const EntityId thing = condition.operands[0].variable >= 0 ? action.binding[condition.operands[0].variable]
-                                                                   : condition.operands[0].literal;
-        const EntityId region = world.region_of(state, thing);
-        const EntityId standing = world.standing_object(state, thing);
+        const EntityId region = world.region_of(state, condition.operands[0].variable >= 0
+                                                           ? action.binding[condition.operands[0].variable]
+                                                           : condition.operands[0].literal);
         if (region == kNoEntity) {
           expected = "reaches " + target;
           text = node_name + " cannot reach " + target + ", which stands in no region";
-        } else if (world.reaches(node, region)) {
-          // The region is the hand's, the spot is not: say which hands reach it there.
-          std::vector<std::string> spot_hands;
-          for (EntityId hand = 0; hand < world.first_object(); ++hand)
-            if (world.entities()[hand].kind == EntityKind::Hand && world.reaches_thing(state, hand, standing))
-              spot_hands.push_back(world.name(hand));
-          expected = "reaches " + world.name(standing);
-          actual = spot_hands.empty() ? "no hand reaches it there" : join(spot_hands, ", ") + " reach" +
-                                                                         (spot_hands.size() == 1 ? "es" : "") + " it there";
-          text = node_name + " cannot reach " + world.name(standing) + " at " + world.name(region) +
-                 (standing == thing ? "" : " (where " + target + " is)") + "; " + actual;
-          break;
         } else {
           expected = "reaches " + world.name(region);
           text = node_name + " cannot reach " + world.name(region) +

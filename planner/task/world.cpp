@@ -207,10 +207,6 @@ bool World::reaches_spot(const WorldState& state, EntityId hand, EntityId object
   return spot_reach_[size_t(hand) * object_count() + (object - first_object_)];
 }
 
-bool World::reaches_thing(const WorldState& state, EntityId hand, EntityId thing) const {
-  const EntityId region = region_of(state, thing);
-  return region != kNoEntity && reaches(hand, region) && reaches_spot(state, hand, standing_object(state, thing));
-}
 
 bool World::condition_holds(const WorldState& state, const Action& action, const CompiledCondition& condition) const {
   const EntityId node = action.binding[condition.variable];
@@ -226,7 +222,10 @@ bool World::condition_holds(const WorldState& state, const Action& action, const
     for (size_t o = 0, n = object_count(); o < n && empty; ++o) empty = state.values[o * stride_] != node;
     return condition.op == ConditionOp::Equals ? empty : !empty;
   }
-  if (condition.attribute == AttributeCode::Reaches) return reaches_thing(state, node, operand(condition.operands[0]));
+  if (condition.attribute == AttributeCode::Reaches) {
+    const EntityId region = region_of(state, operand(condition.operands[0]));
+    return region != kNoEntity && reaches(node, region);
+  }
   uint16_t actual = 0;
   switch (condition.attribute) {
     case AttributeCode::Place: actual = place(state, node); break;
@@ -260,8 +259,20 @@ bool World::form_allows(const Action& action) const {
   return object == kNoEntity || entities_[object].form == PhysicalForm::Solid;
 }
 
+EntityId World::unreached_spot(const WorldState& state, const Action& action) const {
+  const Manipulation& manipulation = library_->motions()[action.motion].manipulation;
+  if (manipulation.hand < 0) return kNoEntity;
+  const EntityId hand = action.binding[manipulation.hand];
+  for (int role : {manipulation.object, manipulation.location}) {
+    if (role < 0) continue;
+    const EntityId standing = standing_object(state, action.binding[role]);
+    if (standing != kNoEntity && !reaches_spot(state, hand, standing)) return standing;
+  }
+  return kNoEntity;
+}
+
 bool World::holds(const WorldState& state, const Action& action) const {
-  if (!form_allows(action)) return false;
+  if (!form_allows(action) || unreached_spot(state, action) != kNoEntity) return false;
   for (const CompiledCondition& condition : motions_[action.motion].conditions)
     if (!condition_holds(state, action, condition)) return false;
   return true;

@@ -118,16 +118,17 @@ class World {
   // Does `hand` reach the spot `object` stands on at the start (the environment's reached_by)? True
   // for an object without one, or once it has left the region it started on.
   bool reaches_spot(const WorldState& state, EntityId hand, EntityId object) const;
-  // The built-in "reaches" condition: the hand works in the region `thing` stands in and reaches
-  // the spot of the object standing there.
-  bool reaches_thing(const WorldState& state, EntityId hand, EntityId thing) const;
 
   // The built-in precondition no library states: a hand grasps only solids. The grasped object of
   // an action whose motion grasps, else kNoEntity; form_allows is false when it is not solid.
   EntityId grasped(const Action& action) const;
   bool form_allows(const Action& action) const;
-  // The hot path: does every condition of the action hold, form_allows included? (Kinds are checked
-  // by the caller.)
+  // The second one: the acting hand reaches the spots of the things its manipulation handles (the
+  // object and the location roles, each the object standing on a region for it). The first such
+  // object whose spot it does not reach, else kNoEntity.
+  EntityId unreached_spot(const WorldState& state, const Action& action) const;
+  // The hot path: does every condition of the action hold, form_allows and unreached_spot included?
+  // (Kinds are checked by the caller.)
   bool holds(const WorldState& state, const Action& action) const;
   bool condition_holds(const WorldState& state, const Action& action, const CompiledCondition& condition) const;
   // Writes the action's effects into `after`, which must start equal to `before`.
