@@ -7,7 +7,9 @@
 # the layer's folder is done (cmake_language DEFER), so that what the folder adds to the layer after
 # foonkb_layer (embedded texts, definitions) is in it too.
 include(CheckCXXSourceCompiles)
-set(FOONKB_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+# -Og: GCC instruments at -O1 in twice the time of a Release compile, at -Og in about as long, and
+# the replay is short either way.
+set(FOONKB_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -Og)
 set(CMAKE_REQUIRED_FLAGS "-fsanitize=address,undefined")
 set(CMAKE_REQUIRED_LINK_OPTIONS -fsanitize=address,undefined)
 check_cxx_source_compiles("int main() { return 0; }" FOONKB_SANITIZERS_LINK)
@@ -56,7 +58,7 @@ function(foonkb_sanitized_twin layer)
     endforeach()
     set_property(TARGET ${twin} PROPERTY ${property} "${twinned}")
   endforeach()
-  target_compile_options(${twin} PRIVATE ${FOONKB_SANITIZER_FLAGS} -O1)
+  target_compile_options(${twin} PRIVATE ${FOONKB_SANITIZER_FLAGS})
   target_link_options(${twin} INTERFACE -fsanitize=address,undefined)
   # The precompiled header is built anew with the sanitizer flags, once, by the model's twin.
   get_target_property(reuse ${layer} PRECOMPILE_HEADERS_REUSE_FROM)
