@@ -18,19 +18,8 @@ namespace foonkb::bench {
 
 inline std::set<std::string> shared_labels(const std::vector<Recipe>& corpus, size_t shared_min_recipes) {
   std::map<std::string, size_t> recipes_using;
-  for (const Recipe& recipe : corpus) {
-    std::set<std::string> labels;
-    for (const UnitOccurrence& occurrence : recipe.units)
-      for (const auto* side : {&occurrence.unit.inputs, &occurrence.unit.outputs})
-        for (const UnitObject& object : *side) {
-          labels.insert(normalize_label(object.node.label));
-          for (const State& state : object.node.states) {
-            if (!state.related.empty()) labels.insert(normalize_label(state.related));
-            for (const std::string& ingredient : state.ingredients) labels.insert(normalize_label(ingredient));
-          }
-        }
-    for (const std::string& label : labels) ++recipes_using[label];
-  }
+  for (const Recipe& recipe : corpus)
+    for (const std::string& label : object_labels(recipe)) ++recipes_using[label];
   std::set<std::string> shared;
   for (const auto& [label, count] : recipes_using)
     if (count >= shared_min_recipes) shared.insert(label);

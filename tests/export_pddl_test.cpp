@@ -39,21 +39,6 @@ std::set<std::string> run_in_order(const PddlTask& task) {
   return facts;
 }
 
-// Every label of the recipe's objects, their related objects and ingredients.
-std::set<std::string> labels_of(const Recipe& recipe) {
-  std::set<std::string> labels;
-  for (const UnitOccurrence& occurrence : recipe.units)
-    for (const auto* side : {&occurrence.unit.inputs, &occurrence.unit.outputs})
-      for (const UnitObject& object : *side) {
-        labels.insert(normalize_label(object.node.label));
-        for (const State& state : object.node.states) {
-          if (!state.related.empty()) labels.insert(normalize_label(state.related));
-          for (const std::string& ingredient : state.ingredients) labels.insert(normalize_label(ingredient));
-        }
-      }
-  return labels;
-}
-
 }  // namespace
 
 TEST_CASE("export --format pddl writes a recipe's units as actions its own order solves") {
@@ -70,7 +55,7 @@ TEST_CASE("export --format pddl writes a recipe's units as actions its own order
   const PddlTask task = PddlTask::read(read_file(folder / "pddl/domain.pddl"), read_file(folder / "pddl/problem.pddl"));
   CHECK(task.problems() == std::vector<std::string>{});
   CHECK(task.actions.size() == recipe.units.size());
-  CHECK(task.names.size() == labels_of(recipe).size());
+  CHECK(task.names.size() == object_labels(recipe).size());
   for (const auto& [name, type] : task.names) CHECK(type == "object");
   CHECK(!task.init.empty());
   REQUIRE(task.goal);

@@ -82,6 +82,20 @@ std::string normalize_label(std::string_view text) {
   return out;
 }
 
+std::set<std::string> object_labels(const Recipe& recipe) {
+  std::set<std::string> labels;
+  for (const UnitOccurrence& occurrence : recipe.units)
+    for (const auto* side : {&occurrence.unit.inputs, &occurrence.unit.outputs})
+      for (const UnitObject& object : *side) {
+        labels.insert(normalize_label(object.node.label));
+        for (const State& state : object.node.states) {
+          if (!state.related.empty()) labels.insert(normalize_label(state.related));
+          for (const std::string& ingredient : state.ingredients) labels.insert(normalize_label(ingredient));
+        }
+      }
+  return labels;
+}
+
 void canonicalize(State& state) {
   normalize_in_place(state.label);
   normalize_in_place(state.related);

@@ -4,6 +4,7 @@
 // input and output sets, in-motion flags included. The store's unique indexes hold these keys.
 #pragma once
 
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,6 +15,9 @@ namespace foonkb {
 
 // Trimmed, inner whitespace collapsed to one space, ASCII letters lower-cased.
 std::string normalize_label(std::string_view text);
+
+// Every object label a recipe names, its states' related objects and ingredients included, normalised.
+std::set<std::string> object_labels(const Recipe& recipe);
 
 // Normalises every label of the value and sorts its sets, so that equal values are equal fields.
 void canonicalize(State& state);
