@@ -14,6 +14,7 @@
 #include "tests/support/project_files.h"
 #include "tests/support/scratch.h"
 #include "tests/support/store_recipes.h"
+#include "tests/support/store_scenarios.h"
 #include "tests/support/universes.h"
 #include "tests/postgres/universe_description.h"
 
@@ -93,25 +94,7 @@ TEST_CASE("on PostgreSQL merging is exact: re-importing adds nothing, shared uni
 }
 
 TEST_CASE("on PostgreSQL a failing transaction leaves the universe as it was, a failed savepoint only its own work") {
-  run_on_both("rollback", [](Store& store) {
-    store.merge(recipe_from_text("a", kCut));
-    const std::string before = test::description(store);
-    CHECK_THROWS_WITH(store.transaction([&] {
-      store.merge(recipe_from_text("b", kFry + kServe));
-      throw Error(ErrorKind::BadInput, "the next file is bad");
-    }), "the next file is bad");
-    CHECK(test::description(store) == before);
-    CHECK(store.merge(recipe_from_text("b", kFry + kServe)).units_new == 2);
-    store.transaction([&] {
-      store.merge(recipe_from_text("c", kServe + kCut));
-      CHECK_THROWS(store.transaction([&] {
-        store.merge(recipe_from_text("d", "O20\tegg\t0\nM21\tcrack\nO20\tegg\t0\nS22\tcracked\n//\n"));
-        throw Error(ErrorKind::BadInput, "bad");
-      }));
-    });
-    CHECK(store.stats().recipes == 3);
-    CHECK(store.stats().units == 3);
-  });
+  run_on_both("rollback", [](Store& store) { test::check_rollbacks(store, [&] { return test::description(store); }); });
 }
 
 TEST_CASE("on PostgreSQL another connection's commit does not confuse the caches") {

@@ -13,6 +13,7 @@
 #include "tests/support/project_files.h"
 #include "tests/support/scratch.h"
 #include "tests/support/store_recipes.h"
+#include "tests/support/store_scenarios.h"
 #include "tests/support/universes.h"
 
 using namespace foonkb;
@@ -198,27 +199,7 @@ TEST_CASE("identity: ingredient sets, order of objects and states, label case do
 TEST_CASE("a failing transaction leaves the database exactly as before") {
   const auto path = test::scratch_folder("store_rollback") / "kb.db";
   auto store = Store::open(path);
-  store.merge(recipe_from_text("a", kCut));
-  const std::string before = test::database_dump(path);
-  CHECK_THROWS_WITH(store.transaction([&] {
-    store.merge(recipe_from_text("b", kFry + kServe));
-    throw Error(ErrorKind::BadInput, "the next file is bad");
-  }), "the next file is bad");
-  CHECK(test::database_dump(path) == before);
-  // The caches were dropped with the rollback: merging again works and finds the old nodes.
-  MergeReport again = store.merge(recipe_from_text("b", kFry + kServe));
-  CHECK(again.units_new == 2);
-  CHECK(store.stats().units == 3);
-  // A nested transaction is a savepoint: its failure undoes only its own work.
-  store.transaction([&] {
-    store.merge(recipe_from_text("c", kServe + kCut));
-    CHECK_THROWS(store.transaction([&] {
-      store.merge(recipe_from_text("d", "O20\tegg\t0\nM21\tcrack\nO20\tegg\t0\nS22\tcracked\n//\n"));
-      throw Error(ErrorKind::BadInput, "bad");
-    }));
-  });
-  CHECK(store.stats().recipes == 3);
-  CHECK(store.stats().units == 3);
+  test::check_rollbacks(store, [&] { return test::database_dump(path); });
 }
 
 TEST_CASE("another connection's commit does not confuse the caches") {
