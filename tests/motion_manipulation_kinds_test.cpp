@@ -35,11 +35,16 @@ std::string write_library(const json& library, const std::string& name) {
   return test::write_scratch_file("motion/" + name, library.dump(1)).string();
 }
 
-// The error loading the library `file` raises.
-Error load_error(const std::string& file) {
+// Writes `library` as `name`, loads it, checks that it is refused as bad input at that file and the
+// JSON path `field`, and returns the error for its message.
+Error refusal_at(const json& library, const std::string& name, const std::string& field) {
+  const std::string file = write_library(library, name);
   try {
     task::MotionLibrary::load(file);
   } catch (const Error& error) {
+    CHECK(error.kind() == ErrorKind::BadInput);
+    CHECK(error.where().file == file);
+    CHECK(error.where().field == field);
     return error;
   }
   FAIL("the library loaded: " << file);
@@ -87,36 +92,22 @@ TEST_CASE("a motion library whose manipulation is missing, of an unknown kind or
   json document = shipped_library();
   SECTION("an unknown kind") {
     motion_named(document, "Cut")["manipulation"]["kind"] = "chop";
-    const std::string file = write_library(document, "unknown_kind_library.json");
-    const Error error = load_error(file);
-    CHECK(error.kind() == ErrorKind::BadInput);
-    CHECK(error.where().file == file);
-    CHECK(error.where().field == "/motions/3/manipulation/kind");
+    const Error error = refusal_at(document, "unknown_kind_library.json", "/motions/3/manipulation/kind");
     CHECK_THAT(error.message(), Catch::Contains("\"chop\""));
   }
   SECTION("no manipulation") {
     motion_named(document, "Mix").erase("manipulation");
-    const std::string file = write_library(document, "no_manipulation_library.json");
-    const Error error = load_error(file);
-    CHECK(error.kind() == ErrorKind::BadInput);
-    CHECK(error.where().file == file);
-    CHECK(error.where().field == "/motions/4/manipulation");
+    const Error error = refusal_at(document, "no_manipulation_library.json", "/motions/4/manipulation");
     CHECK_THAT(error.message(), Catch::Contains("required property is missing"));
   }
   SECTION("a stir given a location") {
     motion_named(document, "Cook")["manipulation"]["location"] = "?machine";
-    const std::string file = write_library(document, "stir_location_library.json");
-    const Error error = load_error(file);
-    CHECK(error.where().file == file);
-    CHECK(error.where().field == "/motions/5/manipulation/location");
+    const Error error = refusal_at(document, "stir_location_library.json", "/motions/5/manipulation/location");
     CHECK(error.message() == "a stir manipulation takes no location");
   }
   SECTION("a role played by a variable of the wrong type") {
     motion_named(document, "Pick")["manipulation"]["hand"] = "?object";
-    const std::string file = write_library(document, "wrong_role_library.json");
-    const Error error = load_error(file);
-    CHECK(error.where().file == file);
-    CHECK(error.where().field == "/motions/0/manipulation/hand");
+    const Error error = refusal_at(document, "wrong_role_library.json", "/motions/0/manipulation/hand");
     CHECK_THAT(error.message(), Catch::Contains("?object may be bound to things that cannot be the hand"));
   }
 }
