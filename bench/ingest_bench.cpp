@@ -7,8 +7,6 @@
 //   targets     hand-written target states the offline estimator found, from OCR and from the
 //               subtitle file, with the kitchen the spec names (default data/environments/dual_ur3e.json)
 // and a line of totals per figure. Usage: ingest_bench [FOLDER]   (videos rendered there once)
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -20,6 +18,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "importers/video/single_thread_ocr.h"
 #include "importers/video/video_scenes.h"
 #include "planner/perception/kitchen_lexicon.h"
 #include "planner/perception/lexicon_targets.h"
@@ -129,11 +128,7 @@ void add(perception::TargetAccuracy& total, const perception::TargetAccuracy& on
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Tesseract's OpenMP reads OMP_THREAD_LIMIT when the library loads: set it and start again.
-  if (!std::getenv("OMP_THREAD_LIMIT")) {
-    setenv("OMP_THREAD_LIMIT", "1", 1);
-    execv("/proc/self/exe", argv);
-  }
+  video::restart_with_single_omp_thread();
   std::filesystem::path folder = "/tmp/foonkb_ingest_bench";
   CLI::App app("Subtitle WER/CER, scene relevance and target-state accuracy over the project's test videos");
   app.add_option("folder", folder, "where the rendered videos go");

@@ -22,6 +22,7 @@
 
 #include "bench/measure.h"
 #include "importers/video/frames.h"
+#include "importers/video/single_thread_ocr.h"
 #include "importers/video/subtitle_ocr.h"
 #include "importers/video/video_scenes.h"
 
@@ -138,11 +139,7 @@ void bench_memory(const std::filesystem::path& video, int seconds, const std::fi
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Tesseract's OpenMP reads OMP_THREAD_LIMIT when the library loads: set it and start again.
-  if (!std::getenv("OMP_THREAD_LIMIT")) {
-    setenv("OMP_THREAD_LIMIT", "1", 1);
-    execv("/proc/self/exe", argv);
-  }
+  video::restart_with_single_omp_thread();
   std::filesystem::path folder = "/tmp/foonkb_video_bench";
   CLI::App app("Video preprocessing speed, OCR accuracy and peak memory on rendered videos");
   app.add_option("folder", folder, "where the rendered videos and grids go");

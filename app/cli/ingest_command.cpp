@@ -1,19 +1,13 @@
 // foonkb ingest VIDEO --env ENV: a subtitled cooking video made into targets, a validated robot
 // plan and robot-level FOON merged into the knowledge base (app/pipeline/ingest_video.h).
-//
-// Tesseract uses OpenMP, which reads OMP_THREAD_LIMIT only when the library loads, before main();
-// setenv() in the process is too late (measured: 7 threads with it, 4 without). So when OCR is
-// needed and the variable is unset, the command re-executes itself once with OMP_THREAD_LIMIT=1.
-#include <unistd.h>
-
-#include <cstdlib>
-#include <fstream>
+// When OCR is needed, the command first makes sure Tesseract runs single-threaded
+// (importers/video/single_thread_ocr.h).
 #include <iostream>
-#include <vector>
 
 #include "app/cli/command.h"
 #include "app/cli/terminal_progress.h"
 #include "app/pipeline/ingest_video.h"
+#include "importers/video/single_thread_ocr.h"
 #include "planner/llm/chat_client.h"
 
 namespace foonkb::cli {
@@ -27,24 +21,9 @@ struct IngestOptions {
   std::string llm_mode = "recipe";
 };
 
-// Re-executes this process with OMP_THREAD_LIMIT=1 (see the file comment); returns when it
-// cannot, and the run goes on, only slower.
-void restart_with_single_omp_thread() {
-  if (std::getenv("OMP_THREAD_LIMIT")) return;
-  std::ifstream cmdline("/proc/self/cmdline", std::ios::binary);
-  std::vector<std::string> arguments;
-  for (std::string argument; std::getline(cmdline, argument, '\0');) arguments.push_back(argument);
-  if (arguments.empty()) return;
-  std::vector<char*> pointers;
-  for (std::string& argument : arguments) pointers.push_back(argument.data());
-  pointers.push_back(nullptr);
-  setenv("OMP_THREAD_LIMIT", "1", 1);
-  execv("/proc/self/exe", pointers.data());
-}
-
 void run_ingest(const IngestOptions& options, const GlobalOptions& global) {
   pipeline::IngestRequest request = options.request;
-  if (request.subtitles.empty()) restart_with_single_omp_thread();
+  if (request.subtitles.empty()) video::restart_with_single_omp_thread();
   request.merge = !options.no_merge;
   // An LLM estimates the targets when one is named here or in the environment; --planner llm
   // plans with the same one.
