@@ -36,8 +36,6 @@ Json side_json(const std::vector<UnitObject>& side, FoonIds& ids) {
   return nodes;
 }
 
-std::string time_text(const std::string& raw) { return raw.empty() ? "Assumed" : raw; }
-
 }  // namespace
 
 void write_foon_api_json(std::ostream& out, const Recipe& recipe, const NextFoonIds& next) {
@@ -48,8 +46,8 @@ void write_foon_api_json(std::ostream& out, const Recipe& recipe, const NextFoon
     Json inputs = side_json(unit.inputs, ids);
     Json motion = {{"motion_id", std::to_string(ids.motion(unit))},
                    {"motion_label", unit.motion},
-                   {"start_time", time_text(occurrence.span.start_raw)},
-                   {"end_time", time_text(occurrence.span.end_raw)}};
+                   {"start_time", foon_time(occurrence.span.start_raw)},
+                   {"end_time", foon_time(occurrence.span.end_raw)}};
     units.push_back({{"input_nodes", std::move(inputs)}, {"motion_node", std::move(motion)}, {"output_nodes", side_json(unit.outputs, ids)}});
   }
   Json document = {{"functional_units", std::move(units)}};

@@ -38,4 +38,7 @@ class FoonIds {
 // The links a FOON file's "# Source:" lines gave (the "sources" list of the source's details).
 std::vector<std::string> source_links(const Source& source);
 
+// A motion's start or end time as the FOON formats write it: as it was read, "Assumed" when absent.
+inline std::string foon_time(const std::string& raw) { return raw.empty() ? "Assumed" : raw; }
+
 }  // namespace foonkb

@@ -21,8 +21,6 @@ void write_object(std::ostream& out, const UnitObject& object, FoonIds& ids) {
   }
 }
 
-std::string time_text(const std::string& raw) { return raw.empty() ? "Assumed" : raw; }
-
 }  // namespace
 
 void write_foon_text(std::ostream& out, const Recipe& recipe, const NextFoonIds& next) {
@@ -33,8 +31,8 @@ void write_foon_text(std::ostream& out, const Recipe& recipe, const NextFoonIds&
   for (const UnitOccurrence& occurrence : recipe.units) {
     const FunctionalUnit& unit = occurrence.unit;
     for (const UnitObject& input : unit.inputs) write_object(out, input, ids);
-    out << 'M' << ids.motion(unit) << '\t' << unit.motion << '\t' << time_text(occurrence.span.start_raw) << '\t'
-        << time_text(occurrence.span.end_raw) << '\n';
+    out << 'M' << ids.motion(unit) << '\t' << unit.motion << '\t' << foon_time(occurrence.span.start_raw) << '\t'
+        << foon_time(occurrence.span.end_raw) << '\n';
     for (const UnitObject& output : unit.outputs) write_object(out, output, ids);
     out << "//\n";
   }

@@ -4,6 +4,7 @@
 #include <initializer_list>
 
 #include "importers/foon_time.h"
+#include "importers/json_fields.h"
 #include "src/model/error.h"
 #include "src/model/identity.h"
 #include "src/model/input_text.h"
@@ -12,10 +13,9 @@ namespace foonkb {
 namespace {
 
 using nlohmann::json;
-
-struct BadField {
-  std::string path, message;
-};
+using json_fields::BadField;
+using json_fields::checked_label;
+using json_fields::member;
 
 void only_keys(const json& object, const std::string& path, std::initializer_list<std::string_view> keys) {
   if (!object.is_object()) throw BadField{path, "expected an object"};
@@ -27,12 +27,6 @@ void only_keys(const json& object, const std::string& path, std::initializer_lis
     }
 }
 
-const json& member(const json& object, const char* key) {
-  static const json null;
-  auto found = object.find(key);
-  return found == object.end() ? null : *found;
-}
-
 std::string text_at(const json& object, const char* key, const std::string& path) {
   const json& value = member(object, key);
   if (!value.is_string() || normalize_label(value.get<std::string>()).empty())
@@ -40,15 +34,8 @@ std::string text_at(const json& object, const char* key, const std::string& path
   return value.get<std::string>();
 }
 
-// `text` when it passes the model's label rules (src/model/input_text.h), the rules foonkb's own
-// JSON and the FOON text are read by; refused at `path` otherwise.
-std::string checked(std::string text, LabelRole role, const std::string& path) {
-  if (auto problem = label_problem(text, role)) throw BadField{path, "expected a label the FOON formats can hold, found " + *problem};
-  return text;
-}
-
 std::string label_at(const json& object, const char* key, LabelRole role, const std::string& path) {
-  return checked(text_at(object, key, path), role, path + "/" + key);
+  return checked_label(text_at(object, key, path), role, path + "/" + key);
 }
 
 // The reference writes object and state ids as numbers and motion ids as strings; both are read.
@@ -88,7 +75,7 @@ UnitObject object_of(const json& value, const std::string& path) {
     state.foon_id = id_at(states[i], "state_id", at);
     if (const json& related = member(states[i], "relative_object"); !related.is_null()) {
       if (!related.is_string()) throw BadField{at + "/relative_object", "expected a string"};
-      state.related = checked(related.get<std::string>(), LabelRole::Related, at + "/relative_object");
+      state.related = checked_label(related.get<std::string>(), LabelRole::Related, at + "/relative_object");
     }
     object.node.states.push_back(std::move(state));
   }
@@ -100,11 +87,11 @@ UnitObject object_of(const json& value, const std::string& path) {
                                  [](const State& state) { return normalize_label(state.label) == "contains"; });
     if (contains == object.node.states.end()) contains = object.node.states.insert(object.node.states.end(), State{"contains"});
     contains->ingredients.push_back(
-        checked(ingredients[i].get<std::string>(), LabelRole::Ingredient, path + "/ingredients/" + std::to_string(i)));
+        checked_label(ingredients[i].get<std::string>(), LabelRole::Ingredient, path + "/ingredients/" + std::to_string(i)));
   }
   const json& tag = member(value, "category_tag");
   if (tag.is_string() || tag.is_number_integer())
-    object.category_tag = checked(tag.is_string() ? tag.get<std::string>() : tag.dump(), LabelRole::Object, path + "/category_tag");
+    object.category_tag = checked_label(tag.is_string() ? tag.get<std::string>() : tag.dump(), LabelRole::Object, path + "/category_tag");
   else if (!tag.is_null()) throw BadField{path + "/category_tag", "expected a string or an integer"};
   return object;
 }

@@ -4,6 +4,7 @@
 
 #include "importers/foon_api_json.h"
 #include "importers/recipe_reader.h"
+#include "importers/json_fields.h"
 #include "src/model/error.h"
 #include "src/model/identity.h"
 #include "src/model/input_file.h"
@@ -14,17 +15,9 @@ namespace foonkb {
 namespace {
 
 using nlohmann::json;
-
-// A malformed field at a JSON path.
-struct BadField {
-  std::string path, message;
-};
-
-const json& member(const json& object, const char* key) {
-  static const json null;
-  auto found = object.find(key);
-  return found == object.end() ? null : *found;
-}
+using json_fields::BadField;
+using json_fields::checked_label;
+using json_fields::member;
 
 std::string text_of(const json& value, const std::string& path, bool required) {
   if (value.is_string()) return value.get<std::string>();
@@ -32,14 +25,8 @@ std::string text_of(const json& value, const std::string& path, bool required) {
   throw BadField{path, required ? "expected a string" : "expected a string or null"};
 }
 
-// `text` when it passes the model's label rules (src/model/input_text.h), at `path` otherwise.
-std::string checked(std::string text, LabelRole role, const std::string& path) {
-  if (auto problem = label_problem(text, role)) throw BadField{path, "expected a label the FOON formats can hold, found " + *problem};
-  return text;
-}
-
 std::string label_of(const json& value, LabelRole role, const std::string& path, bool required) {
-  return checked(text_of(value, path, required), role, path);
+  return checked_label(text_of(value, path, required), role, path);
 }
 
 std::vector<std::string> labels_of(const json& value, LabelRole role, const std::string& path) {
@@ -76,7 +63,7 @@ UnitObject node_of(const json& value, const std::string& path) {
     const std::string at = path + "/states/" + std::to_string(i);
     const json& state = states[i];
     if (state.is_string()) {
-      object.node.states.push_back(State{checked(state.get<std::string>(), LabelRole::State, at)});
+      object.node.states.push_back(State{checked_label(state.get<std::string>(), LabelRole::State, at)});
     } else if (state.is_object()) {
       lossless = true;
       object.node.states.push_back(State{label_of(member(state, "state"), LabelRole::State, at + "/state", true),
@@ -103,7 +90,7 @@ UnitObject node_of(const json& value, const std::string& path) {
   object.in_motion = in_motion.is_boolean() && in_motion.get<bool>();
   const json& tag = member(value, "category_tag");
   if (tag.is_string() || tag.is_number_integer())
-    object.category_tag = checked(tag.is_string() ? tag.get<std::string>() : tag.dump(), LabelRole::Object, path + "/category_tag");
+    object.category_tag = checked_label(tag.is_string() ? tag.get<std::string>() : tag.dump(), LabelRole::Object, path + "/category_tag");
   else if (!tag.is_null()) throw BadField{path + "/category_tag", "expected a string or an integer"};
   return object;
 }

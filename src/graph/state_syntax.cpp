@@ -9,7 +9,7 @@
 namespace foonkb {
 namespace {
 
-[[noreturn]] void bad(const Location& where, const std::string& message) {
+[[noreturn]] void refuse_state(const Location& where, const std::string& message) {
   throw Error(ErrorKind::BadInput, message, where);
 }
 
@@ -31,15 +31,15 @@ std::vector<std::string> split_list(std::string_view text) {
 State parse_state(std::string_view text, const Location& where) {
   const size_t open = text.find_first_of("{[");
   State state{normalize_label(text.substr(0, open))};
-  if (state.label.empty()) bad(where, "state \"" + std::string(text) + "\" has no label");
+  if (state.label.empty()) refuse_state(where, "state \"" + std::string(text) + "\" has no label");
   if (text.substr(0, open).find_first_of("}]") != std::string_view::npos)
-    bad(where, "state \"" + std::string(text) + "\" has an unbalanced bracket");
+    refuse_state(where, "state \"" + std::string(text) + "\" has an unbalanced bracket");
   size_t position = open;
   auto take_group = [&](char opening, char closing) -> std::optional<std::string_view> {
     if (position == std::string_view::npos || text[position] != opening) return std::nullopt;
     const size_t close = text.find(closing, position + 1);
     if (close == std::string_view::npos)
-      bad(where, "state \"" + std::string(text) + "\": '" + opening + "' without '" + closing + "'");
+      refuse_state(where, "state \"" + std::string(text) + "\": '" + opening + "' without '" + closing + "'");
     std::string_view inside = text.substr(position + 1, close - position - 1);
     position = text.find_first_not_of(" \t", close + 1);
     return inside;
@@ -47,7 +47,7 @@ State parse_state(std::string_view text, const Location& where) {
   if (auto ingredients = take_group('{', '}')) state.ingredients = split_list(*ingredients);
   if (auto related = take_group('[', ']')) state.related = std::string(*related);
   if (position != std::string_view::npos)
-    bad(where, "state \"" + std::string(text) + "\": expected label{ingredients}[related], found \"" +
+    refuse_state(where, "state \"" + std::string(text) + "\": expected label{ingredients}[related], found \"" +
                    std::string(text.substr(position)) + "\"");
   canonicalize(state);
   return state;
