@@ -59,6 +59,12 @@ function(foonkb_sanitized_twin layer)
     set_property(TARGET ${twin} PROPERTY ${property} "${twinned}")
   endforeach()
   target_compile_options(${twin} PRIVATE ${FOONKB_SANITIZER_FLAGS})
+  # Unity sources: the twin is for the replay alone (the layer itself checks each file on its own),
+  # and parsing the headers again for every file is half of a sanitized compile.
+  # (GCC takes a unity source's included files for headers: -Wsubobject-linkage would flag their
+  # classes built on anonymous-namespace types.)
+  set_target_properties(${twin} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  target_compile_options(${twin} PRIVATE -Wno-subobject-linkage)
   target_link_options(${twin} INTERFACE -fsanitize=address,undefined)
   # The precompiled header is built anew with the sanitizer flags, once, by the model's twin.
   get_target_property(reuse ${layer} PRECOMPILE_HEADERS_REUSE_FROM)
