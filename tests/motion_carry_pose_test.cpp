@@ -58,7 +58,10 @@ TEST_CASE("an arm holding a ladle rests at its carry point, clear of its shoulde
   const MotionPlanner planner(robot, library, environment, StepPlannerSettings{});
   const PlanMotions motions = planner.plan(plan);
   REQUIRE(motions.steps.size() == 2);
-  for (const StepMotion& step : motions.steps) INFO(step.name << ": " << step.failure);
+  for (const StepMotion& step : motions.steps) {
+    INFO(step.name << ": " << step.failure);  // names the step that fails
+    CHECK(step.solved);
+  }
   REQUIRE(motions.solved());
 
   // After the pick the arm rests with the TCP at the carry point, pointing down.

@@ -48,7 +48,10 @@ TEST_CASE("a board held by its edge pours over its far edge: turned 60 degrees, 
   const MotionPlanner planner(robot, library, environment, StepPlannerSettings{});
   const PlanMotions motions = planner.plan(plan);
   REQUIRE(motions.steps.size() == 2);
-  for (const StepMotion& step : motions.steps) INFO(step.name << ": " << step.failure);
+  for (const StepMotion& step : motions.steps) {
+    INFO(step.name << ": " << step.failure);  // names the step that fails
+    CHECK(step.solved);
+  }
   REQUIRE(motions.solved());
 
   // The board as the right hand holds it: the TCP on one edge, 1 cm in from it.
