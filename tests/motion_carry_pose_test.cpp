@@ -9,6 +9,7 @@
 #include "planner/motion/arm.h"
 #include "planner/motion/motion_planner.h"
 #include "planner/task/plan.h"
+#include "src/model/error.h"
 #include "src/model/input_file.h"
 #include "tests/support/project_files.h"
 #include "tests/support/sample_kitchen.h"
@@ -102,4 +103,19 @@ TEST_CASE("an arm that starts out holding a ladle starts at its carry point, the
   CHECK((start.translation() - Eigen::Vector3d(0.35, 0.42, 0.25)).norm() < 1e-6);
   CHECK((motions.initial_joints[left] - robot.arms[left].home).norm() < 1e-12);
   CHECK((motions.steps[0].phases.back().path.back() - robot.arms[right].home).norm() < 1e-12);
+}
+
+TEST_CASE("a robot file whose carry point is not three numbers is refused at its file and JSON path") {
+  json robot_file = read_json_file(default_robot_model_path().string(), "robot file");
+  robot_file["arms"][1]["carry_point"] = json::array({0.35, 0.42});
+  const std::string file = test::write_scratch_file("motion/short_carry_point_robot.json", robot_file.dump(1)).string();
+  try {
+    load_robot_model(file);
+    FAIL("the robot file loaded: " << file);
+  } catch (const Error& error) {
+    CHECK(error.kind() == ErrorKind::BadInput);
+    CHECK(error.where().file == file);
+    CHECK(error.where().field == "/arms/1/carry_point");
+    CHECK_THAT(error.message(), Catch::Contains("3 numbers"));
+  }
 }
