@@ -14,6 +14,7 @@
 #include "tests/support/project_files.h"
 #include "tests/support/sample_kitchen.h"
 #include "tests/support/scratch.h"
+#include "tests/support/solved_motions.h"
 
 using namespace foonkb;
 using namespace foonkb::motion;
@@ -54,16 +55,8 @@ TEST_CASE("an arm holding a ladle rests at its carry point, clear of its shoulde
   CHECK((*robot.arms[right].carry_point - carry).norm() < 1e-12);
 
   const task::Environment environment = kitchen_with_ladle(library, "");
-  const task::Plan plan = task::parse_plan_text(
-      "Pick | ladle | Right hand | Right storage\nPlace | ladle | Right hand | Right storage\n", "ladle_plan", library);
-  const MotionPlanner planner(robot, library, environment, StepPlannerSettings{});
-  const PlanMotions motions = planner.plan(plan);
-  REQUIRE(motions.steps.size() == 2);
-  for (const StepMotion& step : motions.steps) {
-    INFO(step.name << ": " << step.failure);  // names the step that fails
-    CHECK(step.solved);
-  }
-  REQUIRE(motions.solved());
+  const PlanMotions motions = test::solved_motions(robot, library, environment,
+      "Pick | ladle | Right hand | Right storage\nPlace | ladle | Right hand | Right storage\n", "ladle_plan");
 
   // After the pick the arm rests with the TCP at the carry point, pointing down.
   const Arm arm(robot.arms[right]);
@@ -76,7 +69,7 @@ TEST_CASE("an arm holding a ladle rests at its carry point, clear of its shoulde
   CHECK((motions.steps[1].phases.back().path.back() - robot.arms[right].home).norm() < 1e-12);
 
   // The ladle as the pick left it, held at home: the shoulder touches it; at the carry rest: free.
-  KitchenLayout after_pick = planner.initial_kitchen();
+  KitchenLayout after_pick = MotionPlanner(robot, library, environment, StepPlannerSettings{}).initial_kitchen();
   CollisionScene scene(robot);
   after_pick.fill_scene(scene, robot);
   scene.remove_fixed("ladle");

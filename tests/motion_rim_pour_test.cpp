@@ -14,6 +14,7 @@
 #include "tests/support/project_files.h"
 #include "tests/support/sample_kitchen.h"
 #include "tests/support/scratch.h"
+#include "tests/support/solved_motions.h"
 
 using namespace foonkb;
 using namespace foonkb::motion;
@@ -43,16 +44,8 @@ TEST_CASE("a board held by its edge pours over its far edge: turned 60 degrees, 
   const task::MotionLibrary library = task::MotionLibrary::load(test::motion_library_file());
   const RobotModel robot = load_robot_model(default_robot_model_path());
   const task::Environment environment = kitchen_with_onion_on_board(library);
-  const task::Plan plan = task::parse_plan_text(
-      "Pick | cutting board | Right hand | Workspace\nPour | cutting board | Right hand | bowl\n", "board_pour", library);
-  const MotionPlanner planner(robot, library, environment, StepPlannerSettings{});
-  const PlanMotions motions = planner.plan(plan);
-  REQUIRE(motions.steps.size() == 2);
-  for (const StepMotion& step : motions.steps) {
-    INFO(step.name << ": " << step.failure);  // names the step that fails
-    CHECK(step.solved);
-  }
-  REQUIRE(motions.solved());
+  const PlanMotions motions = test::solved_motions(robot, library, environment,
+      "Pick | cutting board | Right hand | Workspace\nPour | cutting board | Right hand | bowl\n", "board_pour");
 
   // The board as the right hand holds it: the TCP on one edge, 1 cm in from it.
   const KitchenObject& board = motions.kitchen.solid("cutting board");
