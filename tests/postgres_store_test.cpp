@@ -145,6 +145,10 @@ TEST_CASE("on PostgreSQL the schema is created once and versioned: another versi
   Store::open(url).merge(recipe_from_text("a", kCut));
   CHECK(Store::open(url).stats().units == 1);  // opened again: the schema is there, nothing is lost
   CHECK(test::postgres_value(url, "SELECT obj_description('source'::regclass, 'pg_class')") == "foonkb schema version 4");
+  // Version 3 differs only on SQLite: upgraded in place when opened.
+  test::postgres_value(url, "COMMENT ON TABLE source IS 'foonkb schema version 3'");
+  CHECK(Store::open(url).stats().units == 1);
+  CHECK(test::postgres_value(url, "SELECT obj_description('source'::regclass, 'pg_class')") == "foonkb schema version 4");
   test::postgres_value(url, "COMMENT ON TABLE source IS 'foonkb schema version 2'");
   try {
     Store::open(url);

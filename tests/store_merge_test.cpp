@@ -363,3 +363,29 @@ TEST_CASE("the universe snapshot every write transaction rewrites reads as the t
   execute(path, "UPDATE universe_snapshot SET data = CAST('foonkb-universe-1 and then nonsense' AS BLOB)");
   CHECK(every_field(Store::open(path).universe()) == with_c);
 }
+
+TEST_CASE("a version-3 universe is upgraded in place when opened: the same universe, version 4, snapshotted again") {
+  const auto folder = test::scratch_folder("store_upgrade");
+  const auto path = folder / "kb.db";
+  {
+    auto store = Store::open(path);
+    store.transaction([&] {
+      store.merge(test::project_foon_recipe("gyudon"));
+      store.merge(recipe_from_text("a", kCut + kFry));
+    });
+  }
+  const std::string universe = every_field(Store::open(path).universe());
+  // What version 3 was: these tables without the snapshot.
+  execute(path, "DROP TABLE universe_snapshot");
+  set_user_version(path, 3);
+
+  auto store = Store::open(path);
+  CHECK(first_value(path, "PRAGMA user_version") == "4");
+  CHECK(first_value(path, "SELECT COUNT(*) FROM universe_snapshot") == "0");
+  CHECK(every_field(store.universe()) == universe);
+  CHECK(store.merge(recipe_from_text("b", kCut + kFry + kServe)).units_new == 1);
+  CHECK(first_value(path, "SELECT COUNT(*) FROM universe_snapshot") == "1");
+  // Version 2 has other indexes and columns: refused, not upgraded.
+  set_user_version(path, 2);
+  CHECK_THROWS_WITH(Store::open(path), Catch::Contains("database schema version 2, but this foonkb reads version 4"));
+}

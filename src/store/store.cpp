@@ -50,9 +50,15 @@ void begin_locked(Store::Impl& impl) {
   impl.database->lock_for_writing();
 }
 
+// The one older version a store upgrades in place when it opens it (queries/schema_upgrade_from_3.sql,
+// in one write transaction); any other version is refused.
+constexpr int64_t kUpgradableVersion = 3;
+
+bool upgradable(int64_t version) { return version == kUpgradableVersion && expected_schema_version() == kUpgradableVersion + 1; }
+
 void refuse_other_version(int64_t version, const std::string& file) {
   const int64_t expected = expected_schema_version();
-  if (version != 0 && version != expected)
+  if (version != 0 && version != expected && !upgradable(version))
     throw Error(ErrorKind::BadInput,
                 "database schema version " + std::to_string(version) + ", but this foonkb reads version " +
                     std::to_string(expected) + " only; use a database made by this version",
@@ -78,10 +84,17 @@ void check_or_create_schema(Store::Impl& impl) {
   const int64_t expected = expected_schema_version();
   const std::string file = impl.database->location();
   int64_t version = impl.statement(sql::schema_version).find_integer().value_or(0);
-  if (version == 0) {
-    begin_locked(impl);
+  if (version == 0 || upgradable(version)) {
+    const bool upgrading = version != 0;
     try {
-      // Checked again under the write lock: another process may have created it meanwhile.
+      begin_locked(impl);
+    } catch (const Error& error) {
+      if (!upgrading) throw;
+      throw Error(error.kind(), "upgrading database schema version " + std::to_string(version) + " to " +
+                                    std::to_string(expected) + ": " + error.message(), {file});
+    }
+    try {
+      // Checked again under the write lock: another process may have created or upgraded it meanwhile.
       version = impl.statement(sql::schema_version).find_integer().value_or(0);
       const int64_t tables = impl.statement(sql::table_count).find_integer().value_or(0);
       if (version == 0 && tables > 0)
@@ -90,6 +103,9 @@ void check_or_create_schema(Store::Impl& impl) {
                     {file});
       if (version == 0) {
         impl.execute(sql::schema);
+        version = expected;
+      } else if (upgradable(version)) {
+        impl.execute(sql::schema_upgrade_from_3);
         version = expected;
       }
       impl.execute(sql::transaction_commit);
