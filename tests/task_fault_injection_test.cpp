@@ -62,6 +62,10 @@ struct OracleKitchen {
     return std::none_of(place.begin(), place.end(), [&](const auto& item) { return item.second == hand; });
   }
   bool has_contents(const std::string& container) const { return !empty_hand(container); }
+  // Cut only in one piece: as it came, whole, raw or peeled.
+  static bool in_one_piece(const std::string& status) {
+    return status == "none" || status == "whole" || status == "raw" || status == "peeled";
+  }
   // The hand reaches the region the thing stands in (up through containers and machines).
   bool reaches(const std::string& hand, std::string thing) const {
     for (size_t depth = 0; place.count(thing) && depth <= place.size(); ++depth) thing = place.at(thing);
@@ -130,7 +134,7 @@ struct OracleKitchen {
     if (step.motion == "Cut") {
       const std::string board = arg("location");
       if (!is(object, {"ingredient"}) || !is(board, {"container"}) || use[tool] != "cut" || use[board] != "cut on" ||
-          place[object] != board || status[object] != "whole" || !reaches(hand, board))
+          place[object] != board || !in_one_piece(status[object]) || !reaches(hand, board))
         return false;
       status[object] = "cut";
       return true;

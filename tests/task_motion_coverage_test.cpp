@@ -103,7 +103,7 @@ const std::vector<Instance> kInstances = {
      "Cut | onion | Right hand | knife | frying pan", "frying pan must be for cut on; it is for none"},
     {kKnife, "Cut | onion | Right hand | knife | cutting board", "onion must be in cutting board; it is in Left storage"},
     {kOnionOnBoard + kKnife + "Cut | onion | Right hand | knife | cutting board", "Cut | onion | Right hand | knife | cutting board",
-     "onion must be one of whole, peeled; it is cut"},
+     "onion must be one of none, whole, raw, peeled; it is cut"},
     {"Pick | cutting board | Left hand | Workspace\nPlace | cutting board | Left hand | Left storage\n" + kOnionOnBoard + kKnife,
      "Cut | onion | Right hand | knife | cutting board",
      "Right hand cannot reach Left storage (where cutting board is); it reaches Right storage, Workspace"},
@@ -190,7 +190,7 @@ const std::vector<Instance> kInstances = {
      "Peel | onion | Right hand | peeler | frying pan", "frying pan must be for cut on; it is for none"},
     {kPeeler, "Peel | onion | Right hand | peeler | cutting board", "onion must be in cutting board; it is in Left storage"},
     {kOnionOnBoard + kPeeler + "Peel | onion | Right hand | peeler | cutting board", "Peel | onion | Right hand | peeler | cutting board",
-     "onion must be whole; it is peeled"},
+     "onion must be one of none, whole, raw; it is peeled"},
 
     {kBowlOnWorkspace + "Pick | duck egg | Left hand | Left storage", "Crack | duck egg | Left hand | bowl", ""},
     {kBowlOnWorkspace + "Pick | duck egg | Left hand | Left storage", "Crack | duck egg | Right hand | bowl",

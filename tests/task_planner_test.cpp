@@ -309,7 +309,7 @@ TEST_CASE("six motions: a proof search cut short keeps the lookahead plan and sa
 TEST_CASE("an unreachable target is reported with its scene and the reason") {
   Kitchen k;
   Targets targets = k.recipe("tomato_salad");
-  // Cooked rice can never be cut: Cut wants a whole ingredient and nothing makes rice whole again.
+  // Cooked rice can never be cut: Cut wants an ingredient in one piece and nothing uncooks rice.
   targets.scenes[1].targets.push_back(TargetState{"rice", {{"status", "cut"}}, std::nullopt});
   const PlanResult result = OfflinePlanner(k.world, targets).plan();
   CHECK_FALSE(result.solved());
