@@ -1,5 +1,6 @@
 #include "planner/motion/motion_poses.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -52,6 +53,29 @@ std::optional<Eigen::Vector3d> far_rim(const KitchenObject& held) {
     reach = held.shape.radius;
   }
   return Eigen::Vector3d(across.x() * reach, across.y() * reach, -held.shape.height() / 2);
+}
+
+// Whether `held`, turned by `yaw` about the vertical (as tool_for_object turns it) with its bottom
+// centre over `centre`, lies with its whole footprint within `inner` half extents (a box support) or
+// `inner` radius (x; a round one) of the support's axis.
+bool footprint_within(const KitchenObject& held, double yaw, const Eigen::Vector2d& centre, const KitchenObject& support,
+                      const Eigen::Vector2d& inner) {
+  const Eigen::Matrix2d support_axes = support.pose.linear().topLeftCorner<2, 2>();
+  const Eigen::Vector2d support_centre = support.pose.translation().head<2>();
+  // A point of the held footprint, in the support's frame, with the room it needs around it.
+  const auto inside = [&](const Eigen::Vector2d& point, double margin) {
+    const Eigen::Vector2d local = support_axes.transpose() * (point - support_centre);
+    if (support.shape.kind == Shape::Kind::Box)
+      return std::abs(local.x()) + margin <= inner.x() + 1e-9 && std::abs(local.y()) + margin <= inner.y() + 1e-9;
+    return local.norm() + margin <= inner.x() + 1e-9;
+  };
+  if (held.shape.kind != Shape::Kind::Box) return inside(centre, held.shape.radius);
+  const Eigen::Matrix2d axes =
+      (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * held.pose.linear()).topLeftCorner<2, 2>();
+  for (double x : {-1.0, 1.0})
+    for (double y : {-1.0, 1.0})
+      if (!inside(centre + axes * Eigen::Vector2d(x * held.shape.size.x() / 2, y * held.shape.size.y() / 2), 0)) return false;
+  return true;
 }
 
 }  // namespace
@@ -116,6 +140,66 @@ std::vector<LineTarget> place_targets(const KitchenObject& held, const std::vect
       Eigen::Isometry3d release = tool_for_object(held, k * kPi / 2, bottom + Eigen::Vector3d(0, 0, settings.place_clearance));
       targets.push_back({raised(release, settings.approach_distance), release});
     }
+  return targets;
+}
+
+std::vector<LineTarget> support_release_targets(const KitchenObject& held, const KitchenObject& support, double support_height,
+                                                const Eigen::Vector3d& arm_base, const MotionPoseSettings& settings) {
+  const int yaw_count = held.shape.kind == Shape::Kind::Cylinder ? 4 : 8;
+  const auto yaw = [&](int k) { return k * 2 * kPi / yaw_count; };
+  // The room inside a container's walls; a machine's whole top.
+  const double wall = support.kind == task::EntityKind::Container ? settings.container_wall : 0;
+  const Eigen::Vector2d inner = support.shape.kind == Shape::Kind::Box
+                                    ? Eigen::Vector2d(support.shape.size.x() / 2 - wall, support.shape.size.y() / 2 - wall)
+                                    : Eigen::Vector2d(support.shape.radius - wall, support.shape.radius - wall);
+  const Eigen::Vector2d centre = support.pose.translation().head<2>();
+  Eigen::Vector2d towards_arm = (arm_base.head<2>() - centre);
+  towards_arm = towards_arm.norm() > 1e-9 ? towards_arm.normalized() : Eigen::Vector2d(0, -1);
+
+  struct Release {
+    Eigen::Vector2d centre;
+    double yaw;
+  };
+  // The centre in every yaw, as the support's content sits there whether or not it fits inside.
+  std::vector<Release> releases;
+  for (int k = 0; k < yaw_count; ++k) releases.push_back({centre, yaw(k)});
+  std::vector<Release> off_centre;
+  for (int step = 1; step * settings.release_spot_spacing <= inner.maxCoeff() + 1e-9; ++step)
+    for (double side : {0.0, kPi / 4, -kPi / 4, kPi / 2, -kPi / 2}) {
+      const Eigen::Vector2d spot = centre + Eigen::Rotation2Dd(side) * towards_arm * (step * settings.release_spot_spacing);
+      for (int k = 0; k < yaw_count; ++k)
+        if (footprint_within(held, yaw(k), spot, support, inner)) off_centre.push_back({spot, yaw(k)});
+    }
+  std::stable_sort(off_centre.begin(), off_centre.end(), [&](const Release& a, const Release& b) {
+    return (a.centre - arm_base.head<2>()).norm() < (b.centre - arm_base.head<2>()).norm();
+  });
+  releases.insert(releases.end(), off_centre.begin(), off_centre.end());
+
+  std::vector<LineTarget> targets;
+  for (const Release& spot : releases) {
+    const Eigen::Vector3d bottom(spot.centre.x(), spot.centre.y(), support_height + settings.place_clearance);
+    const Eigen::Isometry3d release = tool_for_object(held, spot.yaw, bottom);
+    targets.push_back({raised(release, settings.approach_distance), release});
+  }
+  // Food need not stand as it was held: let go of it tilted, the wrist leaning back towards the arm
+  // (which reaches further that way), its lowest point where the upright one's bottom was.
+  if (held.kind != task::EntityKind::Ingredient) return targets;
+  const double reach = held.shape.kind == Shape::Kind::Box ? held.shape.size.head<2>().norm() / 2 : held.shape.radius;
+  for (int step = 1; step * settings.release_tilt_step <= settings.max_release_tilt + 1e-9; ++step) {
+    const double tilt = step * settings.release_tilt_step;
+    for (const Release& spot : releases) {
+      Eigen::Vector2d to_arm = arm_base.head<2>() - spot.centre;
+      to_arm = to_arm.norm() > 1e-9 ? to_arm.normalized() : Eigen::Vector2d(0, -1);
+      const Eigen::Vector3d axis = Eigen::Vector3d::UnitZ().cross(Eigen::Vector3d(to_arm.x(), to_arm.y(), 0));
+      Eigen::Isometry3d object = held.pose;
+      object.linear() = Eigen::AngleAxisd(tilt, axis).toRotationMatrix() *
+                        Eigen::AngleAxisd(spot.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * held.pose.linear();
+      const double lowest = held.shape.height() / 2 * std::cos(tilt) + reach * std::sin(tilt);
+      object.translation() = Eigen::Vector3d(spot.centre.x(), spot.centre.y(), support_height + settings.place_clearance + lowest);
+      const Eigen::Isometry3d release = object * held.tool_to_object.inverse(Eigen::Isometry);
+      targets.push_back({raised(release, settings.approach_distance), release});
+    }
+  }
   return targets;
 }
 
@@ -196,9 +280,46 @@ std::vector<LineTarget> stroke_targets(const KitchenObject& tool, const Eigen::V
   return targets;
 }
 
-std::vector<LineTarget> press_targets(const KitchenObject& object, const MotionPoseSettings& settings) {
+std::vector<LineTarget> press_targets(const KitchenObject& object, const Eigen::Vector3d& robot_centre,
+                                      const MotionPoseSettings& settings) {
   const Eigen::Vector3d centre = object.pose.translation();
   std::vector<LineTarget> targets;
+  if (object.kind == task::EntityKind::Machine) {
+    Eigen::Vector2d towards_robot = (robot_centre - centre).head<2>();
+    towards_robot = towards_robot.norm() > 1e-9 ? towards_robot.normalized() : Eigen::Vector2d(0, -1);
+    // The front: a box's side face most towards the robot, a cylinder's wall on the robot's side.
+    Eigen::Vector2d front = towards_robot;
+    double depth = object.shape.radius;  // from the axis to the front face
+    if (object.shape.kind == Shape::Kind::Box) {
+      const Eigen::Matrix2d axes = object.pose.linear().topLeftCorner<2, 2>();
+      double best = -2;
+      for (int axis = 0; axis < 2; ++axis)
+        for (double sign : {1.0, -1.0}) {
+          const Eigen::Vector2d normal = sign * axes.col(axis).normalized();
+          if (normal.dot(towards_robot) > best + 1e-9) {
+            best = normal.dot(towards_robot);
+            front = normal;
+            depth = object.shape.size[axis] / 2;
+          }
+        }
+    }
+    const Eigen::Vector3d outward(front.x(), front.y(), 0);
+    const double below_top = std::min(settings.switch_below_top, object.shape.height() / 2);
+    const Eigen::Vector3d face(centre.x() + outward.x() * depth, centre.y() + outward.y() * depth, object.top() - below_top);
+    // Straight in, then from above at 45 degrees, which keeps the wrist clear of what lies before the machine.
+    for (double down : {0.0, kPi / 4}) {
+      const Eigen::Vector3d in = -std::cos(down) * outward - std::sin(down) * Eigen::Vector3d::UnitZ();
+      const Eigen::Vector3d up = -std::sin(down) * outward + std::cos(down) * Eigen::Vector3d::UnitZ();
+      for (int k = 0; k < 4; ++k) {
+        // TCP z into the face; x turned about it from `up`.
+        Eigen::Matrix3d rotation;
+        rotation.col(2) = in;
+        rotation.col(0) = Eigen::AngleAxisd(k * kPi / 2, in) * up;
+        rotation.col(1) = rotation.col(2).cross(rotation.col(0));
+        targets.push_back({pose(rotation, face - in * settings.press_start_height), pose(rotation, face + in * settings.press_depth)});
+      }
+    }
+  }
   for (int k = 0; k < 4; ++k) {
     const Eigen::Matrix3d rotation = top_down(k * kPi / 2);
     targets.push_back({pose(rotation, {centre.x(), centre.y(), object.top() + settings.press_start_height}),

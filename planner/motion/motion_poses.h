@@ -9,8 +9,12 @@
 //            and up by the approach distance. The gripper may touch the object; then it is attached.
 //   Release  the held object keeps its grasp; its bottom goes 5 mm above the support: the top of a
 //            region (its original spot first, then free spots of the region nearest the arm) or of a
-//            machine, or the floor of a container (it becomes the container's content). Straight down,
-//            release, straight up.
+//            machine, or the floor of a container (it becomes the container's content). Onto a
+//            container or a machine: over its centre first, then over spots towards the arm and to
+//            its sides, nearest the arm first, wherever the held thing's footprint stays within the
+//            container's walls (or on the machine's top), in four yaws, eight when it is not round.
+//            Food is then also let go of tilted by 15 and 30 degrees, the wrist leaning back towards
+//            the arm, its lowest point where the upright bottom was. Straight down, release, straight up.
 //   Pour     a container held by its rim or an edge (a pan, a tray, a board) is first placed so that,
 //            tilted by rim_pour_angle about the horizontal axis through the TCP, the far side down,
 //            the bottom of its far rim (opposite the grasp) is over the receiver's centre, 100 mm
@@ -27,8 +31,12 @@
 //            touch the support.
 //   Stir     the held tool, from the same height, goes straight down until its bottom is 10 mm below
 //            the container's top, and back up; it may touch the container.
-//   Press    the empty gripper, top-down 40 mm above the object's top (a machine's switch, a lid's
-//            knob), goes straight down until its TCP is 5 mm into it, and back up; it may touch it.
+//   Press    the empty gripper, 40 mm before the switch, goes straight in until its TCP is 5 mm into
+//            it, and back out; it may touch the object. A machine's switch is on its front (the face
+//            towards the robot), 20 mm below its top (at most half its height): the gripper points
+//            into that face horizontally, then from above at 45 degrees, so whatever stands on the
+//            machine is not in the way; then, and for other things (a lid's knob), top-down 40 mm
+//            above the middle of the object's top.
 #pragma once
 
 #include <vector>
@@ -40,6 +48,10 @@ namespace foonkb::motion {
 struct MotionPoseSettings {
   double approach_distance = 0.08;  // straight-line approach and retreat, metres
   double place_clearance = 0.005;   // gap under a placed object
+  double container_wall = 0.005;    // a container's wall, inside its outer footprint
+  double release_spot_spacing = 0.02;  // between the spots tried off a support's centre
+  double release_tilt_step = 0.2617993877991494;  // 15 degrees: food let go of tilted, in steps of this
+  double max_release_tilt = 0.5235987755982988;   // 30 degrees
   double rim_clearance = 0.01;      // object's bottom above a container's rim at the far end of a line into it
   double gripper_stroke = 0.085;    // widest thing grasped across its middle
   double grasp_depth = 0.02;        // TCP below the object's top
@@ -53,7 +65,8 @@ struct MotionPoseSettings {
   double stroke_floor = 0.005;      // tool bottom above the support at the end of a cut
   double mix_floor = 0.01;          // tool bottom below the container's top at the end of a stir
   double press_start_height = 0.04; // TCP above the object's top before a press
-  double press_depth = 0.005;       // TCP below the object's top at the end of a press
+  double press_depth = 0.005;       // TCP into the object at the end of a press
+  double switch_below_top = 0.02;   // a machine's switch on its front face, below its top
 };
 
 // A straight-line move to do after the transfer: from `start` (the transfer's goal) to `end`.
@@ -69,6 +82,10 @@ std::vector<LineTarget> grasp_targets(const KitchenObject& object, const Eigen::
 // `bottoms`: candidate bottom centres of the placed object, best first.
 std::vector<LineTarget> place_targets(const KitchenObject& held, const std::vector<Eigen::Vector3d>& bottoms,
                                       const MotionPoseSettings& settings);
+// Releases of `held` onto the container or machine `support` (its bottom at `support_height`), by the
+// Release rule above; `arm_base` orders the spots off the centre.
+std::vector<LineTarget> support_release_targets(const KitchenObject& held, const KitchenObject& support, double support_height,
+                                                const Eigen::Vector3d& arm_base, const MotionPoseSettings& settings);
 // start: the poured container upright over the receiver; end: tilted.
 std::vector<LineTarget> pour_targets(const KitchenObject& held, const KitchenObject& receiver,
                                      const Eigen::Vector3d& arm_base, const MotionPoseSettings& settings);
@@ -76,7 +93,9 @@ std::vector<LineTarget> pour_targets(const KitchenObject& held, const KitchenObj
 std::vector<LineTarget> stroke_targets(const KitchenObject& tool, const Eigen::Vector3d& point, double top_height,
                                        double bottom_height);
 
-// A vertical press of the empty gripper's TCP onto the top of `object`, in four yaws.
-std::vector<LineTarget> press_targets(const KitchenObject& object, const MotionPoseSettings& settings);
+// Presses of the empty gripper's TCP onto `object` by the Press rule above, each in four turns about
+// the pressing direction; `robot_centre` (between the arms' bases) says where a machine's front is.
+std::vector<LineTarget> press_targets(const KitchenObject& object, const Eigen::Vector3d& robot_centre,
+                                      const MotionPoseSettings& settings);
 
 }  // namespace foonkb::motion

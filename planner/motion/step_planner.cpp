@@ -281,32 +281,31 @@ StepMotion StepPlanner::plan(const task::Motion& library_motion, const task::Pla
     case task::ManipulationKind::Release: {
       const KitchenObject& object = held();
       std::string location = role(roles.location);
-      std::vector<Eigen::Vector3d> bottoms;
       if (const KitchenRegion* region = kitchen.find_region(location)) {
         if (!region->has_geometry)
           throw Error(ErrorKind::BadInput, "region \"" + location + "\" has no geometry (center, size)", Location{kitchen.file, 0, "/regions"});
         PlaceSpotSettings spots;
         spots.spacing = settings_.place_spot_spacing;
-        bottoms = place_spots(kitchen, initial, *region, object, robot_, motion.arm, spots, poses);
+        const std::vector<Eigen::Vector3d> bottoms = place_spots(kitchen, initial, *region, object, robot_, motion.arm, spots, poses);
         if (bottoms.empty()) {
           motion.failure = "no free spot within reach for " + object.name + " on " + region->name + " (" + motion.hand + ")";
           motion.planning_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
           return motion;
         }
+        manipulation.targets = place_targets(object, bottoms, poses);
+        manipulation.target_description = "the place pose of " + object.name + " on " + location;
       } else {
         const KitchenObject& support = kitchen.solid(location);
-        Eigen::Vector3d spot = support.pose.translation();
-        spot.z() = kitchen.support_height(location);
-        bottoms.push_back(spot);
+        const double floor = kitchen.support_height(location);
+        manipulation.targets = support_release_targets(object, support, floor, attempt.base(), poses);
         manipulation.release_into_container = support.kind == task::EntityKind::Container;
         if (manipulation.release_into_container) {
           manipulation.allowed.push_back({object.name, support.name});
           manipulation.allowed.push_back({gripper, support.name});
+          clear_rim(manipulation.targets, floor, support, poses);
         }
+        manipulation.target_description = "the place pose of " + object.name + " on " + location + where(support, attempt.base());
       }
-      manipulation.targets = place_targets(object, bottoms, poses);
-      if (manipulation.release_into_container) clear_rim(manipulation.targets, bottoms.front().z(), kitchen.solid(location), poses);
-      manipulation.target_description = "the place pose of " + object.name + " on " + location;
       manipulation.in_name = "approach";
       manipulation.out_name = "retreat";
       manipulation.allowed.push_back({gripper, object.name});
@@ -347,7 +346,9 @@ StepMotion StepPlanner::plan(const task::Motion& library_motion, const task::Pla
         throw Error(ErrorKind::BadInput, motion.hand + " holds " + object->name + ": a press needs the empty gripper",
                     Location{"", step.line, field(roles.hand), index});
       const KitchenObject& target = kitchen.solid(motion.object);
-      manipulation.targets = press_targets(target, poses);
+      Eigen::Vector3d robot_centre = Eigen::Vector3d::Zero();
+      for (const ArmModel& arm : robot_.arms) robot_centre += arm.base.translation() / static_cast<double>(robot_.arms.size());
+      manipulation.targets = press_targets(target, robot_centre, poses);
       manipulation.target_description = "the " + lower_name + " pose over " + target.name + where(target, attempt.base());
       manipulation.in_name = "press";
       manipulation.out_name = "release";
