@@ -96,10 +96,14 @@ std::vector<LineTarget> grasp_targets(const KitchenObject& object, const Eigen::
     if (2 * object.shape.radius <= settings.gripper_stroke) {
       for (int k = 0; k < 8; ++k) grasps.push_back({{centre.x(), centre.y(), height}, k * kPi / 4});
     } else {
-      // Rim grasp: fingers close across the wall, the closing axis radial.
-      Eigen::Vector2d rim = centre.head<2>() + towards_arm * (object.shape.radius - 0.01);
-      double radial = std::atan2(towards_arm.y(), towards_arm.x());
-      for (double yaw : {radial, radial + kPi}) grasps.push_back({{rim.x(), rim.y(), height}, yaw});
+      // Rim grasp: fingers close across the wall, the closing axis radial; nearest the arm first,
+      // then round the rim both ways (near the arm's own base, its far side is the one it reaches).
+      for (int turn : {0, 1, -1, 2, -2, 3, -3, 4}) {
+        const Eigen::Vector2d outward = Eigen::Rotation2Dd(turn * kPi / 4) * towards_arm;
+        const Eigen::Vector2d rim = centre.head<2>() + outward * (object.shape.radius - 0.01);
+        const double radial = std::atan2(outward.y(), outward.x());
+        for (double yaw : {radial, radial + kPi}) grasps.push_back({{rim.x(), rim.y(), height}, yaw});
+      }
     }
   } else {
     // Box: close across the shorter side at the centre when it fits, else on the edge nearest the arm.
@@ -110,7 +114,7 @@ std::vector<LineTarget> grasp_targets(const KitchenObject& object, const Eigen::
     if (2 * half[narrow] <= settings.gripper_stroke) {
       for (double yaw : {across, across + kPi}) grasps.push_back({{centre.x(), centre.y(), height}, yaw});
     } else {
-      // Grip an edge: of the four edge midpoints, the ones nearest the arm first.
+      // Grip an edge: the four edge midpoints, nearest the arm first.
       std::vector<std::pair<double, std::pair<Eigen::Vector2d, double>>> edges;
       for (int axis = 0; axis < 2; ++axis)
         for (double sign : {1.0, -1.0}) {
@@ -119,7 +123,7 @@ std::vector<LineTarget> grasp_targets(const KitchenObject& object, const Eigen::
           edges.push_back({-outward.dot(towards_arm), {point, std::atan2(outward.y(), outward.x())}});
         }
       std::stable_sort(edges.begin(), edges.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-      for (int e = 0; e < 2; ++e)
+      for (std::size_t e = 0; e < edges.size(); ++e)
         for (double flip : {0.0, kPi})
           grasps.push_back({{edges[e].second.first.x(), edges[e].second.first.y(), height}, edges[e].second.second + flip});
     }
@@ -287,36 +291,38 @@ std::vector<LineTarget> press_targets(const KitchenObject& object, const Eigen::
   if (object.kind == task::EntityKind::Machine) {
     Eigen::Vector2d towards_robot = (robot_centre - centre).head<2>();
     towards_robot = towards_robot.norm() > 1e-9 ? towards_robot.normalized() : Eigen::Vector2d(0, -1);
-    // The front: a box's side face most towards the robot, a cylinder's wall on the robot's side.
-    Eigen::Vector2d front = towards_robot;
-    double depth = object.shape.radius;  // from the axis to the front face
+    // The front: a cylinder's wall on the robot's side; of a box, its side faces towards the robot,
+    // the most squarely facing first (at a corner of the robot's table, two faces do). Each with the
+    // distance from the axis to it.
+    std::vector<std::pair<Eigen::Vector2d, double>> fronts;
     if (object.shape.kind == Shape::Kind::Box) {
       const Eigen::Matrix2d axes = object.pose.linear().topLeftCorner<2, 2>();
-      double best = -2;
       for (int axis = 0; axis < 2; ++axis)
         for (double sign : {1.0, -1.0}) {
           const Eigen::Vector2d normal = sign * axes.col(axis).normalized();
-          if (normal.dot(towards_robot) > best + 1e-9) {
-            best = normal.dot(towards_robot);
-            front = normal;
-            depth = object.shape.size[axis] / 2;
-          }
+          if (normal.dot(towards_robot) > 1e-9) fronts.push_back({normal, object.shape.size[axis] / 2});
         }
+      std::stable_sort(fronts.begin(), fronts.end(),
+                       [&](const auto& a, const auto& b) { return a.first.dot(towards_robot) > b.first.dot(towards_robot); });
+    } else {
+      fronts.push_back({towards_robot, object.shape.radius});
     }
-    const Eigen::Vector3d outward(front.x(), front.y(), 0);
     const double below_top = std::min(settings.switch_below_top, object.shape.height() / 2);
-    const Eigen::Vector3d face(centre.x() + outward.x() * depth, centre.y() + outward.y() * depth, object.top() - below_top);
-    // Straight in, then from above at 45 degrees, which keeps the wrist clear of what lies before the machine.
-    for (double down : {0.0, kPi / 4}) {
-      const Eigen::Vector3d in = -std::cos(down) * outward - std::sin(down) * Eigen::Vector3d::UnitZ();
-      const Eigen::Vector3d up = -std::sin(down) * outward + std::cos(down) * Eigen::Vector3d::UnitZ();
-      for (int k = 0; k < 4; ++k) {
-        // TCP z into the face; x turned about it from `up`.
-        Eigen::Matrix3d rotation;
-        rotation.col(2) = in;
-        rotation.col(0) = Eigen::AngleAxisd(k * kPi / 2, in) * up;
-        rotation.col(1) = rotation.col(2).cross(rotation.col(0));
-        targets.push_back({pose(rotation, face - in * settings.press_start_height), pose(rotation, face + in * settings.press_depth)});
+    for (const auto& [front, depth] : fronts) {
+      const Eigen::Vector3d outward(front.x(), front.y(), 0);
+      const Eigen::Vector3d face(centre.x() + outward.x() * depth, centre.y() + outward.y() * depth, object.top() - below_top);
+      // Straight in, then from above at 45 degrees, which keeps the wrist clear of what lies before the machine.
+      for (double down : {0.0, kPi / 4}) {
+        const Eigen::Vector3d in = -std::cos(down) * outward - std::sin(down) * Eigen::Vector3d::UnitZ();
+        const Eigen::Vector3d up = -std::sin(down) * outward + std::cos(down) * Eigen::Vector3d::UnitZ();
+        for (int k = 0; k < 4; ++k) {
+          // TCP z into the face; x turned about it from `up`.
+          Eigen::Matrix3d rotation;
+          rotation.col(2) = in;
+          rotation.col(0) = Eigen::AngleAxisd(k * kPi / 2, in) * up;
+          rotation.col(1) = rotation.col(2).cross(rotation.col(0));
+          targets.push_back({pose(rotation, face - in * settings.press_start_height), pose(rotation, face + in * settings.press_depth)});
+        }
       }
     }
   }

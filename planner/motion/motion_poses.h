@@ -4,7 +4,8 @@
 // the step planner takes the first that works.
 //
 //   Grasp    from above. Narrow objects (footprint within the gripper's 85 mm stroke) are grasped
-//            at their centre, wide ones (pan, tray, board) at the rim or edge nearest the arm; the TCP
+//            at their centre, wide ones (pan, tray, board) at the rim or edge nearest the arm, then
+//            round the rim in 45-degree steps, or at the other edges; the TCP
 //            sits 20 mm (at most half the height) below the top. Approach and retreat: straight down
 //            and up by the approach distance. The gripper may touch the object; then it is attached.
 //   Release  the held object keeps its grasp; its bottom goes 5 mm above the support: the top of a
