@@ -122,7 +122,7 @@ TEST_CASE("a region whose first grid spots are taken gives the held thing a free
 
   // Crates on the spots the empty-handed search gives first, so that its best spots are taken.
   const PlaceSpotSettings settings;
-  const std::vector<Eigen::Vector3d> first = place_spots(kitchen, kitchen, workspace, pan, robot, right, settings);
+  const std::vector<ReleaseSpot> first = place_spots(kitchen, kitchen, workspace, pan, robot, right, settings);
   REQUIRE(first.size() >= 3);
   int crates = 0;
   for (std::size_t i = 0; i < 3; ++i) {
@@ -132,23 +132,28 @@ TEST_CASE("a region whose first grid spots are taken gives the held thing a free
     crate.shape = Shape::box(Eigen::Vector3d(0.1, 0.1, 0.05));
     crate.has_geometry = true;
     crate.place = "Workspace";
-    crate.pose.translation() = first[i] + Eigen::Vector3d(0, 0, 0.025);
-    if (!kitchen.footprint_free(crate, first[i].head<2>())) continue;
+    crate.pose.translation() = first[i].bottom + Eigen::Vector3d(0, 0, 0.025);
+    if (!kitchen.footprint_free(crate, first[i].bottom.head<2>())) continue;
     kitchen.objects.push_back(crate);
     ++crates;
   }
   REQUIRE(crates >= 1);
-  CHECK(!kitchen.footprint_free(pan, first.front().head<2>()));  // the best spot is taken
+  CHECK(!kitchen.footprint_free(pan, first.front().bottom.head<2>()));  // the best spot is taken
 
-  const std::vector<Eigen::Vector3d> spots = place_spots(kitchen, kitchen, workspace, pan, robot, right, settings);
+  const std::vector<ReleaseSpot> spots = place_spots(kitchen, kitchen, workspace, pan, robot, right, settings);
   REQUIRE(!spots.empty());
-  CHECK(spots == place_spots(kitchen, kitchen, workspace, pan, robot, right, settings));  // deterministic
-  CHECK(spots.front() != first.front());
+  const std::vector<ReleaseSpot> again = place_spots(kitchen, kitchen, workspace, pan, robot, right, settings);
+  REQUIRE(again.size() == spots.size());  // deterministic
+  for (std::size_t i = 0; i < spots.size(); ++i) {
+    CHECK(again[i].bottom == spots[i].bottom);
+    CHECK(again[i].turns == spots[i].turns);
+  }
+  CHECK(spots.front().bottom != first.front().bottom);
   const Arm arm(robot.arms[right]);
-  for (const Eigen::Vector3d& spot : spots) {
-    INFO("spot " << spot.transpose());
-    CHECK(kitchen.footprint_free(pan, spot.head<2>()));
-    CHECK(std::abs(spot.z() - (workspace.center.z() + workspace.size.z() / 2)) < 1e-12);
+  for (const ReleaseSpot& spot : spots) {
+    INFO("spot " << spot.bottom.transpose());
+    CHECK(kitchen.footprint_free(pan, spot.bottom.head<2>()));
+    CHECK(std::abs(spot.bottom.z() - (workspace.center.z() + workspace.size.z() / 2)) < 1e-12);
     // Some top-down place pose there, and the approach above it, has an inverse-kinematics solution.
     const std::vector<LineTarget> targets = place_targets(pan, {spot}, MotionPoseSettings{});
     CHECK(std::any_of(targets.begin(), targets.end(), [&](const LineTarget& target) {

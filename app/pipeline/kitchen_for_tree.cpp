@@ -179,7 +179,7 @@ void record_reach(task::Environment& kitchen, const motion::RobotModel& robot) {
       const auto arm = std::find_if(robot.arms.begin(), robot.arms.end(), [&](const motion::ArmModel& model) {
         return normalize_label(model.hand) == normalize_label(hand.name);
       });
-      if (arm != robot.arms.end() && motion::reaches(robot, static_cast<int>(arm - robot.arms.begin()), *solid, solid->bottom(), false))
+      if (arm != robot.arms.end() && motion::reaches(robot, static_cast<int>(arm - robot.arms.begin()), *solid, solid->bottom()))
         spot_hands.push_back(hand.name);
     }
     if (spot_hands.size() < region_hands.size()) object.reached_by = spot_hands;

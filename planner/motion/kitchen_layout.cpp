@@ -14,11 +14,12 @@ namespace {
 // Contents rest this far above a container's bottom face, inside it.
 constexpr double kContainerFloor = 0.005;
 constexpr double kPi = 3.14159265358979323846;
-// Footprints of fixed bodies are kept this far apart.
-constexpr double kSlotMargin = 0.01;
+// Footprints of fixed bodies are kept this far apart; ones exactly that far apart (to the grid's
+// rounding, kFitSlack) do not overlap.
+constexpr double kSlotMargin = 0.01, kFitSlack = 1e-9;
 // A default slot keeps its footprint this far from every arm's base (the base link's radius, 6.5 cm,
 // and room for the shoulder turning over it), and lies, where it can, at a distance from the base of
-// an arm working the region that the arm reaches down to comfortably (place_spots.h has the same band).
+// an arm working the region that the arm reaches down to comfortably.
 constexpr double kBaseClearance = 0.12;
 constexpr double kComfortNearest = 0.2, kComfortFarthest = 0.45;
 
@@ -28,8 +29,8 @@ Eigen::Vector2d half_footprint(const KitchenObject& object) { return half_footpr
 
 bool overlaps(const Eigen::Vector2d& a, const Eigen::Vector2d& half_a, const Eigen::Vector2d& b,
               const Eigen::Vector2d& half_b) {
-  return std::abs(a.x() - b.x()) < half_a.x() + half_b.x() + kSlotMargin &&
-         std::abs(a.y() - b.y()) < half_a.y() + half_b.y() + kSlotMargin;
+  return std::abs(a.x() - b.x()) < half_a.x() + half_b.x() + kSlotMargin - kFitSlack &&
+         std::abs(a.y() - b.y()) < half_a.y() + half_b.y() + kSlotMargin - kFitSlack;
 }
 
 }  // namespace
@@ -99,11 +100,16 @@ KitchenLayout KitchenLayout::from_environment(const task::Environment& environme
   KitchenLayout kitchen;
   kitchen.file = environment.file;
   for (const task::Region& region : environment.regions) {
-    KitchenRegion entry{region.name, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), false};
+    KitchenRegion entry{region.name, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), false, {}};
     if (region.center && region.size) {
       entry.center = vector(*region.center);
       entry.size = vector(*region.size);
       entry.has_geometry = true;
+    }
+    for (std::size_t a = 0; a < robot.arms.size(); ++a) {
+      const task::Hand* hand = environment.find_hand(robot.arms[a].hand);
+      if (hand && (!hand->reaches || std::find(hand->reaches->begin(), hand->reaches->end(), region.name) != hand->reaches->end()))
+        entry.arms.push_back(static_cast<int>(a));
     }
     kitchen.regions.push_back(entry);
   }
@@ -133,13 +139,8 @@ KitchenLayout KitchenLayout::from_environment(const task::Environment& environme
       continue;
     }
     const Eigen::Vector2d half = half_footprint(object);
-    // The arms whose hands work in the region.
-    std::vector<Eigen::Vector2d> working;
-    for (const ArmModel& arm : robot.arms) {
-      const task::Hand* hand = environment.find_hand(arm.hand);
-      if (hand && (!hand->reaches || std::find(hand->reaches->begin(), hand->reaches->end(), region->name) != hand->reaches->end()))
-        working.push_back(arm.base.translation().head<2>());
-    }
+    std::vector<Eigen::Vector2d> working;  // the bases of the arms working the region
+    for (int arm : region->arms) working.push_back(robot.arms[static_cast<std::size_t>(arm)].base.translation().head<2>());
     const auto comfortable = [&](const Eigen::Vector2d& centre, const Eigen::Vector2d& base) {
       const double distance = (centre - base).norm();
       return distance >= kComfortNearest && distance <= kComfortFarthest;

@@ -34,6 +34,7 @@ struct KitchenRegion {
   std::string name;
   Eigen::Vector3d center, size;  // an axis-aligned box; objects stand on its top face
   bool has_geometry = false;
+  std::vector<int> arms;  // the robot's arms whose hands work in the region (the environment's reaches)
 };
 
 struct KitchenLayoutSettings {

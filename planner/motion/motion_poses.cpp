@@ -136,12 +136,14 @@ std::vector<LineTarget> grasp_targets(const KitchenObject& object, const Eigen::
   return targets;
 }
 
-std::vector<LineTarget> place_targets(const KitchenObject& held, const std::vector<Eigen::Vector3d>& bottoms,
+std::vector<double> quarter_turns() { return {0, kPi / 2, kPi, 3 * kPi / 2}; }
+
+std::vector<LineTarget> place_targets(const KitchenObject& held, const std::vector<ReleaseSpot>& spots,
                                       const MotionPoseSettings& settings) {
   std::vector<LineTarget> targets;
-  for (const Eigen::Vector3d& bottom : bottoms)
-    for (int k = 0; k < 4; ++k) {
-      Eigen::Isometry3d release = tool_for_object(held, k * kPi / 2, bottom + Eigen::Vector3d(0, 0, settings.place_clearance));
+  for (const ReleaseSpot& spot : spots)
+    for (double turn : spot.turns) {
+      Eigen::Isometry3d release = tool_for_object(held, turn, spot.bottom + Eigen::Vector3d(0, 0, settings.place_clearance));
       targets.push_back({raised(release, settings.approach_distance), release});
     }
   return targets;

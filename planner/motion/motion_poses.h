@@ -9,13 +9,14 @@
 //            sits 20 mm (at most half the height) below the top. Approach and retreat: straight down
 //            and up by the approach distance. The gripper may touch the object; then it is attached.
 //   Release  the held object keeps its grasp; its bottom goes 5 mm above the support: the top of a
-//            region (its original spot first, then free spots of the region nearest the arm) or of a
-//            machine, or the floor of a container (it becomes the container's content). Onto a
-//            container or a machine: over its centre first, then over spots towards the arm and to
-//            its sides, nearest the arm first, wherever the held thing's footprint stays within the
-//            container's walls (or on the machine's top), in four yaws, eight when it is not round.
-//            Food is then also let go of tilted by 15 and 30 degrees, the wrist leaning back towards
-//            the arm, its lowest point where the upright bottom was. Straight down, release, straight up.
+//            region (at the spots of place_spots.h, each in the quarter turns its footprint is free
+//            in there) or of a machine, or the floor of a container (it becomes the container's
+//            content). Onto a container or a machine: over its centre first, then over spots towards
+//            the arm and to its sides, nearest the arm first, wherever the held thing's footprint stays
+//            within the container's walls (or on the machine's top), in four yaws, eight when it is not
+//            round. Food is then also let go of tilted by 15 and 30 degrees, the wrist leaning back
+//            towards the arm, its lowest point where the upright bottom was. Straight down, release,
+//            straight up.
 //   Pour     a container held by its rim or an edge (a pan, a tray, a board) is first placed so that,
 //            tilted by rim_pour_angle about the horizontal axis through the TCP, the far side down,
 //            the bottom of its far rim (opposite the grasp) is over the receiver's centre, 100 mm
@@ -78,10 +79,20 @@ struct LineTarget {
 // Top-down TCP orientation with the given yaw (z down, x along the yaw direction).
 Eigen::Matrix3d top_down(double yaw);
 
+// 0, 90, 180 and 270 degrees, in radians: the turns a thing is released in.
+std::vector<double> quarter_turns();
+
 std::vector<LineTarget> grasp_targets(const KitchenObject& object, const Eigen::Vector3d& arm_base,
                                       const MotionPoseSettings& settings);
-// `bottoms`: candidate bottom centres of the placed object, best first.
-std::vector<LineTarget> place_targets(const KitchenObject& held, const std::vector<Eigen::Vector3d>& bottoms,
+// Where a held thing is put down: the bottom centre, and the turns about the vertical (radians, from
+// the way it hangs now) it may be released in there; by default every quarter turn.
+struct ReleaseSpot {
+  Eigen::Vector3d bottom;
+  std::vector<double> turns = quarter_turns();
+};
+
+// `spots`: candidate spots of the placed object, best first; one target per spot and turn.
+std::vector<LineTarget> place_targets(const KitchenObject& held, const std::vector<ReleaseSpot>& spots,
                                       const MotionPoseSettings& settings);
 // Releases of `held` onto the container or machine `support` (its bottom at `support_height`), by the
 // Release rule above; `arm_base` orders the spots off the centre.

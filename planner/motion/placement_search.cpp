@@ -67,7 +67,7 @@ PlacementResult PlacementSearch::find(const task::Plan& plan) const {
       bool reachable = true;
       double distance = 0;
       for (int a : arms) {
-        reachable = reachable && reaches(robot, a, moved, moved.bottom(), false);
+        reachable = reachable && reaches(robot, a, moved, moved.bottom());
         distance += (centre - robot.arms[a].base.translation().head<2>()).norm();
       }
       if (reachable) ranked.push_back({distance, Eigen::Vector3d(centre.x(), centre.y(), object.bottom().z())});

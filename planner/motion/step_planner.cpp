@@ -284,15 +284,15 @@ StepMotion StepPlanner::plan(const task::Motion& library_motion, const task::Pla
       if (const KitchenRegion* region = kitchen.find_region(location)) {
         if (!region->has_geometry)
           throw Error(ErrorKind::BadInput, "region \"" + location + "\" has no geometry (center, size)", Location{kitchen.file, 0, "/regions"});
-        PlaceSpotSettings spots;
-        spots.spacing = settings_.place_spot_spacing;
-        const std::vector<Eigen::Vector3d> bottoms = place_spots(kitchen, initial, *region, object, robot_, motion.arm, spots, poses);
-        if (bottoms.empty()) {
+        PlaceSpotSettings spot_settings;
+        spot_settings.spacing = settings_.place_spot_spacing;
+        const std::vector<ReleaseSpot> spots = place_spots(kitchen, initial, *region, object, robot_, motion.arm, spot_settings, poses);
+        if (spots.empty()) {
           motion.failure = "no free spot within reach for " + object.name + " on " + region->name + " (" + motion.hand + ")";
           motion.planning_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
           return motion;
         }
-        manipulation.targets = place_targets(object, bottoms, poses);
+        manipulation.targets = place_targets(object, spots, poses);
         manipulation.target_description = "the place pose of " + object.name + " on " + location;
       } else {
         const KitchenObject& support = kitchen.solid(location);
