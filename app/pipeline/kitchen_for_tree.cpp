@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 
 #include "app/pipeline/work_files.h"
@@ -114,11 +115,12 @@ bool clear_of_bases(const Rectangle& footprint, const std::vector<ArmBase>& base
 }
 
 // The first free spot for `object` in `region` within reach (scanned from the robot-side, left
-// corner), or none. In a region several arms work, a spot every one of them reaches comes first: the
-// task planner may give the thing to either hand.
+// corner) that `acceptable` takes, or none. In a region several arms work, a spot every one of them
+// reaches comes first: the task planner may give the thing to either hand.
 std::optional<Vector3> free_spot(const task::Region& region, const task::Geometry& geometry,
                                  const std::vector<Rectangle>& taken, const std::vector<const ArmBase*>& arms,
-                                 const std::vector<ArmBase>& bases) {
+                                 const std::vector<ArmBase>& bases,
+                                 const std::function<bool(const Vector3&)>& acceptable = [](const Vector3&) { return true; }) {
   if (!region.center || !region.size) return std::nullopt;
   const Vector3& center = *region.center;
   const Vector3& size = *region.size;
@@ -131,7 +133,8 @@ std::optional<Vector3> free_spot(const task::Region& region, const task::Geometr
         const Vector3 position{std::round(x * 1000) / 1000, std::round(y * 1000) / 1000, top};
         const Rectangle spot = rectangle_at(position, geometry);
         if (within_reach(position, arms, reach) && clear_of_bases(spot, bases) &&
-            std::none_of(taken.begin(), taken.end(), [&](const Rectangle& other) { return spot.overlaps(other); }))
+            std::none_of(taken.begin(), taken.end(), [&](const Rectangle& other) { return spot.overlaps(other); }) &&
+            acceptable(position))
           return position;
       }
   }
@@ -353,6 +356,37 @@ GeneratedKitchen kitchen_for_tree(const Universe& universe, const TaskTree& tree
     return taken_area[normalize_label(region.name)] + area_of(geometry) <= (1 - settings.free_share) * area + kEpsilon;
   };
   for (size_t i = 0; i < first_leaf; ++i) taken_area[normalize_label(kitchen.objects[i].place)] += area_of(kitchen.objects[i].geometry);
+  // Each region also keeps one spot free for the largest other thing whose home it is (the region its
+  // kind goes to, also for what starts inside a container or on a machine), so that a hand can put it
+  // down there while cooking: free area alone may lie in strips too narrow for it. Machines are not
+  // carried.
+  std::vector<std::pair<std::string, size_t>> by_size;  // home region, object; largest first
+  for (size_t i = first_leaf; i < kitchen.objects.size(); ++i) {
+    const task::EnvironmentObject& object = kitchen.objects[i];
+    if (object.kind == EntityKind::Machine || object.geometry.shape == task::Geometry::Shape::None) continue;
+    const std::string home = base.find_region(object.place) ? object.place
+                             : object.kind == EntityKind::Ingredient ? roles.ingredients
+                                                                     : roles.utensils;
+    by_size.emplace_back(normalize_label(home), i);
+  }
+  std::stable_sort(by_size.begin(), by_size.end(), [&](const auto& a, const auto& b) {
+    return area_of(kitchen.objects[a.second].geometry) > area_of(kitchen.objects[b.second].geometry);
+  });
+  // The footprints the largest other thing at home in `region` could take there now; none when there
+  // is no such thing or it fits nowhere there.
+  const auto room_for_largest = [&](const task::Region& region, size_t placing) {
+    std::vector<Rectangle> room;
+    const auto largest = std::find_if(by_size.begin(), by_size.end(), [&](const auto& entry) {
+      return entry.second != placing && entry.first == normalize_label(region.name);
+    });
+    if (largest == by_size.end()) return room;
+    const task::Geometry& geometry = kitchen.objects[largest->second].geometry;
+    free_spot(region, geometry, taken, arms_for(region), bases, [&](const Vector3& position) {
+      room.push_back(rectangle_at(position, geometry));
+      return false;  // collects every spot
+    });
+    return room;
+  };
   std::optional<task::Region> counter;
   for (size_t i = first_leaf; i < kitchen.objects.size(); ++i) {
     task::EnvironmentObject& object = kitchen.objects[i];
@@ -363,12 +397,19 @@ GeneratedKitchen kitchen_for_tree(const Universe& universe, const TaskTree& tree
     for (const task::Region& region : base.regions)
       if (std::find(candidates.begin(), candidates.end(), &region) == candidates.end() && !arms_for(region).empty())
         candidates.push_back(&region);
-    for (const task::Region* region : candidates)
-      if (has_room(*region, object.geometry) &&
-          (object.position = free_spot(*region, object.geometry, taken, arms_for(*region), bases))) {
+    for (const task::Region* region : candidates) {
+      if (!has_room(*region, object.geometry)) continue;
+      const std::vector<Rectangle> room = room_for_largest(*region, i);
+      const auto keeps_room = [&](const Vector3& position) {
+        const Rectangle footprint = rectangle_at(position, object.geometry);
+        return room.empty() ||
+               std::any_of(room.begin(), room.end(), [&](const Rectangle& spot) { return !footprint.overlaps(spot); });
+      };
+      if ((object.position = free_spot(*region, object.geometry, taken, arms_for(*region), bases, keeps_room))) {
         object.place = region->name;
         break;
       }
+    }
     if (!object.position) {
       if (!counter) counter = counter_behind(base.regions);
       object.position = free_spot(*counter, object.geometry, taken, {}, bases);
