@@ -3,7 +3,9 @@
 // the Workspace first, and every step of the plan gets a motion; with no room on the Workspace the
 // step fails naming that. A region crowded so that its first grid spots are taken gives a spot that
 // is free and reachable, the same one every time. The placement search makes room on a region where
-// a held thing finds none by moving the things that stand there.
+// a held thing finds none by moving the things that stand there. On a region both hands work, a thing
+// put down goes first where both arms can grasp it, midway between them; a tray that fits a region
+// only turned across gets spots in those turns alone.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <string>
@@ -12,6 +14,7 @@
 #include "planner/motion/motion_planner.h"
 #include "planner/motion/placement_search.h"
 #include "planner/motion/place_spots.h"
+#include "planner/motion/region_grid.h"
 #include "src/model/input_file.h"
 #include "planner/task/offline_planner.h"
 #include "tests/support/project_files.h"
@@ -61,7 +64,93 @@ struct Handover {
   }
 };
 
+// A hand-written kitchen: the robot file's two arms (bases at x = -0.3 and 0.3, y = 0.12), a
+// Workspace both hands work and a Right storage only the right hand works, nothing on them; the
+// right hand holds `held`, of `geometry`.
+KitchenLayout kitchen_holding(const std::string& name, const std::string& held, const json& geometry, const RobotModel& robot) {
+  const json environment = {
+      {"name", name},
+      {"regions",
+       {{{"name", "Workspace"}, {"center", {0.0, 0.35, 0.005}}, {"size", {0.58, 0.6, 0.01}}},
+        {{"name", "Right storage"}, {"center", {0.3, 0.42, 0.005}}, {"size", {0.2, 0.3, 0.01}}}}},
+      {"hands",
+       {{{"name", "Left hand"}, {"arm", "left"}, {"holding", "empty"}, {"reaches", {"Workspace"}}},
+        {{"name", "Right hand"}, {"arm", "right"}, {"holding", held}, {"reaches", {"Workspace", "Right storage"}}}}},
+      {"objects", {{{"name", held}, {"type", "container"}, {"place", "Right hand"}, {"geometry", geometry}}}}};
+  const task::MotionLibrary library = task::MotionLibrary::load(test::motion_library_file());
+  const std::string file = test::write_scratch_file("motion/" + name + ".json", environment.dump(1)).string();
+  return KitchenLayout::from_environment(task::Environment::load(file, library), robot);
+}
+
 }  // namespace
+
+TEST_CASE("a thing put down on a region both hands work goes first where both arms grasp it, midway between them") {
+  const RobotModel robot = load_robot_model(default_robot_model_path());
+  const KitchenLayout kitchen =
+      kitchen_holding("shared_workspace", "bowl", {{"shape", "cylinder"}, {"radius", 0.045}, {"height", 0.06}}, robot);
+  const int left = robot.arm_for_hand("Left hand"), right = robot.arm_for_hand("Right hand");
+  const KitchenRegion& workspace = *kitchen.find_region("Workspace");
+  CHECK(workspace.arms == std::vector<int>{left, right});
+  const KitchenObject& bowl = *kitchen.find("bowl");
+
+  const std::vector<ReleaseSpot> spots = place_spots(kitchen, kitchen, workspace, bowl, robot, right);
+  REQUIRE(spots.size() == PlaceSpotSettings{}.max_spots);
+  // By hand: the grid's columns nearest x = 0 are -0.005 and 0.025 (from -0.29 + 0.045 in 3 cm
+  // steps); midway between the bases is the first, every spot of the empty Workspace near it is
+  // reached by both arms, and a bowl turns freely.
+  CHECK(std::abs(spots.front().bottom.x() - -0.005) < 1e-9);
+  for (const ReleaseSpot& spot : spots) {
+    INFO("spot " << spot.bottom.transpose());
+    CHECK(std::abs(spot.bottom.x()) < 0.1);
+    CHECK(reaches(robot, left, bowl, spot.bottom));
+    CHECK(reaches(robot, right, bowl, spot.bottom));
+    CHECK(spot.turns.size() == 4);
+  }
+
+  // On the Right storage only the right hand works: the spot nearest its base comes first, whether or
+  // not the left arm could grasp there.
+  const KitchenRegion& storage = *kitchen.find_region("Right storage");
+  CHECK(storage.arms == std::vector<int>{right});
+  const std::vector<ReleaseSpot> own = place_spots(kitchen, kitchen, storage, bowl, robot, right);
+  REQUIRE(!own.empty());
+  const Eigen::Vector2d base = robot.arms[right].base.translation().head<2>();
+  for (std::size_t i = 1; i < own.size(); ++i)
+    CHECK((own[i - 1].bottom.head<2>() - base).norm() <= (own[i].bottom.head<2>() - base).norm() + 1e-12);
+}
+
+TEST_CASE("a tray that fits a region only turned across gets spots in those turns alone, and is released in them") {
+  const RobotModel robot = load_robot_model(default_robot_model_path());
+  // 0.22 m by 0.16 m on a Right storage 0.2 m wide: by hand, only with its short side along x.
+  KitchenLayout kitchen = kitchen_holding("turned_tray", "baking tray", {{"shape", "box"}, {"size", {0.22, 0.16, 0.02}}}, robot);
+  const int right = robot.arm_for_hand("Right hand");
+  // Held square to the table's axes (as one picked up from it is), its long side along x.
+  KitchenObject& tray = *kitchen.find("baking tray");
+  const Eigen::Isometry3d tcp = tray.pose * tray.tool_to_object.inverse(Eigen::Isometry);
+  tray.pose.linear() = Eigen::Matrix3d::Identity();
+  tray.tool_to_object = tcp.inverse(Eigen::Isometry) * tray.pose;
+  const KitchenRegion& storage = *kitchen.find_region("Right storage");
+  const std::vector<ReleaseSpot> spots = place_spots(kitchen, kitchen, storage, tray, robot, right);
+  REQUIRE(!spots.empty());
+  const auto across_x = [&](double turn) {
+    KitchenObject turned = tray;
+    turned.pose.linear() = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()).toRotationMatrix() * tray.pose.linear();
+    return half_footprint(turned.shape, turned.pose).x();
+  };
+  for (const ReleaseSpot& spot : spots) {
+    INFO("spot " << spot.bottom.transpose());
+    REQUIRE(spot.turns.size() == 2);  // half a turn apart: the same footprint
+    for (double turn : spot.turns) CHECK(std::abs(across_x(turn) - 0.08) < 1e-9);
+    CHECK(std::abs(spot.bottom.x() - 0.3) <= 0.02 + 1e-9);  // wholly on the region
+    // One place target per turn, each releasing the tray with its short side along x.
+    const std::vector<LineTarget> targets = place_targets(tray, {spot}, MotionPoseSettings{});
+    REQUIRE(targets.size() == 2);
+    for (const LineTarget& target : targets) {
+      KitchenObject released = tray;
+      released.pose = target.end * tray.tool_to_object;
+      CHECK(std::abs(half_footprint(released.shape, released.pose).x() - 0.08) < 1e-9);
+    }
+  }
+}
 
 TEST_CASE("the right hand holding the frying pan puts it down on a free spot of the Workspace, and every step gets a motion") {
   // The stove at the Workspace's left, so that the pan has room beside the cutting board.
