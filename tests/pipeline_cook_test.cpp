@@ -394,3 +394,45 @@ TEST_CASE("kitchen: each region keeps its free share, and a thing at one end of 
   CHECK(on_workspace > 2);  // the stove, the cutting board and some of the spill
   CHECK(one_hand > 0);
 }
+
+TEST_CASE("kitchen: a storage region keeps a spot free for the largest thing at home there, even one that starts on the stove") {
+  // A frying pan on the stove and four utensils for one unit. Written by hand: utensils and
+  // containers are at home in the Right storage (0.4 m by 0.6 m), where the pan (0.2 m across) would
+  // be put down off the stove; laid out first-free with 4 cm between footprints, the knife, the plate,
+  // the bowl and the fork leave no 0.28 m square of it free, so one of them goes elsewhere.
+  const auto folder = test::scratch_folder("kitchen_room");
+  test::write_file(folder / "pan.txt",
+                   "O1\tfrying pan\t0\nS1\ton\t[stove]\nO2\tknife\t1\nS2\tclean\nO3\tplate\t0\nS3\tempty\n"
+                   "O4\tbowl\t0\nS3\tempty\nO5\tfork\t1\nS2\tclean\n"
+                   "M1\tmix\t0:01\t0:05\nO6\tpan mix\t0\nS4\tin\t[frying pan]\n//\n");
+  const std::filesystem::path database = imported(folder, {folder / "pan.txt"});
+  const std::filesystem::path file = kitchen_for(database, "pan mix", {"in[frying pan]"}, folder / "kitchen.json");
+  const task::MotionLibrary library = task::MotionLibrary::load(test::motion_library_file());
+  const task::Environment kitchen = task::Environment::load(file, library);
+
+  const task::EnvironmentObject* pan = kitchen.find_object("frying pan");
+  REQUIRE(pan);
+  CHECK(pan->place == "stove");
+  const task::Region& storage = *kitchen.find_region("Right storage");
+  const auto [pan_width, pan_depth] = task::footprint(pan->geometry);
+  std::vector<std::pair<task::Vector3, task::Geometry>> standing;
+  for (const task::EnvironmentObject& object : kitchen.objects)
+    if (object.place == storage.name && object.position) standing.push_back({*object.position, object.geometry});
+  CHECK(standing.size() >= 3);
+  const auto free_at = [&](double x, double y) {
+    for (const auto& [position, geometry] : standing) {
+      const auto [width, depth] = task::footprint(geometry);
+      if (std::abs(position[0] - x) < (width + pan_width) / 2 + 0.04 - 1e-9 &&
+          std::abs(position[1] - y) < (depth + pan_depth) / 2 + 0.04 - 1e-9)
+        return false;
+    }
+    return true;
+  };
+  bool room = false;
+  const task::Vector3& center = *storage.center;
+  const task::Vector3& size = *storage.size;
+  for (double y = center[1] - (size[1] - pan_depth) / 2; y <= center[1] + (size[1] - pan_depth) / 2 + 1e-9 && !room; y += 0.01)
+    for (double x = center[0] - (size[0] - pan_width) / 2; x <= center[0] + (size[0] - pan_width) / 2 + 1e-9 && !room; x += 0.01)
+      room = free_at(x, y);
+  CHECK(room);
+}
