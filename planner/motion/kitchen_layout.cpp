@@ -17,10 +17,9 @@ constexpr double kPi = 3.14159265358979323846;
 // Footprints of fixed bodies are kept this far apart; ones exactly that far apart (to the grid's
 // rounding, kFitSlack) do not overlap.
 constexpr double kSlotMargin = 0.01, kFitSlack = 1e-9;
-// A default slot keeps its footprint this far from every arm's base (the base link's radius, 6.5 cm,
-// and room for the shoulder turning over it), and lies, where it can, at a distance from the base of
-// an arm working the region that the arm reaches down to comfortably.
-constexpr double kBaseClearance = 0.12;
+// A default slot keeps its footprint clear of every arm's base (region_grid.h), and lies, where it
+// can, at a distance from the base of an arm working the region that the arm reaches down to
+// comfortably.
 constexpr double kComfortNearest = 0.2, kComfortFarthest = 0.45;
 
 Eigen::Vector3d vector(const task::Vector3& value) { return {value[0], value[1], value[2]}; }
@@ -148,11 +147,7 @@ KitchenLayout KitchenLayout::from_environment(const task::Environment& environme
     // Pass 0: every arm working the region reaches it comfortably (either hand may be given the
     // thing); pass 1: one of them does; both clear of the bases.
     const auto suitable = [&](const Eigen::Vector2d& centre, int pass) {
-      for (const ArmModel& arm : robot.arms) {
-        const Eigen::Vector2d base = arm.base.translation().head<2>();
-        const Eigen::Vector2d outside = ((centre - base).cwiseAbs() - half).cwiseMax(0.0);
-        if (outside.norm() < kBaseClearance) return false;
-      }
+      if (!clear_of_arm_bases(robot, centre, half)) return false;
       const auto reaches = [&](const Eigen::Vector2d& base) { return comfortable(centre, base); };
       if (pass == 0) return std::all_of(working.begin(), working.end(), reaches);
       return working.empty() || std::any_of(working.begin(), working.end(), reaches);

@@ -81,6 +81,7 @@ std::vector<ReleaseSpot> place_spots(const KitchenLayout& kitchen, const Kitchen
   for (const std::vector<double>& group : groups) {
     const Eigen::Vector2d half = half_footprint(held.shape, standing_at(held, group.front(), held.bottom()).pose);
     for (const Eigen::Vector2d& centre : region_grid(region, half, settings.spacing)) {
+      if (!clear_of_arm_bases(robot, centre, half)) continue;
       ReleaseSpot spot{Eigen::Vector3d(centre.x(), centre.y(), z), free_turns(centre, group)};
       if (spot.turns.empty() || !reaches(robot, arm, held, spot, poses)) continue;
       const KitchenObject standing = standing_at(held, spot.turns.front(), spot.bottom);

@@ -3,9 +3,10 @@
 // slots it moves an object to) and the kitchen generator (the hands that reach a thing where it
 // stands), so that a spot one of them takes the others take too. Spots lie on the region grid
 // (region_grid.h); free means clear of the footprints of the other fixed bodies as the kitchen stands
-// at that step (KitchenLayout::footprint_free) with the thing in a quarter turn; reachable means the
-// UR3e's closed-form inverse kinematics has a solution for a top-down pose at the spot and at its
-// approach above it. Deterministic: grid order, then fixed keys.
+// at that step (KitchenLayout::footprint_free) with the thing in a quarter turn, and clear of the
+// arms' bases (region_grid.h); reachable means the UR3e's closed-form inverse kinematics has a
+// solution for a top-down pose at the spot and at its approach above it. Deterministic: grid order,
+// then fixed keys.
 #pragma once
 
 #include <vector>
