@@ -15,9 +15,12 @@
 // - positions: the first free spot of the region, scanned in centimetre steps, with 4 cm (half the
 //   gripper's width) between footprints, inside the region's box, 0.25-0.45 m from the base of an
 //   arm whose hand works in the region and no footprint within 12 cm of any arm's base (the bases
-//   from the robot model); an object that finds none in its region, or would leave less of the
-//   region free than KitchenSettings::free_share, tries the shared region and the others, then
-//   stands on a counter behind them that no hand reaches, and a note says so;
+//   from the robot model), that leaves a spot there for the largest other thing at home in the
+//   region (the region its kind goes to, also for what starts in a container or on a machine;
+//   machines are not carried), so that it can be put down there while cooking; an object that finds
+//   none in its region, or would leave less of the region free than KitchenSettings::free_share,
+//   tries the shared region and the others, then stands on a counter behind them that no hand
+//   reaches, and a note says so;
 // - reach: each thing standing on a region gets the hands whose arm reaches it there by the motion
 //   layer's test (motion::reaches: a top grasp the inverse kinematics solves) as its reached_by,
 //   where fewer hands reach the spot than work in the region (an end of the Workspace).
