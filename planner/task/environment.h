@@ -70,11 +70,21 @@ struct EnvironmentObject {
   void move_to(const std::string& new_place);
 };
 
+// A step the motion layer found no motion for, as a constraint on the task level: `hand` cannot do
+// `motion` with `object` at, onto or into `location` (the roles of the motion's manipulation; empty
+// for a motion without a location). Not read from or written to a kitchen file: the motion feedback
+// of cook adds them to the kitchen a segment is re-planned in.
+struct MotionRefusal {
+  std::string hand, motion, object, location;
+  std::string reason;  // the motion layer's failure, for the validator's feedback
+};
+
 struct Environment {
   std::string name, description;
   std::vector<Region> regions;
   std::vector<Hand> hands;
   std::vector<EnvironmentObject> objects;
+  std::vector<MotionRefusal> refusals;
   std::string file;  // where it was read from, for messages
 
   // Reads and checks a file: schema, unique names, places that exist, contents and holdings that

@@ -161,6 +161,18 @@ std::vector<Mismatch> Validator::mismatches(const WorldState& state, const Actio
                                   world.name(world.place(state, spot)) + "; " + actual,
                               ""});
   }
+  if (const EntityId enclosed = world.enclosed_in_itself(state, action); enclosed != kNoEntity) {
+    result.push_back(Mismatch{world.name(enclosed), "", "place", "outside " + world.name(enclosed), "inside itself",
+                              world.name(enclosed) + " would end up inside itself", ""});
+  }
+  if (const MotionRefusal* refusal = world.refusal(action)) {
+    const std::string where = refusal->location.empty() ? "" : " with " + refusal->location;
+    result.push_back(Mismatch{refusal->hand, motion.variables[motion.manipulation.hand].name, "motion",
+                              "a motion for " + refusal->motion + " " + refusal->object + where, "no motion",
+                              refusal->hand + " cannot " + refusal->motion + " " + refusal->object + where +
+                                  " there: no motion (" + refusal->reason + ")",
+                              ""});
+  }
   for (size_t c = 0; c < compiled.conditions.size(); ++c) {
     const CompiledCondition& condition = compiled.conditions[c];
     if (world.condition_holds(state, action, condition)) continue;

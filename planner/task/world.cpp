@@ -150,6 +150,28 @@ World::World(const MotionLibrary& library, const Environment& environment)
     }
     motions_.push_back(std::move(compiled));
   }
+
+  for (const MotionRefusal& refusal : environment.refusals) {
+    const int motion = library.motion_index(refusal.motion);
+    const std::optional<EntityId> hand = find(refusal.hand), object = find(refusal.object);
+    const std::optional<EntityId> location = refusal.location.empty() ? std::optional<EntityId>(kNoEntity) : find(refusal.location);
+    if (motion < 0 || !hand || !object || !location)
+      throw Error(ErrorKind::BadInput,
+                  "a refusal of " + refusal.motion + " " + refusal.object + " (" + refusal.hand + ") names what the kitchen or library lacks",
+                  {environment.file});
+    refusals_.push_back(CompiledRefusal{static_cast<uint16_t>(motion), *hand, *object, *location, &refusal});
+  }
+}
+
+const MotionRefusal* World::find_refusal(const Action& action) const {
+  const Manipulation& manipulation = library_->motions()[action.motion].manipulation;
+  if (manipulation.hand < 0 || manipulation.object < 0) return nullptr;
+  for (const CompiledRefusal& refusal : refusals_)
+    if (refusal.motion == action.motion && refusal.hand == action.binding[manipulation.hand] &&
+        refusal.object == action.binding[manipulation.object] &&
+        (refusal.location == kNoEntity || (manipulation.location >= 0 && refusal.location == action.binding[manipulation.location])))
+      return refusal.source;
+  return nullptr;
 }
 
 std::optional<EntityId> World::find(std::string_view name) const {
@@ -271,8 +293,23 @@ EntityId World::unreached_spot(const WorldState& state, const Action& action) co
   return kNoEntity;
 }
 
+EntityId World::enclosed_in_itself(const WorldState& state, const Action& action) const {
+  for (const CompiledEffect& effect : motions_[action.motion].effects) {
+    if (effect.attribute != AttributeCode::Place) continue;
+    const EntityId to = effect.value.variable >= 0 ? action.binding[effect.value.variable] : effect.value.literal;
+    const EntityId node = action.binding[effect.variable];
+    // What moves is the node, or its contents: a cycle when the destination is, or lies inside, one of them.
+    size_t depth = 0;
+    for (EntityId at = to; is_object(at) && depth <= object_count(); at = place(state, at), ++depth)
+      if (effect.on_contents ? place(state, at) == node : at == node) return at;
+  }
+  return kNoEntity;
+}
+
 bool World::holds(const WorldState& state, const Action& action) const {
-  if (!form_allows(action) || unreached_spot(state, action) != kNoEntity) return false;
+  if (!form_allows(action) || unreached_spot(state, action) != kNoEntity || refusal(action) ||
+      enclosed_in_itself(state, action) != kNoEntity)
+    return false;
   for (const CompiledCondition& condition : motions_[action.motion].conditions)
     if (!condition_holds(state, action, condition)) return false;
   return true;

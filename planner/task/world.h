@@ -127,7 +127,15 @@ class World {
   // object and the location roles, each the object standing on a region for it). The first such
   // object whose spot it does not reach, else kNoEntity.
   EntityId unreached_spot(const WorldState& state, const Action& action) const;
-  // The hot path: does every condition of the action hold, form_allows and unreached_spot included?
+  // The third one: the environment's refusal of the action (a hand, motion, object and location the
+  // motion layer found no motion for), else nullptr.
+  const MotionRefusal* refusal(const Action& action) const {
+    return refusals_.empty() ? nullptr : find_refusal(action);
+  }
+  // The fourth: no effect puts a thing inside itself (a board's contents scooped into the pan that
+  // lies on it). The thing that would end up inside itself, else kNoEntity.
+  EntityId enclosed_in_itself(const WorldState& state, const Action& action) const;
+  // The hot path: does every condition of the action hold, the four built-in ones included?
   // (Kinds are checked by the caller.)
   bool holds(const WorldState& state, const Action& action) const;
   bool condition_holds(const WorldState& state, const Action& action, const CompiledCondition& condition) const;
@@ -146,6 +154,13 @@ class World {
   std::vector<bool> reach_;  // hand id * entity count + region id; hands are the first entities
   std::vector<bool> spot_reach_;  // hand id * object count + object index: reached_by at the start
   std::vector<CompiledMotion> motions_;
+  struct CompiledRefusal {
+    uint16_t motion = 0;
+    EntityId hand = kNoEntity, object = kNoEntity, location = kNoEntity;  // location kNoEntity: any
+    const MotionRefusal* source = nullptr;
+  };
+  std::vector<CompiledRefusal> refusals_;
+  const MotionRefusal* find_refusal(const Action& action) const;
 };
 
 }  // namespace foonkb::task

@@ -94,7 +94,9 @@ void SuccessorGenerator::bind(const WorldState& state, const Relevance& relevanc
   const CompiledMotion& motion = world.motions()[m];
   const std::vector<BindStep>& steps = binding_plans_[m];
   if (depth == steps.size()) {
-    if (world.form_allows(action) && world.unreached_spot(state, action) == kNoEntity) actions.push_back(action);
+    if (world.form_allows(action) && world.unreached_spot(state, action) == kNoEntity && !world.refusal(action) &&
+        world.enclosed_in_itself(state, action) == kNoEntity)
+      actions.push_back(action);
     return;
   }
   const BindStep& step = steps[depth];
