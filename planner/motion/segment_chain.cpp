@@ -1,22 +1,27 @@
 #include "planner/motion/segment_chain.h"
 
-#include <optional>
-
 namespace foonkb::motion {
+
+SegmentChain::SegmentChain(const RobotModel& robot, const task::MotionLibrary& library, StepPlannerSettings settings)
+    : robot_(robot), library_(library), settings_(std::move(settings)) {}
+
+PlanMotions SegmentChain::plan(const task::Environment& kitchen, const task::Plan& plan) {
+  const MotionPlanner planner(robot_, library_, kitchen, settings_);
+  const KitchenLayout start = left_ ? left_->carried_into(kitchen, robot_) : planner.initial_kitchen();
+  if (!first_) first_ = start;
+  return planner.plan(plan, start, *first_);
+}
 
 std::vector<PlanMotions> plan_segment_chain(const RobotModel& robot, const task::MotionLibrary& library,
                                             const std::vector<ChainSegment>& segments, const StepPlannerSettings& settings) {
-  std::vector<PlanMotions> chain;
-  std::optional<KitchenLayout> first, left;  // the first kitchen; the one the last segment left
+  SegmentChain chain(robot, library, settings);
+  std::vector<PlanMotions> planned;
   for (const ChainSegment& segment : segments) {
-    const MotionPlanner planner(robot, library, segment.kitchen, settings);
-    const KitchenLayout start = left ? left->carried_into(segment.kitchen, robot) : planner.initial_kitchen();
-    if (!first) first = start;
-    chain.push_back(planner.plan(segment.plan, start, *first));
-    if (!chain.back().solved()) break;
-    left = chain.back().kitchen;
+    planned.push_back(chain.plan(segment.kitchen, segment.plan));
+    if (!planned.back().solved()) break;
+    chain.accept(planned.back());
   }
-  return chain;
+  return planned;
 }
 
 }  // namespace foonkb::motion
