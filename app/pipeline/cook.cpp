@@ -1,6 +1,7 @@
 #include "app/pipeline/cook.h"
 
 #include <algorithm>
+#include <chrono>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -9,6 +10,8 @@
 
 #include "app/pipeline/work_files.h"
 #include "exporters/output_file.h"
+#include "planner/motion/robot_model.h"
+#include "planner/motion/segment_chain.h"
 #include "planner/task/environment.h"
 #include "planner/task/grounding.h"
 #include "planner/task/motion_library.h"
@@ -48,6 +51,15 @@ struct UnitOrigin {
   std::string text() const { return recipe + (line ? " line " + std::to_string(line) : ""); }
 };
 
+// Does the kitchen say where anything is? Without, there is nothing to plan motions in.
+bool has_geometry(const task::Environment& kitchen) {
+  for (const task::Region& region : kitchen.regions)
+    if (region.center && region.size) return true;
+  for (const task::EnvironmentObject& object : kitchen.objects)
+    if (object.geometry.shape != task::Geometry::Shape::None) return true;
+  return false;
+}
+
 class Cook {
  public:
   Cook(const CookRequest& request, const std::filesystem::path& database, Progress& progress)
@@ -61,6 +73,13 @@ class Cook {
     task::Targets targets;
     task::Plan plan;
     std::vector<size_t> steps;  // indices into report_.steps, one a scene
+  };
+
+  // How planning a batch of units went.
+  struct Attempt {
+    enum class Result { Planned, NoTaskPlan, NoMotion } result = Result::Planned;
+    std::string failure;  // the task planner's, or the motion layer's for the last round
+    size_t unit = 0;      // NoMotion: index into the batch of the unit whose step has no motion
   };
 
   UnitOrigin origin_of(size_t unit);
@@ -77,8 +96,13 @@ class Cook {
   // kitchen through a batch before it is planned).
   static void apply_to(task::Environment& kitchen, const std::vector<task::TargetState>& change);
   void plan_batch(const std::vector<size_t>& steps, const std::vector<std::vector<task::TargetState>>& changes);
-  bool try_plan(const std::vector<size_t>& steps, const std::vector<std::vector<task::TargetState>>& changes,
-                std::string& failure);
+  // Plans, validates and moves the batch as one segment, re-planned with each motion failure as a
+  // refusal; commits it (kitchen_, the steps' actions) when every round's work holds.
+  Attempt try_plan(const std::vector<size_t>& steps, const std::vector<std::vector<task::TargetState>>& changes);
+  // The motion failure of a plan step as a refusal of the task level; none for a motion with no hand.
+  std::optional<task::MotionRefusal> refusal_of(const task::PlanStep& action, const std::string& failure) const;
+  // The unit that no round moved becomes a human step, its change applied as if done.
+  void hand_over_for_motion(size_t step, const std::vector<task::TargetState>& change, const std::string& failure);
   void make_human(CookStep& step, std::string reason);
   std::string script_json() const;
   std::string script_text() const;
@@ -90,6 +114,8 @@ class Cook {
   std::optional<task::MotionLibrary> library_;
   std::optional<task::GroundingMap> grounding_;
   std::unique_ptr<task::TaskPlanner> planner_;
+  std::optional<motion::RobotModel> robot_;
+  std::optional<motion::SegmentChain> chain_;        // none: no motion planning
   std::optional<UniverseView> view_;
   std::optional<Store> reader_;                      // for the units' origins
   std::map<std::string, std::string> recipe_files_;  // source name -> path
@@ -356,10 +382,25 @@ void Cook::make_human(CookStep& step, std::string reason) {
   step.by_robot = false;
   step.reason = std::move(reason);
   step.actions.clear();
+  step.motions.clear();
 }
 
-bool Cook::try_plan(const std::vector<size_t>& steps, const std::vector<std::vector<task::TargetState>>& changes,
-                    std::string& failure) {
+std::optional<task::MotionRefusal> Cook::refusal_of(const task::PlanStep& action, const std::string& failure) const {
+  const task::Motion* motion = library_->find_motion(action.motion);
+  if (!motion) return std::nullopt;
+  const auto role = [&](int variable) -> std::string {
+    if (variable < 0) return "";
+    const std::string& name = motion->variables[static_cast<size_t>(variable)].name;
+    const std::string* value = action.argument(name.starts_with('?') ? name.substr(1) : name);
+    return value ? *value : "";
+  };
+  task::MotionRefusal refusal{role(motion->manipulation.hand), motion->name, role(motion->manipulation.object),
+                              role(motion->manipulation.location), failure};
+  if (refusal.hand.empty() || refusal.object.empty()) return std::nullopt;
+  return refusal;
+}
+
+Cook::Attempt Cook::try_plan(const std::vector<size_t>& steps, const std::vector<std::vector<task::TargetState>>& changes) {
   auto segment = std::make_unique<Segment>();
   segment->kitchen = kitchen_;
   segment->targets.recipe = report_.recipe;
@@ -370,23 +411,67 @@ bool Cook::try_plan(const std::vector<size_t>& steps, const std::vector<std::vec
     scene.targets = changes[i];
     segment->targets.scenes.push_back(std::move(scene));
   }
-  const task::World world(*library_, segment->kitchen);
-  const task::PlannerOutcome outcome = planner_->plan(world, segment->targets);
-  if (!outcome.solved()) {
-    failure = outcome.failure;
-    return false;
+  // The batch index of the unit an action is for: its targets scene.
+  const auto unit_of = [&](const task::PlanStep& action) {
+    const size_t scene = action.scene >= 1 ? static_cast<size_t>(action.scene) - 1 : 0;
+    return std::min(scene, steps.size() - 1);
+  };
+  Attempt no_motion{Attempt::Result::NoMotion, "", 0};
+  std::optional<ActionMotion> every_action;  // what all the accepted plan's actions got
+  for (int round = 0;; ++round) {
+    const task::World world(*library_, segment->kitchen);
+    const task::PlannerOutcome outcome = planner_->plan(world, segment->targets);
+    if (!outcome.solved()) {
+      if (round == 0) return Attempt{Attempt::Result::NoTaskPlan, outcome.failure, 0};
+      return no_motion;  // the refusals leave no plan: the last motion failure stands
+    }
+    // Whatever planned it, nothing leaves a use case unchecked.
+    const task::ValidationResult check = task::Validator(world).validate(outcome.plan);
+    if (!check.ok())
+      throw Error(ErrorKind::Failed, "the planner's plan does not hold: " + task::feedback_text(*check.failure),
+                  Location{kitchen_file_});
+    segment->plan = outcome.plan;
+    segment->plan.recipe = report_.recipe;
+    if (!chain_) break;
+    progress_.update("motion-planning units " + std::to_string(steps.front() + 1) + "-" + std::to_string(steps.back() + 1) +
+                     (round ? " (re-plan " + std::to_string(round) + ")" : ""));
+    const auto motion_start = std::chrono::steady_clock::now();
+    std::optional<motion::PlanMotions> motions;
+    std::string error;
+    try {
+      motions = chain_->plan(segment->kitchen, segment->plan);
+    } catch (const Error& failed) {
+      error = failed.message();  // a thing without a pose: the kitchen's geometry, not the plan's
+    }
+    report_.motion_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - motion_start).count();
+    if (!motions) {
+      report_.notes.push_back("units " + std::to_string(steps.front() + 1) + "-" + std::to_string(steps.back() + 1) +
+                              ": no motion planned: " + error);
+      every_action = ActionMotion{true, false, error};
+      break;
+    }
+    if (motions->solved()) {
+      chain_->accept(*motions);
+      every_action = ActionMotion{true, true, ""};
+      break;
+    }
+    const motion::StepMotion& failed = motions->steps.back();
+    const task::PlanStep& action = segment->plan.steps[static_cast<size_t>(failed.step)];
+    no_motion = Attempt{Attempt::Result::NoMotion, failed.failure, unit_of(action)};
+    const std::optional<task::MotionRefusal> refusal = refusal_of(action, failed.failure);
+    if (round >= request_.motion_rounds || !refusal) return no_motion;
+    report_.fed_back.push_back(failed.failure);
+    ++report_.motion_rounds;
+    segment->kitchen.refusals.push_back(*refusal);
   }
-  // Whatever planned it, nothing leaves a use case unchecked.
-  const task::ValidationResult check = task::Validator(world).validate(outcome.plan);
-  if (!check.ok())
-    throw Error(ErrorKind::Failed, "the planner's plan does not hold: " + task::feedback_text(*check.failure),
-                Location{kitchen_file_});
-  segment->plan = outcome.plan;
-  segment->plan.recipe = report_.recipe;
+
+  const task::World world(*library_, segment->kitchen);
+  const task::ValidationResult check = task::Validator(world).validate(segment->plan);
   segment->steps = steps;
   for (const task::PlanStep& action : segment->plan.steps) {
-    const size_t scene = action.scene >= 1 ? static_cast<size_t>(action.scene) - 1 : 0;
-    report_.steps[steps[std::min(scene, steps.size() - 1)]].actions.push_back(action);
+    CookStep& step = report_.steps[steps[unit_of(action)]];
+    step.actions.push_back(action);
+    step.motions.push_back(every_action.value_or(ActionMotion{}));
   }
   // The kitchen as the plan leaves it (kitchen_ and the segment's copy list the objects alike).
   const std::vector<task::AttributeSpec>& declared = library_->attributes();
@@ -405,23 +490,51 @@ bool Cook::try_plan(const std::vector<size_t>& steps, const std::vector<std::vec
   }
   for (size_t step : steps) segment_of_[step] = static_cast<int>(segments_.size());
   segments_.push_back(std::move(segment));
-  return true;
+  return Attempt{};
+}
+
+void Cook::hand_over_for_motion(size_t step, const std::vector<task::TargetState>& change, const std::string& failure) {
+  make_human(report_.steps[step], "no motion: " + failure);
+  report_.steps[step].for_lack_of_motion = true;
+  apply_to(kitchen_, change);
 }
 
 void Cook::plan_batch(const std::vector<size_t>& steps, const std::vector<std::vector<task::TargetState>>& changes) {
   if (steps.empty()) return;
   progress_.update("planning units " + std::to_string(steps.front() + 1) + "-" + std::to_string(steps.back() + 1) +
                    " (" + planner_->name() + " planner)");
-  std::string failure;
-  if (try_plan(steps, changes, failure)) return;
+  const Attempt together = try_plan(steps, changes);
+  if (together.result == Attempt::Result::Planned) return;
+  if (together.result == Attempt::Result::NoMotion) {
+    // The units before the one no round moved are planned anew; it is tried alone from where they
+    // leave the kitchen (a batch's plan may have put its things where no arm moves them), and goes to
+    // a human when that fails too; then the units after it.
+    const auto at = static_cast<std::ptrdiff_t>(together.unit);
+    plan_batch({steps.begin(), steps.begin() + at}, {changes.begin(), changes.begin() + at});
+    const size_t unit = steps[together.unit];
+    const Attempt alone = steps.size() > 1 ? try_plan({unit}, {changes[together.unit]}) : together;
+    if (alone.result != Attempt::Result::Planned)
+      hand_over_for_motion(unit, changes[together.unit],
+                           alone.result == Attempt::Result::NoMotion ? alone.failure : together.failure);
+    plan_batch({steps.begin() + at + 1, steps.end()}, {changes.begin() + at + 1, changes.end()});
+    return;
+  }
   // Together they fail: each alone, so that one unit the robot cannot reach does not take the others;
   // then with its exact contents as places, since the kitchen's one object per label may hold more
   // than the recipe's did (a pan poured with all it held).
   for (size_t i = 0; i < steps.size(); ++i) {
-    if (steps.size() > 1 && try_plan({steps[i]}, {changes[i]}, failure)) continue;
-    std::string exact_failure = failure;
-    if (const auto places = contents_as_places(changes[i]); places && try_plan({steps[i]}, {*places}, failure)) continue;
-    make_human(report_.steps[steps[i]], "the task planner found no robot plan: " + exact_failure);
+    Attempt alone = steps.size() > 1 ? try_plan({steps[i]}, {changes[i]}) : together;
+    if (alone.result == Attempt::Result::NoTaskPlan)
+      if (const auto places = contents_as_places(changes[i])) {
+        const Attempt relaxed = try_plan({steps[i]}, {*places});
+        if (relaxed.result != Attempt::Result::NoTaskPlan) alone = relaxed;
+      }
+    if (alone.result == Attempt::Result::Planned) continue;
+    if (alone.result == Attempt::Result::NoMotion) {
+      hand_over_for_motion(steps[i], changes[i], alone.failure);
+      continue;
+    }
+    make_human(report_.steps[steps[i]], "the task planner found no robot plan: " + alone.failure);
     apply_to(kitchen_, changes[i]);
   }
 }
@@ -435,6 +548,13 @@ std::string Cook::script_json() const {
   script["units"] = report_.steps.size();
   script["robot_units"] = report_.robot_units;
   script["human_units"] = report_.human_units;
+  script["motion_planned"] = report_.motion_planned;
+  if (report_.motion_planned) {
+    script["moved_actions"] = report_.moved_actions;
+    script["no_motion_units"] = report_.no_motion_units;
+    script["motion_rounds"] = report_.motion_rounds;
+    script["fed_back"] = report_.fed_back;
+  }
   script["steps"] = ordered_json::array();
   for (size_t i = 0; i < report_.steps.size(); ++i) {
     const CookStep& step = report_.steps[i];
@@ -449,6 +569,11 @@ std::string Cook::script_json() const {
       entry["robot_motions"] = step.robot_motions;
       const task::Plan actions{report_.recipe, step.actions};
       entry["actions"] = ordered_json::parse(task::plan_to_json(actions, *library_))["steps"];
+      for (size_t a = 0; a < step.motions.size() && a < entry["actions"].size(); ++a) {
+        if (!step.motions[a].planned) continue;
+        entry["actions"][a]["has_motion"] = step.motions[a].solved;
+        if (!step.motions[a].solved) entry["actions"][a]["motion_failure"] = step.motions[a].failure;
+      }
     } else {
       entry["reason"] = step.reason;
     }
@@ -462,17 +587,24 @@ std::string Cook::script_text() const {
   std::string text = "# " + report_.recipe + ": " + std::to_string(report_.steps.size()) + " units, " +
                      std::to_string(report_.robot_units) + " by the robot (" + std::to_string(report_.actions) +
                      " actions), " + std::to_string(report_.human_units) + " by a human\n";
+  if (report_.motion_planned) text += "# " + motion_summary(report_) + "\n";
   for (size_t i = 0; i < report_.steps.size(); ++i) {
     const CookStep& step = report_.steps[i];
     text += std::to_string(i + 1) + ". " + step.motion + " (" + (step.by_robot ? "robot" : "human") + ", " + step.origin + ")\n";
     text += "   # " + step.text + "\n";
     if (step.by_robot) {
       const std::string actions = task::plan_to_text(task::Plan{report_.recipe, step.actions}, *library_);
+      size_t action = 0;
       for (size_t start = 0; start < actions.size();) {
         size_t end = actions.find('\n', start);
         if (end == std::string::npos) end = actions.size();
-        if (const std::string line = actions.substr(start, end - start); !line.empty() && line[0] != '#')
-          text += "   " + line + "\n";
+        if (const std::string line = actions.substr(start, end - start); !line.empty() && line[0] != '#') {
+          text += "   " + line;
+          if (action < step.motions.size() && step.motions[action].planned)
+            text += step.motions[action].solved ? "   [motion]" : "   [no motion: " + step.motions[action].failure + "]";
+          text += "\n";
+          ++action;
+        }
         start = end + 1;
       }
     } else {
@@ -545,6 +677,13 @@ CookReport Cook::run() {
   report_.recipe = "cook " + normalize_label(request_.dish.goal) + " in " + (kitchen_.name.empty() ? kitchen_file_ : kitchen_.name);
   report_.files = PlanFiles::beside(request_.out);
   for (const std::string& form : kitchen_.inferred_forms()) report_.notes.push_back("form inferred: " + form);
+  if (request_.motion && !has_geometry(kitchen_)) {
+    report_.notes.push_back("the kitchen " + kitchen_file_ + " has no geometry: no motion planned");
+  } else if (request_.motion) {
+    robot_.emplace(motion::load_robot_model(request_.robot.empty() ? motion::default_robot_model_path() : request_.robot));
+    chain_.emplace(*robot_, *library_, request_.motion_settings);
+    report_.motion_planned = true;
+  }
 
   // 1. The tree, from the recipes' starting items the kitchen has.
   view_.emplace(UniverseView::read(database_));
@@ -610,10 +749,13 @@ CookReport Cook::run() {
   for (const CookStep& step : report_.steps) {
     (step.by_robot ? report_.robot_units : report_.human_units) += 1;
     report_.actions += step.actions.size();
+    report_.no_motion_units += step.for_lack_of_motion ? 1 : 0;
+    for (const ActionMotion& motion : step.motions) report_.moved_actions += motion.solved ? 1 : 0;
   }
   progress_.done("grounded: " + std::to_string(report_.robot_units) + " units by the robot (" +
                  std::to_string(report_.actions) + " actions, every plan validated), " +
                  std::to_string(report_.human_units) + " by a human");
+  if (report_.motion_planned) progress_.done(motion_summary(report_));
 
   // 5. The files under temporary names, the merge committed, then the files renamed: a failed write
   // leaves the database as it was.
@@ -631,6 +773,12 @@ CookReport Cook::run() {
 }
 
 }  // namespace
+
+std::string motion_summary(const CookReport& report) {
+  return "motion: " + std::to_string(report.moved_actions) + " of " + std::to_string(report.actions) + " actions moved, " +
+         std::to_string(report.motion_rounds) + " re-planning rounds, " + std::to_string(report.no_motion_units) +
+         " units to a human for lack of a motion";
+}
 
 CookReport cook(const CookRequest& request, const std::filesystem::path& database, Progress& progress) {
   return Cook(request, database, progress).run();

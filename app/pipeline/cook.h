@@ -21,8 +21,13 @@
 //    robot-level units, the human steps as the FOON units they are. The source's details keep the
 //    realised units' ids and the stored plan (task::StoredPlan: kitchen, planner, the robot's actions
 //    in order, and the targets when one robot segment holds them all), so `foonkb plans` lists it.
-// Motion planning is not part of cook: `foonkb motion --recipe NAME` moves the stored robot actions,
-// which hold from the kitchen's start as long as no human step before them changed what they touch.
+// 6. each robot segment is motion-planned as soon as it is planned and validated, from the solid
+//    kitchen the segment before left (motion::SegmentChain). A step without a motion is fed back to
+//    the task planner as a refusal (task::MotionRefusal: that hand cannot do that motion with that
+//    thing there), and the segment is re-planned, validated and moved again, `motion_rounds` times
+//    at most. When no round moves every step, the unit whose step failed becomes a human step
+//    ("no motion: ..."), its change applied as a human step's, and the units around it are planned
+//    anew. A kitchen without geometry gets no motion planning (a note says so).
 #pragma once
 
 #include <filesystem>
@@ -34,6 +39,7 @@
 #include "app/pipeline/plan_delivery.h"
 #include "app/pipeline/progress.h"
 #include "app/pipeline/task_planners.h"
+#include "planner/motion/step_planner.h"
 #include "planner/task/environment.h"
 #include "planner/task/plan.h"
 #include "src/store/store.h"
@@ -55,6 +61,19 @@ struct CookRequest {
     return settings;
   }();
   bool merge = true;                  // false: write the files, leave the knowledge base alone
+  bool motion = true;                 // false: plan no motion (--no-motion)
+  std::filesystem::path robot;        // empty: motion::default_robot_model_path()
+  // Re-plans of a segment at the task level after a step without a motion, before its unit goes
+  // to a human: each round adds one refusal, and three cover a hand, the other hand and a handover.
+  int motion_rounds = 3;
+  motion::StepPlannerSettings motion_settings;
+};
+
+// The motion of one robot action, as cook planned it.
+struct ActionMotion {
+  bool planned = false;  // false: motion planning did not run (--no-motion, no geometry)
+  bool solved = false;
+  std::string failure;   // the motion layer's, when planned and not solved
 };
 
 // One unit of the tree as the script does it.
@@ -68,6 +87,8 @@ struct CookStep {
   std::vector<std::string> robot_motions;  // the grounding's, for a robot unit
   std::string reason;              // a human step's: why the robot does not
   std::vector<task::PlanStep> actions;     // a robot unit's plan steps
+  std::vector<ActionMotion> motions;       // one per action
+  bool for_lack_of_motion = false;         // a human step because no round found a motion
 };
 
 // One batch of the robot's units as planned: the kitchen as it stood before it and the plan.
@@ -82,6 +103,12 @@ struct CookReport {
   std::vector<CookStep> steps;     // in the tree's order
   std::vector<RobotSegment> segments;  // the robot's plans in the tree's order, for motion planning
   size_t robot_units = 0, human_units = 0, actions = 0;
+  bool motion_planned = false;     // motion planning ran (a robot, a kitchen with geometry)
+  size_t moved_actions = 0;        // robot actions with a motion
+  size_t no_motion_units = 0;      // units handed to a human for lack of a motion
+  size_t motion_rounds = 0;        // task-level re-plans after a motion failure, all segments
+  std::vector<std::string> fed_back;  // each motion failure fed back to the task planner, in order
+  double motion_seconds = 0;       // spent in motion planning
   std::vector<std::string> notes;  // one line each: targets the robot's state cannot show, inferred forms
   PlanFiles files;
   std::optional<MergeReport> merged;  // none: not merged
@@ -93,5 +120,8 @@ struct CookReport {
 // cannot ground (naming the recipe file and line) or a malformed file, Failed when a plan does not
 // hold or a file cannot be written. Nothing is merged or written when it throws.
 CookReport cook(const CookRequest& request, const std::filesystem::path& database, Progress& progress);
+
+// "motion: 12 of 14 actions moved, 2 re-planning rounds, 1 units to a human for lack of a motion".
+std::string motion_summary(const CookReport& report);
 
 }  // namespace foonkb::pipeline
