@@ -1,14 +1,16 @@
 // cook over the corpus: every tagged final dish of the FOON corpus (the goals its recipes tag), each
 // in the kitchen `foonkb kitchen` lays out for it, cooked as `foonkb cook` does (the offline planner,
-// nothing merged). Per goal: tree units, robot units, human units, plan steps, whether every robot
-// plan was validated, and the time of each stage (kitchen, cook); then the totals: goals with a
-// script, the share of tree units done by the robot, end-to-end time p50/p95, and a count per reason
-// of every failure and every human step. Then, as `motion` would (cook itself leaves motion out),
-// every robot segment is motion-planned in the kitchen as it stood before it: the steps with a
-// motion, the goals whose chain is complete (a script, every robot step with a motion) and the
-// first failure's reason per kind. Run from the project root; the corpus from --corpus or
-// $FOON_CORPUS_DIR.
-// Usage: cook_bench [--corpus DIR] [--work DIR] [--max-expansions N] [--no-motion] [--quiet] [--only TEXT]
+// nothing merged), its robot segments motion-planned by cook as they are planned, a step without a
+// motion fed back to the task planner. Per goal: tree units, robot units, human units, plan steps,
+// whether every robot plan was validated, steps with a motion, and the time of each stage (kitchen,
+// cook with its motion planning); then the totals: goals with a script, the share of tree units
+// done by the robot, the steps with a motion, the goals whose chain is complete (a script, every
+// robot step with a motion), the units handed to a human for lack of a motion, the re-planning
+// rounds, end-to-end time p50/p95, and a count per reason of every failure, every human step, every
+// motion failure fed back and every one that sent a unit to a human. Run from the project root; the
+// corpus from --corpus or $FOON_CORPUS_DIR.
+// Usage: cook_bench [--corpus DIR] [--work DIR] [--max-expansions N] [--no-motion] [--motion-rounds N] [--quiet]
+//                   [--only TEXT] [--failure-lines]
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -23,7 +25,6 @@
 #include "app/pipeline/kitchen_for_tree.h"
 #include "bench/measure.h"
 #include "importers/recipe_reader.h"
-#include "planner/motion/segment_chain.h"
 #include "src/graph/state_syntax.h"
 #include "src/model/error.h"
 #include "src/store/store.h"
@@ -42,6 +43,15 @@ std::string reason_kind(const std::string& reason) {
   return kind.size() > 90 ? kind.substr(0, 90) : kind;
 }
 
+// A motion failure's kind: its reason without the thing, the spot and the share of a line.
+std::string motion_failure_kind(const std::string& failure) {
+  if (failure.starts_with("no IK solution for the ")) return failure.substr(0, failure.find(" pose") + 5);
+  if (failure.starts_with("no free spot within reach")) return "no free spot within reach";
+  if (failure.starts_with("straight-line move")) return "straight-line move cut short";
+  if (failure.starts_with("no path for")) return "no path within the planner's limits";
+  return reason_kind(failure);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -49,12 +59,14 @@ int main(int argc, char** argv) {
   std::string corpus = std::getenv("FOON_CORPUS_DIR") ? std::getenv("FOON_CORPUS_DIR") : "";
   std::string work = (std::filesystem::temp_directory_path() / "cook_bench").string();
   size_t max_expansions = pipeline::CookRequest{}.planner_settings.offline.max_expansions;
+  int motion_rounds = pipeline::CookRequest{}.motion_rounds;
   bool quiet = false, no_motion = false, failure_lines = false;
   std::string only;
   app.add_option("--corpus", corpus, "FOON corpus folder (default $FOON_CORPUS_DIR)");
   app.add_option("--work", work, "scratch folder for the database, kitchens and scripts");
   app.add_option("--max-expansions", max_expansions, "offline search limit in states");
   app.add_flag("--no-motion", no_motion, "skip motion planning");
+  app.add_option("--motion-rounds", motion_rounds, "task-level re-plans of a segment after a step without a motion");
   app.add_flag("--quiet", quiet, "totals only");
   app.add_option("--only", only, "cook only the goals of recipes whose name contains TEXT");
   app.add_flag("--failure-lines", failure_lines, "print every motion failure whole, with its goal and step");
@@ -99,14 +111,12 @@ int main(int argc, char** argv) {
       }
   }
 
-  const task::MotionLibrary library = task::MotionLibrary::load(task::default_motion_library_path());
-  const motion::RobotModel robot = motion::load_robot_model(motion::default_robot_model_path());
   size_t scripted = 0, all_units = 0, robot_units = 0, human_units = 0, actions = 0, robot_complete = 0;
-  size_t moved_steps = 0, complete_chains = 0, robot_chains = 0, actionless_units = 0;
+  size_t moved_steps = 0, complete_chains = 0, robot_chains = 0, actionless_units = 0, no_motion_units = 0, rounds = 0;
   std::vector<double> kitchen_times, cook_times, motion_times, total_times;
-  std::map<std::string, size_t> failures, human_reasons, motion_failures;
-  if (!quiet) std::printf("%-44s %5s %5s %5s %6s %9s %9s %9s  %s\n", "goal", "units", "robot", "human", "steps", "validated",
-                          "kitchen_s", "cook_s", "result");
+  std::map<std::string, size_t> failures, human_reasons, fed_back, no_motion_reasons;
+  if (!quiet) std::printf("%-44s %5s %5s %5s %6s %9s %6s %9s %9s  %s\n", "goal", "units", "robot", "human", "steps", "validated",
+                          "moved", "kitchen_s", "cook_s", "result");
   for (size_t i = 0; i < goals.size(); ++i) {
     const std::string stem = std::filesystem::path(work) / ("goal_" + std::to_string(i + 1));
     const auto start = Clock::now();
@@ -126,6 +136,8 @@ int main(int argc, char** argv) {
       request.out = stem + "_script.json";
       request.merge = false;
       request.planner_settings.offline.max_expansions = max_expansions;
+      request.motion = !no_motion;
+      request.motion_rounds = motion_rounds;
       const pipeline::CookReport report = pipeline::cook(request, database, progress);
       cook_seconds = seconds_since(cook_start);
       ++scripted;
@@ -137,47 +149,35 @@ int main(int argc, char** argv) {
       for (const pipeline::CookStep& step : report.steps) {
         if (!step.by_robot) ++human_reasons[reason_kind(step.reason)];
         if (step.by_robot && step.actions.empty()) ++actionless_units;
+        if (step.for_lack_of_motion) ++no_motion_reasons[motion_failure_kind(step.reason.substr(std::string("no motion: ").size()))];
+        if (step.for_lack_of_motion && failure_lines)
+          std::printf("no motion for %s, unit %s: %s\n", goal_recipes[i].c_str(), step.origin.c_str(), step.reason.c_str());
       }
-      // The segments in turn, each from the solid kitchen the one before left, carried past the human
-      // steps between them.
-      bool chain = !no_motion;
-      const auto motion_start = Clock::now();
-      if (!no_motion) {
-        try {
-          std::vector<motion::ChainSegment> segments;
-          for (const pipeline::RobotSegment& segment : report.segments) segments.push_back({segment.kitchen, segment.plan});
-          for (const motion::PlanMotions& motions : motion::plan_segment_chain(robot, library, segments, motion::StepPlannerSettings{})) {
-            for (const motion::StepMotion& step : motions.steps) moved_steps += step.solved ? 1 : 0;
-            if (motions.solved()) continue;
-            chain = false;
-            ++motion_failures[reason_kind(motions.steps.back().failure)];
-            if (failure_lines)
-              std::printf("motion failure of %s, step %d (%s): %s\n", goal_recipes[i].c_str(), motions.steps.back().step + 1,
-                          motions.steps.back().name.c_str(), motions.steps.back().failure.c_str());
-          }
-        } catch (const Error& error) {
-          chain = false;
-          ++motion_failures[reason_kind(error.message())];
-          if (failure_lines) std::printf("motion failure of %s: %s\n", goal_recipes[i].c_str(), error.what());
-        }
+      for (const std::string& failure : report.fed_back) {
+        ++fed_back[motion_failure_kind(failure)];
+        if (failure_lines) std::printf("fed back for %s: %s\n", goal_recipes[i].c_str(), failure.c_str());
       }
-      if (!no_motion) motion_times.push_back(seconds_since(motion_start));
+      moved_steps += report.moved_actions;
+      no_motion_units += report.no_motion_units;
+      rounds += report.motion_rounds;
+      if (report.motion_planned) motion_times.push_back(report.motion_seconds);
+      const bool chain = report.motion_planned && report.moved_actions == report.actions;
       complete_chains += chain ? 1 : 0;
       robot_chains += chain && report.robot_units > 0 ? 1 : 0;
       total_times.push_back(seconds_since(start));
       kitchen_times.push_back(kitchen_seconds);
       cook_times.push_back(cook_seconds);
       if (!quiet)
-        std::printf("%-44.44s %5zu %5zu %5zu %6zu %9s %9.3f %9.3f  %s\n", (goal_recipes[i] + ": " + goals[i].goal).c_str(),
-                    report.steps.size(), report.robot_units, report.human_units, report.actions, "yes", kitchen_seconds,
-                    cook_seconds, result.c_str());
+        std::printf("%-44.44s %5zu %5zu %5zu %6zu %9s %6zu %9.3f %9.3f  %s\n", (goal_recipes[i] + ": " + goals[i].goal).c_str(),
+                    report.steps.size(), report.robot_units, report.human_units, report.actions, "yes", report.moved_actions,
+                    kitchen_seconds, cook_seconds, result.c_str());
     } catch (const Error& error) {
       result = error.message();
       ++failures[reason_kind(result)];
       total_times.push_back(seconds_since(start));
       if (!quiet)
-        std::printf("%-44.44s %5s %5s %5s %6s %9s %9.3f %9.3f  failed: %s\n", (goal_recipes[i] + ": " + goals[i].goal).c_str(),
-                    "-", "-", "-", "-", "no", kitchen_seconds, cook_seconds, result.c_str());
+        std::printf("%-44.44s %5s %5s %5s %6s %9s %6s %9.3f %9.3f  failed: %s\n", (goal_recipes[i] + ": " + goals[i].goal).c_str(),
+                    "-", "-", "-", "-", "no", "-", kitchen_seconds, cook_seconds, result.c_str());
     }
   }
 
@@ -197,6 +197,7 @@ int main(int argc, char** argv) {
     std::printf("goals completing the chain (script, every robot step with a motion): %zu (%.1f %%)\n", complete_chains,
                 goals.empty() ? 0.0 : 100.0 * static_cast<double>(complete_chains) / static_cast<double>(goals.size()));
     std::printf("of them with at least one robot unit: %zu\n", robot_chains);
+    std::printf("units handed to a human for lack of a motion: %zu; re-planning rounds: %zu\n", no_motion_units, rounds);
   }
   if (!total_times.empty()) {
     std::printf("end-to-end s per goal: p50 %.3f, p95 %.3f, max %.3f\n", percentile(total_times, 0.5),
@@ -207,6 +208,7 @@ int main(int argc, char** argv) {
                 percentile(cook_times, 0.5), motion_times.empty() ? 0.0 : percentile(motion_times, 0.5));
   for (const auto& [reason, count] : failures) std::printf("failure: %zu x %s\n", count, reason.c_str());
   for (const auto& [reason, count] : human_reasons) std::printf("human step: %zu x %s\n", count, reason.c_str());
-  for (const auto& [reason, count] : motion_failures) std::printf("motion failure: %zu x %s\n", count, reason.c_str());
+  for (const auto& [reason, count] : fed_back) std::printf("motion failure fed back: %zu x %s\n", count, reason.c_str());
+  for (const auto& [reason, count] : no_motion_reasons) std::printf("no motion, to a human: %zu x %s\n", count, reason.c_str());
   return 0;
 }
