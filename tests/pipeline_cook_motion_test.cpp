@@ -173,7 +173,7 @@ TEST_CASE("cook: a unit that no round can move becomes a human step naming the m
   // The command line prints it; with --no-motion the robot keeps the unit, planned and validated only.
   const std::string moved = dish.cook_command("");
   CHECK(contains(moved, "human (no motion: "));
-  CHECK(contains(moved, "motion: 0 of 0 actions moved, 2 re-planning rounds, 1 units to a human for lack of a motion"));
+  CHECK(contains(moved, "motion: 0 of 0 actions moved; re-planning rounds: 2; units handed to a human for lack of a motion: 1"));
   const std::string unmoved = dish.cook_command("--no-motion");
   CHECK(contains(unmoved, "robot, 2 actions\n"));
   CHECK_FALSE(contains(unmoved, "motion: "));

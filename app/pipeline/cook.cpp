@@ -775,9 +775,9 @@ CookReport Cook::run() {
 }  // namespace
 
 std::string motion_summary(const CookReport& report) {
-  return "motion: " + std::to_string(report.moved_actions) + " of " + std::to_string(report.actions) + " actions moved, " +
-         std::to_string(report.motion_rounds) + " re-planning rounds, " + std::to_string(report.no_motion_units) +
-         " units to a human for lack of a motion";
+  return "motion: " + std::to_string(report.moved_actions) + " of " + std::to_string(report.actions) +
+         " actions moved; re-planning rounds: " + std::to_string(report.motion_rounds) +
+         "; units handed to a human for lack of a motion: " + std::to_string(report.no_motion_units);
 }
 
 CookReport cook(const CookRequest& request, const std::filesystem::path& database, Progress& progress) {

@@ -14,20 +14,21 @@
 //    are planned together by the task planner (the Picks and Places the tree leaves out come from the
 //    search), one unit at a time when that fails, and every plan is validated. A robot unit with no
 //    change the robot's state can show, or that no plan reaches, becomes a human step saying why;
-// 4. a human step keeps its FOON unit's text, and its change is applied to the kitchen as if done,
+// 4. each robot segment is motion-planned as soon as it is planned and validated, from the solid
+//    kitchen the segment before left (motion::SegmentChain). A step without a motion is fed back to
+//    the task planner as a refusal (task::MotionRefusal: that hand cannot do that motion with that
+//    thing there), and the segment is re-planned, validated and moved again, `motion_rounds` times
+//    at most. When no round moves every step, the units before the one whose step failed are
+//    planned anew, that one alone, and when it fails again it becomes a human step ("no motion:
+//    ..."), its change applied as a human step's; then the units after it. A kitchen without
+//    geometry gets no motion planning (a note says so).
+// 5. a human step keeps its FOON unit's text, and its change is applied to the kitchen as if done,
 //    so the robot's next plan starts from there;
-// 5. the script (robot actions and human steps in the tree's order) is written as JSON and text, and
+// 6. the script (robot actions and human steps in the tree's order) is written as JSON and text, and
 //    merged into the universe in one transaction as one source of kind "plan": the robot's actions as
 //    robot-level units, the human steps as the FOON units they are. The source's details keep the
 //    realised units' ids and the stored plan (task::StoredPlan: kitchen, planner, the robot's actions
 //    in order, and the targets when one robot segment holds them all), so `foonkb plans` lists it.
-// 6. each robot segment is motion-planned as soon as it is planned and validated, from the solid
-//    kitchen the segment before left (motion::SegmentChain). A step without a motion is fed back to
-//    the task planner as a refusal (task::MotionRefusal: that hand cannot do that motion with that
-//    thing there), and the segment is re-planned, validated and moved again, `motion_rounds` times
-//    at most. When no round moves every step, the unit whose step failed becomes a human step
-//    ("no motion: ..."), its change applied as a human step's, and the units around it are planned
-//    anew. A kitchen without geometry gets no motion planning (a note says so).
 #pragma once
 
 #include <filesystem>
@@ -117,11 +118,11 @@ struct CookReport {
 // The database at `database` is read for the tree and written only to merge. Throws Error: Usage for
 // an unknown planner or strategy, NotFound for a missing database, a goal the universe lacks (naming
 // the closest labels) or a tree input the kitchen lacks, BadInput for a label the grounding map
-// cannot ground (naming the recipe file and line) or a malformed file, Failed when a plan does not
+// cannot ground (naming the recipe file and line), a malformed file or robot model, Failed when a plan does not
 // hold or a file cannot be written. Nothing is merged or written when it throws.
 CookReport cook(const CookRequest& request, const std::filesystem::path& database, Progress& progress);
 
-// "motion: 12 of 14 actions moved, 2 re-planning rounds, 1 units to a human for lack of a motion".
+// "motion: 12 of 14 actions moved; re-planning rounds: 2; units handed to a human for lack of a motion: 1".
 std::string motion_summary(const CookReport& report);
 
 }  // namespace foonkb::pipeline
