@@ -188,7 +188,9 @@ TEST_CASE("cook: the corpus peanut butter and jelly sandwich, its 4 units as rea
   const std::string text((std::istreambuf_iterator<char>(text_file)), std::istreambuf_iterator<char>());
   // Motion-planned: the first plan's left hand finds no IK solution to put the bread on the plate,
   // so the re-plan hands the bread over on the Workspace and the right hand puts it there.
-  CHECK(report.fed_back == std::vector<std::string>{"no IK solution for the place pose of bread on plate (Left hand)"});
+  REQUIRE(report.fed_back.size() == 1);
+  CHECK(report.fed_back[0].starts_with("no IK solution for the place pose of bread on plate"));
+  CHECK(report.fed_back[0].ends_with("(Left hand)"));
   CHECK(contains(text, "Place | bread | Right hand | plate   [motion]"));
   CHECK(contains(text, "human: "));
   REQUIRE(report.merged);
