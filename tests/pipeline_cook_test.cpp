@@ -186,12 +186,10 @@ TEST_CASE("cook: the corpus peanut butter and jelly sandwich, its 4 units as rea
   CHECK(contains(script["steps"][1]["foon"].get<std::string>(), "spread"));
   std::ifstream text_file(report.files.text);
   const std::string text((std::istreambuf_iterator<char>(text_file)), std::istreambuf_iterator<char>());
-  // Motion-planned: the first plan's left hand finds no IK solution to put the bread on the plate,
-  // so the re-plan hands the bread over on the Workspace and the right hand puts it there.
-  REQUIRE(report.fed_back.size() == 1);
-  CHECK(report.fed_back[0].starts_with("no IK solution for the place pose of bread on plate"));
-  CHECK(report.fed_back[0].ends_with("(Left hand)"));
-  CHECK(contains(text, "Place | bread | Right hand | plate   [motion]"));
+  CHECK(contains(text, "Place | bread | Left hand | plate"));
+  // Motion-planned as cook plans it: every action has a motion.
+  CHECK(report.motion_planned);
+  CHECK(report.moved_actions == report.actions);
   CHECK(contains(text, "human: "));
   REQUIRE(report.merged);
   CHECK_FALSE(report.merged->source_was_known);
