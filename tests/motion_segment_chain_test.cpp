@@ -10,6 +10,7 @@
 #include "src/model/input_file.h"
 #include "tests/support/project_files.h"
 #include "tests/support/sample_kitchen.h"
+#include "tests/support/shipped_motion_data.h"
 
 using namespace foonkb;
 using namespace foonkb::motion;
@@ -19,11 +20,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-struct Shipped {
-  task::MotionLibrary library = task::MotionLibrary::load(test::motion_library_file());
-  RobotModel robot = load_robot_model(default_robot_model_path());
-  json document = read_json_file(test::environment_file());
-
+struct Shipped : test::ShippedMotionData {
   // The shipped kitchen with `name` moved to `place` (no position: where exactly is the layout's).
   task::Environment with_moved(const std::string& name, const std::string& place) const {
     json changed = document;

@@ -13,6 +13,7 @@
 #include "src/model/input_file.h"
 #include "tests/support/project_files.h"
 #include "tests/support/sample_kitchen.h"
+#include "tests/support/shipped_motion_data.h"
 #include "tests/support/scratch.h"
 #include "tests/support/solved_motions.h"
 
@@ -24,11 +25,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-struct Kitchen {
-  task::MotionLibrary library = task::MotionLibrary::load(test::motion_library_file());
-  RobotModel robot = load_robot_model(default_robot_model_path());
-  json document = read_json_file(test::environment_file());
-
+struct Kitchen : test::ShippedMotionData {
   task::Environment environment(const std::string& name) const {
     return task::Environment::load(test::write_scratch_file("motion/" + name, document.dump(1)).string(), library);
   }
