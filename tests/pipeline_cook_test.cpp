@@ -11,6 +11,7 @@
 
 #include "app/pipeline/cook.h"
 #include "app/pipeline/kitchen_for_tree.h"
+#include "planner/motion/robot_model.h"
 #include "planner/task/environment.h"
 #include "planner/task/motion_library.h"
 #include "planner/task/validator.h"
@@ -300,8 +301,24 @@ TEST_CASE("cook: an unknown goal, a kitchen missing a tree input and a motion th
   CHECK(contains(ungrounded.output, "no decision for the motion \"levitate\""));
   CHECK(contains(ungrounded.output, levitate.string() + ":1:"));
 
+  // The robot cook moves the plan with: an arm whose carry point is two numbers, at its file and path.
+  nlohmann::json robot = test::read_json(motion::default_robot_model_path());
+  robot["arms"][1]["carry_point"] = nlohmann::json::array({0.35, 0.42});
+  const auto robot_file = test::write_scratch_file("pipeline_cook/bad_inputs/robot.json", robot.dump(1));
+  const auto bad_robot = run_foonkb(folder, "cook --goal pot --state 'contains{cheese, water}' --env " + quoted(kitchen_file.string()) +
+                                                " --out d.json --robot " + quoted(robot_file.string()), db);
+  CHECK(bad_robot.exit_code == 2);
+  CHECK(contains(bad_robot.output, robot_file.string()));
+  CHECK(contains(bad_robot.output, "/arms/1/carry_point"));
+
+  const auto negative_rounds = run_foonkb(folder, "cook --goal pot --state 'contains{cheese, water}' --env " + quoted(kitchen_file.string()) +
+                                                      " --out e.json --motion-rounds -1", db);
+  CHECK(negative_rounds.exit_code == 1);
+  CHECK(contains(negative_rounds.output, "--motion-rounds"));
+
   CHECK(test::database_dump(database) == before);
-  for (const char* written : {"a.json", "b.json", "c.json", "c.txt"}) CHECK_FALSE(std::filesystem::exists(folder / written));
+  for (const char* written : {"a.json", "b.json", "c.json", "c.txt", "d.json", "d.txt", "e.json"})
+    CHECK_FALSE(std::filesystem::exists(folder / written));
 }
 
 TEST_CASE("kitchen: what finds no free spot within reach stands on a counter behind the table that no hand reaches") {
